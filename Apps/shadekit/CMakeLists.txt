@@ -1,0 +1,13 @@
+add_executable(shadekit
+  shadekit.cxx
+  shadekitArguments.cxx
+  shadekitRender.cxx
+  shadekitCompare.cxx
+  shadekitInfo.cxx)
+target_link_libraries(shadekit PRIVATE
+  ShadeKit::Scene ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL
+  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 shadekit_warnings)
+vtk_module_autoinit(TARGETS shadekit MODULES
+  ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+install(TARGETS shadekit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+target_compile_definitions(shadekit PRIVATE SHADEKIT_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,60 @@
+// shadekit: render scene files, compare images, report the rendering setup.
+#include "shadekitArguments.h"
+
+#include "vtkVersion.h"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* const Usage = R"(usage: shadekit <command> [options]
+
+commands:
+  render SCENE.json|MESH -o OUT [--size WxH]   render a scene file (or one mesh) to an image
+  compare A B [--threshold T] [--tolerance E]   image differences; exit 1 when RMSE > T
+  info                                          window class, EGL, OpenGL and VTK versions
+
+  shadekit <command> --help   options of one command
+  shadekit --version          ShadeKit and VTK versions
+
+exit status: 0 success, 1 compare over threshold, 2 bad usage or input, 3 no OpenGL context
+)";
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty())
+  {
+    std::cerr << Usage;
+    return shadekit::BadInput;
+  }
+  const std::string command = args.front();
+  args.erase(args.begin());
+  if (command == "--help" || command == "-h" || command == "help")
+  {
+    std::cout << Usage;
+    return shadekit::Success;
+  }
+  if (command == "--version")
+  {
+    std::cout << "shadekit " << SHADEKIT_VERSION << " (VTK " << vtkVersion::GetVTKVersion() << ")\n";
+    return shadekit::Success;
+  }
+  if (command == "render")
+  {
+    return shadekitRender(args);
+  }
+  if (command == "compare")
+  {
+    return shadekitCompare(args);
+  }
+  if (command == "info")
+  {
+    return shadekitInfo(args);
+  }
+  std::cerr << "shadekit: unknown command '" << command << "'\n" << Usage;
+  return shadekit::BadInput;
+}

@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.16)
+project(ShadeKit VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+include(CTest)
+
+option(BUILD_SHARED_LIBS "Build ShadeKit modules as shared libraries" ON)
+option(SHADEKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Outputs land where the README says: build/bin/shadekit, build/lib/...
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonTransforms CommonComputationalGeometry
+  FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+  IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
+  RenderingCore RenderingOpenGL2
+  TestingRendering)
+# OpenImageIO through pkg-config: Debian's CMake package for it names OpenCV's headers and OIIO's
+# command-line tools, neither of which the library needs.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+find_package(GLEW REQUIRED)
+
+# Warnings are errors in ShadeKit's own code (not in VTK's headers, which come in as system includes).
+# (No -Wpedantic: VTK's own macros, vtkTypeMacro(...); among them, trip its extra-semicolon rule.)
+set(SHADEKIT_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Werror)
+add_library(shadekit_warnings INTERFACE)
+target_compile_options(shadekit_warnings INTERFACE ${SHADEKIT_WARNING_FLAGS})
+if (SHADEKIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
+# --- VTK modules ------------------------------------------------------------------------------
+set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
+vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
+vtk_module_scan(
+  MODULE_FILES      ${shadekit_module_files}
+  REQUEST_MODULES   ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::Scene
+  PROVIDES_MODULES  shadekit_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+vtk_module_build(
+  MODULES             ${shadekit_modules}
+  PACKAGE             ShadeKit
+  INSTALL_EXPORT      ShadeKit
+  CMAKE_DESTINATION   "${shadekit_cmake_destination}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/shadekit"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "${PROJECT_VERSION_MAJOR}"
+  ENABLE_WRAPPING     OFF
+  TEST_DIRECTORY_NAME "Testing")
+foreach (shadekit_module IN LISTS shadekit_modules)
+  string(REPLACE "ShadeKit::" "" shadekit_target "${shadekit_module}")
+  target_compile_options("${shadekit_target}" PRIVATE ${SHADEKIT_WARNING_FLAGS})
+endforeach ()
+
+# --- The CMake package: find_package(ShadeKit) from the build tree and from an install ---------
+vtk_module_export_find_packages(
+  CMAKE_DESTINATION "${shadekit_cmake_destination}"
+  FILE_NAME         "ShadeKit-vtk-module-find-packages.cmake"
+  MODULES           ${shadekit_modules})
+export(EXPORT ShadeKit NAMESPACE ShadeKit::
+  FILE "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKit-targets.cmake")
+install(EXPORT ShadeKit NAMESPACE ShadeKit::
+  FILE ShadeKit-targets.cmake DESTINATION "${shadekit_cmake_destination}")
+include(CMakePackageConfigHelpers)
+configure_file(CMake/ShadeKitConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKitConfig.cmake" @ONLY)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKitConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKitConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKitConfigVersion.cmake"
+  DESTINATION "${shadekit_cmake_destination}")
+
+# --- The application, tests and benchmarks ------------------------------------------------------
+add_subdirectory(Apps/shadekit)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
+add_subdirectory(Benchmarks)

@@ -1,0 +1,141 @@
+#include "vtkOpenImageIOWriter.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <vector>
+
+vtkStandardNewMacro(vtkOpenImageIOWriter);
+
+namespace
+{
+std::string LowerExtension(const std::string& fileName)
+{
+  const size_t dot = fileName.find_last_of('.');
+  const size_t slash = fileName.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string ext = fileName.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkOpenImageIOWriter::SetInputData(vtkImageData* image)
+{
+  this->Input = image;
+}
+
+//------------------------------------------------------------------------------
+bool vtkOpenImageIOWriter::IsSupportedFileName(const std::string& fileName)
+{
+  const std::string ext = LowerExtension(fileName);
+  return ext == "png" || ext == "exr" || ext == "tif" || ext == "tiff" || ext == "jpg" ||
+    ext == "jpeg";
+}
+
+//------------------------------------------------------------------------------
+bool vtkOpenImageIOWriter::Write()
+{
+  this->ErrorMessage.clear();
+  const std::string ext = LowerExtension(this->FileName);
+  if (!IsSupportedFileName(this->FileName))
+  {
+    this->ErrorMessage = this->FileName + ": unknown image format '." + ext +
+      "' (known: .png .exr .tif .jpg)";
+    return false;
+  }
+  vtkDataArray* scalars = this->Input ? this->Input->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    this->ErrorMessage = this->FileName + ": no image to write";
+    return false;
+  }
+  const int* dims = this->Input->GetDimensions();
+  const int width = dims[0], height = dims[1];
+  int channels = scalars->GetNumberOfComponents();
+  if (dims[2] != 1 || width < 1 || height < 1 || channels < 1 || channels > 4)
+  {
+    this->ErrorMessage = this->FileName + ": expected a 2-D image with 1 to 4 components";
+    return false;
+  }
+  // JPEG has no alpha: drop it rather than let the format decide.
+  const int written = (ext == "jpg" || ext == "jpeg") && channels == 4 ? 3 : channels;
+
+  // Float samples top row first; unsigned char input is scaled to [0, 1].
+  const bool bytes = scalars->GetDataType() == VTK_UNSIGNED_CHAR;
+  std::vector<float> pixels(static_cast<size_t>(width) * height * written);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const vtkIdType source = static_cast<vtkIdType>(height - 1 - y) * width + x;
+      for (int c = 0; c < written; ++c)
+      {
+        const double value = scalars->GetComponent(source, c);
+        pixels[(static_cast<size_t>(y) * width + x) * written + c] =
+          static_cast<float>(bytes ? value / 255.0 : value);
+      }
+    }
+  }
+
+  OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
+  if (ext == "exr")
+  {
+    format = OIIO::TypeDesc::FLOAT;
+  }
+  else if (ext == "tif" || ext == "tiff")
+  {
+    format = OIIO::TypeDesc::UINT16;
+  }
+  OIIO::ImageSpec spec(width, height, written, format);
+  spec.attribute("Software", "ShadeKit");
+
+  // Same folder, same extension (OpenImageIO picks the format from it), hidden and unique.
+  const size_t slash = this->FileName.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "" : this->FileName.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? this->FileName : this->FileName.substr(slash + 1);
+  const std::string partial =
+    folder + "." + base + ".partial-" + std::to_string(getpid()) + "." + ext;
+
+  auto out = OIIO::ImageOutput::create(partial);
+  if (!out)
+  {
+    this->ErrorMessage = this->FileName + ": OpenImageIO cannot write ." + ext + ": " + OIIO::geterror();
+    return false;
+  }
+  bool ok = out->open(partial, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
+  std::string why = ok ? "" : out->geterror();
+  ok = out->close() && ok;
+  if (ok && std::rename(partial.c_str(), this->FileName.c_str()) != 0)
+  {
+    ok = false;
+    why = "cannot rename the finished file into place";
+  }
+  if (!ok)
+  {
+    std::remove(partial.c_str());
+    this->ErrorMessage = this->FileName + ": cannot write the image" + (why.empty() ? "" : ": " + why);
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkOpenImageIOWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}

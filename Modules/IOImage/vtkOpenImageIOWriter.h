@@ -1,0 +1,53 @@
+/**
+ * @class vtkOpenImageIOWriter
+ * @brief Writes a 2-D vtkImageData through OpenImageIO; the file extension picks the format.
+ *
+ * .png and .jpg are written as 8 bits per channel, .tif as 16 bits, .exr as 32-bit float (NaN
+ * and Inf are kept, so numerical failures stay visible). Input scalars may be unsigned char
+ * (0-255) or float (0-1), with 1 to 4 components; VTK's bottom-up rows are flipped to the top-down
+ * order image files use. The file is written under a temporary name and renamed when complete:
+ * an error leaves no file behind.
+ */
+#ifndef vtkOpenImageIOWriter_h
+#define vtkOpenImageIOWriter_h
+
+#include "ShadeKitIOImageModule.h" // for the export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for the input
+
+#include <string>
+
+class vtkImageData;
+
+class SHADEKITIOIMAGE_EXPORT vtkOpenImageIOWriter : public vtkObject
+{
+public:
+  static vtkOpenImageIOWriter* New();
+  vtkTypeMacro(vtkOpenImageIOWriter, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetInputData(vtkImageData* image);
+  void SetFileName(const std::string& fileName) { this->FileName = fileName; }
+  const std::string& GetFileName() const { return this->FileName; }
+
+  /** Write the file. False with GetErrorMessage() set on error; then no file exists. */
+  bool Write();
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+  /** True when the extension is one of .png .exr .tif .tiff .jpg .jpeg (case-insensitive). */
+  static bool IsSupportedFileName(const std::string& fileName);
+
+protected:
+  vtkOpenImageIOWriter() = default;
+  ~vtkOpenImageIOWriter() override = default;
+
+private:
+  vtkOpenImageIOWriter(const vtkOpenImageIOWriter&) = delete;
+  void operator=(const vtkOpenImageIOWriter&) = delete;
+
+  vtkSmartPointer<vtkImageData> Input;
+  std::string FileName;
+  std::string ErrorMessage;
+};
+
+#endif

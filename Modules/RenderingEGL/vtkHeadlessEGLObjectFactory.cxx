@@ -1,0 +1,115 @@
+#include "vtkHeadlessEGLObjectFactory.h"
+
+#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkObjectFactoryCollection.h"
+#include "vtkVersion.h"
+
+#include <cstdlib>
+#include <cstring>
+
+vtkStandardNewMacro(vtkHeadlessEGLObjectFactory);
+
+// vtkRenderingOpenGL2 must be registered before we reorder, or it would land in front later.
+// (VTK 9.1 exports no matching _Destruct: its factories live until exit.)
+void vtkRenderingOpenGL2_AutoInit_Construct();
+
+namespace
+{
+unsigned int RegistrationCount = 0;
+vtkHeadlessEGLObjectFactory* RegisteredFactory = nullptr;
+
+vtkObject* CreateWindowIfHeadless()
+{
+  // Returning null lets the next factory (vtkRenderingOpenGL2's X window) answer.
+  return vtkHeadlessEGLObjectFactory::HeadlessWindowWanted() ? vtkHeadlessEGLRenderWindow::New()
+                                                            : nullptr;
+}
+
+// Registers at library load, so that linking the module is enough even without autoinit.
+struct LoadTimeRegistration
+{
+  LoadTimeRegistration() { vtkHeadlessEGLObjectFactory::RegisterFirst(); }
+  ~LoadTimeRegistration() { vtkHeadlessEGLObjectFactory::Unregister(); }
+} TheLoadTimeRegistration;
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkHeadlessEGLObjectFactory::vtkHeadlessEGLObjectFactory()
+{
+  this->RegisterOverride("vtkRenderWindow", "vtkHeadlessEGLRenderWindow",
+    "Headless EGL render window (no X server needed)", 1, CreateWindowIfHeadless);
+}
+
+const char* vtkHeadlessEGLObjectFactory::GetVTKSourceVersion()
+{
+  return VTK_SOURCE_VERSION;
+}
+
+const char* vtkHeadlessEGLObjectFactory::GetDescription()
+{
+  return "ShadeKit headless EGL render window factory";
+}
+
+//------------------------------------------------------------------------------
+bool vtkHeadlessEGLObjectFactory::HeadlessWindowWanted()
+{
+  const char* requested = std::getenv("VTK_DEFAULT_OPENGL_WINDOW");
+  if (requested && *requested)
+  {
+    if (!std::strcmp(requested, "vtkEGLRenderWindow") ||
+      !std::strcmp(requested, "vtkHeadlessEGLRenderWindow"))
+    {
+      return true;
+    }
+    if (!std::strcmp(requested, "vtkXOpenGLRenderWindow"))
+    {
+      return false;
+    }
+    // Any other name is not ours to judge: fall back to the DISPLAY rule below.
+  }
+  const char* display = std::getenv("DISPLAY");
+  return !display || !*display;
+}
+
+//------------------------------------------------------------------------------
+void vtkHeadlessEGLObjectFactory::RegisterFirst()
+{
+  if (++RegistrationCount != 1)
+  {
+    return;
+  }
+  vtkRenderingOpenGL2_AutoInit_Construct();
+  RegisteredFactory = vtkHeadlessEGLObjectFactory::New();
+
+  // vtkObjectFactory asks factories in registration order and has no "register first". Moving
+  // ours to the front of the collection keeps the others (and the libraries of dynamically loaded
+  // ones, which unregistering would close) untouched.
+  vtkObjectFactory::RegisterFactory(RegisteredFactory);
+  vtkObjectFactoryCollection* registered = vtkObjectFactory::GetRegisteredFactories();
+  registered->RemoveItem(RegisteredFactory);
+  registered->InsertItem(-1, RegisteredFactory);
+}
+
+//------------------------------------------------------------------------------
+void vtkHeadlessEGLObjectFactory::Unregister()
+{
+  if (RegistrationCount == 0 || --RegistrationCount != 0)
+  {
+    return;
+  }
+  vtkObjectFactory::UnRegisterFactory(RegisteredFactory);
+  RegisteredFactory->Delete();
+  RegisteredFactory = nullptr;
+}
+
+//------------------------------------------------------------------------------
+// The module's autoinit entry points (vtk.module: IMPLEMENTS VTK::RenderingCore).
+SHADEKITRENDERINGEGL_EXPORT void ShadeKitRenderingEGL_AutoInit_Construct()
+{
+  vtkHeadlessEGLObjectFactory::RegisterFirst();
+}
+
+SHADEKITRENDERINGEGL_EXPORT void ShadeKitRenderingEGL_AutoInit_Destruct()
+{
+  vtkHeadlessEGLObjectFactory::Unregister();
+}

@@ -1,0 +1,86 @@
+/**
+ * @class vtkHeadlessEGLRenderWindow
+ * @brief Offscreen OpenGL render window that owns an EGL context and needs no X server.
+ *
+ * Debian's VTK 9.1 is built for GLX only. This window creates its own EGL context, trying in order
+ *   1. the EGL device platform (EGL_EXT_platform_device: GPU machines, one display per device),
+ *   2. Mesa's surfaceless platform (EGL_MESA_platform_surfaceless: llvmpipe, no display at all),
+ *   3. the default display (eglGetDisplay(EGL_DEFAULT_DISPLAY)),
+ * and renders into VTK's own framebuffer objects, so any size works and resizing is a SetSize().
+ * When no platform yields a context it reports one error that names every attempt and renders
+ * nothing (no crash). Set SHADEKIT_EGL_PLATFORM to `device`, `surfaceless` or `default` to try
+ * only that one, and SHADEKIT_EGL_DEVICE to an index to pick a GPU.
+ *
+ * The window is selected by vtkRenderWindow::New() through vtkHeadlessEGLObjectFactory.
+ */
+#ifndef vtkHeadlessEGLRenderWindow_h
+#define vtkHeadlessEGLRenderWindow_h
+
+#include "ShadeKitRenderingEGLModule.h" // for the export macro
+#include "vtkOpenGLRenderWindow.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class SHADEKITRENDERINGEGL_EXPORT vtkHeadlessEGLRenderWindow : public vtkOpenGLRenderWindow
+{
+public:
+  static vtkHeadlessEGLRenderWindow* New();
+  vtkTypeMacro(vtkHeadlessEGLRenderWindow, vtkOpenGLRenderWindow);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Create the context now if it does not exist yet. Returns false (and has reported the error
+   * once) when no EGL platform gave a context.
+   */
+  bool EnsureContext();
+
+  ///@{
+  /** What the context came from: "device", "surfaceless" or "default"; empty before creation. */
+  const std::string& GetEGLPlatform() const;
+  const std::string& GetEGLVendor() const;
+  const std::string& GetEGLVersion() const;
+  /** Each platform tried and why it failed, one per line (empty when the first one worked). */
+  const std::string& GetContextAttempts() const;
+  ///@}
+
+  // vtkRenderWindow / vtkOpenGLRenderWindow interface
+  void Initialize() override;
+  void Finalize() override;
+  void Start() override;
+  void Frame() override;
+  void Render() override;
+  void MakeCurrent() override;
+  void ReleaseCurrent() override;
+  bool IsCurrent() override;
+  int SupportsOpenGL() override;
+  void SetShowWindow(bool) override;
+  void* GetGenericDisplayId() override;
+  void* GetGenericContext() override;
+  void HideCursor() override {}
+  void ShowCursor() override {}
+  int* GetScreenSize() VTK_SIZEHINT(2) override;
+  vtkTypeBool IsDirect() override { return 1; }
+
+  int ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
+    int right = 0) override;
+  int GetZbufferData(int x1, int y1, int x2, int y2, float* z) override;
+  using vtkOpenGLRenderWindow::GetZbufferData;
+
+protected:
+  vtkHeadlessEGLRenderWindow();
+  ~vtkHeadlessEGLRenderWindow() override;
+
+  void CreateAWindow() override;
+  void DestroyWindow() override;
+  void OpenGLInitContext() override;
+
+private:
+  vtkHeadlessEGLRenderWindow(const vtkHeadlessEGLRenderWindow&) = delete;
+  void operator=(const vtkHeadlessEGLRenderWindow&) = delete;
+
+  struct Context;
+  std::unique_ptr<Context> EGL;
+};
+
+#endif

@@ -1,0 +1,346 @@
+#include "vtkShadeKitScene.h"
+
+#include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
+#include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
+#include "vtkLight.h"
+#include "vtkMeshFileReader.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShadeKitSceneParser.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTriangleFilter.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkShadeKitScene);
+
+namespace
+{
+using Object = vtkShadeKitSceneDescription::Object;
+
+double Parameter(const Object& object, const char* name, size_t i = 0)
+{
+  return object.SourceParameters.at(name).at(i);
+}
+
+vtkSmartPointer<vtkPolyData> MakeSource(const Object& object)
+{
+  vtkSmartPointer<vtkAlgorithm> source;
+  if (object.SourceType == "sphere")
+  {
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetRadius(Parameter(object, "radius"));
+    sphere->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1),
+      Parameter(object, "center", 2));
+    sphere->SetThetaResolution(static_cast<int>(Parameter(object, "theta_resolution")));
+    sphere->SetPhiResolution(static_cast<int>(Parameter(object, "phi_resolution")));
+    source = sphere;
+  }
+  else if (object.SourceType == "plane")
+  {
+    auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+    const double w = Parameter(object, "width") / 2, h = Parameter(object, "height") / 2;
+    plane->SetOrigin(-w, -h, 0);
+    plane->SetPoint1(w, -h, 0);
+    plane->SetPoint2(-w, h, 0);
+    plane->SetXResolution(static_cast<int>(Parameter(object, "x_resolution")));
+    plane->SetYResolution(static_cast<int>(Parameter(object, "y_resolution")));
+    source = plane;
+  }
+  else if (object.SourceType == "cube")
+  {
+    auto cube = vtkSmartPointer<vtkCubeSource>::New();
+    cube->SetXLength(Parameter(object, "x_length"));
+    cube->SetYLength(Parameter(object, "y_length"));
+    cube->SetZLength(Parameter(object, "z_length"));
+    cube->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1),
+      Parameter(object, "center", 2));
+    source = cube;
+  }
+  else if (object.SourceType == "cylinder")
+  {
+    auto cylinder = vtkSmartPointer<vtkCylinderSource>::New();
+    cylinder->SetRadius(Parameter(object, "radius"));
+    cylinder->SetHeight(Parameter(object, "height"));
+    cylinder->SetResolution(static_cast<int>(Parameter(object, "resolution")));
+    cylinder->SetCapping(Parameter(object, "capping") != 0);
+    cylinder->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1),
+      Parameter(object, "center", 2));
+    source = cylinder;
+  }
+  else // torus: the parser admits nothing else
+  {
+    vtkNew<vtkParametricTorus> torus;
+    torus->SetRingRadius(Parameter(object, "ring_radius"));
+    torus->SetCrossSectionRadius(Parameter(object, "cross_section_radius"));
+    auto surface = vtkSmartPointer<vtkParametricFunctionSource>::New();
+    surface->SetParametricFunction(torus);
+    surface->SetUResolution(static_cast<int>(Parameter(object, "u_resolution")));
+    surface->SetVResolution(static_cast<int>(Parameter(object, "v_resolution")));
+    surface->GenerateTextureCoordinatesOn();
+    source = surface;
+  }
+  // Every source becomes triangles, so that later shading modes see the same mesh.
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  triangles->Update();
+  vtkSmartPointer<vtkPolyData> out = triangles->GetOutput();
+  return out;
+}
+
+void ApplyMaterial(const vtkShadeKitSceneDescription::Material& m, vtkProperty* property)
+{
+  // vtkProperty keeps a coefficient and a colour per term; the scene's colour is their product.
+  property->SetAmbient(1.0);
+  property->SetAmbientColor(m.Ambient.data());
+  property->SetDiffuse(1.0);
+  property->SetDiffuseColor(m.Diffuse.data());
+  property->SetSpecular(1.0);
+  property->SetSpecularColor(m.Specular.data());
+  property->SetSpecularPower(m.Shininess);
+  property->SetOpacity(m.Opacity);
+}
+
+// Fills the keys that the scene did not give from the mesh file's own material (.mtl).
+void MergeFileMaterial(const vtkMeshFileReader::FileMaterial& file,
+  vtkShadeKitSceneDescription::Material& material)
+{
+  if (!file.Present)
+  {
+    return;
+  }
+  auto take = [&material](const char* key, bool has, const vtkShadeKitColor& from, vtkShadeKitColor& to) {
+    if (has && !material.Given.count(key))
+    {
+      to = from;
+    }
+  };
+  take("ambient", file.HasAmbient, file.Ambient, material.Ambient);
+  take("diffuse", file.HasDiffuse, file.Diffuse, material.Diffuse);
+  take("specular", file.HasSpecular, file.Specular, material.Specular);
+  take("emission", file.HasEmission, file.Emission, material.Emission);
+  if (file.HasShininess && !material.Given.count("shininess"))
+  {
+    material.Shininess = file.Shininess;
+  }
+  if (file.HasOpacity && !material.Given.count("opacity"))
+  {
+    material.Opacity = file.Opacity;
+  }
+}
+
+vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
+{
+  auto light = vtkSmartPointer<vtkLight>::New();
+  light->SetAmbientColor(l.Ambient.data());
+  light->SetDiffuseColor(l.Diffuse.data());
+  light->SetSpecularColor(l.Specular.data());
+  light->SetIntensity(1.0);
+  if (l.Type == "headlight")
+  {
+    light->SetLightTypeToHeadlight();
+    return light;
+  }
+  light->SetLightTypeToSceneLight();
+  if (l.Type == "directional")
+  {
+    // VTK aims a directional light from Position towards FocalPoint.
+    light->PositionalOff();
+    light->SetFocalPoint(0, 0, 0);
+    light->SetPosition(-l.Direction[0], -l.Direction[1], -l.Direction[2]);
+    return light;
+  }
+  light->PositionalOn();
+  light->SetPosition(l.Position.data());
+  light->SetAttenuationValues(l.Attenuation.data());
+  if (l.Type == "spot")
+  {
+    light->SetFocalPoint(l.Position[0] + l.Direction[0], l.Position[1] + l.Direction[1],
+      l.Position[2] + l.Direction[2]);
+    light->SetConeAngle(l.SpotCutoff);
+    light->SetExponent(l.SpotExponent);
+  }
+  else
+  {
+    light->SetFocalPoint(l.Position[0], l.Position[1], l.Position[2] - 1);
+    light->SetConeAngle(180.0);
+  }
+  return light;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::LoadFile(const std::string& fileName)
+{
+  vtkShadeKitSceneDescription parsed;
+  if (!vtkShadeKitSceneParser::ParseFile(fileName, parsed, this->ErrorMessage))
+  {
+    return false;
+  }
+  this->SetDescription(parsed);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::LoadMesh(const std::string& fileName)
+{
+  vtkShadeKitSceneDescription parsed;
+  if (!vtkShadeKitSceneParser::DescribeMesh(fileName, parsed, this->ErrorMessage))
+  {
+    return false;
+  }
+  this->SetDescription(parsed);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitScene::SetDescription(const vtkShadeKitSceneDescription& description)
+{
+  this->Description = description;
+  this->ErrorMessage.clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
+{
+  const vtkShadeKitSceneDescription& scene = this->Description;
+  // Read every mesh first: a scene with one bad mesh adds nothing.
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  for (const auto& object : scene.Objects)
+  {
+    vtkSmartPointer<vtkPolyData> geometry;
+    vtkShadeKitSceneDescription::Material material = object.Surface;
+    if (!object.Mesh.empty())
+    {
+      vtkNew<vtkMeshFileReader> reader;
+      reader->SetFileName(object.Mesh);
+      if (!reader->Read())
+      {
+        this->ErrorMessage = scene.FileName == object.Mesh
+          ? reader->GetErrorMessage()
+          : scene.FileName + ": object '" + object.Name + "': " + reader->GetErrorMessage();
+        return false;
+      }
+      geometry = reader->GetOutput();
+      MergeFileMaterial(reader->GetMaterial(), material);
+    }
+    else
+    {
+      geometry = MakeSource(object);
+    }
+    if (!geometry->GetPointData()->GetNormals() && object.Shading != "flat" &&
+      object.Shading != "constant")
+    {
+      // Smooth shading needs vertex normals; the file had none. (Split at 30 degrees.)
+      vtkNew<vtkPolyDataNormals> normals;
+      normals->SetInputData(geometry);
+      normals->Update();
+      geometry = normals->GetOutput();
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(geometry);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    ApplyMaterial(material, property);
+    if (object.Shading == "constant")
+    {
+      property->LightingOff();
+    }
+    else if (object.Shading == "flat")
+    {
+      property->SetInterpolationToFlat();
+    }
+    else if (object.Shading == "gouraud")
+    {
+      property->SetInterpolationToGouraud();
+    }
+    else
+    {
+      property->SetInterpolationToPhong();
+    }
+    const auto& placement = object.Placement;
+    vtkNew<vtkTransform> transform;
+    transform->PostMultiply(); // scale, then rotate, then translate
+    transform->Scale(placement.Scale.data());
+    transform->RotateWXYZ(placement.RotateAngle, placement.RotateAxis.data());
+    transform->Translate(placement.Translate.data());
+    actor->SetUserTransform(transform);
+    actors.push_back(actor);
+  }
+
+  renderer->SetBackground(scene.Output.Background.data());
+  renderer->SetBackgroundAlpha(1.0); // opaque images: a viewer shows what the scene says
+  renderer->SetAmbient(scene.Model.GlobalAmbient.data());
+  for (const auto& actor : actors)
+  {
+    renderer->AddActor(actor);
+  }
+  renderer->AutomaticLightCreationOff();
+  renderer->RemoveAllLights();
+  if (!scene.LightsGiven)
+  {
+    vtkShadeKitSceneDescription::Light headlight;
+    headlight.Type = "headlight";
+    renderer->AddLight(MakeLight(headlight));
+  }
+  for (const auto& light : scene.Lights)
+  {
+    renderer->AddLight(MakeLight(light));
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (scene.View.Given)
+  {
+    camera->SetPosition(scene.View.Position.data());
+    camera->SetFocalPoint(scene.View.FocalPoint.data());
+    camera->SetViewUp(scene.View.ViewUp.data());
+    camera->SetViewAngle(scene.View.ViewAngle);
+    camera->SetParallelProjection(scene.View.Parallel);
+    camera->SetParallelScale(scene.View.ParallelScale);
+    if (scene.View.HasClippingRange)
+    {
+      camera->SetClippingRange(scene.View.ClippingRange[0], scene.View.ClippingRange[1]);
+    }
+    else
+    {
+      renderer->ResetCameraClippingRange();
+    }
+  }
+  else
+  {
+    // Framed by VTK, seen from a little to the right and above so that a box shows three faces.
+    camera->SetViewAngle(scene.View.ViewAngle);
+    renderer->ResetCamera();
+    camera->Azimuth(30.0);
+    camera->Elevation(20.0);
+    camera->OrthogonalizeViewUp();
+    renderer->ResetCamera();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitScene::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->Description.FileName << "\n";
+  os << indent << "Objects: " << this->Description.Objects.size() << "\n";
+  os << indent << "Lights: " << this->Description.Lights.size() << "\n";
+}

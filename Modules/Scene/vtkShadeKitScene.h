@@ -1,0 +1,57 @@
+/**
+ * @class vtkShadeKitScene
+ * @brief Builds the VTK objects a scene describes: actors with their properties, lights, camera.
+ *
+ * Load a file with LoadFile() (or one mesh with LoadMesh()), then Populate() a vtkRenderer.
+ * In this version objects render with VTK's stock vtkPolyDataMapper; keys that stock VTK has no
+ * field for (emission, reflection model, local viewer, attenuation convention, the lights'
+ * ambient colours) are validated and kept in the description for ShadeKit's own mapper.
+ */
+#ifndef vtkShadeKitScene_h
+#define vtkShadeKitScene_h
+
+#include "ShadeKitSceneModule.h" // for the export macro
+#include "vtkObject.h"
+#include "vtkShadeKitSceneDescription.h" // for the description
+
+#include <string>
+
+class vtkRenderer;
+
+class SHADEKITSCENE_EXPORT vtkShadeKitScene : public vtkObject
+{
+public:
+  static vtkShadeKitScene* New();
+  vtkTypeMacro(vtkShadeKitScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Read and validate a scene file. On failure GetErrorMessage() says why; nothing changes. */
+  bool LoadFile(const std::string& fileName);
+  /** A scene of one mesh file with a default camera and a headlight. */
+  bool LoadMesh(const std::string& fileName);
+  /** Use a description built in code. */
+  void SetDescription(const vtkShadeKitSceneDescription& description);
+
+  const vtkShadeKitSceneDescription& GetDescription() const { return this->Description; }
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+  /**
+   * Add the scene's actors and lights to `renderer`, set its background and camera.
+   * Reads the mesh files; returns false (GetErrorMessage()) if one of them is unreadable,
+   * in which case the renderer is left empty.
+   */
+  bool Populate(vtkRenderer* renderer);
+
+protected:
+  vtkShadeKitScene() = default;
+  ~vtkShadeKitScene() override = default;
+
+private:
+  vtkShadeKitScene(const vtkShadeKitScene&) = delete;
+  void operator=(const vtkShadeKitScene&) = delete;
+
+  vtkShadeKitSceneDescription Description;
+  std::string ErrorMessage;
+};
+
+#endif

@@ -1,0 +1,621 @@
+#include "vtkShadeKitSceneParser.h"
+
+#include "vtkMeshFileReader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <algorithm>
+#include <sstream>
+
+using json = nlohmann::json;
+
+namespace
+{
+// Thrown with the key path and the problem; turned into "file: path: problem" at the top.
+struct SceneError
+{
+  std::string Path;
+  std::string Problem;
+};
+
+std::string TypeName(const json& value)
+{
+  return value.type_name();
+}
+
+std::string Join(const std::vector<std::string>& words)
+{
+  std::string out;
+  for (const auto& w : words)
+  {
+    out += (out.empty() ? "" : ", ") + w;
+  }
+  return out;
+}
+
+// Walks one JSON object: each key must be read by the caller, and Finish() rejects the rest.
+class ObjectReader
+{
+public:
+  ObjectReader(const json& value, std::string path)
+    : Value(value)
+    , Path(std::move(path))
+  {
+    if (!this->Value.is_object())
+    {
+      throw SceneError{ this->PathOrRoot(), "expected an object, got " + TypeName(this->Value) };
+    }
+  }
+
+  const json* Find(const std::string& key)
+  {
+    this->Known.push_back(key);
+    auto it = this->Value.find(key);
+    return it == this->Value.end() ? nullptr : &*it;
+  }
+
+  std::string Child(const std::string& key) const
+  {
+    return this->Path.empty() ? key : this->Path + "." + key;
+  }
+
+  void Finish() const
+  {
+    for (auto it = this->Value.begin(); it != this->Value.end(); ++it)
+    {
+      if (std::find(this->Known.begin(), this->Known.end(), it.key()) == this->Known.end())
+      {
+        throw SceneError{ this->Child(it.key()),
+          "unknown key (expected one of: " + Join(this->Known) + ")" };
+      }
+    }
+  }
+
+  double Number(const std::string& key, double fallback)
+  {
+    const json* v = this->Find(key);
+    return v ? AsNumber(*v, this->Child(key)) : fallback;
+  }
+
+  bool Boolean(const std::string& key, bool fallback)
+  {
+    const json* v = this->Find(key);
+    if (!v)
+    {
+      return fallback;
+    }
+    if (!v->is_boolean())
+    {
+      throw SceneError{ this->Child(key), "expected true or false, got " + TypeName(*v) };
+    }
+    return v->get<bool>();
+  }
+
+  std::string Choice(const std::string& key, const std::string& fallback,
+    const std::vector<std::string>& allowed)
+  {
+    const json* v = this->Find(key);
+    if (!v)
+    {
+      return fallback;
+    }
+    if (!v->is_string())
+    {
+      throw SceneError{ this->Child(key), "expected a string, got " + TypeName(*v) };
+    }
+    const std::string s = v->get<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+    {
+      throw SceneError{ this->Child(key), "'" + s + "' is not one of: " + Join(allowed) };
+    }
+    return s;
+  }
+
+  // An [x, y, z] triple; `greyAllowed` also takes one number for (v, v, v), as colours do.
+  std::array<double, 3> Triple(
+    const std::string& key, const std::array<double, 3>& fallback, bool greyAllowed)
+  {
+    const json* v = this->Find(key);
+    return v ? AsTriple(*v, this->Child(key), greyAllowed) : fallback;
+  }
+
+  static double AsNumber(const json& v, const std::string& path)
+  {
+    if (!v.is_number())
+    {
+      throw SceneError{ path, "expected a number, got " + TypeName(v) };
+    }
+    const double d = v.get<double>();
+    if (!std::isfinite(d))
+    {
+      throw SceneError{ path, "expected a finite number" };
+    }
+    return d;
+  }
+
+  static std::array<double, 3> AsTriple(const json& v, const std::string& path, bool greyAllowed)
+  {
+    if (greyAllowed && v.is_number())
+    {
+      const double d = AsNumber(v, path);
+      return { { d, d, d } };
+    }
+    if (!v.is_array() || v.size() != 3)
+    {
+      throw SceneError{ path,
+        std::string("expected an array of 3 numbers") + (greyAllowed ? " (or one number)" : "") +
+          ", got " + (v.is_array() ? "an array of " + std::to_string(v.size()) : TypeName(v)) };
+    }
+    std::array<double, 3> out{};
+    for (size_t i = 0; i < 3; ++i)
+    {
+      out[i] = AsNumber(v[i], path + "[" + std::to_string(i) + "]");
+    }
+    return out;
+  }
+
+  const json& Value;
+  std::string Path;
+  std::vector<std::string> Known;
+
+private:
+  std::string PathOrRoot() const { return this->Path.empty() ? "(top level)" : this->Path; }
+};
+
+void Require(bool ok, const std::string& path, const std::string& problem)
+{
+  if (!ok)
+  {
+    throw SceneError{ path, problem };
+  }
+}
+
+void RequireColor(const vtkShadeKitColor& c, const std::string& path)
+{
+  Require(c[0] >= 0 && c[1] >= 0 && c[2] >= 0, path, "colour components must be >= 0");
+}
+
+double Length(const vtkShadeKitVector& v)
+{
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+void ParseImage(const json& value, vtkShadeKitSceneDescription::Image& image)
+{
+  ObjectReader r(value, "image");
+  const double w = r.Number("width", image.Width);
+  const double h = r.Number("height", image.Height);
+  for (auto [name, d] : { std::make_pair("width", w), std::make_pair("height", h) })
+  {
+    Require(d == std::floor(d) && d >= 1 && d <= 16384, r.Child(name),
+      "must be a whole number from 1 to 16384");
+  }
+  image.Width = static_cast<int>(w);
+  image.Height = static_cast<int>(h);
+  image.Background = r.Triple("background", image.Background, true);
+  RequireColor(image.Background, r.Child("background"));
+  const double samples = r.Number("multisamples", image.MultiSamples);
+  Require(samples == std::floor(samples) && samples >= 0 && samples <= 64, r.Child("multisamples"),
+    "must be a whole number from 0 to 64");
+  image.MultiSamples = static_cast<int>(samples);
+  r.Finish();
+}
+
+void ParseCamera(const json& value, vtkShadeKitSceneDescription::Camera& camera)
+{
+  ObjectReader r(value, "camera");
+  camera.Given = true;
+  camera.Position = r.Triple("position", camera.Position, false);
+  camera.FocalPoint = r.Triple("focal_point", camera.FocalPoint, false);
+  camera.ViewUp = r.Triple("view_up", camera.ViewUp, false);
+  camera.ViewAngle = r.Number("view_angle", camera.ViewAngle);
+  Require(camera.ViewAngle > 0 && camera.ViewAngle < 180, r.Child("view_angle"),
+    "must be between 0 and 180 degrees (exclusive)");
+  const vtkShadeKitVector sight{ { camera.FocalPoint[0] - camera.Position[0],
+    camera.FocalPoint[1] - camera.Position[1], camera.FocalPoint[2] - camera.Position[2] } };
+  Require(Length(sight) > 0, r.Child("focal_point"), "must differ from camera.position");
+  Require(Length(camera.ViewUp) > 0, r.Child("view_up"), "must not be the zero vector");
+  const vtkShadeKitVector cross{ { sight[1] * camera.ViewUp[2] - sight[2] * camera.ViewUp[1],
+    sight[2] * camera.ViewUp[0] - sight[0] * camera.ViewUp[2],
+    sight[0] * camera.ViewUp[1] - sight[1] * camera.ViewUp[0] } };
+  Require(Length(cross) > 1e-12 * Length(sight) * Length(camera.ViewUp), r.Child("view_up"),
+    "must not be parallel to the direction of view");
+  if (const json* range = r.Find("clipping_range"))
+  {
+    const std::string path = r.Child("clipping_range");
+    Require(range->is_array() && range->size() == 2, path, "expected [near, far]");
+    camera.ClippingRange[0] = ObjectReader::AsNumber((*range)[0], path + "[0]");
+    camera.ClippingRange[1] = ObjectReader::AsNumber((*range)[1], path + "[1]");
+    Require(camera.ClippingRange[0] > 0 && camera.ClippingRange[1] > camera.ClippingRange[0], path,
+      "needs 0 < near < far");
+    camera.HasClippingRange = true;
+  }
+  camera.Parallel =
+    r.Choice("projection", "perspective", { "perspective", "parallel" }) == "parallel";
+  camera.ParallelScale = r.Number("parallel_scale", camera.ParallelScale);
+  Require(camera.ParallelScale > 0, r.Child("parallel_scale"), "must be > 0");
+  r.Finish();
+}
+
+void ParseLighting(const json& value, vtkShadeKitSceneDescription::Lighting& lighting)
+{
+  ObjectReader r(value, "lighting");
+  lighting.GlobalAmbient = r.Triple("global_ambient", lighting.GlobalAmbient, true);
+  RequireColor(lighting.GlobalAmbient, r.Child("global_ambient"));
+  lighting.LocalViewer = r.Boolean("local_viewer", lighting.LocalViewer);
+  lighting.Attenuation = r.Choice("attenuation", lighting.Attenuation, { "opengl", "lecture" });
+  r.Finish();
+}
+
+vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::string& path)
+{
+  ObjectReader r(value, path);
+  vtkShadeKitSceneDescription::Light light;
+  Require(r.Find("type") != nullptr, r.Child("type"), "missing (directional, point, spot or headlight)");
+  light.Type = r.Choice("type", light.Type, { "directional", "point", "spot", "headlight" });
+  const bool positional = light.Type == "point" || light.Type == "spot";
+  const bool directed = light.Type == "directional" || light.Type == "spot";
+  if (positional)
+  {
+    Require(r.Find("position") != nullptr, r.Child("position"), "missing (a " + light.Type + " light needs one)");
+    light.Position = r.Triple("position", light.Position, false);
+  }
+  if (directed)
+  {
+    Require(r.Find("direction") != nullptr, r.Child("direction"),
+      "missing (a " + light.Type + " light needs one)");
+    light.Direction = r.Triple("direction", light.Direction, false);
+    Require(Length(light.Direction) > 0, r.Child("direction"), "must not be the zero vector");
+  }
+  light.Ambient = r.Triple("ambient", light.Ambient, true);
+  light.Diffuse = r.Triple("diffuse", light.Diffuse, true);
+  light.Specular = r.Triple("specular", light.Specular, true);
+  RequireColor(light.Ambient, r.Child("ambient"));
+  RequireColor(light.Diffuse, r.Child("diffuse"));
+  RequireColor(light.Specular, r.Child("specular"));
+  if (positional)
+  {
+    light.Attenuation = r.Triple("attenuation", light.Attenuation, false);
+    Require(light.Attenuation[0] >= 0 && light.Attenuation[1] >= 0 && light.Attenuation[2] >= 0 &&
+        light.Attenuation[0] + light.Attenuation[1] + light.Attenuation[2] > 0,
+      r.Child("attenuation"), "[c0, c1, c2] must be >= 0 and not all 0");
+  }
+  if (light.Type == "spot")
+  {
+    light.SpotCutoff = r.Number("spot_cutoff", 45.0);
+    Require((light.SpotCutoff >= 0 && light.SpotCutoff <= 90) || light.SpotCutoff == 180,
+      r.Child("spot_cutoff"), "must be from 0 to 90 degrees, or 180 (no cone), as in OpenGL");
+    light.SpotExponent = r.Number("spot_exponent", light.SpotExponent);
+    Require(light.SpotExponent >= 0, r.Child("spot_exponent"), "must be >= 0");
+  }
+  r.Finish();
+  return light;
+}
+
+void ParseMaterial(const json& value, const std::string& path,
+  vtkShadeKitSceneDescription::Material& material)
+{
+  ObjectReader r(value, path);
+  const std::pair<const char*, vtkShadeKitColor*> colours[] = { { "ambient", &material.Ambient },
+    { "diffuse", &material.Diffuse }, { "specular", &material.Specular },
+    { "emission", &material.Emission } };
+  for (const auto& [key, colour] : colours)
+  {
+    *colour = r.Triple(key, *colour, true);
+    RequireColor(*colour, r.Child(key));
+  }
+  material.Shininess = r.Number("shininess", material.Shininess);
+  Require(material.Shininess >= 0, r.Child("shininess"), "must be >= 0");
+  material.Opacity = r.Number("opacity", material.Opacity);
+  Require(material.Opacity >= 0 && material.Opacity <= 1, r.Child("opacity"), "must be from 0 to 1");
+  for (auto it = value.begin(); it != value.end(); ++it)
+  {
+    material.Given.insert(it.key());
+  }
+  r.Finish();
+}
+
+// Each source type: its parameters (one number or a triple), defaults and lower bounds.
+struct SourceParameter
+{
+  const char* Name;
+  std::vector<double> Default;
+  enum Kind
+  {
+    Positive,   // a number > 0
+    Resolution, // a whole number >= Minimum
+    Point,      // any [x, y, z]
+    Flag        // true or false, stored as 1 or 0
+  } Type;
+  double Minimum = 0;
+};
+
+const std::map<std::string, std::vector<SourceParameter>>& SourceTypes()
+{
+  using P = SourceParameter;
+  static const std::map<std::string, std::vector<SourceParameter>> types = {
+    { "sphere",
+      { { "radius", { 0.5 }, P::Positive }, { "center", { 0, 0, 0 }, P::Point },
+        { "theta_resolution", { 24 }, P::Resolution, 3 },
+        { "phi_resolution", { 16 }, P::Resolution, 3 } } },
+    { "plane",
+      { { "width", { 1 }, P::Positive }, { "height", { 1 }, P::Positive },
+        { "x_resolution", { 1 }, P::Resolution, 1 }, { "y_resolution", { 1 }, P::Resolution, 1 } } },
+    { "cube",
+      { { "x_length", { 1 }, P::Positive }, { "y_length", { 1 }, P::Positive },
+        { "z_length", { 1 }, P::Positive }, { "center", { 0, 0, 0 }, P::Point } } },
+    { "cylinder",
+      { { "radius", { 0.5 }, P::Positive }, { "height", { 1 }, P::Positive },
+        { "resolution", { 24 }, P::Resolution, 3 }, { "capping", { 1 }, P::Flag },
+        { "center", { 0, 0, 0 }, P::Point } } },
+    { "torus",
+      { { "ring_radius", { 1 }, P::Positive }, { "cross_section_radius", { 0.25 }, P::Positive },
+        { "u_resolution", { 48 }, P::Resolution, 3 }, { "v_resolution", { 24 }, P::Resolution, 3 } } },
+  };
+  return types;
+}
+
+std::vector<double> ParseSourceParameter(const json& v, const std::string& path, const SourceParameter& p)
+{
+  switch (p.Type)
+  {
+    case SourceParameter::Flag:
+      Require(v.is_boolean(), path, "expected true or false, got " + TypeName(v));
+      return { v.get<bool>() ? 1.0 : 0.0 };
+    case SourceParameter::Point:
+    {
+      const auto t = ObjectReader::AsTriple(v, path, false);
+      return { t[0], t[1], t[2] };
+    }
+    case SourceParameter::Positive:
+    {
+      const double d = ObjectReader::AsNumber(v, path);
+      Require(d > 0, path, "must be > 0");
+      return { d };
+    }
+    case SourceParameter::Resolution:
+    {
+      const double d = ObjectReader::AsNumber(v, path);
+      Require(d == std::floor(d) && d >= p.Minimum && d <= 1e6, path,
+        "must be a whole number from " + std::to_string(static_cast<int>(p.Minimum)) + " to 1000000");
+      return { d };
+    }
+  }
+  return p.Default;
+}
+
+void ParseSource(const json& value, const std::string& path, vtkShadeKitSceneDescription::Object& object)
+{
+  ObjectReader r(value, path);
+  std::vector<std::string> typeNames;
+  for (const auto& entry : SourceTypes())
+  {
+    typeNames.push_back(entry.first);
+  }
+  Require(r.Find("type") != nullptr, r.Child("type"), "missing (one of: " + Join(typeNames) + ")");
+  object.SourceType = r.Choice("type", "", typeNames);
+  for (const auto& parameter : SourceTypes().at(object.SourceType))
+  {
+    const json* v = r.Find(parameter.Name);
+    object.SourceParameters[parameter.Name] =
+      v ? ParseSourceParameter(*v, r.Child(parameter.Name), parameter) : parameter.Default;
+  }
+  r.Finish();
+}
+
+void ParseTransform(const json& value, const std::string& path,
+  vtkShadeKitSceneDescription::Transform& transform)
+{
+  ObjectReader r(value, path);
+  transform.Translate = r.Triple("translate", transform.Translate, false);
+  if (const json* rotate = r.Find("rotate"))
+  {
+    const std::string child = r.Child("rotate");
+    Require(rotate->is_array() && rotate->size() == 4, child, "expected [angle_degrees, x, y, z]");
+    transform.RotateAngle = ObjectReader::AsNumber((*rotate)[0], child + "[0]");
+    for (size_t i = 0; i < 3; ++i)
+    {
+      transform.RotateAxis[i] = ObjectReader::AsNumber((*rotate)[i + 1], child + "[" + std::to_string(i + 1) + "]");
+    }
+    Require(Length(transform.RotateAxis) > 0, child, "the rotation axis must not be zero");
+  }
+  transform.Scale = r.Triple("scale", transform.Scale, true);
+  Require(transform.Scale[0] != 0 && transform.Scale[1] != 0 && transform.Scale[2] != 0,
+    r.Child("scale"), "scale factors must not be 0");
+  r.Finish();
+}
+
+vtkShadeKitSceneDescription::Object ParseObject(
+  const json& value, const std::string& path, const std::string& baseDirectory)
+{
+  ObjectReader r(value, path);
+  vtkShadeKitSceneDescription::Object object;
+  if (const json* name = r.Find("name"))
+  {
+    Require(name->is_string(), r.Child("name"), "expected a string, got " + TypeName(*name));
+    object.Name = name->get<std::string>();
+  }
+  const json* mesh = r.Find("mesh");
+  const json* source = r.Find("source");
+  Require((mesh != nullptr) != (source != nullptr), path, "needs exactly one of 'mesh' or 'source'");
+  if (mesh)
+  {
+    Require(mesh->is_string(), r.Child("mesh"), "expected a file path, got " + TypeName(*mesh));
+    std::string file = mesh->get<std::string>();
+    if (!file.empty() && file[0] != '/')
+    {
+      file = baseDirectory + "/" + file;
+    }
+    std::string problem;
+    Require(vtkMeshFileReader::CheckReadable(file, problem), r.Child("mesh"), problem);
+    object.Mesh = file;
+    if (object.Name.empty())
+    {
+      object.Name = file.substr(file.find_last_of('/') + 1);
+    }
+  }
+  else
+  {
+    ParseSource(*source, r.Child("source"), object);
+    if (object.Name.empty())
+    {
+      object.Name = object.SourceType;
+    }
+  }
+  if (const json* material = r.Find("material"))
+  {
+    ParseMaterial(*material, r.Child("material"), object.Surface);
+  }
+  object.Shading = r.Choice("shading", object.Shading, { "constant", "flat", "gouraud", "phong" });
+  object.Reflection = r.Choice("reflection", object.Reflection, { "phong", "blinn" });
+  if (const json* transform = r.Find("transform"))
+  {
+    ParseTransform(*transform, r.Child("transform"), object.Placement);
+  }
+  r.Finish();
+  return object;
+}
+
+void ParseScene(const json& root, const std::string& baseDirectory, vtkShadeKitSceneDescription& scene)
+{
+  ObjectReader r(root, "");
+  if (const json* v = r.Find("$schema"))
+  {
+    Require(v->is_string(), "$schema", "expected a string");
+  }
+  if (const json* v = r.Find("image"))
+  {
+    ParseImage(*v, scene.Output);
+  }
+  if (const json* v = r.Find("camera"))
+  {
+    ParseCamera(*v, scene.View);
+  }
+  if (const json* v = r.Find("lighting"))
+  {
+    ParseLighting(*v, scene.Model);
+  }
+  if (const json* v = r.Find("lights"))
+  {
+    Require(v->is_array(), "lights", "expected a list of lights, got " + TypeName(*v));
+    scene.LightsGiven = true;
+    for (size_t i = 0; i < v->size(); ++i)
+    {
+      scene.Lights.push_back(ParseLight((*v)[i], "lights[" + std::to_string(i) + "]"));
+    }
+  }
+  const json* objects = r.Find("objects");
+  Require(objects != nullptr, "objects", "missing (a scene needs at least one object)");
+  Require(objects->is_array(), "objects", "expected a list of objects, got " + TypeName(*objects));
+  Require(!objects->empty(), "objects", "is empty (a scene needs at least one object)");
+  for (size_t i = 0; i < objects->size(); ++i)
+  {
+    scene.Objects.push_back(
+      ParseObject((*objects)[i], "objects[" + std::to_string(i) + "]", baseDirectory));
+  }
+  r.Finish();
+}
+
+std::string LineAndColumn(const std::string& text, size_t byte)
+{
+  // nlohmann reports the 1-based offset of the last byte it read.
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i + 1 < byte && i < text.size(); ++i)
+  {
+    if (text[i] == '\n')
+    {
+      ++line;
+      column = 1;
+    }
+    else
+    {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+std::string DirectoryOf(const std::string& fileName)
+{
+  const size_t slash = fileName.find_last_of('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : fileName.substr(0, slash));
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneParser::ParseFile(
+  const std::string& fileName, vtkShadeKitSceneDescription& scene, std::string& error)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    error = fileName + ": cannot open the scene file";
+    return false;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+  {
+    error = fileName + ": cannot read the scene file";
+    return false;
+  }
+  return ParseText(text.str(), fileName, DirectoryOf(fileName), scene, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::string& fileName,
+  const std::string& baseDirectory, vtkShadeKitSceneDescription& scene, std::string& error)
+{
+  json root;
+  try
+  {
+    root = json::parse(text);
+  }
+  catch (const json::parse_error& e)
+  {
+    std::string what = e.what();
+    const size_t detail = what.find("syntax error");
+    error = fileName + ":" + LineAndColumn(text, e.byte) + ": invalid JSON: " +
+      (detail == std::string::npos ? what : what.substr(detail));
+    return false;
+  }
+  vtkShadeKitSceneDescription parsed;
+  parsed.FileName = fileName;
+  try
+  {
+    ParseScene(root, baseDirectory, parsed);
+  }
+  catch (const SceneError& e)
+  {
+    error = fileName + ": " + e.Path + ": " + e.Problem;
+    return false;
+  }
+  scene = parsed;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneParser::DescribeMesh(
+  const std::string& meshFile, vtkShadeKitSceneDescription& scene, std::string& error)
+{
+  std::string problem;
+  if (!vtkMeshFileReader::CheckReadable(meshFile, problem))
+  {
+    error = problem;
+    return false;
+  }
+  vtkShadeKitSceneDescription parsed;
+  parsed.FileName = meshFile;
+  vtkShadeKitSceneDescription::Object object;
+  object.Mesh = meshFile;
+  object.Name = meshFile.substr(meshFile.find_last_of('/') + 1);
+  // A mesh shown alone gets a visible highlight; the scene format's default (OpenGL's) has none.
+  object.Surface.Specular = { { 0.3, 0.3, 0.3 } };
+  object.Surface.Shininess = 32;
+  object.Surface.Given = { "specular", "shininess" };
+  parsed.Objects.push_back(object);
+  scene = parsed;
+  return true;
+}

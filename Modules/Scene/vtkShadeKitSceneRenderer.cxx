@@ -1,0 +1,121 @@
+#include "vtkShadeKitSceneRenderer.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkShadeKitScene.h"
+
+vtkStandardNewMacro(vtkShadeKitSceneRenderer);
+
+vtkShadeKitSceneRenderer::vtkShadeKitSceneRenderer() = default;
+vtkShadeKitSceneRenderer::~vtkShadeKitSceneRenderer() = default;
+
+//------------------------------------------------------------------------------
+void vtkShadeKitSceneRenderer::SetSize(int width, int height)
+{
+  this->Size[0] = width;
+  this->Size[1] = height;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
+{
+  this->Image = nullptr;
+  this->ErrorMessage.clear();
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  if (!scene->Populate(renderer))
+  {
+    this->ErrorMessage = scene->GetErrorMessage();
+    return false;
+  }
+  const auto& image = scene->GetDescription().Output;
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  if (!window)
+  {
+    this->ErrorMessage = "VTK has no render window class: is VTK::RenderingOpenGL2 initialised?";
+    return false;
+  }
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(image.MultiSamples);
+  window->SetSize(this->Size[0] > 0 ? this->Size[0] : image.Width,
+    this->Size[1] > 0 ? this->Size[1] : image.Height);
+  window->AddRenderer(renderer);
+  if (auto* egl = vtkHeadlessEGLRenderWindow::SafeDownCast(window))
+  {
+    // The failure is returned as this object's error message: keep VTK from printing it too.
+    vtkNew<vtkCallbackCommand> quiet;
+    const unsigned long tag = egl->AddObserver(vtkCommand::ErrorEvent, quiet);
+    const bool ok = egl->EnsureContext();
+    egl->RemoveObserver(tag);
+    if (!ok)
+    {
+      this->ErrorMessage =
+        "no OpenGL context: EGL failed on every platform:\n" + egl->GetContextAttempts();
+      return false;
+    }
+  }
+  this->Window = window;
+  this->Renderer = renderer;
+  return this->RenderAgain();
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneRenderer::RenderAgain()
+{
+  if (!this->Window)
+  {
+    return false;
+  }
+  this->Window->Render();
+  return this->ReadBack();
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneRenderer::ReadBack()
+{
+  const int* size = this->Window->GetSize();
+  const int width = size[0], height = size[1];
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetNumberOfComponents(4);
+  // Front buffer: the resolved (multisampled or not) image of the frame just rendered.
+  if (this->Window->GetRGBAPixelData(0, 0, width - 1, height - 1, 1, rgba) == VTK_ERROR)
+  {
+    this->ErrorMessage = "could not read the rendered pixels back";
+    return false;
+  }
+  rgba->SetName("RGBA");
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(width, height, 1);
+  image->GetPointData()->SetScalars(rgba);
+  this->Image = image;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkShadeKitSceneRenderer::GetImage()
+{
+  return this->Image;
+}
+
+vtkRenderWindow* vtkShadeKitSceneRenderer::GetRenderWindow()
+{
+  return this->Window;
+}
+
+vtkRenderer* vtkShadeKitSceneRenderer::GetRenderer()
+{
+  return this->Renderer;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitSceneRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
+}

@@ -1,0 +1,66 @@
+/**
+ * @class vtkShadeKitSceneRenderer
+ * @brief Renders a vtkShadeKitScene offscreen and hands back the pixels as float RGBA.
+ *
+ * This is the one rendering path of `shadekit render`, the image tests and the benchmarks: the
+ * window comes from vtkRenderWindow::New(), so the object factory picks it (the headless EGL
+ * window when there is no display), multisampling is what the scene says (0 by default), and the
+ * image is read back from the window as linear float RGBA, bottom row first, as VTK stores it.
+ */
+#ifndef vtkShadeKitSceneRenderer_h
+#define vtkShadeKitSceneRenderer_h
+
+#include "ShadeKitSceneModule.h" // for the export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <string>
+
+class vtkImageData;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkShadeKitScene;
+
+class SHADEKITSCENE_EXPORT vtkShadeKitSceneRenderer : public vtkObject
+{
+public:
+  static vtkShadeKitSceneRenderer* New();
+  vtkTypeMacro(vtkShadeKitSceneRenderer, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Image size in pixels; 0 (the default) takes the scene's image.width and image.height. */
+  void SetSize(int width, int height);
+
+  /**
+   * Build the scene into a fresh renderer and window and render one frame. Returns false with
+   * GetErrorMessage() set when a mesh is unreadable or no OpenGL context could be made.
+   */
+  bool Render(vtkShadeKitScene* scene);
+
+  /** Render the already built scene again (for timing); returns false if Render() never worked. */
+  bool RenderAgain();
+
+  /** The last frame as float RGBA (4 components, bottom row first). Null before Render(). */
+  vtkImageData* GetImage();
+  vtkRenderWindow* GetRenderWindow();
+  vtkRenderer* GetRenderer();
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+protected:
+  vtkShadeKitSceneRenderer();
+  ~vtkShadeKitSceneRenderer() override;
+
+private:
+  vtkShadeKitSceneRenderer(const vtkShadeKitSceneRenderer&) = delete;
+  void operator=(const vtkShadeKitSceneRenderer&) = delete;
+
+  bool ReadBack();
+
+  int Size[2] = { 0, 0 };
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkImageData> Image;
+  std::string ErrorMessage;
+};
+
+#endif

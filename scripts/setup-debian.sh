@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs the Debian bookworm packages that ShadeKit's build, demo and tests use, and nothing else.
+# Idempotent: it asks apt only for what is missing, and runs `apt-get update` at most once.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake ninja-build g++ make pkg-config
+  # VTK 9.1 and what its CMake package needs at configure time
+  libvtk9-dev
+  # headless OpenGL: EGL (glvnd) + Mesa's llvmpipe; NVIDIA's EGL replaces Mesa on a GPU machine
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglew-dev
+  # image files (PNG, EXR, TIFF, JPEG) and image comparison
+  libopenimageio-dev
+  # scene files
+  nlohmann-json3-dev
+  # tests: GoogleTest, the JSON Schema check of every scene, and Xvfb for the X-window comparison bench
+  libgtest-dev python3 python3-jsonschema
+  # benchmarks (EGL window vs the stock X window under Xvfb)
+  libbenchmark-dev xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup: missing packages: ${missing[*]}" >&2
+  echo "setup: run as root (or: sudo apt-get install ${missing[*]})" >&2
+  exit 1
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
