@@ -45,6 +45,10 @@ if (SHADEKIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
+if (BUILD_TESTING)
+  include(CMake/ShadeKitTesting.cmake)
+endif ()
+
 # --- VTK modules ------------------------------------------------------------------------------
 set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
 vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")

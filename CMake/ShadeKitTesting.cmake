@@ -1,0 +1,47 @@
+# Helpers for ShadeKit's tests. Every test runs headless: DISPLAY is removed from its environment
+# (unless the test sets one itself), so vtkRenderWindow::New() gives the EGL window.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SHADEKIT_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
+set(SHADEKIT_TEST_TEMP_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${SHADEKIT_TEST_TEMP_DIR}")
+
+# shadekit_add_gtest(<name> SOURCES ... LIBRARIES ... [AUTOINIT modules...] [ENV_ONLY suites...]):
+# one executable, one ctest per TEST(). ENV_ONLY suites need an environment that only their own
+# add_test() sets up (see shadekit_add_env_test), so discovery leaves them out.
+function (shadekit_add_gtest name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES;AUTOINIT;ENV_ONLY")
+  set(filter "*")
+  if (arg_ENV_ONLY)
+    list(TRANSFORM arg_ENV_ONLY APPEND ".*")
+    list(JOIN arg_ENV_ONLY ":" excluded)
+    set(filter "*:-${excluded}")
+  endif ()
+  add_executable("${name}" ${arg_SOURCES})
+  target_link_libraries("${name}" PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_compile_options("${name}" PRIVATE ${SHADEKIT_WARNING_FLAGS})
+  target_compile_definitions("${name}" PRIVATE
+    SHADEKIT_DATA_DIR="${SHADEKIT_DATA_DIR}" SHADEKIT_TEST_TEMP_DIR="${SHADEKIT_TEST_TEMP_DIR}")
+  if (arg_AUTOINIT)
+    vtk_module_autoinit(TARGETS "${name}" MODULES ${arg_AUTOINIT})
+  endif ()
+  gtest_discover_tests("${name}"
+    TEST_PREFIX "${name}."
+    TEST_FILTER "${filter}"
+    PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS unit
+    DISCOVERY_TIMEOUT 60)
+endfunction ()
+
+# shadekit_add_env_test(<test name> <executable> <gtest filter> ENVIRONMENT ... MODIFY ...):
+# runs some of an executable's tests in one environment. A test that skips fails here: these
+# suites skip only when run without the environment they check.
+function (shadekit_add_env_test name executable filter)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "ENVIRONMENT;MODIFY")
+  add_test(NAME "${name}" COMMAND "${executable}" "--gtest_filter=${filter}")
+  set_tests_properties("${name}" PROPERTIES
+    ENVIRONMENT "${arg_ENVIRONMENT}"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:;${arg_MODIFY}"
+    FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+    LABELS unit)
+endfunction ()
