@@ -1,1 +1,3 @@
-# tests of ShadeKit::IOGeometry
+shadekit_add_gtest(ShadeKitIOGeometryTests
+  SOURCES TestMeshFileReader.cxx
+  LIBRARIES ShadeKit::IOGeometry VTK::CommonDataModel VTK::IOXML VTK::FiltersSources)

@@ -1,0 +1,235 @@
+// vtkMeshFileReader and vtkOFFReader: every format of Data/Meshes, and every kind of bad input.
+#include "vtkMeshFileReader.h"
+#include "vtkOFFReader.h"
+
+#include "vtkCellArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace
+{
+std::string Mesh(const std::string& name)
+{
+  return std::string(SHADEKIT_DATA_DIR) + "/Meshes/" + name;
+}
+
+std::string Temp(const std::string& name)
+{
+  return std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-" + name;
+}
+
+std::string WriteText(const std::string& name, const std::string& text)
+{
+  const std::string path = Temp(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Reads `file`; expects failure with an error that names the file and contains `words`.
+void ExpectError(const std::string& file, const std::string& words)
+{
+  vtkNew<vtkMeshFileReader> reader;
+  reader->SetFileName(file);
+  EXPECT_FALSE(reader->Read()) << file;
+  EXPECT_EQ(reader->GetOutput(), nullptr);
+  EXPECT_NE(reader->GetErrorMessage().find(file), std::string::npos) << reader->GetErrorMessage();
+  EXPECT_NE(reader->GetErrorMessage().find(words), std::string::npos) << reader->GetErrorMessage();
+}
+} // namespace
+
+struct FormatCase
+{
+  const char* File;
+  vtkIdType Points;
+  vtkIdType Faces;
+  bool HasNormals;
+};
+
+class MeshFormats : public ::testing::TestWithParam<FormatCase>
+{
+};
+
+TEST_P(MeshFormats, ReadsPointsFacesAndNormals)
+{
+  const FormatCase c = GetParam();
+  vtkNew<vtkMeshFileReader> reader;
+  reader->SetFileName(Mesh(c.File));
+  ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+  vtkPolyData* mesh = reader->GetOutput();
+  EXPECT_EQ(mesh->GetNumberOfPoints(), c.Points);
+  EXPECT_EQ(mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips(), c.Faces);
+  EXPECT_EQ(mesh->GetPointData()->GetNormals() != nullptr, c.HasNormals);
+  // Every shape is centred on the origin with a radius of about 1 (0.87 for the cube's corners).
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR(bounds[2 * i] + bounds[2 * i + 1], 0.0, 1e-5) << c.File;
+    EXPECT_GT(bounds[2 * i + 1], 0.45) << c.File;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DataMeshes, MeshFormats,
+  ::testing::Values(FormatCase{ "icosphere.obj", 162, 320, true },
+    FormatCase{ "icosphere.vtp", 162, 320, true }, FormatCase{ "icosphere.vtk", 42, 80, false },
+    FormatCase{ "icosphere.ply", 42, 80, false }, FormatCase{ "icosahedron.stl", 12, 20, false },
+    FormatCase{ "cube.off", 8, 6, false }, FormatCase{ "icosphere.gltf", 42, 80, false }),
+  [](const ::testing::TestParamInfo<FormatCase>& param) {
+    std::string name = param.param.File;
+    for (char& ch : name)
+    {
+      ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    }
+    return name;
+  });
+
+TEST(MeshFileReader, TakesTheUsedMaterialFromTheMtl)
+{
+  vtkNew<vtkMeshFileReader> reader;
+  reader->SetFileName(Mesh("icosphere.obj"));
+  ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+  const auto& m = reader->GetMaterial();
+  ASSERT_TRUE(m.Present);
+  EXPECT_EQ(m.Name, "copper"); // `usemtl copper`, not the first material of the library
+  EXPECT_DOUBLE_EQ(m.Diffuse[0], 0.70);
+  EXPECT_DOUBLE_EQ(m.Ambient[2], 0.02);
+  EXPECT_DOUBLE_EQ(m.Specular[1], 0.14);
+  EXPECT_DOUBLE_EQ(m.Shininess, 12.8);
+  EXPECT_TRUE(m.HasOpacity);
+  EXPECT_DOUBLE_EQ(m.Opacity, 1.0);
+}
+
+TEST(MeshFileReader, KnowsItsExtensions)
+{
+  for (const char* name : { "a.vtp", "b.VTK", "c.stl", "d.ply", "e.obj", "f.off", "g.gltf", "h.GLB" })
+  {
+    EXPECT_TRUE(vtkMeshFileReader::IsMeshFileName(name)) << name;
+  }
+  for (const char* name : { "scene.json", "image.png", "noextension", "dir.obj/file" })
+  {
+    EXPECT_FALSE(vtkMeshFileReader::IsMeshFileName(name)) << name;
+  }
+}
+
+TEST(MeshFileReader, MissingFile)
+{
+  ExpectError(Temp("does-not-exist.obj"), "No such file");
+}
+
+TEST(MeshFileReader, UnknownExtension)
+{
+  ExpectError(WriteText("mesh.xyz", "1 2 3\n"), "unknown mesh format");
+}
+
+TEST(MeshFileReader, DirectoryIsNotAMesh)
+{
+  const std::string dir = Temp("folder.obj");
+  mkdir(dir.c_str(), 0755);
+  ExpectError(dir, "not a regular file");
+}
+
+TEST(MeshFileReader, CorruptStl)
+{
+  ExpectError(WriteText("corrupt.stl", "solid x\n facet normal 0 0 1\n garbage here\n"), "");
+}
+
+TEST(MeshFileReader, EmptyMesh)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkPoints> points;
+  empty->SetPoints(points);
+  const std::string path = Temp("empty.vtp");
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(empty);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  ExpectError(path, "empty");
+}
+
+TEST(MeshFileReader, NaNCoordinates)
+{
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, std::numeric_limits<double>::quiet_NaN(), 0);
+  points->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> triangles;
+  const vtkIdType ids[3] = { 0, 1, 2 };
+  triangles->InsertNextCell(3, ids);
+  mesh->SetPoints(points);
+  mesh->SetPolys(triangles);
+  const std::string path = Temp("nan.vtp");
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  ExpectError(path, "vertex 1 has a NaN");
+}
+
+TEST(MeshFileReader, PointsWithoutFaces)
+{
+  ExpectError(WriteText("points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "no faces");
+}
+
+TEST(MeshFileReader, MissingMaterialLibrary)
+{
+  ExpectError(WriteText("nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+    "missing.mtl");
+}
+
+TEST(MeshFileReader, MaterialNotInLibrary)
+{
+  const std::string mtl = Temp("lib.mtl");
+  std::ofstream(mtl) << "newmtl red\nKd 1 0 0\n";
+  const std::string objName = mtl.substr(mtl.find_last_of('/') + 1);
+  ExpectError(WriteText("wrongmtl.obj",
+                "mtllib " + objName + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl blue\nf 1 2 3\n"),
+    "material 'blue'");
+}
+
+TEST(OFFReader, ReportsTheLineOfAMalformedVertex)
+{
+  const std::string path = WriteText("bad-vertex.off", "OFF\n# comment\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n");
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->GlobalWarningDisplayOff();
+  reader->Update();
+  EXPECT_NE(reader->GetErrorMessage().find(path + ":5:"), std::string::npos) << reader->GetErrorMessage();
+  EXPECT_NE(reader->GetErrorMessage().find("vertex 1"), std::string::npos);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(OFFReader, RejectsAnIndexOutOfRange)
+{
+  const std::string path = WriteText("bad-index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  ExpectError(path, "refers to vertex 7");
+}
+
+TEST(OFFReader, RejectsTruncatedFiles)
+{
+  ExpectError(WriteText("short.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), "ends after 2 of 4 vertices");
+  ExpectError(WriteText("noheader.off", "3 1 0\n0 0 0\n"), "not an OFF file");
+}
+
+TEST(OFFReader, ReadsNormalsOfNOFF)
+{
+  const std::string path =
+    WriteText("normals.off", "NOFF 3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n");
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_TRUE(reader->GetErrorMessage().empty()) << reader->GetErrorMessage();
+  ASSERT_NE(reader->GetOutput()->GetPointData()->GetNormals(), nullptr);
+  EXPECT_DOUBLE_EQ(reader->GetOutput()->GetPointData()->GetNormals()->GetComponent(2, 2), 1.0);
+}
