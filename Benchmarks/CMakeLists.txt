@@ -1,1 +1,12 @@
+# Benchmarks: not tests (ctest never runs them). `make bench` runs them; see README "Benchmarks".
+find_package(benchmark QUIET)
+if (NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: benchmarks are not built")
+  return ()
+endif ()
 
+add_executable(shadekit-window-bench WindowBenchmark.cxx)
+target_link_libraries(shadekit-window-bench PRIVATE
+  ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources benchmark::benchmark)
+target_compile_options(shadekit-window-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS shadekit-window-bench MODULES ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -1,1 +1,192 @@
+# Image-regression tests, command-line tests, the scene schema, and the outside example project.
+# Every test runs headless: DISPLAY is removed from its environment.
 
+# --- Image tests: one line each, a scene of Data/Scenes and its baseline in Data/Baseline ------
+add_executable(shadekit-image-test Cxx/ShadeKitImageTest.cxx)
+target_link_libraries(shadekit-image-test PRIVATE
+  ShadeKit::Scene ShadeKit::RenderingEGL VTK::TestingRendering VTK::CommonExecutionModel
+  VTK::RenderingOpenGL2)
+target_compile_options(shadekit-image-test PRIVATE ${SHADEKIT_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS shadekit-image-test MODULES ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+set(SHADEKIT_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+
+# shadekit_add_image_test(<scene name> [THRESHOLD t]): renders Data/Scenes/<name>.json and
+# compares it with Testing/Data/Baseline/<name>.png (or <name>_1.png, ... alternates).
+function (shadekit_add_image_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "THRESHOLD" "")
+  if (NOT arg_THRESHOLD)
+    set(arg_THRESHOLD 0.15)
+  endif ()
+  add_test(NAME "Image.${name}"
+    COMMAND shadekit-image-test "${SHADEKIT_DATA_DIR}/Scenes/${name}.json"
+      -V "${SHADEKIT_BASELINE_DIR}/${name}.png" -T "${SHADEKIT_TEST_TEMP_DIR}"
+      --threshold "${arg_THRESHOLD}")
+  set_tests_properties("Image.${name}" PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS image)
+endfunction ()
+
+shadekit_add_image_test(sphere_directional)
+shadekit_add_image_test(point_and_spot)
+shadekit_add_image_test(shading_models)
+shadekit_add_image_test(torus_cylinder_parallel)
+shadekit_add_image_test(mesh_formats)
+
+# Every scene of Data/Scenes must have its image test (a scene added without one fails here).
+add_test(NAME Image.EverySceneHasATest
+  COMMAND "${CMAKE_COMMAND}" -DSCENES=${SHADEKIT_DATA_DIR}/Scenes
+    -DTESTS=${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CheckEverySceneTested.cmake")
+set_tests_properties(Image.EverySceneHasATest PROPERTIES LABELS image)
+
+# --- Command-line tests -------------------------------------------------------------------------
+set(cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli")
+file(MAKE_DIRECTORY "${cli_out}")
+set(invalid "${CMAKE_CURRENT_SOURCE_DIR}/Data/Invalid")
+set(scenes "${SHADEKIT_DATA_DIR}/Scenes")
+
+# shadekit_add_cli_test(<name> <exit status> COMMAND ... [STDOUT re] [STDERR re] [FILE path]
+#                       [NO_FILE path] [THEN ... [THEN_STDOUT re]] [ENVIRONMENT ...])
+function (shadekit_add_cli_test name status)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "STDOUT;STDERR;FILE;NO_FILE;THEN_STDOUT"
+    "COMMAND;THEN;ENVIRONMENT")
+  list(JOIN arg_COMMAND "|" command)
+  set(defines "-DCOMMAND=${command}" "-DEXPECT_STATUS=${status}")
+  foreach (key STDOUT STDERR)
+    if (DEFINED arg_${key})
+      list(APPEND defines "-DEXPECT_${key}=${arg_${key}}")
+    endif ()
+  endforeach ()
+  if (arg_FILE)
+    list(APPEND defines "-DEXPECT_FILE=${arg_FILE}" "-DREMOVE_FIRST=${arg_FILE}")
+  endif ()
+  if (arg_NO_FILE)
+    list(APPEND defines "-DEXPECT_NO_FILE=${arg_NO_FILE}" "-DREMOVE_FIRST=${arg_NO_FILE}")
+  endif ()
+  if (arg_THEN)
+    list(JOIN arg_THEN "|" then)
+    list(APPEND defines "-DTHEN=${then}")
+    if (DEFINED arg_THEN_STDOUT)
+      list(APPEND defines "-DTHEN_STDOUT=${arg_THEN_STDOUT}")
+    endif ()
+  endif ()
+  add_test(NAME "CLI.${name}"
+    COMMAND "${CMAKE_COMMAND}" ${defines} -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CheckCommand.cmake")
+  set_tests_properties("CLI.${name}" PROPERTIES
+    ENVIRONMENT "${arg_ENVIRONMENT}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS cli)
+endfunction ()
+
+set(sk "$<TARGET_FILE:shadekit>")
+
+# Help and usage
+shadekit_add_cli_test(Help 0 COMMAND ${sk} --help STDOUT "usage: shadekit <command>")
+shadekit_add_cli_test(Version 0 COMMAND ${sk} --version STDOUT "shadekit [0-9.]+ \\(VTK 9\\.1")
+shadekit_add_cli_test(NoArguments 2 COMMAND ${sk} STDERR "usage: shadekit")
+shadekit_add_cli_test(UnknownCommand 2 COMMAND ${sk} paint STDERR "unknown command 'paint'")
+shadekit_add_cli_test(RenderHelp 0 COMMAND ${sk} render --help STDOUT "usage: shadekit render")
+shadekit_add_cli_test(CompareHelp 0 COMMAND ${sk} compare --help STDOUT "usage: shadekit compare")
+shadekit_add_cli_test(InfoHelp 0 COMMAND ${sk} info --help STDOUT "usage: shadekit info")
+
+# info
+shadekit_add_cli_test(Info 0 COMMAND ${sk} info
+  STDOUT "window_class vtkHeadlessEGLRenderWindow.*egl_platform (device|surfaceless|default).*egl_vendor .*gl_vendor .*gl_renderer .*gl_version [0-9]")
+shadekit_add_cli_test(InfoVtkVersion 0 COMMAND ${sk} info STDOUT "vtk_version 9\\.1")
+shadekit_add_cli_test(InfoBadArgument 2 COMMAND ${sk} info --bogus STDERR "unexpected argument")
+shadekit_add_cli_test(InfoNoEGL 3 COMMAND ${sk} info
+  ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
+  STDERR "no EGL context; tried:.*device.*surfaceless.*default")
+
+# render: each output format, a mesh alone, --size
+foreach (format png exr tif jpg)
+  shadekit_add_cli_test("Render.${format}" 0
+    COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/sphere.${format}"
+    FILE "${cli_out}/sphere.${format}"
+    THEN ${sk} compare "${cli_out}/sphere.${format}" "${cli_out}/sphere.${format}" --threshold 0
+    THEN_STDOUT "rmse 0\n.*of 76800 ")
+endforeach ()
+shadekit_add_cli_test(Render.MeshAlone 0
+  COMMAND ${sk} render "${SHADEKIT_DATA_DIR}/Meshes/cube.off" -o "${cli_out}/cube.png"
+  FILE "${cli_out}/cube.png")
+shadekit_add_cli_test(Render.Size 0
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" --size 64x32 -o "${cli_out}/small.png"
+  FILE "${cli_out}/small.png"
+  THEN ${sk} compare "${cli_out}/small.png" "${cli_out}/small.png" THEN_STDOUT "of 2048 ")
+
+# render: every error path exits 2, says what is wrong on stderr, and writes nothing
+set(never "${cli_out}/never-written.png")
+shadekit_add_cli_test(Render.NoOutput 2 COMMAND ${sk} render "${scenes}/sphere_directional.json"
+  STDERR "no output file")
+shadekit_add_cli_test(Render.NoInput 2 COMMAND ${sk} render -o "${never}" STDERR "no scene" NO_FILE "${never}")
+shadekit_add_cli_test(Render.UnknownOption 2 COMMAND ${sk} render "${scenes}/sphere_directional.json" --fast -o "${never}"
+  STDERR "unknown option '--fast'" NO_FILE "${never}")
+foreach (size 0x10 10x 10 x10 abcx5 20000x20000 -5x5)
+  string(MAKE_C_IDENTIFIER "${size}" size_id)
+  shadekit_add_cli_test("Render.BadSize.${size_id}" 2
+    COMMAND ${sk} render "${scenes}/sphere_directional.json" --size ${size} -o "${never}"
+    STDERR "--size '${size}': expected WxH" NO_FILE "${never}")
+endforeach ()
+shadekit_add_cli_test(Render.UnknownImageFormat 2
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/out.bmpx"
+  STDERR "unknown image format" NO_FILE "${cli_out}/out.bmpx")
+shadekit_add_cli_test(Render.UnwritableOutput 2
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/no/such/dir/out.png"
+  STDERR "no/such/dir/out.png: cannot write" NO_FILE "${cli_out}/no/such/dir/out.png")
+shadekit_add_cli_test(Render.MissingScene 2 COMMAND ${sk} render "${invalid}/no_such_scene.json" -o "${never}"
+  STDERR "no_such_scene.json: cannot open the scene file" NO_FILE "${never}")
+shadekit_add_cli_test(Render.InvalidJson 2 COMMAND ${sk} render "${invalid}/invalid_json.json" -o "${never}"
+  STDERR "invalid_json.json:5:3: invalid JSON" NO_FILE "${never}")
+shadekit_add_cli_test(Render.UnknownKey 2 COMMAND ${sk} render "${invalid}/unknown_key.json" -o "${never}"
+  STDERR "unknown_key.json: objects\\[0\\]\\.material\\.shinines: unknown key" NO_FILE "${never}")
+shadekit_add_cli_test(Render.WrongType 2 COMMAND ${sk} render "${invalid}/wrong_type.json" -o "${never}"
+  STDERR "wrong_type.json: lights\\[0\\]\\.position: expected an array of 3 numbers, got string" NO_FILE "${never}")
+shadekit_add_cli_test(Render.MissingMesh 2 COMMAND ${sk} render "${invalid}/missing_mesh.json" -o "${never}"
+  STDERR "objects\\[0\\]\\.mesh: .*no_such_mesh\\.obj: cannot read the mesh file" NO_FILE "${never}")
+shadekit_add_cli_test(Render.CorruptMesh 2 COMMAND ${sk} render "${invalid}/corrupt_mesh.json" -o "${never}"
+  STDERR "truncated\\.off:4: file ends after 2 of 4 vertices" NO_FILE "${never}")
+shadekit_add_cli_test(Render.NaNMesh 2 COMMAND ${sk} render "${invalid}/nan_mesh.json" -o "${never}"
+  STDERR "nan_vertex\\.stl: vertex 1 has a NaN" NO_FILE "${never}")
+shadekit_add_cli_test(Render.NoObjects 2 COMMAND ${sk} render "${invalid}/empty_objects.json" -o "${never}"
+  STDERR "objects: is empty" NO_FILE "${never}")
+shadekit_add_cli_test(Render.MeshUnknownFormat 2 COMMAND ${sk} render "${invalid}/truncated.xyz" -o "${never}"
+  STDERR "cannot open the scene file" NO_FILE "${never}")
+shadekit_add_cli_test(Render.NoEGL 3
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}"
+  ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
+  STDERR "no OpenGL context: EGL failed on every platform" NO_FILE "${never}")
+
+# compare, on the committed baselines (each scene's image is a different size or content)
+set(b1 "${SHADEKIT_BASELINE_DIR}/sphere_directional.png")
+set(b2 "${SHADEKIT_BASELINE_DIR}/point_and_spot.png")
+set(b3 "${SHADEKIT_BASELINE_DIR}/shading_models.png")
+shadekit_add_cli_test(Compare.Identical 0 COMMAND ${sk} compare "${b1}" "${b1}" --threshold 0
+  STDOUT "rmse 0\npsnr inf dB\nmean_abs_error 0\nmax_abs_error 0 .*pixels_over_tolerance 0 of 76800")
+shadekit_add_cli_test(Compare.OverThreshold 1 COMMAND ${sk} compare "${b1}" "${b2}" --threshold 0.01
+  STDOUT "over threshold: rmse")
+shadekit_add_cli_test(Compare.UnderThreshold 0 COMMAND ${sk} compare "${b1}" "${b2}" --threshold 1
+  STDOUT "pixels_over_tolerance [1-9][0-9]* of 76800")
+shadekit_add_cli_test(Compare.SizeMismatch 2 COMMAND ${sk} compare "${b1}" "${b3}" STDERR "differ in size")
+shadekit_add_cli_test(Compare.MissingFile 2 COMMAND ${sk} compare "${b1}" "${cli_out}/nothing.png"
+  STDERR "nothing\\.png")
+shadekit_add_cli_test(Compare.NotAnImage 2 COMMAND ${sk} compare "${b1}" "${invalid}/truncated.off"
+  STDERR "truncated\\.off")
+shadekit_add_cli_test(Compare.OneFile 2 COMMAND ${sk} compare "${b1}" STDERR "expected two image files")
+shadekit_add_cli_test(Compare.BadThreshold 2 COMMAND ${sk} compare "${b1}" "${b1}" --threshold much
+  STDERR "--threshold needs a number")
+
+# --- The scene format: every scene and the schema agree -----------------------------------------
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Scenes.MatchTheSchema
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/validate_scenes.py"
+    "${SHADEKIT_DATA_DIR}/Scenes/scene.schema.json" "${SHADEKIT_DATA_DIR}/Scenes"
+    --invalid "${invalid}/unknown_key.json" "${invalid}/wrong_type.json" "${invalid}/empty_objects.json")
+set_tests_properties(Scenes.MatchTheSchema PROPERTIES LABELS scenes)
+
+# --- An outside project: find_package(ShadeKit) against this build tree, built and run as a user would
+add_test(NAME Example.HeadlessSphere
+  COMMAND "${CMAKE_CTEST_COMMAND}"
+    --build-and-test "${PROJECT_SOURCE_DIR}/Examples/HeadlessSphere" "${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphere"
+    --build-generator "${CMAKE_GENERATOR}"
+    --build-options "-DShadeKit_DIR=${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit"
+      "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+    --test-command HeadlessSphere "${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphere/sphere.png")
+set_tests_properties(Example.HeadlessSphere PROPERTIES
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)

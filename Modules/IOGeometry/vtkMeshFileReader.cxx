@@ -199,7 +199,9 @@ bool vtkMeshFileReader::Read()
   vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
   if (!errors.First.empty())
   {
-    this->ErrorMessage = this->FileName + ": " + errors.First;
+    // Our own readers already start their messages with the file (and line).
+    const bool named = errors.First.compare(0, this->FileName.size(), this->FileName) == 0;
+    this->ErrorMessage = named ? errors.First : this->FileName + ": " + errors.First;
     return false;
   }
   if (!mesh && vtkDataSet::SafeDownCast(data))

@@ -221,8 +221,9 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   const vtkShadeKitSceneDescription& scene = this->Description;
   // Read every mesh first: a scene with one bad mesh adds nothing.
   std::vector<vtkSmartPointer<vtkActor>> actors;
-  for (const auto& object : scene.Objects)
+  for (size_t index = 0; index < scene.Objects.size(); ++index)
   {
+    const auto& object = scene.Objects[index];
     vtkSmartPointer<vtkPolyData> geometry;
     vtkShadeKitSceneDescription::Material material = object.Surface;
     if (!object.Mesh.empty())
@@ -233,7 +234,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
       {
         this->ErrorMessage = scene.FileName == object.Mesh
           ? reader->GetErrorMessage()
-          : scene.FileName + ": object '" + object.Name + "': " + reader->GetErrorMessage();
+          : scene.FileName + ": objects[" + std::to_string(index) + "]: " + reader->GetErrorMessage();
         return false;
       }
       geometry = reader->GetOutput();

@@ -1,1 +1,5 @@
-# tests of ShadeKit::Scene
+shadekit_add_gtest(ShadeKitSceneTests
+  SOURCES TestShadeKitSceneParser.cxx TestShadeKitScene.cxx
+  LIBRARIES ShadeKit::Scene ShadeKit::RenderingEGL VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::CommonDataModel
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

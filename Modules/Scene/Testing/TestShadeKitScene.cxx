@@ -1,0 +1,163 @@
+// vtkShadeKitScene and vtkShadeKitSceneRenderer: the VTK objects a scene builds, and its pixels.
+#include "vtkShadeKitScene.h"
+#include "vtkShadeKitSceneParser.h"
+#include "vtkShadeKitSceneRenderer.h"
+
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <unistd.h>
+
+namespace
+{
+const std::string Scenes = std::string(SHADEKIT_DATA_DIR) + "/Scenes";
+
+bool Load(vtkShadeKitScene* scene, const std::string& text)
+{
+  vtkShadeKitSceneDescription description;
+  std::string error;
+  if (!vtkShadeKitSceneParser::ParseText(text, "test.json", Scenes, description, error))
+  {
+    ADD_FAILURE() << error;
+    return false;
+  }
+  scene->SetDescription(description);
+  return true;
+}
+
+std::array<double, 4> Pixel(vtkImageData* image, int x, int y)
+{
+  vtkDataArray* rgba = image->GetPointData()->GetScalars();
+  const vtkIdType i = static_cast<vtkIdType>(y) * image->GetDimensions()[0] + x;
+  return { { rgba->GetComponent(i, 0), rgba->GetComponent(i, 1), rgba->GetComponent(i, 2),
+    rgba->GetComponent(i, 3) } };
+}
+} // namespace
+
+TEST(ShadeKitScene, BuildsActorsLightsAndCamera)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(scene->LoadFile(Scenes + "/point_and_spot.json")) << scene->GetErrorMessage();
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 2);
+  ASSERT_EQ(renderer->GetLights()->GetNumberOfItems(), 2);
+  vtkLight* spot = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(1));
+  EXPECT_TRUE(spot->GetPositional());
+  EXPECT_DOUBLE_EQ(spot->GetConeAngle(), 25);
+  EXPECT_DOUBLE_EQ(spot->GetExponent(), 8);
+  vtkLight* point = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
+  EXPECT_DOUBLE_EQ(point->GetAttenuationValues()[1], 0.2);
+  EXPECT_DOUBLE_EQ(point->GetConeAngle(), 180);
+  double position[3];
+  renderer->GetActiveCamera()->GetPosition(position);
+  EXPECT_DOUBLE_EQ(position[1], -3.5);
+  double range[2];
+  renderer->GetActiveCamera()->GetClippingRange(range);
+  EXPECT_DOUBLE_EQ(range[0], 0.5);
+  EXPECT_DOUBLE_EQ(range[1], 20);
+  vtkActor* box = vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(1));
+  EXPECT_EQ(box->GetProperty()->GetInterpolation(), VTK_FLAT);
+  EXPECT_DOUBLE_EQ(box->GetProperty()->GetSpecularPower(), 60);
+}
+
+TEST(ShadeKitScene, DirectionalLightShinesAlongItsDirection)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"lights": [{"type": "directional", "direction": [0, -1, 0]}],
+                              "objects": [{"source": {"type": "cube"}}]})"));
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer));
+  vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
+  EXPECT_FALSE(light->GetPositional());
+  double p[3], f[3];
+  light->GetPosition(p);
+  light->GetFocalPoint(f);
+  EXPECT_DOUBLE_EQ(f[1] - p[1], -1.0); // VTK lights point from position to focal point
+}
+
+TEST(ShadeKitScene, WithoutLightsHasOneHeadlight)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"source": {"type": "cube"}}]})"));
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer));
+  ASSERT_EQ(renderer->GetLights()->GetNumberOfItems(), 1);
+  EXPECT_TRUE(vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0))->LightTypeIsHeadlight());
+  EXPECT_FALSE(renderer->GetAutomaticLightCreation());
+}
+
+TEST(ShadeKitScene, MtlMaterialFillsWhatTheSceneLeavesOut)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"mesh": "../Meshes/icosphere.obj",
+                                           "material": {"diffuse": [0, 0, 1]}}]})"));
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
+  vtkProperty* property =
+    vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(0))->GetProperty();
+  EXPECT_DOUBLE_EQ(property->GetDiffuseColor()[2], 1.0);  // the scene's
+  EXPECT_DOUBLE_EQ(property->GetAmbientColor()[0], 0.19); // the .mtl's Ka
+  EXPECT_DOUBLE_EQ(property->GetSpecularPower(), 12.8);   // the .mtl's Ns
+}
+
+TEST(ShadeKitScene, UnreadableMeshAddsNothing)
+{
+  const std::string path =
+    std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-broken.off";
+  std::ofstream(path) << "OFF\n3 1 0\n0 0 0\n";
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"source": {"type": "cube"}}, {"mesh": ")" + path + R"("}]})"));
+  vtkNew<vtkRenderer> renderer;
+  EXPECT_FALSE(scene->Populate(renderer));
+  EXPECT_NE(scene->GetErrorMessage().find(path), std::string::npos) << scene->GetErrorMessage();
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 0);
+}
+
+TEST(ShadeKitSceneRenderer, RendersTheSceneBackgroundAndObjects)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"image": {"width": 40, "height": 30, "background": [0, 0.5, 1]},
+    "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0]},
+    "objects": [{"source": {"type": "sphere"}, "shading": "constant",
+                 "material": {"ambient": 0, "diffuse": [1, 0, 0]}}]})"));
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+  vtkImageData* image = renderer->GetImage();
+  ASSERT_NE(image, nullptr);
+  EXPECT_EQ(image->GetDimensions()[0], 40);
+  EXPECT_EQ(image->GetDimensions()[1], 30);
+  const auto corner = Pixel(image, 0, 0);
+  EXPECT_NEAR(corner[1], 0.5, 1.0 / 255);
+  EXPECT_NEAR(corner[2], 1.0, 1.0 / 255);
+  EXPECT_EQ(corner[3], 1.0); // opaque
+  const auto centre = Pixel(image, 20, 15);
+  EXPECT_NEAR(centre[0], 1.0, 1.0 / 255);
+  EXPECT_NEAR(centre[1], 0.0, 1.0 / 255);
+  EXPECT_STREQ(renderer->GetRenderWindow()->GetClassName(), "vtkHeadlessEGLRenderWindow");
+}
+
+TEST(ShadeKitSceneRenderer, SizeOverridesTheScene)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(scene->LoadFile(Scenes + "/sphere_directional.json"));
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  renderer->SetSize(64, 48);
+  ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+  EXPECT_EQ(renderer->GetImage()->GetDimensions()[0], 64);
+  EXPECT_EQ(renderer->GetImage()->GetDimensions()[1], 48);
+  ASSERT_TRUE(renderer->RenderAgain());
+}

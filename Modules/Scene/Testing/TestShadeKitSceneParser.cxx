@@ -1,0 +1,192 @@
+// The scene parser: every scene of Data/Scenes, the defaults, and each kind of error message.
+#include "vtkShadeKitSceneParser.h"
+
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+namespace
+{
+const std::string Scenes = std::string(SHADEKIT_DATA_DIR) + "/Scenes";
+
+// Parses `text` as if it were the file Data/Scenes/test.json.
+bool Parse(const std::string& text, vtkShadeKitSceneDescription& scene, std::string& error)
+{
+  return vtkShadeKitSceneParser::ParseText(text, "test.json", Scenes, scene, error);
+}
+
+std::string ErrorOf(const std::string& text)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  EXPECT_FALSE(Parse(text, scene, error)) << text;
+  return error;
+}
+
+const char* const Sphere = R"({"source": {"type": "sphere"}})";
+} // namespace
+
+TEST(SceneParser, ParsesEverySceneOfTheGallery)
+{
+  DIR* dir = opendir(Scenes.c_str());
+  ASSERT_NE(dir, nullptr);
+  int count = 0;
+  while (dirent* entry = readdir(dir))
+  {
+    const std::string name = entry->d_name;
+    if (name.size() < 5 || name.compare(name.size() - 5, 5, ".json") != 0 ||
+      name.find(".schema.") != std::string::npos)
+    {
+      continue;
+    }
+    vtkShadeKitSceneDescription scene;
+    std::string error;
+    EXPECT_TRUE(vtkShadeKitSceneParser::ParseFile(Scenes + "/" + name, scene, error)) << error;
+    EXPECT_FALSE(scene.Objects.empty()) << name;
+    ++count;
+  }
+  closedir(dir);
+  EXPECT_GE(count, 5);
+}
+
+TEST(SceneParser, FillsOpenGLDefaults)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(std::string(R"({"objects": [)") + Sphere + "]}", scene, error)) << error;
+  EXPECT_EQ(scene.Output.Width, 512);
+  EXPECT_EQ(scene.Output.MultiSamples, 0);
+  EXPECT_FALSE(scene.View.Given);
+  EXPECT_FALSE(scene.LightsGiven);
+  EXPECT_EQ(scene.Model.GlobalAmbient[0], 0.2);
+  EXPECT_FALSE(scene.Model.LocalViewer);
+  EXPECT_EQ(scene.Model.Attenuation, "opengl");
+  const auto& object = scene.Objects.at(0);
+  EXPECT_EQ(object.Surface.Ambient[1], 0.2);
+  EXPECT_EQ(object.Surface.Diffuse[2], 0.8);
+  EXPECT_EQ(object.Surface.Specular[0], 0.0);
+  EXPECT_EQ(object.Surface.Emission[0], 0.0);
+  EXPECT_EQ(object.Surface.Shininess, 0.0);
+  EXPECT_EQ(object.Surface.Opacity, 1.0);
+  EXPECT_EQ(object.Shading, "gouraud");
+  EXPECT_EQ(object.Reflection, "blinn");
+  EXPECT_EQ(object.SourceParameters.at("theta_resolution").at(0), 24);
+}
+
+TEST(SceneParser, ReadsLightsAsOpenGLDefinesThem)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(std::string(R"({"lights": [
+      {"type": "spot", "position": [1, 2, 3], "direction": [0, 0, -1], "spot_cutoff": 180},
+      {"type": "point", "position": [0, 0, 1], "attenuation": [0, 0, 1], "ambient": 0.5}],
+    "objects": [)") + Sphere + "]}", scene, error)) << error;
+  ASSERT_EQ(scene.Lights.size(), 2u);
+  EXPECT_EQ(scene.Lights[0].SpotCutoff, 180);
+  EXPECT_EQ(scene.Lights[0].Diffuse[0], 1.0); // default white
+  EXPECT_EQ(scene.Lights[0].Ambient[0], 0.0); // default black
+  EXPECT_EQ(scene.Lights[1].Attenuation[2], 1.0);
+  EXPECT_EQ(scene.Lights[1].Ambient[2], 0.5); // one number is a grey colour
+}
+
+TEST(SceneParser, SyntaxErrorGivesLineAndColumn)
+{
+  const std::string error = ErrorOf("{\n  \"image\": {\"width\": 10,,\n}");
+  EXPECT_EQ(error.rfind("test.json:2:", 0), 0u) << error;
+  EXPECT_NE(error.find("invalid JSON"), std::string::npos) << error;
+}
+
+TEST(SceneParser, UnknownKeyNamesItsPath)
+{
+  const std::string error = ErrorOf(
+    R"({"objects": [{"source": {"type": "sphere"}, "material": {"shinines": 10}}]})");
+  EXPECT_NE(error.find("test.json: objects[0].material.shinines: unknown key"), std::string::npos)
+    << error;
+  EXPECT_NE(error.find("shininess"), std::string::npos) << "the message lists the known keys";
+  EXPECT_NE(ErrorOf(std::string(R"({"objects": [)") + Sphere + R"(], "lightz": []})").find(": lightz: unknown key"),
+    std::string::npos);
+}
+
+TEST(SceneParser, WrongTypeNamesItsPath)
+{
+  EXPECT_NE(ErrorOf(std::string(R"({"lights": [{"type": "point", "position": "up"}], "objects": [)") +
+              Sphere + "]}")
+              .find("lights[0].position: expected an array of 3 numbers, got string"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(R"({"image": {"width": 10.5}, "objects": [)") + Sphere + "]}")
+              .find("image.width: must be a whole number"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(R"({"camera": {"view_angle": "wide"}, "objects": [)") + Sphere + "]}")
+              .find("camera.view_angle: expected a number, got string"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "shading": "toon"}]})")
+              .find("objects[0].shading: 'toon' is not one of: constant, flat, gouraud, phong"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": {"source": 1}})").find("objects: expected a list"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"([1, 2])").find("(top level): expected an object"), std::string::npos);
+}
+
+TEST(SceneParser, RejectsValuesOutsideTheirRange)
+{
+  const std::string spot = R"({"type": "spot", "position": [0,0,1], "direction": [0,0,-1], "spot_cutoff": 120})";
+  EXPECT_NE(ErrorOf(R"({"lights": [)" + spot + "], \"objects\": [" + Sphere + "]}")
+              .find("lights[0].spot_cutoff: must be from 0 to 90 degrees, or 180"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(R"({"image": {"width": 100000}, "objects": [)") + Sphere + "]}")
+              .find("image.width: must be a whole number from 1 to 16384"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere", "radius": 0}}]})")
+              .find("objects[0].source.radius: must be > 0"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"opacity": 2}}]})")
+              .find("objects[0].material.opacity: must be from 0 to 1"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "transform": {"scale": 0}}]})")
+              .find("objects[0].transform.scale: scale factors must not be 0"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(R"({"camera": {"position": [0,0,1], "focal_point": [0,0,1]}, "objects": [)") +
+              Sphere + "]}")
+              .find("camera.focal_point: must differ from camera.position"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(R"({"camera": {"view_up": [0,0,1]}, "objects": [)") + Sphere + "]}")
+              .find("camera.view_up: must not be parallel"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": []})").find("objects: is empty"), std::string::npos);
+}
+
+TEST(SceneParser, MeshPathsAreRelativeToTheSceneFile)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [{"mesh": "../Meshes/cube.off"}]})", scene, error)) << error;
+  EXPECT_EQ(scene.Objects.at(0).Mesh, Scenes + "/../Meshes/cube.off");
+  EXPECT_EQ(scene.Objects.at(0).Name, "cube.off");
+}
+
+TEST(SceneParser, MissingMeshNamesTheFile)
+{
+  const std::string error = ErrorOf(R"({"objects": [{"mesh": "no/such/mesh.obj"}]})");
+  EXPECT_NE(error.find("objects[0].mesh: "), std::string::npos) << error;
+  EXPECT_NE(error.find("no/such/mesh.obj"), std::string::npos) << error;
+  EXPECT_NE(error.find("No such file"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "x.obj", "source": {"type": "cube"}}]})")
+              .find("needs exactly one of 'mesh' or 'source'"),
+    std::string::npos);
+}
+
+TEST(SceneParser, MissingSceneFileIsNamed)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  EXPECT_FALSE(vtkShadeKitSceneParser::ParseFile("/no/such/scene.json", scene, error));
+  EXPECT_EQ(error, "/no/such/scene.json: cannot open the scene file");
+}
+
+TEST(SceneParser, FailureLeavesTheDescriptionUntouched)
+{
+  vtkShadeKitSceneDescription scene;
+  scene.Output.Width = 77;
+  std::string error;
+  EXPECT_FALSE(Parse(R"({"image": {"width": 300}, "objects": [{"source": {"type": "blob"}}]})", scene, error));
+  EXPECT_EQ(scene.Output.Width, 77);
+}

@@ -1,0 +1,41 @@
+# Runs one command and checks what a user would see. Used by Testing/CMakeLists.txt:
+#   cmake -DCOMMAND=<;-list> -DEXPECT_STATUS=<n> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
+#         [-DEXPECT_NO_FILE=<path>] [-DEXPECT_FILE=<path>] [-DREMOVE_FIRST=<path>]
+#         [-DTHEN=<;-list> [-DTHEN_STDOUT=<regex>]] -P CheckCommand.cmake
+# Lists are passed with | in place of ; so that they survive add_test().
+if (DEFINED REMOVE_FIRST)
+  file(REMOVE "${REMOVE_FIRST}")
+endif ()
+string(REPLACE "|" ";" COMMAND "${COMMAND}")
+execute_process(COMMAND ${COMMAND}
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(problems "")
+if (NOT status STREQUAL EXPECT_STATUS)
+  string(APPEND problems "exit status ${status}, expected ${EXPECT_STATUS}\n")
+endif ()
+if (DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  string(APPEND problems "stdout does not match '${EXPECT_STDOUT}'\n")
+endif ()
+if (DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  string(APPEND problems "stderr does not match '${EXPECT_STDERR}'\n")
+endif ()
+if (DEFINED EXPECT_EMPTY_STDERR AND NOT err STREQUAL "")
+  string(APPEND problems "stderr is not empty\n")
+endif ()
+if (DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
+  string(APPEND problems "${EXPECT_NO_FILE} exists, but nothing should have been written\n")
+endif ()
+if (DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
+  string(APPEND problems "${EXPECT_FILE} was not written\n")
+endif ()
+# THEN: a second command run only when the first behaved, e.g. `shadekit compare` on its output.
+if (NOT problems AND DEFINED THEN)
+  string(REPLACE "|" ";" THEN "${THEN}")
+  execute_process(COMMAND ${THEN} RESULT_VARIABLE then_status OUTPUT_VARIABLE then_out ERROR_VARIABLE then_err)
+  if (NOT then_status EQUAL 0 OR (DEFINED THEN_STDOUT AND NOT then_out MATCHES "${THEN_STDOUT}"))
+    string(APPEND problems "then: ${THEN}\nexit ${then_status}, stdout:\n${then_out}${then_err}\n")
+  endif ()
+endif ()
+if (problems)
+  message(FATAL_ERROR "command: ${COMMAND}\n${problems}--- stdout:\n${out}--- stderr:\n${err}")
+endif ()
