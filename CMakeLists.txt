@@ -73,10 +73,6 @@ foreach (shadekit_module IN LISTS shadekit_modules)
 endforeach ()
 
 # --- The CMake package: find_package(ShadeKit) from the build tree and from an install ---------
-vtk_module_export_find_packages(
-  CMAKE_DESTINATION "${shadekit_cmake_destination}"
-  FILE_NAME         "ShadeKit-vtk-module-find-packages.cmake"
-  MODULES           ${shadekit_modules})
 export(EXPORT ShadeKit NAMESPACE ShadeKit::
   FILE "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKit-targets.cmake")
 install(EXPORT ShadeKit NAMESPACE ShadeKit::

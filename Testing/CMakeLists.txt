@@ -190,3 +190,15 @@ add_test(NAME Example.HeadlessSphere
     --test-command HeadlessSphere "${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphere/sphere.png")
 set_tests_properties(Example.HeadlessSphere PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)
+
+# The same example against an installed ShadeKit (cmake --install into a scratch prefix).
+add_test(NAME Example.HeadlessSphereInstalled
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
+    -DEXAMPLE=${PROJECT_SOURCE_DIR}/Examples/HeadlessSphere
+    -DEXAMPLE_BUILD=${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphereInstalled
+    -DGENERATOR=${CMAKE_GENERATOR} -DCTEST=${CMAKE_CTEST_COMMAND}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/InstallAndBuildExample.cmake")
+set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)

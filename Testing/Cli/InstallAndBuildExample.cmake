@@ -1,0 +1,27 @@
+# Installs ShadeKit into a scratch prefix, then builds and runs Examples/HeadlessSphere against
+# that install only (the build tree is not on its search path).
+file(REMOVE_RECURSE "${PREFIX}" "${EXAMPLE_BUILD}")
+execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}"
+  RESULT_VARIABLE status OUTPUT_QUIET)
+if (NOT status EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${status})")
+endif ()
+foreach (file "${PREFIX}/${LIBDIR}/cmake/ShadeKit/ShadeKitConfig.cmake"
+    "${PREFIX}/include/shadekit/vtkHeadlessEGLRenderWindow.h" "${PREFIX}/bin/shadekit")
+  if (NOT EXISTS "${file}")
+    message(FATAL_ERROR "not installed: ${file}")
+  endif ()
+endforeach ()
+execute_process(COMMAND "${CTEST}" --build-and-test "${EXAMPLE}" "${EXAMPLE_BUILD}"
+    --build-generator "${GENERATOR}"
+    --build-options "-DShadeKit_DIR=${PREFIX}/${LIBDIR}/cmake/ShadeKit"
+    --test-command HeadlessSphere "${EXAMPLE_BUILD}/sphere.png"
+  RESULT_VARIABLE status)
+if (NOT status EQUAL 0)
+  message(FATAL_ERROR "the example did not build or run against the installed ShadeKit (${status})")
+endif ()
+# The installed command-line tool finds its libraries through its RPATH.
+execute_process(COMMAND "${PREFIX}/bin/shadekit" info RESULT_VARIABLE status OUTPUT_VARIABLE out)
+if (NOT status EQUAL 0 OR NOT out MATCHES "window_class vtkHeadlessEGLRenderWindow")
+  message(FATAL_ERROR "installed shadekit info failed (${status}):\n${out}")
+endif ()
