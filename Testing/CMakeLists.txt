@@ -181,12 +181,18 @@ add_test(NAME Scenes.MatchTheSchema
 set_tests_properties(Scenes.MatchTheSchema PROPERTIES LABELS scenes)
 
 # --- An outside project: find_package(ShadeKit) against this build tree, built and run as a user would
+# (A sanitizer build's libraries need the sanitizer runtime in the program that loads them.)
+set(example_flags "")
+if (SHADEKIT_SANITIZE)
+  set(example_flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif ()
 add_test(NAME Example.HeadlessSphere
   COMMAND "${CMAKE_CTEST_COMMAND}"
     --build-and-test "${PROJECT_SOURCE_DIR}/Examples/HeadlessSphere" "${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphere"
     --build-generator "${CMAKE_GENERATOR}"
     --build-options "-DShadeKit_DIR=${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit"
-      "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+      "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}" ${example_flags}
     --test-command HeadlessSphere "${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphere/sphere.png")
 set_tests_properties(Example.HeadlessSphere PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)
@@ -198,7 +204,7 @@ add_test(NAME Example.HeadlessSphereInstalled
     -DEXAMPLE=${PROJECT_SOURCE_DIR}/Examples/HeadlessSphere
     -DEXAMPLE_BUILD=${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphereInstalled
     -DGENERATOR=${CMAKE_GENERATOR} -DCTEST=${CMAKE_CTEST_COMMAND}
-    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR} "-DEXTRA_OPTIONS=${example_flags}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/InstallAndBuildExample.cmake")
 set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)

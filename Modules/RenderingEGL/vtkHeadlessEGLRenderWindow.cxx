@@ -11,8 +11,6 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <map>
-#include <mutex>
 #include <sstream>
 #include <vector>
 
@@ -20,31 +18,10 @@ vtkStandardNewMacro(vtkHeadlessEGLRenderWindow);
 
 namespace
 {
-// EGL displays are per-process singletons shared by every window on the same platform:
-// terminating one while another window still uses it would destroy that window's context.
-std::mutex DisplayUsersMutex;
-std::map<EGLDisplay, int> DisplayUsers;
-
-void AcquireDisplay(EGLDisplay display)
-{
-  std::lock_guard<std::mutex> lock(DisplayUsersMutex);
-  ++DisplayUsers[display];
-}
-
-void ReleaseDisplay(EGLDisplay display)
-{
-  std::lock_guard<std::mutex> lock(DisplayUsersMutex);
-  auto it = DisplayUsers.find(display);
-  if (it == DisplayUsers.end())
-  {
-    return;
-  }
-  if (--it->second == 0)
-  {
-    DisplayUsers.erase(it);
-    eglTerminate(display);
-  }
-}
+// EGL displays are per-process singletons shared by every window on the same platform, and
+// they stay initialised until the process exits: eglTerminate() would make Mesa unload its
+// driver, orphaning the driver's own allocations (LeakSanitizer reports them), and the next
+// window would pay for loading it again. Windows release their contexts and surfaces.
 
 bool HasExtension(const char* extensions, const char* name)
 {
@@ -117,7 +94,6 @@ struct vtkHeadlessEGLRenderWindow::Context
       this->Attempts += why.str() + "\n";
       return false;
     }
-    AcquireDisplay(display);
     auto fail = [&](const char* step) {
       why << label << ": " << step << " failed (" << EGLErrorName(eglGetError()) << ")";
       this->Attempts += why.str() + "\n";
@@ -131,7 +107,6 @@ struct vtkHeadlessEGLRenderWindow::Context
         eglDestroySurface(display, this->Surface);
         this->Surface = EGL_NO_SURFACE;
       }
-      ReleaseDisplay(display);
       return false;
     };
     if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE)
@@ -272,7 +247,6 @@ struct vtkHeadlessEGLRenderWindow::Context
     {
       eglDestroySurface(this->Display, this->Surface);
     }
-    ReleaseDisplay(this->Display);
     this->Display = EGL_NO_DISPLAY;
     this->GLContext = EGL_NO_CONTEXT;
     this->Surface = EGL_NO_SURFACE;

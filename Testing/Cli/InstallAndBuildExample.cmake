@@ -14,7 +14,7 @@ foreach (file "${PREFIX}/${LIBDIR}/cmake/ShadeKit/ShadeKitConfig.cmake"
 endforeach ()
 execute_process(COMMAND "${CTEST}" --build-and-test "${EXAMPLE}" "${EXAMPLE_BUILD}"
     --build-generator "${GENERATOR}"
-    --build-options "-DShadeKit_DIR=${PREFIX}/${LIBDIR}/cmake/ShadeKit"
+    --build-options "-DShadeKit_DIR=${PREFIX}/${LIBDIR}/cmake/ShadeKit" ${EXTRA_OPTIONS}
     --test-command HeadlessSphere "${EXAMPLE_BUILD}/sphere.png"
   RESULT_VARIABLE status)
 if (NOT status EQUAL 0)

@@ -132,7 +132,7 @@ TEST(HeadlessEGLRenderWindow, CreatesAndDestroysManyWindows)
     scene.Window->Render();
     EXPECT_EQ(scene.Pixel(0, 0)[2], 255) << "window " << i;
   }
-  // A window that outlives a destroyed one still renders (the shared EGL display stays up).
+  // A window that outlives a destroyed one still renders (they share the EGL display).
   Scene survivor(16, 16, 1, 1, 0);
   survivor.Window->Render();
   {
