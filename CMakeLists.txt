@@ -73,10 +73,8 @@ foreach (shadekit_module IN LISTS shadekit_modules)
 endforeach ()
 
 # --- The CMake package: find_package(ShadeKit) from the build tree and from an install ---------
-export(EXPORT ShadeKit NAMESPACE ShadeKit::
-  FILE "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKit-targets.cmake")
-install(EXPORT ShadeKit NAMESPACE ShadeKit::
-  FILE ShadeKit-targets.cmake DESTINATION "${shadekit_cmake_destination}")
+# vtk_module_build has written ShadeKit-targets.cmake (build tree and install) and the module
+# properties vtk_module_autoinit reads; the config file below loads both.
 include(CMakePackageConfigHelpers)
 configure_file(CMake/ShadeKitConfig.cmake.in
   "${CMAKE_BINARY_DIR}/${shadekit_cmake_destination}/ShadeKitConfig.cmake" @ONLY)

@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <sys/stat.h>
 
@@ -33,17 +34,11 @@ vtkStandardNewMacro(vtkMeshFileReader);
 
 namespace
 {
+// "mesh.OBJ" -> "obj"
 std::string LowerExtension(const std::string& fileName)
 {
-  const size_t dot = fileName.find_last_of('.');
-  const size_t slash = fileName.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return "";
-  }
-  std::string ext = fileName.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
+  const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(fileName);
+  return ext.empty() ? ext : vtksys::SystemTools::LowerCase(ext.substr(1));
 }
 
 const char* const KnownExtensions[] = { "vtp", "vtk", "stl", "ply", "obj", "off", "gltf", "glb" };
@@ -140,52 +135,42 @@ bool vtkMeshFileReader::Read()
   }
   const std::string ext = LowerExtension(this->FileName);
   ErrorCatcher errors;
+  auto open = [this](auto reader) {
+    reader->SetFileName(this->FileName.c_str());
+    return vtkSmartPointer<vtkAlgorithm>(reader);
+  };
   vtkSmartPointer<vtkAlgorithm> reader;
   vtkSmartPointer<vtkAlgorithm> last;
   if (ext == "vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = open(vtkSmartPointer<vtkXMLPolyDataReader>::New());
   }
   else if (ext == "vtk")
   {
-    auto r = vtkSmartPointer<vtkGenericDataObjectReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = open(vtkSmartPointer<vtkGenericDataObjectReader>::New());
   }
   else if (ext == "stl")
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = open(vtkSmartPointer<vtkSTLReader>::New());
   }
   else if (ext == "ply")
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = open(vtkSmartPointer<vtkPLYReader>::New());
   }
   else if (ext == "obj")
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = open(vtkSmartPointer<vtkOBJReader>::New());
   }
   else if (ext == "off")
   {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = open(vtkSmartPointer<vtkOFFReader>::New());
   }
-  else // gltf, glb
+  else // gltf, glb: a multiblock of meshes, merged into one
   {
-    auto r = vtkSmartPointer<vtkGLTFReader>::New();
-    r->SetFileName(this->FileName.c_str());
+    reader = open(vtkSmartPointer<vtkGLTFReader>::New());
     auto merge = vtkSmartPointer<vtkCompositeDataGeometryFilter>::New();
-    merge->SetInputConnection(r->GetOutputPort());
+    merge->SetInputConnection(reader->GetOutputPort());
     errors.Watch(merge);
-    reader = r;
     last = merge;
   }
   errors.Watch(reader);

@@ -5,12 +5,12 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include "vtksys/SystemTools.hxx"
+
 #include <OpenImageIO/imageio.h>
 
 #include <unistd.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <vector>
 
@@ -18,17 +18,11 @@ vtkStandardNewMacro(vtkOpenImageIOWriter);
 
 namespace
 {
+// "image.PNG" -> "png"
 std::string LowerExtension(const std::string& fileName)
 {
-  const size_t dot = fileName.find_last_of('.');
-  const size_t slash = fileName.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return "";
-  }
-  std::string ext = fileName.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
+  const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(fileName);
+  return ext.empty() ? ext : vtksys::SystemTools::LowerCase(ext.substr(1));
 }
 } // namespace
 
