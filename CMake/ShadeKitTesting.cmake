@@ -4,8 +4,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(SHADEKIT_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
+# Image tests leave their failures in Testing/Temporary; unit tests keep their scratch files apart.
 set(SHADEKIT_TEST_TEMP_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary")
-file(MAKE_DIRECTORY "${SHADEKIT_TEST_TEMP_DIR}")
+set(SHADEKIT_UNIT_TEMP_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary/unit")
+file(MAKE_DIRECTORY "${SHADEKIT_UNIT_TEMP_DIR}")
 
 # shadekit_add_gtest(<name> SOURCES ... LIBRARIES ... [AUTOINIT modules...] [ENV_ONLY suites...]):
 # one executable, one ctest per TEST(). ENV_ONLY suites need an environment that only their own
@@ -22,7 +24,7 @@ function (shadekit_add_gtest name)
   target_link_libraries("${name}" PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_options("${name}" PRIVATE ${SHADEKIT_WARNING_FLAGS})
   target_compile_definitions("${name}" PRIVATE
-    SHADEKIT_DATA_DIR="${SHADEKIT_DATA_DIR}" SHADEKIT_TEST_TEMP_DIR="${SHADEKIT_TEST_TEMP_DIR}")
+    SHADEKIT_DATA_DIR="${SHADEKIT_DATA_DIR}" SHADEKIT_TEST_TEMP_DIR="${SHADEKIT_UNIT_TEMP_DIR}")
   if (arg_AUTOINIT)
     vtk_module_autoinit(TARGETS "${name}" MODULES ${arg_AUTOINIT})
   endif ()

@@ -34,3 +34,23 @@ foreach (platform device surfaceless)
   shadekit_add_env_test("ShadeKitRenderingEGL.Platform.${platform}" ShadeKitRenderingEGLTests
     PlatformChoice.* ENVIRONMENT "SHADEKIT_EGL_PLATFORM=${platform}")
 endforeach ()
+
+# An unmodified VTK program (no ShadeKit header, no ShadeKit call) gets the EGL window in two ways:
+#  - autoinit: ShadeKit::RenderingEGL listed with the VTK modules it links and initialises, as every
+#    VTK program's CMake does for VTK::RenderingOpenGL2;
+#  - loading alone: the library registers its factory when it is loaded; here the program is linked
+#    with --no-as-needed so that the library is loaded although no symbol of it is used.
+foreach (variant autoinit loaded)
+  add_executable(shadekit-plain-vtk-app-${variant} PlainVTKApplication.cxx)
+  target_link_libraries(shadekit-plain-vtk-app-${variant} PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources)
+  add_test(NAME ShadeKitRenderingEGL.PlainVTKApplication.${variant} COMMAND shadekit-plain-vtk-app-${variant})
+  set_tests_properties(ShadeKitRenderingEGL.PlainVTKApplication.${variant} PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+    PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered" LABELS unit)
+endforeach ()
+target_link_libraries(shadekit-plain-vtk-app-autoinit PRIVATE ShadeKit::RenderingEGL)
+vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoinit MODULES
+  VTK::RenderingOpenGL2 VTK::FiltersSources ShadeKit::RenderingEGL)
+target_link_libraries(shadekit-plain-vtk-app-loaded PRIVATE
+  "-Wl,--no-as-needed" ShadeKit::RenderingEGL "-Wl,--as-needed")
+vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-loaded MODULES VTK::RenderingOpenGL2 VTK::FiltersSources)

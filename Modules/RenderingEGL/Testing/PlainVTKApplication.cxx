@@ -1,0 +1,35 @@
+// A plain VTK program (no ShadeKit header, no ShadeKit call): built against ShadeKit::RenderingEGL
+// it must render without an X server. Prints "<window class> rendered" when a sphere shows.
+#include <vtkActor.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <iostream>
+
+int main()
+{
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(64, 64);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkUnsignedCharArray> rgb;
+  if (window->GetPixelData(32, 32, 32, 32, 1, rgb, 0) == VTK_ERROR || rgb->GetValue(0) == 0)
+  {
+    std::cerr << window->GetClassName() << ": nothing rendered\n";
+    return 1;
+  }
+  std::cout << window->GetClassName() << " rendered\n";
+  return 0;
+}
