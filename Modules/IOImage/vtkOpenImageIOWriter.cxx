@@ -1,6 +1,7 @@
 #include "vtkOpenImageIOWriter.h"
 
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -12,7 +13,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <vector>
 
 vtkStandardNewMacro(vtkOpenImageIOWriter);
 
@@ -68,22 +68,21 @@ bool vtkOpenImageIOWriter::Write()
   // JPEG has no alpha: drop it rather than let the format decide.
   const int written = (ext == "jpg" || ext == "jpeg") && channels == 4 ? 3 : channels;
 
-  // Float samples top row first; unsigned char input is scaled to [0, 1].
-  const bool bytes = scalars->GetDataType() == VTK_UNSIGNED_CHAR;
-  std::vector<float> pixels(static_cast<size_t>(width) * height * written);
-  for (int y = 0; y < height; ++y)
+  // OpenImageIO reads the samples in place: a negative row stride starting at the last VTK row
+  // flips bottom-up to top-down, and a pixel stride wider than the written channels drops alpha.
+  // Float and unsigned char arrays (what render windows give) go as they are; others as float.
+  vtkSmartPointer<vtkDataArray> samples = scalars;
+  if (scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_UNSIGNED_CHAR)
   {
-    for (int x = 0; x < width; ++x)
-    {
-      const vtkIdType source = static_cast<vtkIdType>(height - 1 - y) * width + x;
-      for (int c = 0; c < written; ++c)
-      {
-        const double value = scalars->GetComponent(source, c);
-        pixels[(static_cast<size_t>(y) * width + x) * written + c] =
-          static_cast<float>(bytes ? value / 255.0 : value);
-      }
-    }
+    samples = vtkSmartPointer<vtkFloatArray>::New();
+    samples->DeepCopy(scalars);
   }
+  const bool bytes = samples->GetDataType() == VTK_UNSIGNED_CHAR;
+  const OIIO::TypeDesc sampleType = bytes ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+  const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(channels) * sampleType.size();
+  const OIIO::stride_t rowBytes = pixelBytes * width;
+  const char* lastRow =
+    static_cast<const char*>(samples->GetVoidPointer(0)) + rowBytes * (height - 1);
 
   OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
   if (ext == "exr")
@@ -110,7 +109,7 @@ bool vtkOpenImageIOWriter::Write()
     this->ErrorMessage = this->FileName + ": OpenImageIO cannot write ." + ext + ": " + OIIO::geterror();
     return false;
   }
-  bool ok = out->open(partial, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
+  bool ok = out->open(partial, spec) && out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
   std::string why = ok ? "" : out->geterror();
   ok = out->close() && ok;
   if (ok && std::rename(partial.c_str(), this->FileName.c_str()) != 0)
