@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <algorithm>
 #include <sstream>
 
 using json = nlohmann::json;
@@ -378,8 +378,9 @@ std::vector<double> ParseSourceParameter(const json& v, const std::string& path,
     case SourceParameter::Resolution:
     {
       const double d = ObjectReader::AsNumber(v, path);
-      Require(d == std::floor(d) && d >= p.Minimum && d <= 1e6, path,
-        "must be a whole number from " + std::to_string(static_cast<int>(p.Minimum)) + " to 1000000");
+      // 4096 x 4096 already makes a 33-million-triangle sphere: more is a typo, not a scene.
+      Require(d == std::floor(d) && d >= p.Minimum && d <= 4096, path,
+        "must be a whole number from " + std::to_string(static_cast<int>(p.Minimum)) + " to 4096");
       return { d };
     }
   }

@@ -135,6 +135,9 @@ TEST(SceneParser, RejectsValuesOutsideTheirRange)
   EXPECT_NE(ErrorOf(std::string(R"({"image": {"width": 100000}, "objects": [)") + Sphere + "]}")
               .find("image.width: must be a whole number from 1 to 16384"),
     std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere", "theta_resolution": 100000}}]})")
+              .find("objects[0].source.theta_resolution: must be a whole number from 3 to 4096"),
+    std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere", "radius": 0}}]})")
               .find("objects[0].source.radius: must be > 0"),
     std::string::npos);
