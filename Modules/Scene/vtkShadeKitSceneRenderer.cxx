@@ -4,11 +4,18 @@
 #include "vtkFloatArray.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkImageData.h"
+#include "vtkFramebufferPass.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitScene.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
 
 vtkStandardNewMacro(vtkShadeKitSceneRenderer);
 
@@ -60,6 +67,15 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
       return false;
     }
   }
+  this->FloatTarget = nullptr;
+  if (image.MultiSamples == 0)
+  {
+    auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+    this->FloatTarget = vtkSmartPointer<vtkFramebufferPass>::New();
+    this->FloatTarget->SetDelegatePass(steps);
+    this->FloatTarget->SetColorFormat(vtkTextureObject::Float32);
+    renderer->SetPass(this->FloatTarget);
+  }
   this->Window = window;
   this->Renderer = renderer;
   return this->RenderAgain();
@@ -83,8 +99,36 @@ bool vtkShadeKitSceneRenderer::ReadBack()
   const int width = size[0], height = size[1];
   vtkNew<vtkFloatArray> rgba;
   rgba->SetNumberOfComponents(4);
-  // Front buffer: the resolved (multisampled or not) image of the frame just rendered.
-  if (this->Window->GetRGBAPixelData(0, 0, width - 1, height - 1, 1, rgba) == VTK_ERROR)
+  bool read = false;
+  vtkTextureObject* target = this->FloatTarget ? this->FloatTarget->GetColorTexture() : nullptr;
+  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(this->Window);
+  if (target && gl && target->GetHandle() && static_cast<int>(target->GetWidth()) == width &&
+    static_cast<int>(target->GetHeight()) == height)
+  {
+    rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+    gl->MakeCurrent();
+    vtkOpenGLState* state = gl->GetState();
+    state->PushReadFramebufferBinding();
+    vtkNew<vtkOpenGLFramebufferObject> reader;
+    reader->SetContext(gl);
+    reader->Bind(GL_READ_FRAMEBUFFER);
+    reader->AddColorAttachment(0, target);
+    reader->ActivateReadBuffer(0);
+    state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
+    read = glGetError() == GL_NO_ERROR;
+    reader->RemoveColorAttachment(0);
+    state->PopReadFramebufferBinding();
+  }
+  else
+  {
+    // Front buffer: the resolved (multisampled) image of the frame just rendered.
+    read = this->Window->GetRGBAPixelData(0, 0, width - 1, height - 1, 1, rgba) != VTK_ERROR;
+  }
+  if (!read)
   {
     this->ErrorMessage = "could not read the rendered pixels back";
     return false;

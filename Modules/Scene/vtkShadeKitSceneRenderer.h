@@ -5,7 +5,12 @@
  * This is the one rendering path of `shadekit render`, the image tests and the benchmarks: the
  * window comes from vtkRenderWindow::New(), so the object factory picks it (the headless EGL
  * window when there is no display), multisampling is what the scene says (0 by default), and the
- * image is read back from the window as linear float RGBA, bottom row first, as VTK stores it.
+ * image is read back as linear float RGBA, bottom row first, as VTK stores it.
+ *
+ * Without multisampling the scene is drawn into a 32-bit float colour target (vtkFramebufferPass)
+ * and read from there, so values above 1, NaN and Inf reach the image as the shaders wrote them;
+ * the window's own 8-bit buffer gets the same frame, clamped. With multisampling (which that
+ * pass does not do) the image is the window's resolved 8-bit buffer. IsFloatImage() says which.
  */
 #ifndef vtkShadeKitSceneRenderer_h
 #define vtkShadeKitSceneRenderer_h
@@ -16,6 +21,7 @@
 
 #include <string>
 
+class vtkFramebufferPass;
 class vtkImageData;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -45,6 +51,8 @@ public:
   vtkRenderWindow* GetRenderWindow();
   vtkRenderer* GetRenderer();
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+  /** True when the last image came from the float target (no multisampling). */
+  bool IsFloatImage() const { return this->FloatTarget != nullptr; }
 
 protected:
   vtkShadeKitSceneRenderer();
@@ -60,6 +68,7 @@ private:
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkFramebufferPass> FloatTarget;
   std::string ErrorMessage;
 };
 

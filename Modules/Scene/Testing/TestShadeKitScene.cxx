@@ -161,3 +161,35 @@ TEST(ShadeKitSceneRenderer, SizeOverridesTheScene)
   EXPECT_EQ(renderer->GetImage()->GetDimensions()[1], 48);
   ASSERT_TRUE(renderer->RenderAgain());
 }
+
+TEST(ShadeKitSceneRenderer, KeepsHighDynamicRangeWithoutMultisampling)
+{
+  // A plane facing a directional light of intensity 4: diffuse = 4 * Kd, above 1 in red and green.
+  const std::string text = R"({"image": {"width": 16, "height": 16, "multisamples": SAMPLES},
+    "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0]},
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "diffuse": 4}],
+    "objects": [{"source": {"type": "plane", "width": 8, "height": 8},
+                 "material": {"ambient": 0, "diffuse": [1, 0.5, 0.125]}}]})";
+  for (int samples : { 0, 4 })
+  {
+    std::string scene_text = text;
+    scene_text.replace(scene_text.find("SAMPLES"), 7, std::to_string(samples));
+    vtkNew<vtkShadeKitScene> scene;
+    ASSERT_TRUE(Load(scene, scene_text));
+    vtkNew<vtkShadeKitSceneRenderer> renderer;
+    ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+    const auto centre = Pixel(renderer->GetImage(), 8, 8);
+    EXPECT_EQ(renderer->IsFloatImage(), samples == 0);
+    if (samples == 0)
+    {
+      EXPECT_FLOAT_EQ(centre[0], 4.0);
+      EXPECT_FLOAT_EQ(centre[1], 2.0);
+      EXPECT_FLOAT_EQ(centre[2], 0.5);
+    }
+    else // the window's 8-bit buffer: clamped
+    {
+      EXPECT_FLOAT_EQ(centre[0], 1.0);
+      EXPECT_NEAR(centre[2], 0.5, 1.0 / 255);
+    }
+  }
+}
