@@ -447,6 +447,13 @@ void vtkHeadlessEGLRenderWindow::SetShowWindow(bool)
 }
 
 //------------------------------------------------------------------------------
+void vtkHeadlessEGLRenderWindow::SetUseOffScreenBuffers(bool)
+{
+  // Rendering must stay in VTK's framebuffers: blitting to a surfaceless context's default
+  // framebuffer (what SetOffScreenRendering(0) would ask) is an OpenGL error.
+}
+
+//------------------------------------------------------------------------------
 void* vtkHeadlessEGLRenderWindow::GetGenericDisplayId()
 {
   return this->EGL->Display;

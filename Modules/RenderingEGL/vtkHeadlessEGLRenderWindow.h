@@ -54,7 +54,9 @@ public:
   void ReleaseCurrent() override;
   bool IsCurrent() override;
   int SupportsOpenGL() override;
+  /** There is no window to show: ShowWindow stays false and UseOffScreenBuffers true. */
   void SetShowWindow(bool) override;
+  void SetUseOffScreenBuffers(bool) override;
   void* GetGenericDisplayId() override;
   void* GetGenericContext() override;
   void HideCursor() override {}

@@ -208,6 +208,18 @@ TEST(HeadlessEGLRenderWindow, MultisamplesWhenAsked)
   EXPECT_GT(countEdgePixels(4), 20);
 }
 
+TEST(HeadlessEGLRenderWindow, StaysOffscreenWhenAskedToShow)
+{
+  // Programs written for an X window call SetOffScreenRendering(0) or ShowWindowOn().
+  Scene scene(16, 16, 1, 0, 1);
+  scene.Window->SetOffScreenRendering(0);
+  scene.Window->ShowWindowOn();
+  EXPECT_TRUE(scene.Window->GetUseOffScreenBuffers());
+  EXPECT_FALSE(scene.Window->GetShowWindow());
+  scene.Window->Render();
+  EXPECT_EQ(scene.Pixel(8, 8), (std::array<int, 3>{ { 255, 0, 255 } }));
+}
+
 TEST(HeadlessEGLRenderWindow, ReportsItsContext)
 {
   vtkNew<vtkHeadlessEGLRenderWindow> window;
