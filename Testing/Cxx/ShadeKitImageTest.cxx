@@ -15,6 +15,7 @@
 #include "vtkTesting.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <cmath>
 #include <cstdlib>
@@ -55,16 +56,23 @@ int main(int argc, char* argv[])
     return 2;
   }
   double threshold = 0.15; // VTK's default for regression images
-  std::vector<char*> testingArgs = { argv[0] };
+  std::vector<std::string> testingArgs = { argv[0] };
   for (int i = 2; i < argc; ++i)
   {
-    if (std::string(argv[i]) == "--threshold" && i + 1 < argc)
+    const std::string arg = argv[i];
+    if (arg == "--threshold" && i + 1 < argc)
     {
       threshold = std::atof(argv[++i]);
     }
+    else if ((arg == "-V" || arg == "-T") && i + 1 < argc)
+    {
+      // vtkTesting would put VTK's data root in front of a relative path: make it absolute.
+      testingArgs.push_back(arg);
+      testingArgs.push_back(vtksys::SystemTools::CollapseFullPath(argv[++i]));
+    }
     else
     {
-      testingArgs.push_back(argv[i]);
+      testingArgs.push_back(arg);
     }
   }
   vtkNew<vtkShadeKitScene> scene;
@@ -82,9 +90,9 @@ int main(int argc, char* argv[])
   vtkNew<vtkTrivialProducer> producer;
   producer->SetOutput(ToBytes(renderer->GetImage()));
   vtkNew<vtkTesting> testing;
-  for (char* arg : testingArgs)
+  for (const std::string& arg : testingArgs)
   {
-    testing->AddArgument(arg);
+    testing->AddArgument(arg.c_str());
   }
   const int result = testing->RegressionTest(producer, threshold);
   std::cout << "image difference " << testing->GetImageDifference() << " (threshold " << threshold
