@@ -54,7 +54,7 @@ set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
 vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${shadekit_module_files}
-  REQUEST_MODULES   ShadeKit::Lighting ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry
+  REQUEST_MODULES   ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry
                     ShadeKit::Scene
   PROVIDES_MODULES  shadekit_modules
   ENABLE_TESTS      "${BUILD_TESTING}")

@@ -1,0 +1,11 @@
+shadekit_add_gtest(ShadeKitRenderingShadingTests
+  SOURCES TestShaderFeatures.cxx TestShaderBuilder.cxx
+  LIBRARIES ShadeKit::RenderingShading)
+
+# Every variant compiled by the OpenGL driver (headless EGL) and evaluated against the double
+# reference of ShadeKit::Lighting.
+shadekit_add_gtest(ShadeKitRenderingShadingGPUTests
+  SOURCES TestShaderVariantsOnGPU.cxx
+  LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
+    OpenGL::OpenGL GLEW::GLEW
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -1,0 +1,2 @@
+  // Emission: light the surface gives off itself (GL_EMISSION).
+  colour += skEmission;

@@ -1,0 +1,2 @@
+    // Attenuation and spot factor scale diffuse and specular.
+    colour += scale * (diffuse@SPECULAR@);

@@ -1,0 +1,62 @@
+/**
+ * @class vtkShadeKitShaderFeatures
+ * @brief What a draw needs from the lighting shader: the feature key that selects its chunks.
+ *
+ * Computed from the light model, the lights and the material (FromScene), so that a scene pays
+ * only for what it uses: no specular code when the specular colour is zero or the model is
+ * Lambert, no attenuation code when every positional light has (1, 0, 0), no spot code without
+ * a spot (a spot with a 180 degree cutoff is a point light), no loop for an absent light type.
+ * Key() packs it into 64 bits: equal keys, equal shaders.
+ */
+#ifndef vtkShadeKitShaderFeatures_h
+#define vtkShadeKitShaderFeatures_h
+
+#include "ShadeKitRenderingShadingModule.h" // for the export macro
+#include "vtkShadeKitLight.h"
+#include "vtkShadeKitLightingModel.h"
+#include "vtkShadeKitMaterial.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class SHADEKITRENDERINGSHADING_EXPORT vtkShadeKitShaderFeatures
+{
+public:
+  enum class Shading : std::uint8_t
+  {
+    Constant, // one colour for the object: its diffuse colour, unlit
+    Flat,     // lit per face
+    Gouraud,  // lit per vertex, colours interpolated
+    Phong     // normals interpolated, lit per fragment
+  };
+
+  Shading ShadingModel = Shading::Gouraud;
+  vtkShadeKitMaterial::Reflection Reflection = vtkShadeKitMaterial::Reflection::Blinn;
+  vtkShadeKitMaterial::Fresnel Fresnel = vtkShadeKitMaterial::Fresnel::Exact;
+  int DirectionalLights = 0;
+  int PointLights = 0;
+  int SpotLights = 0;
+  bool Attenuation = false;    // some positional light has attenuation other than (1, 0, 0)
+  bool Emission = false;       // the material emits
+  bool Specular = false;       // a specular term exists (colour non-zero, model not Lambert)
+  bool LightAmbient = false;   // some light has an ambient colour
+  bool GlobalAmbient = false;  // global ambient times material ambient is not zero
+  bool LocalViewer = false;
+  bool LectureAttenuation = false; // light ambient not attenuated
+  bool TwoSided = false;
+
+  static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
+    const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,
+    Shading shading);
+
+  /** The light types a spot with this cutoff is drawn as. */
+  static bool IsSpot(const vtkShadeKitLight& light);
+
+  std::uint64_t Key() const;
+  /** A readable form of the key, e.g. "phong blinn dir=1 point=2 att spec". */
+  std::string Describe() const;
+  bool operator==(const vtkShadeKitShaderFeatures& other) const { return this->Key() == other.Key(); }
+};
+
+#endif
