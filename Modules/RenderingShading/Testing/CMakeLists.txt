@@ -9,3 +9,10 @@ shadekit_add_gtest(ShadeKitRenderingShadingGPUTests
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     OpenGL::OpenGL GLEW::GLEW
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+# The mapper in a VTK pipeline: its pixels against the lighting core at the exact surface point.
+shadekit_add_gtest(ShadeKitShadingMapperTests
+  SOURCES TestShadingPolyDataMapper.cxx
+  LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
+    VTK::FiltersSources VTK::RenderingCore
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -1,0 +1,193 @@
+// vtkShadingPolyDataMapper: a unit sphere seen from +z under parallel projection, so that each
+// pixel's exact surface point and normal are known; its colour against vtkShadeKitLightingEquation.
+#include "vtkShadingPolyDataMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShadeKitLightingEquation.h"
+#include "vtkSphereSource.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+using vtkShadeKitGLSL::vec3;
+
+namespace
+{
+const int Size = 101;
+const double Scale = 1.1; // half the view's height, in world units
+
+struct Rendered
+{
+  vtkNew<vtkHeadlessEGLRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkShadingPolyDataMapper> Mapper;
+  vtkNew<vtkFloatArray> Pixels;
+
+  Rendered(vtkShadingPolyDataMapper::Shading shading, int resolution, bool specular,
+    double shininess = 30, double diffuse = 1.0)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
+    this->Mapper->SetInputConnection(sphere->GetOutputPort());
+    this->Mapper->SetShadingModel(shading);
+    this->Actor->SetMapper(this->Mapper);
+    vtkProperty* p = this->Actor->GetProperty();
+    p->SetAmbient(1.0);
+    p->SetAmbientColor(0.1, 0.1, 0.2);
+    p->SetDiffuse(diffuse);
+    p->SetDiffuseColor(0.7, 0.4, 0.2);
+    p->SetSpecular(specular ? 0.5 : 0.0);
+    p->SetSpecularColor(1, 1, 1);
+    p->SetSpecularPower(shininess);
+    this->Renderer->AddActor(this->Actor);
+    this->Renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLight> sun; // directional, from upper left front
+    sun->SetLightTypeToSceneLight();
+    sun->PositionalOff();
+    sun->SetPosition(-1, 1, 1);
+    sun->SetFocalPoint(0, 0, 0);
+    sun->SetDiffuseColor(0.8, 0.8, 0.8);
+    this->Renderer->AddLight(sun);
+    vtkNew<vtkLight> lamp; // positional, attenuated, from the right
+    lamp->SetLightTypeToSceneLight();
+    lamp->PositionalOn();
+    lamp->SetConeAngle(180);
+    lamp->SetPosition(2, -0.5, 2);
+    lamp->SetAttenuationValues(1, 0.1, 0.02);
+    lamp->SetDiffuseColor(0.3, 0.5, 0.9);
+    this->Renderer->AddLight(lamp);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0, 0, 5);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 1, 0);
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(Scale);
+    camera->SetClippingRange(1, 10);
+    this->Window->SetSize(Size, Size);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Window->Render();
+    this->Pixels->SetNumberOfComponents(4);
+    this->Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, this->Pixels);
+  }
+
+  // The brightest (r + g + b) of the exact sphere, per the lighting core, over the same pixels.
+  double ExactPeak()
+  {
+    const auto model = this->Mapper->LightingModelOf(this->Renderer);
+    const auto lights = this->Mapper->LightsOf(this->Renderer);
+    const auto material = this->Mapper->MaterialOf(this->Actor);
+    vtkShadeKitLightingEquation::Viewer viewer;
+    viewer.Position = vec3(0.0);
+    double peak = 0;
+    for (int j = 0; j < Size; ++j)
+    {
+      for (int i = 0; i < Size; ++i)
+      {
+        const double x = ((i + 0.5) / Size * 2 - 1) * Scale, y = ((j + 0.5) / Size * 2 - 1) * Scale;
+        if (x * x + y * y < 1)
+        {
+          const vec3 N(x, y, std::sqrt(1 - x * x - y * y));
+          const vec3 c = vtkShadeKitLightingEquation::Clamp(
+            vtkShadeKitLightingEquation::Colour(model, lights, material, N - vec3(0, 0, 5), N, viewer));
+          peak = std::max(peak, c.x + c.y + c.z);
+        }
+      }
+    }
+    return peak;
+  }
+
+  // Fraction of pixels well inside the silhouette whose colour is within `tolerance` of the
+  // lighting core evaluated at the exact surface point.
+  double FractionWithin(double tolerance, double* worst)
+  {
+    const auto model = this->Mapper->LightingModelOf(this->Renderer);
+    const auto lights = this->Mapper->LightsOf(this->Renderer);
+    const auto material = this->Mapper->MaterialOf(this->Actor);
+    vtkShadeKitLightingEquation::Viewer viewer; // eye coordinates: eye at 0, looking down -z
+    viewer.Position = vec3(0.0);
+    viewer.Direction = vec3(0, 0, 1);
+    int covered = 0, good = 0;
+    *worst = 0;
+    for (int j = 0; j < Size; ++j)
+    {
+      for (int i = 0; i < Size; ++i)
+      {
+        const double x = ((i + 0.5) / Size * 2 - 1) * Scale, y = ((j + 0.5) / Size * 2 - 1) * Scale;
+        if (x * x + y * y > 0.9)
+        {
+          continue; // the silhouette is the polygon's, not the sphere's
+        }
+        const vec3 N(x, y, std::sqrt(1 - x * x - y * y));
+        const vec3 P = N - vec3(0, 0, 5); // world to eye: the camera sits at z = 5
+        const vec3 expected = vtkShadeKitLightingEquation::Clamp(
+          vtkShadeKitLightingEquation::Colour(model, lights, material, P, N, viewer));
+        double error = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          error = std::max(error, std::fabs(this->Pixels->GetComponent(j * Size + i, c) - expected[c]));
+        }
+        *worst = std::max(*worst, error);
+        ++covered;
+        good += error <= tolerance ? 1 : 0;
+      }
+    }
+    EXPECT_GT(covered, 5900); // pi 0.9 / (2.2 / 101)^2 = 5960 pixels
+    return static_cast<double>(good) / covered;
+  }
+};
+} // namespace
+
+TEST(ShadingPolyDataMapper, PhongMatchesTheLightingCore)
+{
+  Rendered r(vtkShadingPolyDataMapper::Shading::Phong, 128, true);
+  double worst = 0;
+  const double fraction = r.FractionWithin(2.0 / 255, &worst);
+  std::cout << "Phong: " << fraction * 100 << "% of pixels within 2/255, worst " << worst * 255 << "/255\n";
+  EXPECT_GE(fraction, 0.999);
+  EXPECT_NE(r.Mapper->GetLastFeatures().Describe().find("phong blinn directional=1 point=1"), std::string::npos)
+    << r.Mapper->GetLastFeatures().Describe();
+}
+
+TEST(ShadingPolyDataMapper, GouraudMatchesWhereTheLightVariesSlowly)
+{
+  // Lambert only: colours vary smoothly, so per-vertex lighting interpolated is close.
+  Rendered r(vtkShadingPolyDataMapper::Shading::Gouraud, 128, false);
+  double worst = 0;
+  const double fraction = r.FractionWithin(2.0 / 255, &worst);
+  std::cout << "Gouraud (Lambert): " << fraction * 100 << "% of pixels within 2/255, worst " << worst * 255 << "/255\n";
+  EXPECT_GE(fraction, 0.999);
+}
+
+TEST(ShadingPolyDataMapper, GouraudMissesTheHighlightOfACoarseMesh)
+{
+  // The lecture's complaint: on a coarse mesh the highlight falls between vertices, and
+  // interpolating vertex colours cannot bring it back; interpolating normals (Phong) can.
+  // A dim surface with a sharp highlight, so that no channel saturates.
+  Rendered gouraud(vtkShadingPolyDataMapper::Shading::Gouraud, 8, true, 200, 0.3);
+  Rendered phong(vtkShadingPolyDataMapper::Shading::Phong, 8, true, 200, 0.3);
+  auto brightest = [](vtkFloatArray* pixels) {
+    double peak = 0;
+    for (vtkIdType k = 0; k < Size * Size; ++k)
+    {
+      peak = std::max(peak, pixels->GetComponent(k, 0) + pixels->GetComponent(k, 1) + pixels->GetComponent(k, 2));
+    }
+    return peak;
+  };
+  const double g = brightest(gouraud.Pixels), p = brightest(phong.Pixels), exact = phong.ExactPeak();
+  std::cout << "brightest pixel (r + g + b): exact " << exact << ", Phong " << p << ", Gouraud " << g << "\n";
+  EXPECT_LT(std::fabs(p - exact), 3 * 3.0 / 255) << "Phong finds the highlight";
+  EXPECT_GT(exact - g, 3 * 6.0 / 255) << "Gouraud loses it";
+}

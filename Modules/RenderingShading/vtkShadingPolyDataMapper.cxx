@@ -1,0 +1,246 @@
+#include "vtkShadingPolyDataMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShadeKitShaderBuilder.h"
+#include "vtkShaderProgram.h"
+
+vtkStandardNewMacro(vtkShadingPolyDataMapper);
+
+using vtkShadeKitGLSL::vec3;
+
+namespace
+{
+vec3 Times(const double* colour, double coefficient)
+{
+  return vec3(colour[0], colour[1], colour[2]) * coefficient;
+}
+
+vec3 TransformPoint(vtkMatrix4x4* m, const double* p)
+{
+  double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
+  m->MultiplyPoint(in, out);
+  return vec3(out[0] / out[3], out[1] / out[3], out[2] / out[3]);
+}
+
+} // namespace
+
+vtkShadingPolyDataMapper::vtkShadingPolyDataMapper() = default;
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::SetShadingModel(Shading model)
+{
+  if (this->ShadingModel != model)
+  {
+    this->ShadingModel = model;
+    this->Modified();
+  }
+}
+
+void vtkShadingPolyDataMapper::SetReflection(Reflection model)
+{
+  this->Extras.Model = model;
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetEmission(double r, double g, double b)
+{
+  this->Extras.Emission = vec3(r, g, b);
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetLightingModel(const vtkShadeKitLightingModel& model)
+{
+  this->Model = model;
+  this->ModelGiven = true;
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetPhysicalMaterial(
+  vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction, double roughness, double metallic)
+{
+  this->Extras.FresnelModel = fresnel;
+  this->Extras.IndexOfRefraction = indexOfRefraction;
+  this->Extras.Roughness = roughness;
+  this->Extras.Metallic = metallic;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkShadeKitMaterial vtkShadingPolyDataMapper::MaterialOf(vtkActor* actor) const
+{
+  vtkShadeKitMaterial m = this->Extras;
+  vtkProperty* p = actor->GetProperty();
+  m.Ambient = Times(p->GetAmbientColor(), p->GetAmbient());
+  m.Diffuse = Times(p->GetDiffuseColor(), p->GetDiffuse());
+  m.Specular = Times(p->GetSpecularColor(), p->GetSpecular());
+  m.Shininess = p->GetSpecularPower();
+  m.Opacity = p->GetOpacity();
+  return m;
+}
+
+//------------------------------------------------------------------------------
+vtkShadeKitLightingModel vtkShadingPolyDataMapper::LightingModelOf(vtkRenderer* renderer) const
+{
+  if (this->ModelGiven)
+  {
+    return this->Model;
+  }
+  vtkShadeKitLightingModel model;
+  const double* ambient = renderer->GetAmbient();
+  model.GlobalAmbient = vec3(ambient[0], ambient[1], ambient[2]);
+  model.TwoSided = renderer->GetTwoSidedLighting() != 0;
+  return model;
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* renderer) const
+{
+  std::vector<vtkShadeKitLight> lights;
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  vtkLightCollection* collection = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  collection->InitTraversal(it);
+  while (vtkLight* light = collection->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    vtkShadeKitLight l;
+    const double intensity = light->GetIntensity();
+    l.Ambient = Times(light->GetAmbientColor(), intensity);
+    l.Diffuse = Times(light->GetDiffuseColor(), intensity);
+    l.Specular = Times(light->GetSpecularColor(), intensity);
+    const vec3 position = TransformPoint(view, light->GetTransformedPosition());
+    const vec3 focal = TransformPoint(view, light->GetTransformedFocalPoint());
+    l.Direction = focal - position;
+    if (!light->GetPositional())
+    {
+      l.Kind = vtkShadeKitLight::Type::Directional;
+    }
+    else
+    {
+      l.Position = position;
+      const double* k = light->GetAttenuationValues();
+      l.Attenuation = vec3(k[0], k[1], k[2]);
+      l.SpotCutoff = light->GetConeAngle();
+      l.SpotExponent = light->GetExponent();
+      l.Kind = l.SpotCutoff < 180.0 ? vtkShadeKitLight::Type::Spot : vtkShadeKitLight::Type::Point;
+    }
+    lights.push_back(l);
+  }
+  return lights;
+}
+
+//------------------------------------------------------------------------------
+vtkShadeKitShaderFeatures vtkShadingPolyDataMapper::FeaturesFor(vtkRenderer* ren, vtkActor* act) const
+{
+  return vtkShadeKitShaderFeatures::FromScene(
+    this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), this->ShadingModel);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  // The base class also refreshes its record of the lighting; always let it run.
+  const bool base = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  const std::uint64_t key = this->FeaturesFor(ren, act).Key();
+  auto built = this->BuiltKeys.find(&cellBO);
+  const bool changed = built == this->BuiltKeys.end() || built->second != key;
+  this->BuiltKeys[&cellBO] = key;
+  return base || changed;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::ReplaceShaderLight(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  if (this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity == 0)
+  {
+    // Lighting off (or lines and points without normals): VTK's unlit colour.
+    this->Superclass::ReplaceShaderLight(shaders, ren, act);
+    return;
+  }
+  vtkShadeKitShaderFeatures features = this->FeaturesFor(ren, act);
+  this->LastFeatures = features;
+  // Per-vertex lighting needs per-vertex normals; without them VTK derives the normal per
+  // fragment from the surface itself, so the lighting must be per fragment too.
+  const bool vertexNormals = this->CurrentInput->GetPointData()->GetNormals() != nullptr;
+  const std::string& lighting = vtkShadeKitShaderBuilder::LightingSource(features);
+  const std::string viewer =
+    features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  if (features.ShadingModel == Shading::Gouraud && vertexNormals)
+  {
+    // Per vertex, front and back (the fragment picks by facing, as OpenGL's two-sided lighting).
+    vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
+      lighting + "\nout vec3 skFrontColour;\nout vec3 skBackColour;\n");
+    const std::string vsViewer =
+      features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
+    vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
+      "  vec3 skN = sk_normalize_or(normalVCVSOutput, vec3(0.0, 0.0, 1.0));\n"
+      "  vec3 skV = " + vsViewer + ";\n"
+      "  skFrontColour = sk_shade(vertexVCVSOutput.xyz, skN, skV);\n"
+      "  skBackColour = " + std::string(features.TwoSided ? "sk_shade(vertexVCVSOutput.xyz, -skN, skV)" : "skFrontColour") + ";\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", "in vec3 skFrontColour;\nin vec3 skBackColour;\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColour : skBackColour, opacity);\n"
+      "  //VTK::Light::Impl\n",
+      false);
+  }
+  else
+  {
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", lighting);
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, normalVCVSOutput, " + viewer + "), opacity);\n"
+      "  //VTK::Light::Impl\n",
+      false);
+  }
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::SetLightingShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  if (this->PrimitiveInfo[&cellBO].LastLightComplexity == 0)
+  {
+    this->Superclass::SetLightingShaderParameters(cellBO, ren, act);
+    return;
+  }
+  const vtkShadeKitShaderFeatures features = this->FeaturesFor(ren, act);
+  vtkShaderProgram* program = cellBO.Program;
+  for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, this->LightingModelOf(ren),
+         this->LightsOf(ren), this->MaterialOf(act)))
+  {
+    const int count = static_cast<int>(u.Values.size()) / u.Components;
+    if (u.Components == 3)
+    {
+      program->SetUniform3fv(u.Name.c_str(), count, u.Values.data());
+    }
+    else
+    {
+      program->SetUniform1fv(u.Name.c_str(), count, u.Values.data());
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LastFeatures: " << this->LastFeatures.Describe() << "\n";
+}

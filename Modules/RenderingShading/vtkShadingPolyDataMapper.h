@@ -1,0 +1,86 @@
+/**
+ * @class vtkShadingPolyDataMapper
+ * @brief A vtkOpenGLPolyDataMapper whose lighting is ShadeKit's: true per-vertex Gouraud,
+ * per-fragment Phong, flat and constant shading, with Phong, Blinn-Phong, Lambert or
+ * Cook-Torrance reflection, OpenGL's light model, and shaders generated for what the scene uses.
+ *
+ * VTK builds everything but the lighting (positions, normals, clipping, picking, coincident
+ * offsets); this mapper replaces VTK's `//VTK::Light` code by vtkShadeKitShaderBuilder's
+ * `sk_shade()` for the draw's feature key: in the vertex shader for Gouraud (front and back
+ * colours computed per vertex, as OpenGL's two-sided lighting does), in the fragment shader
+ * otherwise. Materials come from the actor's vtkProperty (colour times coefficient for ambient,
+ * diffuse and specular, SpecularPower with no upper limit, Opacity); lights from the renderer's
+ * vtkLights (switched on ones; a ConeAngle below 180 is a spot, with OpenGL's meaning up to 90),
+ * in eye coordinates. What vtkProperty has no field for is set on this mapper.
+ *
+ * This first version colours with the property's colours, not with scalars.
+ */
+#ifndef vtkShadingPolyDataMapper_h
+#define vtkShadingPolyDataMapper_h
+
+#include "ShadeKitRenderingShadingModule.h" // for the export macro
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkShadeKitShaderFeatures.h" // for the feature key
+
+#include <map>
+
+class SHADEKITRENDERINGSHADING_EXPORT vtkShadingPolyDataMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkShadingPolyDataMapper* New();
+  vtkTypeMacro(vtkShadingPolyDataMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  using Shading = vtkShadeKitShaderFeatures::Shading;
+  using Reflection = vtkShadeKitMaterial::Reflection;
+
+  ///@{
+  /** The shading model (default Gouraud). */
+  void SetShadingModel(Shading model);
+  Shading GetShadingModel() const { return this->ShadingModel; }
+  void SetShadingModelToConstant() { this->SetShadingModel(Shading::Constant); }
+  void SetShadingModelToFlat() { this->SetShadingModel(Shading::Flat); }
+  void SetShadingModelToGouraud() { this->SetShadingModel(Shading::Gouraud); }
+  void SetShadingModelToPhong() { this->SetShadingModel(Shading::Phong); }
+  ///@}
+
+  /** The parts of the material and light model vtkProperty and vtkRenderer have no field for. */
+  void SetReflection(Reflection model);
+  void SetEmission(double r, double g, double b);
+  void SetLightingModel(const vtkShadeKitLightingModel& model);
+  /** Cook-Torrance's physical parameters (the rest of the material comes from vtkProperty). */
+  void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
+    double roughness, double metallic);
+
+  /** The features of the last draw, and its generated lighting code (for --dump-shaders). */
+  const vtkShadeKitShaderFeatures& GetLastFeatures() const { return this->LastFeatures; }
+
+  /** The material and lights, in eye coordinates, this mapper would draw `actor` with. */
+  vtkShadeKitMaterial MaterialOf(vtkActor* actor) const;
+  std::vector<vtkShadeKitLight> LightsOf(vtkRenderer* renderer) const;
+  vtkShadeKitLightingModel LightingModelOf(vtkRenderer* renderer) const;
+
+protected:
+  vtkShadingPolyDataMapper();
+  ~vtkShadingPolyDataMapper() override = default;
+
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderLight(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+
+private:
+  vtkShadingPolyDataMapper(const vtkShadingPolyDataMapper&) = delete;
+  void operator=(const vtkShadingPolyDataMapper&) = delete;
+
+  vtkShadeKitShaderFeatures FeaturesFor(vtkRenderer* ren, vtkActor* act) const;
+
+  Shading ShadingModel = Shading::Gouraud;
+  vtkShadeKitMaterial Extras; // reflection, emission, Fresnel parameters
+  vtkShadeKitLightingModel Model;
+  bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
+  vtkShadeKitShaderFeatures LastFeatures;
+  std::map<const vtkOpenGLHelper*, std::uint64_t> BuiltKeys;
+};
+
+#endif
