@@ -39,11 +39,32 @@ vtkShadingPolyDataMapper::vtkShadingPolyDataMapper() = default;
 //------------------------------------------------------------------------------
 void vtkShadingPolyDataMapper::SetShadingModel(Shading model)
 {
-  if (this->ShadingModel != model)
+  this->ShadingModel = model;
+  this->ShadingModelSet = true;
+  this->Modified();
+}
+
+vtkShadingPolyDataMapper::Shading vtkShadingPolyDataMapper::GetShadingModelFor(vtkActor* actor) const
+{
+  if (this->ShadingModelSet)
   {
-    this->ShadingModel = model;
-    this->Modified();
+    return this->ShadingModel;
   }
+  switch (actor->GetProperty()->GetInterpolation())
+  {
+    case VTK_FLAT:
+      return Shading::Flat;
+    case VTK_GOURAUD:
+      return Shading::Gouraud;
+    default:
+      return Shading::Phong;
+  }
+}
+
+void vtkShadingPolyDataMapper::SetShininess(double n)
+{
+  this->Shininess = n;
+  this->Modified();
 }
 
 void vtkShadingPolyDataMapper::SetReflection(Reflection model)
@@ -83,7 +104,7 @@ vtkShadeKitMaterial vtkShadingPolyDataMapper::MaterialOf(vtkActor* actor) const
   m.Ambient = Times(p->GetAmbientColor(), p->GetAmbient());
   m.Diffuse = Times(p->GetDiffuseColor(), p->GetDiffuse());
   m.Specular = Times(p->GetSpecularColor(), p->GetSpecular());
-  m.Shininess = p->GetSpecularPower();
+  m.Shininess = this->Shininess >= 0.0 ? this->Shininess : p->GetSpecularPower();
   m.Opacity = p->GetOpacity();
   return m;
 }
@@ -146,7 +167,7 @@ std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* re
 vtkShadeKitShaderFeatures vtkShadingPolyDataMapper::FeaturesFor(vtkRenderer* ren, vtkActor* act) const
 {
   return vtkShadeKitShaderFeatures::FromScene(
-    this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), this->ShadingModel);
+    this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), this->GetShadingModelFor(act));
 }
 
 //------------------------------------------------------------------------------
@@ -202,10 +223,14 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
   }
   else
   {
+    // VTK has turned normalVCVSOutput towards the viewer on back faces (two-sided lighting);
+    // one-sided lighting turns it back.
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", lighting);
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-      "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, normalVCVSOutput, " + viewer + "), opacity);\n"
-      "  //VTK::Light::Impl\n",
+      std::string("  vec3 skN = ") +
+        (features.TwoSided ? "normalVCVSOutput" : "gl_FrontFacing ? normalVCVSOutput : -normalVCVSOutput") +
+        ";\n  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
+        "  //VTK::Light::Impl\n",
       false);
   }
   shaders[vtkShader::Vertex]->SetSource(vs);

@@ -13,6 +13,8 @@
  * vtkLights (switched on ones; a ConeAngle below 180 is a spot, with OpenGL's meaning up to 90),
  * in eye coordinates. What vtkProperty has no field for is set on this mapper.
  *
+ * Without two-sided lighting (vtkShadeKitLightingModel::TwoSided, or the renderer's
+ * TwoSidedLighting when no model is set) a back face is lit with its own, averted normal.
  * This first version colours with the property's colours, not with scalars.
  */
 #ifndef vtkShadingPolyDataMapper_h
@@ -35,9 +37,13 @@ public:
   using Reflection = vtkShadeKitMaterial::Reflection;
 
   ///@{
-  /** The shading model (default Gouraud). */
+  /**
+   * The shading model. Until one is set it follows the actor's vtkProperty, so that existing
+   * pipelines mean what they say: SetInterpolationToFlat/Gouraud/Phong give flat, per-vertex and
+   * per-fragment lighting, LightingOff gives VTK's unlit colour (ambient + diffuse).
+   */
   void SetShadingModel(Shading model);
-  Shading GetShadingModel() const { return this->ShadingModel; }
+  Shading GetShadingModelFor(vtkActor* actor) const;
   void SetShadingModelToConstant() { this->SetShadingModel(Shading::Constant); }
   void SetShadingModelToFlat() { this->SetShadingModel(Shading::Flat); }
   void SetShadingModelToGouraud() { this->SetShadingModel(Shading::Gouraud); }
@@ -47,6 +53,8 @@ public:
   /** The parts of the material and light model vtkProperty and vtkRenderer have no field for. */
   void SetReflection(Reflection model);
   void SetEmission(double r, double g, double b);
+  /** Shininess with no upper limit (vtkProperty clamps SpecularPower to 128); < 0: the property's. */
+  void SetShininess(double n);
   void SetLightingModel(const vtkShadeKitLightingModel& model);
   /** Cook-Torrance's physical parameters (the rest of the material comes from vtkProperty). */
   void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
@@ -76,6 +84,8 @@ private:
   vtkShadeKitShaderFeatures FeaturesFor(vtkRenderer* ren, vtkActor* act) const;
 
   Shading ShadingModel = Shading::Gouraud;
+  bool ShadingModelSet = false;
+  double Shininess = -1.0;
   vtkShadeKitMaterial Extras; // reflection, emission, Fresnel parameters
   vtkShadeKitLightingModel Model;
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer

@@ -34,14 +34,17 @@ struct Rendered
   vtkNew<vtkFloatArray> Pixels;
 
   Rendered(vtkShadingPolyDataMapper::Shading shading, int resolution, bool specular,
-    double shininess = 30, double diffuse = 1.0)
+    double shininess = 30, double diffuse = 1.0, bool fromProperty = false)
   {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(1.0);
     sphere->SetThetaResolution(resolution);
     sphere->SetPhiResolution(resolution);
     this->Mapper->SetInputConnection(sphere->GetOutputPort());
-    this->Mapper->SetShadingModel(shading);
+    if (!fromProperty)
+    {
+      this->Mapper->SetShadingModel(shading);
+    }
     this->Actor->SetMapper(this->Mapper);
     vtkProperty* p = this->Actor->GetProperty();
     p->SetAmbient(1.0);
@@ -50,7 +53,14 @@ struct Rendered
     p->SetDiffuseColor(0.7, 0.4, 0.2);
     p->SetSpecular(specular ? 0.5 : 0.0);
     p->SetSpecularColor(1, 1, 1);
-    p->SetSpecularPower(shininess);
+    p->SetSpecularPower(shininess); // vtkProperty clamps to 128
+    this->Mapper->SetShininess(shininess);
+    if (fromProperty)
+    {
+      shading == vtkShadingPolyDataMapper::Shading::Flat ? p->SetInterpolationToFlat()
+        : shading == vtkShadingPolyDataMapper::Shading::Gouraud ? p->SetInterpolationToGouraud()
+                                                                 : p->SetInterpolationToPhong();
+    }
     this->Renderer->AddActor(this->Actor);
     this->Renderer->AutomaticLightCreationOff();
     vtkNew<vtkLight> sun; // directional, from upper left front
@@ -190,4 +200,53 @@ TEST(ShadingPolyDataMapper, GouraudMissesTheHighlightOfACoarseMesh)
   std::cout << "brightest pixel (r + g + b): exact " << exact << ", Phong " << p << ", Gouraud " << g << "\n";
   EXPECT_LT(std::fabs(p - exact), 3 * 3.0 / 255) << "Phong finds the highlight";
   EXPECT_GT(exact - g, 3 * 6.0 / 255) << "Gouraud loses it";
+}
+
+TEST(ShadingPolyDataMapper, ShininessHasNoUpperLimit)
+{
+  Rendered r(vtkShadingPolyDataMapper::Shading::Phong, 128, true, 1000);
+  EXPECT_EQ(r.Mapper->MaterialOf(r.Actor).Shininess, 1000);
+  double worst = 0;
+  EXPECT_GE(r.FractionWithin(2.0 / 255, &worst), 0.999) << "worst " << worst * 255 << "/255";
+}
+
+TEST(ShadingPolyDataMapper, FollowsThePropertysInterpolation)
+{
+  // An existing pipeline's SetInterpolationTo...() now means what it says.
+  for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
+         vtkShadingPolyDataMapper::Shading::Phong })
+  {
+    Rendered r(shading, 32, true, 30, 1.0, true);
+    EXPECT_EQ(r.Mapper->GetLastFeatures().ShadingModel, shading) << r.Mapper->GetLastFeatures().Describe();
+  }
+  Rendered gouraud(vtkShadingPolyDataMapper::Shading::Gouraud, 128, false, 30, 1.0, true);
+  double worst = 0;
+  EXPECT_GE(gouraud.FractionWithin(2.0 / 255, &worst), 0.999);
+}
+
+TEST(ShadingPolyDataMapper, OneSidedLightingLeavesBackFacesUnlit)
+{
+  // The inside of the sphere seen through a clipped front: with one-sided lighting it has only
+  // the global ambient term; two-sided, it is lit as if it faced the light.
+  for (bool twoSided : { false, true })
+  {
+    Rendered r(vtkShadingPolyDataMapper::Shading::Phong, 64, false);
+    vtkShadeKitLightingModel model;
+    model.TwoSided = twoSided;
+    model.GlobalAmbient = vec3(0.2);
+    r.Mapper->SetLightingModel(model);
+    r.Actor->GetProperty()->BackfaceCullingOff();
+    r.Actor->GetProperty()->FrontfaceCullingOn(); // only back faces are drawn
+    r.Window->Render();
+    r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
+    const double red = r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 0);
+    if (twoSided)
+    {
+      EXPECT_GT(red, 0.3);
+    }
+    else
+    {
+      EXPECT_NEAR(red, 0.1 * 0.2, 1.0 / 255); // Ka * global ambient
+    }
+  }
 }
