@@ -211,7 +211,8 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
     const std::string vsViewer =
       features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
     vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
-      "  vec3 skN = sk_normalize_or(normalVCVSOutput, vec3(0.0, 0.0, 1.0));\n"
+      // (Only sk_shade and what it calls are in the variant: no helper of the formulas here.)
+      "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : vec3(0.0, 0.0, 1.0);\n"
       "  vec3 skV = " + vsViewer + ";\n"
       "  skFrontColour = sk_shade(vertexVCVSOutput.xyz, skN, skV);\n"
       "  skBackColour = " + std::string(features.TwoSided ? "sk_shade(vertexVCVSOutput.xyz, -skN, skV)" : "skFrontColour") + ";\n");

@@ -14,11 +14,11 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitSceneParser.h"
+#include "vtkShadingPolyDataMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
@@ -219,6 +219,15 @@ void vtkShadeKitScene::SetDescription(const vtkShadeKitSceneDescription& descrip
 bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
 {
   const vtkShadeKitSceneDescription& scene = this->Description;
+  vtkShadeKitLightingModel lightingModel;
+  const auto& ambient = scene.Model.GlobalAmbient;
+  lightingModel.GlobalAmbient = vtkShadeKitGLSL::vec3(ambient[0], ambient[1], ambient[2]);
+  lightingModel.LocalViewer = scene.Model.LocalViewer;
+  lightingModel.AttenuationConvention = scene.Model.Attenuation == "lecture"
+    ? vtkShadeKitLightingModel::Attenuation::Lecture
+    : vtkShadeKitLightingModel::Attenuation::OpenGL;
+  lightingModel.TwoSided = false; // OpenGL's default (GL_LIGHT_MODEL_TWO_SIDE)
+
   // Read every mesh first: a scene with one bad mesh adds nothing.
   std::vector<vtkSmartPointer<vtkActor>> actors;
   for (size_t index = 0; index < scene.Objects.size(); ++index)
@@ -253,28 +262,38 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
       normals->Update();
       geometry = normals->GetOutput();
     }
-    vtkNew<vtkPolyDataMapper> mapper;
+    // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
+    // emission, shininess without VTK's clamp at 128, and OpenGL's light model.
+    vtkNew<vtkShadingPolyDataMapper> mapper;
     mapper->SetInputData(geometry);
     mapper->ScalarVisibilityOff();
+    mapper->SetReflection(object.Reflection == "phong" ? vtkShadeKitMaterial::Reflection::Phong
+                                                       : vtkShadeKitMaterial::Reflection::Blinn);
+    mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
+    mapper->SetShininess(material.Shininess);
+    mapper->SetLightingModel(lightingModel);
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     vtkProperty* property = actor->GetProperty();
     ApplyMaterial(material, property);
     if (object.Shading == "constant")
     {
-      property->LightingOff();
+      property->LightingOff(); // VTK's unlit colour: ambient + diffuse
     }
     else if (object.Shading == "flat")
     {
       property->SetInterpolationToFlat();
+      mapper->SetShadingModelToFlat();
     }
     else if (object.Shading == "gouraud")
     {
       property->SetInterpolationToGouraud();
+      mapper->SetShadingModelToGouraud();
     }
     else
     {
       property->SetInterpolationToPhong();
+      mapper->SetShadingModelToPhong();
     }
     const auto& placement = object.Placement;
     vtkNew<vtkTransform> transform;

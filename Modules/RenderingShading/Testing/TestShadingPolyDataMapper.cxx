@@ -7,6 +7,7 @@
 #include "vtkFloatArray.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
@@ -248,5 +249,20 @@ TEST(ShadingPolyDataMapper, OneSidedLightingLeavesBackFacesUnlit)
     {
       EXPECT_NEAR(red, 0.1 * 0.2, 1.0 / 255); // Ka * global ambient
     }
+  }
+}
+
+TEST(ShadingPolyDataMapper, EveryShadingWithOneDirectionalLight)
+{
+  // The smallest variants: no point light, no specular, so almost no formula in the shader.
+  for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
+         vtkShadingPolyDataMapper::Shading::Phong })
+  {
+    Rendered r(shading, 64, false);
+    r.Renderer->RemoveLight(vtkLight::SafeDownCast(r.Renderer->GetLights()->GetItemAsObject(1)));
+    r.Window->Render();
+    r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
+    EXPECT_EQ(r.Mapper->GetLastFeatures().PointLights, 0);
+    EXPECT_GT(r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 0), 0.2) << r.Mapper->GetLastFeatures().Describe();
   }
 }
