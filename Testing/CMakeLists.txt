@@ -47,7 +47,7 @@ set(scenes "${SHADEKIT_DATA_DIR}/Scenes")
 # shadekit_add_cli_test(<name> <exit status> COMMAND ... [STDOUT re] [STDERR re] [FILE path]
 #                       [NO_FILE path] [THEN ... [THEN_STDOUT re]] [ENVIRONMENT ...])
 function (shadekit_add_cli_test name status)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "STDOUT;STDERR;FILE;NO_FILE;THEN_STDOUT"
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "STDOUT;STDERR;FILE;NO_FILE;THEN_STDOUT;FILE_MATCHES;FILE_DOES_NOT_MATCH"
     "COMMAND;THEN;ENVIRONMENT")
   list(JOIN arg_COMMAND "|" command)
   set(defines "-DCOMMAND=${command}" "-DEXPECT_STATUS=${status}")
@@ -62,6 +62,11 @@ function (shadekit_add_cli_test name status)
   if (arg_NO_FILE)
     list(APPEND defines "-DEXPECT_NO_FILE=${arg_NO_FILE}" "-DREMOVE_FIRST=${arg_NO_FILE}")
   endif ()
+  foreach (key FILE_MATCHES FILE_DOES_NOT_MATCH)
+    if (DEFINED arg_${key})
+      list(APPEND defines "-D${key}=${arg_${key}}")
+    endif ()
+  endforeach ()
   if (arg_THEN)
     list(JOIN arg_THEN "|" then)
     list(APPEND defines "-DTHEN=${then}")
@@ -76,6 +81,7 @@ function (shadekit_add_cli_test name status)
 endfunction ()
 
 set(sk "$<TARGET_FILE:shadekit>")
+set(never "${cli_out}/never-written.png") # error paths: this file must never appear
 
 # Help and usage
 shadekit_add_cli_test(Help 0 COMMAND ${sk} --help STDOUT "usage: shadekit <command>")
@@ -111,8 +117,33 @@ shadekit_add_cli_test(Render.Size 0
   FILE "${cli_out}/small.png"
   THEN ${sk} compare "${cli_out}/small.png" "${cli_out}/small.png" THEN_STDOUT "of 2048 ")
 
+# render: overrides and the generated shaders. Gouraud lights in the vertex shader only; a scene
+# without specular, point lights or spots has none of their code.
+set(dump "${cli_out}/shaders")
+shadekit_add_cli_test(Render.DumpShadersGouraud 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models1.png" --dump-shaders "${dump}1"
+  FILE_MATCHES "${dump}1/2_gouraud.vert|sk_shade\\(vertexVCVSOutput")
+shadekit_add_cli_test(Render.DumpShadersGouraudFragment 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models2.png" --dump-shaders "${dump}2"
+  FILE_DOES_NOT_MATCH "${dump}2/2_gouraud.frag|sk_shade|sk_lambert")
+shadekit_add_cli_test(Render.DumpShadersPhong 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models3.png" --dump-shaders "${dump}3"
+  FILE_MATCHES "${dump}3/3_phong.frag|sk_phong_specular\\(N, L, V")
+shadekit_add_cli_test(Render.DumpShadersNoAbsentFeatures 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models4.png" --dump-shaders "${dump}4"
+  FILE_DOES_NOT_MATCH "${dump}4/3_phong.frag|sk_attenuation|sk_spot|SK_POINT_LIGHTS|sk_blinn_specular|skEmission")
+shadekit_add_cli_test(Render.ShadingOverride 0
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/flat.png" --shading flat --reflection phong
+    --dump-shaders "${cli_out}/override"
+  FILE_MATCHES "${cli_out}/override/0_sphere.key|^flat phong directional=1")
+shadekit_add_cli_test(Render.BadShading 2
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}" --shading toon
+  STDERR "--shading 'toon': expected constant, flat, gouraud or phong" NO_FILE "${never}")
+shadekit_add_cli_test(Render.BadReflection 2
+  COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}" --reflection mirror
+  STDERR "--reflection 'mirror': expected phong or blinn" NO_FILE "${never}")
+
 # render: every error path exits 2, says what is wrong on stderr, and writes nothing
-set(never "${cli_out}/never-written.png")
 shadekit_add_cli_test(Render.NoOutput 2 COMMAND ${sk} render "${scenes}/sphere_directional.json"
   STDERR "no output file")
 shadekit_add_cli_test(Render.NoInput 2 COMMAND ${sk} render -o "${never}" STDERR "no scene" NO_FILE "${never}")

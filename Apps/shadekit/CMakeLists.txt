@@ -5,7 +5,7 @@ add_executable(shadekit
   shadekitCompare.cxx
   shadekitInfo.cxx)
 target_link_libraries(shadekit PRIVATE
-  ShadeKit::Scene ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL
+  ShadeKit::Scene ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 shadekit_warnings)
 vtk_module_autoinit(TARGETS shadekit MODULES
   ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -1,17 +1,29 @@
 // shadekit render: a scene file (or a mesh alone) to an image file.
 #include "shadekitArguments.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkMeshFileReader.h"
 #include "vtkNew.h"
 #include "vtkOpenImageIOWriter.h"
 #include "vtkShadeKitScene.h"
+#include "vtkRenderer.h"
 #include "vtkShadeKitSceneRenderer.h"
+#include "vtkShadingPolyDataMapper.h"
+
+#include <sys/stat.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 
 #include <iostream>
 
 namespace
 {
-const char* const Help = R"(usage: shadekit render SCENE.json|MESH -o OUT [--size WxH]
+const char* const Help = R"(usage: shadekit render SCENE.json|MESH -o OUT [--size WxH] [--shading MODEL]
+                       [--reflection MODEL] [--dump-shaders DIR]
 
 Renders a scene file (Data/Scenes/README.md) or a mesh file alone (.vtp .vtk .stl .ply .obj .off
 .gltf .glb; default camera framing it, one headlight) and writes OUT through OpenImageIO:
@@ -21,7 +33,65 @@ Renders a scene file (Data/Scenes/README.md) or a mesh file alone (.vtp .vtk .st
 options:
   -o, --output OUT   the image to write (required)
   --size WxH         image size in pixels, overriding the scene's image.width/height
+  --shading MODEL    constant, flat, gouraud or phong for every object
+  --reflection MODEL phong or blinn for every object
+  --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag, and
+                     its feature key to .key
 )";
+
+bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
+{
+  for (const char* a : allowed)
+  {
+    if (value == a)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Writes the shaders of every object; false (with `error`) if a file cannot be written.
+bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene,
+  const std::string& folder, std::string& error)
+{
+  if (mkdir(folder.c_str(), 0755) != 0 && errno != EEXIST)
+  {
+    error = folder + ": cannot create the folder: " + std::strerror(errno);
+    return false;
+  }
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  for (size_t index = 0; index < scene.Objects.size(); ++index)
+  {
+    vtkActor* actor = actors->GetNextActor();
+    auto* mapper = actor ? vtkShadingPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    if (!mapper)
+    {
+      continue;
+    }
+    std::string name = scene.Objects[index].Name;
+    for (char& c : name)
+    {
+      c = std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
+    }
+    const std::string base = folder + "/" + std::to_string(index) + "_" + name;
+    const std::pair<const char*, std::string> files[] = {
+      { ".vert", mapper->GetLastVertexShader() }, { ".frag", mapper->GetLastFragmentShader() },
+      { ".key", mapper->GetLastFeatures().Describe() + "\n" } };
+    for (const auto& [extension, text] : files)
+    {
+      std::ofstream out(base + extension);
+      out << text;
+      if (!out)
+      {
+        error = base + extension + ": cannot write the file";
+        return false;
+      }
+    }
+  }
+  return true;
+}
 } // namespace
 
 int shadekitRender(const std::vector<std::string>& args)
@@ -32,12 +102,13 @@ int shadekitRender(const std::vector<std::string>& args)
     std::cout << Help;
     return Success;
   }
-  std::string input, output;
+  std::string input, output, shading, reflection, dumpFolder;
   int width = 0, height = 0;
   for (size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
-    if (a == "-o" || a == "--output" || a == "--size")
+    if (a == "-o" || a == "--output" || a == "--size" || a == "--shading" || a == "--reflection" ||
+      a == "--dump-shaders")
     {
       if (i + 1 >= args.size())
       {
@@ -50,6 +121,26 @@ int shadekitRender(const std::vector<std::string>& args)
         {
           return Fail("render", "--size '" + value + "': expected WxH, each from 1 to 16384");
         }
+      }
+      else if (a == "--shading")
+      {
+        if (!OneOf(value, { "constant", "flat", "gouraud", "phong" }))
+        {
+          return Fail("render", "--shading '" + value + "': expected constant, flat, gouraud or phong");
+        }
+        shading = value;
+      }
+      else if (a == "--reflection")
+      {
+        if (!OneOf(value, { "phong", "blinn" }))
+        {
+          return Fail("render", "--reflection '" + value + "': expected phong or blinn");
+        }
+        reflection = value;
+      }
+      else if (a == "--dump-shaders")
+      {
+        dumpFolder = value;
       }
       else
       {
@@ -89,6 +180,16 @@ int shadekitRender(const std::vector<std::string>& args)
   {
     return Fail("render", scene->GetErrorMessage());
   }
+  if (!shading.empty() || !reflection.empty())
+  {
+    vtkShadeKitSceneDescription description = scene->GetDescription();
+    for (auto& object : description.Objects)
+    {
+      object.Shading = shading.empty() ? object.Shading : shading;
+      object.Reflection = reflection.empty() ? object.Reflection : reflection;
+    }
+    scene->SetDescription(description);
+  }
   vtkNew<vtkShadeKitSceneRenderer> renderer;
   renderer->SetSize(width, height);
   if (!renderer->Render(scene))
@@ -96,6 +197,11 @@ int shadekitRender(const std::vector<std::string>& args)
     const bool contextFailed = renderer->GetErrorMessage().rfind("no OpenGL context", 0) == 0;
     Fail("render", renderer->GetErrorMessage());
     return contextFailed ? RenderFailed : BadInput;
+  }
+  std::string error;
+  if (!dumpFolder.empty() && !DumpShaders(renderer->GetRenderer(), scene->GetDescription(), dumpFolder, error))
+  {
+    return Fail("render", error);
   }
   vtkNew<vtkOpenImageIOWriter> writer;
   writer->SetInputData(renderer->GetImage());

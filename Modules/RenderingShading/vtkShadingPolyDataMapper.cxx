@@ -190,6 +190,8 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
   if (this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity == 0)
   {
     // Lighting off (or lines and points without normals): VTK's unlit colour.
+    this->LastFeatures = vtkShadeKitShaderFeatures();
+    this->LastFeatures.ShadingModel = Shading::Constant;
     this->Superclass::ReplaceShaderLight(shaders, ren, act);
     return;
   }
@@ -236,6 +238,18 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
   }
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  if (this->LastBoundBO == &this->Primitives[PrimitiveTris])
+  {
+    this->LastVertexShader = shaders[vtkShader::Vertex]->GetSource();
+    this->LastFragmentShader = shaders[vtkShader::Fragment]->GetSource();
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -25,6 +25,7 @@
 #include "vtkShadeKitShaderFeatures.h" // for the feature key
 
 #include <map>
+#include <string>
 
 class SHADEKITRENDERINGSHADING_EXPORT vtkShadingPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
@@ -60,8 +61,11 @@ public:
   void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
     double roughness, double metallic);
 
-  /** The features of the last draw, and its generated lighting code (for --dump-shaders). */
+  /** The features of the last shader built. */
   const vtkShadeKitShaderFeatures& GetLastFeatures() const { return this->LastFeatures; }
+  /** The complete vertex and fragment shaders last built for triangles (for --dump-shaders). */
+  const std::string& GetLastVertexShader() const { return this->LastVertexShader; }
+  const std::string& GetLastFragmentShader() const { return this->LastFragmentShader; }
 
   /** The material and lights, in eye coordinates, this mapper would draw `actor` with. */
   vtkShadeKitMaterial MaterialOf(vtkActor* actor) const;
@@ -76,6 +80,8 @@ protected:
   void ReplaceShaderLight(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
 private:
   vtkShadingPolyDataMapper(const vtkShadingPolyDataMapper&) = delete;
@@ -90,6 +96,7 @@ private:
   vtkShadeKitLightingModel Model;
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
   vtkShadeKitShaderFeatures LastFeatures;
+  std::string LastVertexShader, LastFragmentShader;
   std::map<const vtkOpenGLHelper*, std::uint64_t> BuiltKeys;
 };
 

@@ -3,6 +3,7 @@
 #         [-DEXPECT_NO_FILE=<path>] [-DEXPECT_FILE=<path>] [-DREMOVE_FIRST=<path>]
 #         [-DTHEN=<;-list> [-DTHEN_STDOUT=<regex>]] -P CheckCommand.cmake
 # Lists are passed with | in place of ; so that they survive add_test().
+cmake_minimum_required(VERSION 3.16) # CMP0054: quoted arguments of if() are strings, not variables
 if (DEFINED REMOVE_FIRST)
   file(REMOVE "${REMOVE_FIRST}")
 endif ()
@@ -28,6 +29,25 @@ endif ()
 if (DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
   string(APPEND problems "${EXPECT_FILE} was not written\n")
 endif ()
+# FILE_MATCHES / FILE_DOES_NOT_MATCH: "path|regex", a file the command wrote and what it must
+# (or must not) contain.
+foreach (kind FILE_MATCHES FILE_DOES_NOT_MATCH)
+  if (NOT problems AND DEFINED ${kind})
+    string(REPLACE "|" ";" pair "${${kind}}")
+    list(GET pair 0 path)
+    list(GET pair 1 regex)
+    if (NOT EXISTS "${path}")
+      string(APPEND problems "${path} was not written\n")
+    else ()
+      file(READ "${path}" content)
+      if ("${kind}" STREQUAL "FILE_MATCHES" AND NOT content MATCHES "${regex}")
+        string(APPEND problems "${path} does not contain '${regex}'\n")
+      elseif ("${kind}" STREQUAL "FILE_DOES_NOT_MATCH" AND content MATCHES "${regex}")
+        string(APPEND problems "${path} contains '${regex}'\n")
+      endif ()
+    endif ()
+  endif ()
+endforeach ()
 # THEN: a second command run only when the first behaved, e.g. `shadekit compare` on its output.
 if (NOT problems AND DEFINED THEN)
   string(REPLACE "|" ";" THEN "${THEN}")

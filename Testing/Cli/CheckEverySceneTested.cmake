@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.16)
 # Fails when a scene of Data/Scenes has no shadekit_add_image_test() line.
 file(GLOB scenes RELATIVE "${SCENES}" "${SCENES}/*.json")
 file(READ "${TESTS}" tests)

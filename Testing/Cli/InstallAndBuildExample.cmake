@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.16)
 # Installs ShadeKit into a scratch prefix, then builds and runs Examples/HeadlessSphere against
 # that install only (the build tree is not on its search path).
 file(REMOVE_RECURSE "${PREFIX}" "${EXAMPLE_BUILD}")
