@@ -31,6 +31,7 @@ shadekit_add_image_test(point_and_spot)
 shadekit_add_image_test(shading_models)
 shadekit_add_image_test(torus_cylinder_parallel)
 shadekit_add_image_test(mesh_formats)
+shadekit_add_image_test(reflection_models)
 
 # Every scene of Data/Scenes must have its image test (a scene added without one fails here).
 add_test(NAME Image.EverySceneHasATest
@@ -141,7 +142,7 @@ shadekit_add_cli_test(Render.BadShading 2
   STDERR "--shading 'toon': expected constant, flat, gouraud or phong" NO_FILE "${never}")
 shadekit_add_cli_test(Render.BadReflection 2
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}" --reflection mirror
-  STDERR "--reflection 'mirror': expected phong or blinn" NO_FILE "${never}")
+  STDERR "--reflection 'mirror': expected phong, blinn, lambert or cook-torrance" NO_FILE "${never}")
 
 # render: every error path exits 2, says what is wrong on stderr, and writes nothing
 shadekit_add_cli_test(Render.NoOutput 2 COMMAND ${sk} render "${scenes}/sphere_directional.json"

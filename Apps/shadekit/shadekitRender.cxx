@@ -34,7 +34,7 @@ options:
   -o, --output OUT   the image to write (required)
   --size WxH         image size in pixels, overriding the scene's image.width/height
   --shading MODEL    constant, flat, gouraud or phong for every object
-  --reflection MODEL phong or blinn for every object
+  --reflection MODEL phong, blinn, lambert or cook-torrance for every object
   --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag, and
                      its feature key to .key
 )";
@@ -132,9 +132,9 @@ int shadekitRender(const std::vector<std::string>& args)
       }
       else if (a == "--reflection")
       {
-        if (!OneOf(value, { "phong", "blinn" }))
+        if (!OneOf(value, { "phong", "blinn", "lambert", "cook-torrance" }))
         {
-          return Fail("render", "--reflection '" + value + "': expected phong or blinn");
+          return Fail("render", "--reflection '" + value + "': expected phong, blinn, lambert or cook-torrance");
         }
         reflection = value;
       }

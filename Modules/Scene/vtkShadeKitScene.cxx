@@ -268,7 +268,12 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     mapper->SetInputData(geometry);
     mapper->ScalarVisibilityOff();
     mapper->SetReflection(object.Reflection == "phong" ? vtkShadeKitMaterial::Reflection::Phong
-                                                       : vtkShadeKitMaterial::Reflection::Blinn);
+        : object.Reflection == "lambert"                 ? vtkShadeKitMaterial::Reflection::Lambert
+        : object.Reflection == "cook-torrance"           ? vtkShadeKitMaterial::Reflection::CookTorrance
+                                                         : vtkShadeKitMaterial::Reflection::Blinn);
+    mapper->SetPhysicalMaterial(material.Fresnel == "schlick" ? vtkShadeKitMaterial::Fresnel::Schlick
+                                                              : vtkShadeKitMaterial::Fresnel::Exact,
+      material.IndexOfRefraction, material.Roughness, material.Metallic);
     mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
     mapper->SetShininess(material.Shininess);
     mapper->SetLightingModel(lightingModel);

@@ -69,6 +69,11 @@ struct vtkShadeKitSceneDescription
     vtkShadeKitColor Emission{ { 0.0, 0.0, 0.0 } };
     double Shininess = 0.0;
     double Opacity = 1.0;
+    // Cook-Torrance only
+    std::string Fresnel = "exact"; // "exact" | "schlick"
+    double IndexOfRefraction = 1.5;
+    double Roughness = 0.5;
+    double Metallic = 0.0;
     std::set<std::string> Given; // keys the scene set explicitly (a mesh's .mtl fills the others)
   };
 
@@ -88,7 +93,7 @@ struct vtkShadeKitSceneDescription
     std::map<std::string, std::vector<double>> SourceParameters; // filled with defaults
     Material Surface;
     std::string Shading = "gouraud"; // "constant" | "flat" | "gouraud" | "phong"
-    std::string Reflection = "blinn"; // "phong" | "blinn"
+    std::string Reflection = "blinn"; // "phong" | "blinn" | "lambert" | "cook-torrance"
     Transform Placement;
   };
 

@@ -310,6 +310,13 @@ void ParseMaterial(const json& value, const std::string& path,
   Require(material.Shininess >= 0, r.Child("shininess"), "must be >= 0");
   material.Opacity = r.Number("opacity", material.Opacity);
   Require(material.Opacity >= 0 && material.Opacity <= 1, r.Child("opacity"), "must be from 0 to 1");
+  material.Fresnel = r.Choice("fresnel", material.Fresnel, { "exact", "schlick" });
+  material.IndexOfRefraction = r.Number("index_of_refraction", material.IndexOfRefraction);
+  Require(material.IndexOfRefraction > 0, r.Child("index_of_refraction"), "must be > 0");
+  material.Roughness = r.Number("roughness", material.Roughness);
+  Require(material.Roughness >= 0 && material.Roughness <= 1, r.Child("roughness"), "must be from 0 to 1");
+  material.Metallic = r.Number("metallic", material.Metallic);
+  Require(material.Metallic >= 0 && material.Metallic <= 1, r.Child("metallic"), "must be from 0 to 1");
   for (auto it = value.begin(); it != value.end(); ++it)
   {
     material.Given.insert(it.key());
@@ -470,7 +477,8 @@ vtkShadeKitSceneDescription::Object ParseObject(
     ParseMaterial(*material, r.Child("material"), object.Surface);
   }
   object.Shading = r.Choice("shading", object.Shading, { "constant", "flat", "gouraud", "phong" });
-  object.Reflection = r.Choice("reflection", object.Reflection, { "phong", "blinn" });
+  object.Reflection =
+    r.Choice("reflection", object.Reflection, { "phong", "blinn", "lambert", "cook-torrance" });
   if (const json* transform = r.Find("transform"))
   {
     ParseTransform(*transform, r.Child("transform"), object.Placement);

@@ -89,6 +89,27 @@ TEST(SceneParser, ReadsLightsAsOpenGLDefinesThem)
   EXPECT_EQ(scene.Lights[1].Ambient[2], 0.5); // one number is a grey colour
 }
 
+TEST(SceneParser, ReadsThePhysicalMaterial)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"}, "reflection": "cook-torrance",
+    "material": {"fresnel": "schlick", "index_of_refraction": 1.33, "roughness": 0.2, "metallic": 1}}]})",
+    scene, error)) << error;
+  const auto& m = scene.Objects.at(0).Surface;
+  EXPECT_EQ(scene.Objects.at(0).Reflection, "cook-torrance");
+  EXPECT_EQ(m.Fresnel, "schlick");
+  EXPECT_EQ(m.IndexOfRefraction, 1.33);
+  EXPECT_EQ(m.Roughness, 0.2);
+  EXPECT_EQ(m.Metallic, 1.0);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"roughness": 2}}]})")
+              .find("objects[0].material.roughness: must be from 0 to 1"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"index_of_refraction": 0}}]})")
+              .find("objects[0].material.index_of_refraction: must be > 0"),
+    std::string::npos);
+}
+
 TEST(SceneParser, SyntaxErrorGivesLineAndColumn)
 {
   const std::string error = ErrorOf("{\n  \"image\": {\"width\": 10,,\n}");
