@@ -2,6 +2,7 @@
 // section 5, and every formula defined on its whole domain.
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
+#include "ShadeKitTestText.h"
 
 #include <gtest/gtest.h>
 
@@ -166,15 +167,7 @@ TEST(LightingFormulas, GLSLSourceIsTheSameFile)
     EXPECT_NE(glsl.find(name), std::string::npos) << name;
   }
   // The code, without its comments, uses nothing GLSL lacks and no C++ precision of its own.
-  std::string code;
-  for (size_t start = 0; start < glsl.size();)
-  {
-    size_t end = glsl.find('\n', start);
-    end = end == std::string::npos ? glsl.size() : end;
-    const std::string line = glsl.substr(start, end - start);
-    code += line.substr(0, line.find("//")) + "\n";
-    start = end + 1;
-  }
+  const std::string code = ShadeKitWithoutComments(glsl);
   for (const char* word : { "std::", "double", "float ", "inline", "static", "template", "::" })
   {
     EXPECT_EQ(code.find(word), std::string::npos) << word;

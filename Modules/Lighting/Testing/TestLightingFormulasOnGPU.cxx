@@ -1,9 +1,7 @@
 // glsl/shadekit_lighting.glsl compiled by the OpenGL driver and evaluated per pixel into a float
 // target, compared with the same file compiled as C++ (double). Differences are float rounding.
-#include "vtkHeadlessEGLRenderWindow.h"
-#include "vtkNew.h"
+#include "ShadeKitGPUGrid.h"
 #include "vtkShadeKitLightingFormulas.h"
-#include "vtk_glew.h"
 
 #include <gtest/gtest.h>
 
@@ -57,72 +55,15 @@ std::array<double, 4> Reference(int i, int j)
     sk_blinn_specular(N, L, V, 1.0 + 200.0 * v), sk_cook_torrance_specular(N, L, W, 0.05 + 0.95 * v) } };
 }
 
-GLuint Compile(GLenum type, const std::string& source, std::string& log)
-{
-  GLuint shader = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok)
-  {
-    char buffer[4096];
-    glGetShaderInfoLog(shader, sizeof(buffer), nullptr, buffer);
-    log = buffer;
-  }
-  return ok ? shader : 0;
-}
 } // namespace
 
 TEST(LightingFormulasOnGPU, CompileAndMatchTheCppReference)
 {
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
-  ASSERT_TRUE(window->EnsureContext()) << window->GetContextAttempts();
-  window->MakeCurrent();
-
-  std::string log;
-  const GLuint vertex = Compile(GL_VERTEX_SHADER,
-    "#version 150\nvoid main() { vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);"
-    " gl_Position = vec4(p, 0.0, 1.0); }\n",
-    log);
-  ASSERT_NE(vertex, 0u) << log;
-  const std::string fragmentSource =
-    std::string("#version 150\n") + vtkShadeKitLightingFormulas::GLSLSource() + Parameters + Body;
-  const GLuint fragment = Compile(GL_FRAGMENT_SHADER, fragmentSource, log);
-  ASSERT_NE(fragment, 0u) << "the shared formulas are not valid GLSL:\n" << log;
-  GLuint program = glCreateProgram();
-  glAttachShader(program, vertex);
-  glAttachShader(program, fragment);
-  glLinkProgram(program);
-  GLint linked = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &linked);
-  ASSERT_TRUE(linked);
-
-  GLuint texture = 0, framebuffer = 0, vao = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, Size, Size, 0, GL_RGBA, GL_FLOAT, nullptr);
-  glGenFramebuffers(1, &framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glViewport(0, 0, Size, Size);
-  // Whatever state VTK left: nothing may stop or alter the one triangle.
-  glDisable(GL_BLEND);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glClearColor(-1, -1, -1, -1); // a cell the triangle misses is seen as -1
-  glClear(GL_COLOR_BUFFER_BIT);
-  glUseProgram(program);
-  glDrawArrays(GL_TRIANGLES, 0, 3); // one triangle covering the viewport
-  std::vector<float> pixels(Size * Size * 4);
-  glReadPixels(0, 0, Size, Size, GL_RGBA, GL_FLOAT, pixels.data());
-  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  ShadeKitGPUGrid grid(Size);
+  ASSERT_TRUE(grid.Ready()) << grid.GetError();
+  const std::vector<float> pixels = grid.Run(
+    std::string("#version 150\n") + vtkShadeKitLightingFormulas::GLSLSource() + Parameters + Body);
+  ASSERT_FALSE(pixels.empty()) << "the shared formulas are not valid GLSL:\n" << grid.GetError();
 
   double worst[4] = { 0, 0, 0, 0 };
   for (int j = 0; j < Size; ++j)
@@ -144,12 +85,4 @@ TEST(LightingFormulasOnGPU, CompileAndMatchTheCppReference)
   EXPECT_LT(worst[1], 1e-5) << "Schlick Fresnel";
   EXPECT_LT(worst[2], 1e-4) << "Blinn specular (exponents up to 201)";
   EXPECT_LT(worst[3], 1e-4) << "Cook-Torrance";
-
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
-  glDeleteVertexArrays(1, &vao);
-  glDeleteProgram(program);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
 }

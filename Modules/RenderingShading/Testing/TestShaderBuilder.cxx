@@ -1,5 +1,6 @@
 // vtkShadeKitShaderBuilder: a feature absent from a scene is absent from its shader text.
 #include "ShaderTestScenes.h"
+#include "ShadeKitTestText.h"
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 
@@ -14,16 +15,7 @@ namespace
 // Whether the code (comments left out: they may name any feature) contains `what`.
 bool Has(const std::string& text, const std::string& what)
 {
-  std::string code;
-  for (size_t start = 0; start < text.size();)
-  {
-    size_t end = text.find('\n', start);
-    end = end == std::string::npos ? text.size() : end;
-    const std::string line = text.substr(start, end - start);
-    code += line.substr(0, line.find("//")) + "\n";
-    start = end + 1;
-  }
-  return code.find(what) != std::string::npos;
+  return ShadeKitWithoutComments(text).find(what) != std::string::npos;
 }
 
 std::string Source(const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& m,

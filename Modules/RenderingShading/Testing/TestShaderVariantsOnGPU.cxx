@@ -2,12 +2,10 @@
 // sphere of normals, against vtkShadeKitLightingEquation (double) at the same points. The
 // differences left are float rounding.
 #include "ShaderTestScenes.h"
-#include "vtkHeadlessEGLRenderWindow.h"
-#include "vtkNew.h"
+#include "ShadeKitGPUGrid.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitShaderBuilder.h"
-#include "vtk_glew.h"
 
 #include <gtest/gtest.h>
 
@@ -97,52 +95,12 @@ std::vector<Case> Cases()
   return cases;
 }
 
-GLuint Compile(GLenum type, const std::string& source, std::string& log)
-{
-  GLuint shader = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok)
-  {
-    char buffer[8192];
-    glGetShaderInfoLog(shader, sizeof(buffer), nullptr, buffer);
-    log = buffer;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
 } // namespace
 
 TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
 {
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
-  ASSERT_TRUE(window->EnsureContext()) << window->GetContextAttempts();
-  window->MakeCurrent();
-  std::string log;
-  const GLuint vertex = Compile(GL_VERTEX_SHADER,
-    "#version 150\nvoid main() { vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);"
-    " gl_Position = vec4(p, 0.0, 1.0); }\n",
-    log);
-  ASSERT_NE(vertex, 0u) << log;
-  GLuint texture = 0, framebuffer = 0, vao = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, Size, Size, 0, GL_RGBA, GL_FLOAT, nullptr);
-  glGenFramebuffers(1, &framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glViewport(0, 0, Size, Size);
-  glDisable(GL_BLEND);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
-
+  ShadeKitGPUGrid grid(Size);
+  ASSERT_TRUE(grid.Ready()) << grid.GetError();
   for (const Case& c : Cases())
   {
     SCOPED_TRACE(c.Name);
@@ -150,29 +108,21 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
     const std::string source = std::string("#version 150\n") +
       (c.Model.LocalViewer ? "#define SK_TEST_LOCAL_VIEWER\n" : "") +
       vtkShadeKitShaderBuilder::LightingSource(features) + Main;
-    const GLuint fragment = Compile(GL_FRAGMENT_SHADER, source, log);
-    ASSERT_NE(fragment, 0u) << features.Describe() << " does not compile:\n" << log;
-    const GLuint program = glCreateProgram();
-    glAttachShader(program, vertex);
-    glAttachShader(program, fragment);
-    glLinkProgram(program);
-    GLint linked = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &linked);
-    ASSERT_TRUE(linked);
-    glUseProgram(program);
-    for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, c.Model, c.Lights, c.Material))
-    {
-      const GLint location = glGetUniformLocation(program, u.Name.c_str());
-      ASSERT_NE(location, -1) << u.Name << " is declared but unused in " << features.Describe();
-      const GLsizei count = static_cast<GLsizei>(u.Values.size() / u.Components);
-      (u.Components == 3 ? glUniform3fv : glUniform1fv)(location, count, u.Values.data());
-    }
-    glClearColor(-1, -1, -1, -1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    std::vector<float> pixels(Size * Size * 4);
-    glReadPixels(0, 0, Size, Size, GL_RGBA, GL_FLOAT, pixels.data());
-    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    std::string unused;
+    const std::vector<float> pixels = grid.Run(source, [&](GLuint program) {
+      for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, c.Model, c.Lights, c.Material))
+      {
+        const GLint location = glGetUniformLocation(program, u.Name.c_str());
+        if (location == -1)
+        {
+          unused += u.Name + " ";
+        }
+        const GLsizei count = static_cast<GLsizei>(u.Values.size() / u.Components);
+        (u.Components == 3 ? glUniform3fv : glUniform1fv)(location, count, u.Values.data());
+      }
+    });
+    ASSERT_FALSE(pixels.empty()) << features.Describe() << " does not compile:\n" << grid.GetError();
+    EXPECT_TRUE(unused.empty()) << "declared but unused in " << features.Describe() << ": " << unused;
 
     vtkShadeKitLightingEquation::Viewer viewer;
     viewer.Position = vec3(0.0);
@@ -198,12 +148,5 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
       }
     }
     EXPECT_LT(worst, 2e-4) << features.Describe();
-    glDeleteProgram(program);
-    glDeleteShader(fragment);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
-  glDeleteVertexArrays(1, &vao);
-  glDeleteShader(vertex);
 }
