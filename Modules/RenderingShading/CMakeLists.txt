@@ -16,6 +16,7 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitShaderFeatures
     vtkShadeKitShaderBuilder
     vtkShadingPolyDataMapper
+    vtkShadingObjectFactory
   HEADERS
     vtkShadeKitShaderChunks.h
   SOURCES

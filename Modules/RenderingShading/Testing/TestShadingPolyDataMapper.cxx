@@ -1,5 +1,6 @@
 // vtkShadingPolyDataMapper: a unit sphere seen from +z under parallel projection, so that each
 // pixel's exact surface point and normal are known; its colour against vtkShadeKitLightingEquation.
+#include "vtkShadingObjectFactory.h"
 #include "vtkShadingPolyDataMapper.h"
 
 #include "vtkActor.h"
@@ -9,9 +10,11 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitLightingEquation.h"
+#include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 
 #include <gtest/gtest.h>
@@ -265,4 +268,35 @@ TEST(ShadingPolyDataMapper, EveryShadingWithOneDirectionalLight)
     EXPECT_EQ(r.Mapper->GetLastFeatures().PointLights, 0);
     EXPECT_GT(r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 0), 0.2) << r.Mapper->GetLastFeatures().Describe();
   }
+}
+
+TEST(ShadingObjectFactory, ExistingPipelinesGetTheShadingMapper)
+{
+  {
+    vtkSmartPointer<vtkPolyDataMapper> stock = vtkSmartPointer<vtkPolyDataMapper>::New();
+    EXPECT_STREQ(stock->GetClassName(), "vtkOpenGLPolyDataMapper");
+  }
+  vtkShadingObjectFactory::Enable();
+  EXPECT_TRUE(vtkShadingObjectFactory::IsEnabled());
+  // An ordinary pipeline, written for stock VTK, asking for Gouraud shading.
+  vtkNew<vtkSphereSource> sphere;
+  vtkSmartPointer<vtkPolyDataMapper> mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetInterpolationToGouraud();
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  window->SetSize(32, 32);
+  window->AddRenderer(renderer);
+  window->Render();
+  auto* shading = vtkShadingPolyDataMapper::SafeDownCast(mapper);
+  ASSERT_NE(shading, nullptr) << mapper->GetClassName();
+  EXPECT_EQ(shading->GetLastFeatures().ShadingModel, vtkShadingPolyDataMapper::Shading::Gouraud);
+  EXPECT_NE(shading->GetLastVertexShader().find("sk_shade("), std::string::npos)
+    << "Gouraud lights in the vertex shader";
+  vtkShadingObjectFactory::Disable();
+  vtkSmartPointer<vtkPolyDataMapper> after = vtkSmartPointer<vtkPolyDataMapper>::New();
+  EXPECT_STREQ(after->GetClassName(), "vtkOpenGLPolyDataMapper");
 }
