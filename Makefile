@@ -30,7 +30,7 @@ test: build
 
 # Benchmarks are not tests: EGL window against VTK's X window under Xvfb.
 bench: build
-	bash scripts/bench-window.sh $(BUILD_DIR)
+	bash scripts/bench.sh $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR) out

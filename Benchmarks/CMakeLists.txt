@@ -10,3 +10,10 @@ target_link_libraries(shadekit-window-bench PRIVATE
   ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources benchmark::benchmark)
 target_compile_options(shadekit-window-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit-window-bench MODULES ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+add_executable(shadekit-shading-bench ShadingBenchmark.cxx)
+target_link_libraries(shadekit-shading-bench PRIVATE
+  ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources
+  VTK::FiltersCore benchmark::benchmark)
+target_compile_options(shadekit-shading-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS shadekit-shading-bench MODULES ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Frames per second with read-back, headless EGL window against VTK's X window under Xvfb.
+# The benchmarks: EGL window against VTK's X window (under Xvfb), ShadeKit's shading models against
+# VTK's stock mapper.
 # Writes out/bench/window.json (Google Benchmark) and prints the table of the README.
 set -euo pipefail
 build=${1:-build}
@@ -10,3 +11,8 @@ xvfb-run -a -s "-screen 0 2560x2560x24" \
   "$build/bin/shadekit-window-bench" --benchmark_repetitions=5 \
   --benchmark_report_aggregates_only=true --benchmark_out="$out/window.json" --benchmark_out_format=json
 python3 scripts/summarize-window-bench.py "$out/window.json"
+
+# ShadeKit's shading models against VTK's stock mapper (headless EGL, no display needed).
+"$build/bin/shadekit-shading-bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$out/shading.json" --benchmark_out_format=json > /dev/null
+python3 scripts/summarize-shading-bench.py "$out/shading.json"
