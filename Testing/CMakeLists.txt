@@ -32,6 +32,14 @@ shadekit_add_image_test(shading_models)
 shadekit_add_image_test(torus_cylinder_parallel)
 shadekit_add_image_test(mesh_formats)
 shadekit_add_image_test(reflection_models)
+# The lecture's figures
+shadekit_add_image_test(lecture_terms)
+shadekit_add_image_test(lecture_ks_shininess)
+shadekit_add_image_test(lecture_coloured_lights)
+shadekit_add_image_test(lecture_spot_cone)
+shadekit_add_image_test(lecture_attenuation_opengl)
+shadekit_add_image_test(lecture_attenuation_lecture)
+shadekit_add_image_test(lecture_gouraud_highlight)
 
 # Every scene of Data/Scenes must have its image test (a scene added without one fails here).
 add_test(NAME Image.EverySceneHasATest
