@@ -153,10 +153,17 @@ std::string Build(const Features& f)
            "vec3 sk_shade(vec3 P, vec3 N, vec3 V) { return skDiffuse; }\n";
     return out.str();
   }
-  out << "uniform vec3 skDiffuse;\n";
-  if (f.GlobalAmbient || f.LightAmbient)
+  if (f.ExternalColours)
   {
-    out << "uniform vec3 skAmbient;\n";
+    out << "vec3 skDiffuse; // set by the caller before sk_shade\nvec3 skAmbient;\n";
+  }
+  else
+  {
+    out << "uniform vec3 skDiffuse;\n";
+    if (f.GlobalAmbient || f.LightAmbient)
+    {
+      out << "uniform vec3 skAmbient;\n";
+    }
   }
   if (f.GlobalAmbient)
   {
@@ -263,12 +270,15 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
 {
   using vtkShadeKitGLSL::vec3;
   std::vector<Uniform> u;
-  Add(u, "skDiffuse", std::vector<vec3>{ m.Diffuse });
+  if (!f.ExternalColours || f.ShadingModel == Features::Shading::Constant)
+  {
+    Add(u, "skDiffuse", std::vector<vec3>{ m.Diffuse });
+  }
   if (f.ShadingModel == Features::Shading::Constant)
   {
     return u;
   }
-  if (f.GlobalAmbient || f.LightAmbient)
+  if (!f.ExternalColours && (f.GlobalAmbient || f.LightAmbient))
   {
     Add(u, "skAmbient", std::vector<vec3>{ m.Ambient });
   }

@@ -45,6 +45,9 @@ public:
   bool LocalViewer = false;
   bool LectureAttenuation = false; // light ambient not attenuated
   bool TwoSided = false;
+  // The caller defines skAmbient and skDiffuse before calling sk_shade (the mapper takes VTK's
+  // per-fragment colours: scalars, colour textures, backface properties); else they are uniforms.
+  bool ExternalColours = false;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
     const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,

@@ -166,8 +166,15 @@ std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* re
 //------------------------------------------------------------------------------
 vtkShadeKitShaderFeatures vtkShadingPolyDataMapper::FeaturesFor(vtkRenderer* ren, vtkActor* act) const
 {
-  return vtkShadeKitShaderFeatures::FromScene(
+  vtkShadeKitShaderFeatures f = vtkShadeKitShaderFeatures::FromScene(
     this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), this->GetShadingModelFor(act));
+  // Lit per fragment, the colours are VTK's own per-fragment ones (scalars, colour textures,
+  // backface properties). Per vertex (Gouraud) they are the property's.
+  const bool vertexNormals =
+    this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals() != nullptr;
+  f.ExternalColours = f.ShadingModel != Shading::Constant &&
+    !(f.ShadingModel == Shading::Gouraud && vertexNormals);
+  return f;
 }
 
 //------------------------------------------------------------------------------
@@ -195,17 +202,16 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
     this->Superclass::ReplaceShaderLight(shaders, ren, act);
     return;
   }
-  vtkShadeKitShaderFeatures features = this->FeaturesFor(ren, act);
+  const vtkShadeKitShaderFeatures features = this->FeaturesFor(ren, act);
   this->LastFeatures = features;
-  // Per-vertex lighting needs per-vertex normals; without them VTK derives the normal per
-  // fragment from the surface itself, so the lighting must be per fragment too.
-  const bool vertexNormals = this->CurrentInput->GetPointData()->GetNormals() != nullptr;
   const std::string& lighting = vtkShadeKitShaderBuilder::LightingSource(features);
   const std::string viewer =
     features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  if (features.ShadingModel == Shading::Gouraud && vertexNormals)
+  // Per-vertex lighting needs per-vertex normals; without them VTK derives the normal per
+  // fragment from the surface itself, and the lighting is per fragment too (FeaturesFor()).
+  if (!features.ExternalColours)
   {
     // Per vertex, front and back (the fragment picks by facing, as OpenGL's two-sided lighting).
     vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
@@ -232,7 +238,8 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
       std::string("  vec3 skN = ") +
         (features.TwoSided ? "normalVCVSOutput" : "gl_FrontFacing ? normalVCVSOutput : -normalVCVSOutput") +
-        ";\n  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
+        ";\n  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
+        "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
         "  //VTK::Light::Impl\n",
       false);
   }

@@ -15,7 +15,9 @@
  *
  * Without two-sided lighting (vtkShadeKitLightingModel::TwoSided, or the renderer's
  * TwoSidedLighting when no model is set) a back face is lit with its own, averted normal.
- * This first version colours with the property's colours, not with scalars.
+ * Lit per fragment (flat, Phong), the ambient and diffuse colours are VTK's own per-fragment
+ * ones, so scalar colouring, colour textures and backface properties work as with VTK's mapper;
+ * lit per vertex (Gouraud), this version uses the property's colours.
  */
 #ifndef vtkShadingPolyDataMapper_h
 #define vtkShadingPolyDataMapper_h

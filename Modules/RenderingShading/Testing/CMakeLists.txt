@@ -14,5 +14,5 @@ shadekit_add_gtest(ShadeKitRenderingShadingGPUTests
 shadekit_add_gtest(ShadeKitShadingMapperTests
   SOURCES TestShadingPolyDataMapper.cxx
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
-    VTK::FiltersSources VTK::RenderingCore
+    VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -5,6 +5,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkElevationFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkLight.h"
@@ -299,4 +300,38 @@ TEST(ShadingObjectFactory, ExistingPipelinesGetTheShadingMapper)
   vtkShadingObjectFactory::Disable();
   vtkSmartPointer<vtkPolyDataMapper> after = vtkSmartPointer<vtkPolyDataMapper>::New();
   EXPECT_STREQ(after->GetClassName(), "vtkOpenGLPolyDataMapper");
+}
+
+TEST(ShadingPolyDataMapper, ColoursByScalarsWhenLitPerFragment)
+{
+  // A sphere coloured by height through VTK's lookup table (red at the bottom, blue at the top):
+  // ShadeKit's lighting takes VTK's per-fragment colour as its ambient and diffuse colour.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  vtkNew<vtkElevationFilter> height;
+  height->SetInputConnection(sphere->GetOutputPort());
+  height->SetLowPoint(0, -0.5, 0);
+  height->SetHighPoint(0, 0.5, 0);
+  vtkNew<vtkShadingPolyDataMapper> mapper;
+  mapper->SetInputConnection(height->GetOutputPort());
+  mapper->ScalarVisibilityOn();
+  mapper->SetShadingModelToPhong();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  window->SetSize(64, 64);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, 63, 63, 1, pixels);
+  const double* bottom = pixels->GetTuple4(24 * 64 + 32); // inside the disc, below and above its centre
+  const double bottomRed = bottom[0], bottomBlue = bottom[2];
+  const double* top = pixels->GetTuple4(40 * 64 + 32);
+  EXPECT_GT(bottomRed, bottomBlue + 0.2) << "red at the bottom";
+  EXPECT_GT(top[2], top[0] + 0.2) << "blue at the top";
+  EXPECT_NE(mapper->GetLastFeatures().Describe().find("vtk-colours"), std::string::npos);
 }
