@@ -1,6 +1,7 @@
 #include "vtkHeadlessEGLRenderWindow.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
@@ -491,6 +492,43 @@ int vtkHeadlessEGLRenderWindow::ReadPixels(
     return VTK_ERROR;
   }
   return this->Superclass::ReadPixels(rect, front, glFormat, glType, data, right);
+}
+
+//------------------------------------------------------------------------------
+int vtkHeadlessEGLRenderWindow::GetColorBufferSizes(int* rgba)
+{
+  if (!rgba)
+  {
+    return 0;
+  }
+  if (!this->EnsureContext() || !this->Initialized || !this->RenderFramebuffer->GetFBOIndex())
+  {
+    // Not drawn yet: what CreateFramebuffers() will make (RGBA, 8 bits each).
+    rgba[0] = rgba[1] = rgba[2] = rgba[3] = 8;
+    return 32;
+  }
+  this->MakeCurrent();
+  this->GetState()->PushDrawFramebufferBinding();
+  this->RenderFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  this->RenderFramebuffer->ActivateDrawBuffer(0);
+  const int bits = this->Superclass::GetColorBufferSizes(rgba);
+  this->GetState()->PopDrawFramebufferBinding();
+  return bits;
+}
+
+//------------------------------------------------------------------------------
+int vtkHeadlessEGLRenderWindow::GetDepthBufferSize()
+{
+  if (!this->EnsureContext() || !this->Initialized || !this->RenderFramebuffer->GetFBOIndex())
+  {
+    return 32; // what CreateFramebuffers() will make
+  }
+  this->MakeCurrent();
+  this->GetState()->PushDrawFramebufferBinding();
+  this->RenderFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  const int bits = this->Superclass::GetDepthBufferSize();
+  this->GetState()->PopDrawFramebufferBinding();
+  return bits;
 }
 
 //------------------------------------------------------------------------------

@@ -66,6 +66,13 @@ public:
 
   int ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
     int right = 0) override;
+  /**
+   * The bit depths of VTK's render framebuffer, where everything is drawn (the base class asks
+   * whichever framebuffer is bound, here often the surfaceless default one, with no buffers:
+   * vtkHardwareSelector, hence picking, would then refuse to run).
+   */
+  int GetColorBufferSizes(int* rgba) override;
+  int GetDepthBufferSize() override;
   int GetZbufferData(int x1, int y1, int x2, int y2, float* z) override;
   using vtkOpenGLRenderWindow::GetZbufferData;
 

@@ -220,6 +220,23 @@ TEST(HeadlessEGLRenderWindow, StaysOffscreenWhenAskedToShow)
   EXPECT_EQ(scene.Pixel(8, 8), (std::array<int, 3>{ { 255, 0, 255 } }));
 }
 
+TEST(HeadlessEGLRenderWindow, ReportsTheBitDepthsItDrawsWith)
+{
+  // vtkHardwareSelector (picking) refuses a window that reports no colour bits.
+  Scene scene(16, 16, 0, 0, 0);
+  for (int frame = 0; frame < 2; ++frame) // before and after the first render
+  {
+    int rgba[4] = { 0, 0, 0, 0 };
+    scene.Window->GetColorBufferSizes(rgba);
+    EXPECT_EQ(rgba[0], 8) << "frame " << frame;
+    EXPECT_EQ(rgba[1], 8);
+    EXPECT_EQ(rgba[2], 8);
+    EXPECT_EQ(rgba[3], 8);
+    EXPECT_GE(scene.Window->GetDepthBufferSize(), 24);
+    scene.Window->Render();
+  }
+}
+
 TEST(HeadlessEGLRenderWindow, ReportsItsContext)
 {
   vtkNew<vtkHeadlessEGLRenderWindow> window;

@@ -12,6 +12,7 @@
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPropPicker.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitLightingEquation.h"
@@ -334,4 +335,27 @@ TEST(ShadingPolyDataMapper, ColoursByScalarsWhenLitPerFragment)
   EXPECT_GT(bottomRed, bottomBlue + 0.2) << "red at the bottom";
   EXPECT_GT(top[2], top[0] + 0.2) << "blue at the top";
   EXPECT_NE(mapper->GetLastFeatures().Describe().find("vtk-colours"), std::string::npos);
+}
+
+TEST(ShadingPolyDataMapper, WorksWithDepthPeelingAndPicking)
+{
+  // VTK's machinery around the lighting: translucency by depth peeling, and hardware picking
+  // (vtkPropPicker renders ids with the mapper's own shaders).
+  for (auto shading : { vtkShadingPolyDataMapper::Shading::Gouraud, vtkShadingPolyDataMapper::Shading::Phong })
+  {
+    Rendered r(shading, 32, true);
+    r.Renderer->SetBackground(0, 1, 0);
+    r.Renderer->SetUseDepthPeeling(1);
+    r.Renderer->SetMaximumNumberOfPeels(4);
+    r.Actor->GetProperty()->SetOpacity(0.5);
+    r.Window->Render();
+    r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
+    const double green = r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 1);
+    EXPECT_GT(green, 0.3) << "the green background shows through the half-transparent sphere";
+    EXPECT_LT(green, 0.95);
+    vtkNew<vtkPropPicker> picker;
+    ASSERT_TRUE(picker->Pick(Size / 2, Size / 2, 0, r.Renderer));
+    EXPECT_EQ(picker->GetActor(), r.Actor.GetPointer());
+    EXPECT_FALSE(picker->Pick(2, 2, 0, r.Renderer)) << "a corner shows only background";
+  }
 }
