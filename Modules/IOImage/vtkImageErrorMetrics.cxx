@@ -11,7 +11,10 @@ namespace
 {
 bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error)
 {
-  image.reset(fileName);
+  // The stored colours as they are: OpenImageIO would otherwise multiply them by alpha.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  image.reset(fileName, 0, 0, nullptr, &config);
   // Read everything now, as float, so that a corrupt file fails here and not halfway through.
   if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT))
   {

@@ -95,6 +95,9 @@ bool vtkOpenImageIOWriter::Write()
   }
   OIIO::ImageSpec spec(width, height, written, format);
   spec.attribute("Software", "ShadeKit");
+  // The colours are what the window shows, not premultiplied by alpha: without this OpenImageIO
+  // would divide them by alpha on the way into a PNG wherever alpha is below 1.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
 
   // Same folder, same extension (OpenImageIO picks the format from it), hidden and unique.
   const size_t slash = this->FileName.find_last_of('/');

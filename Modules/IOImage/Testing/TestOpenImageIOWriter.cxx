@@ -170,3 +170,21 @@ TEST(OpenImageIOWriter, ReplacesAnExistingFileWhole)
   EXPECT_EQ(file.spec().height, 2);
   std::remove(path.c_str());
 }
+
+TEST(OpenImageIOWriter, TranslucentPixelsKeepTheirColour)
+{
+  // A pixel with alpha 0.5 keeps the colour it has: it is not divided by alpha (un-premultiplied).
+  auto image = MakeImage(1, 1, [](int, int) { return std::array<float, 4>{ { 0.4f, 0.2f, 0.1f, 0.5f } }; });
+  const std::string path = TempPath("translucent.png");
+  ASSERT_TRUE(Write(image, path));
+  OIIO::ImageSpec config; // read the stored values, not premultiplied ones
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::ImageBuf file(path, 0, 0, nullptr, &config);
+  ASSERT_TRUE(file.read(0, 0, true, OIIO::TypeDesc::FLOAT));
+  float pixel[4];
+  file.getpixel(0, 0, pixel, 4);
+  EXPECT_NEAR(pixel[0], 0.4, 0.5 / 255 + 1e-6);
+  EXPECT_NEAR(pixel[1], 0.2, 0.5 / 255 + 1e-6);
+  EXPECT_NEAR(pixel[3], 0.5, 0.5 / 255 + 1e-6);
+  std::remove(path.c_str());
+}
