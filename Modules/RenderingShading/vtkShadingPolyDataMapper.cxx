@@ -222,8 +222,9 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
       // (Only sk_shade and what it calls are in the variant: no helper of the formulas here.)
       "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : vec3(0.0, 0.0, 1.0);\n"
       "  vec3 skV = " + vsViewer + ";\n"
-      "  skFrontColour = sk_shade(vertexVCVSOutput.xyz, skN, skV);\n"
-      "  skBackColour = " + std::string(features.TwoSided ? "sk_shade(vertexVCVSOutput.xyz, -skN, skV)" : "skFrontColour") + ";\n");
+      // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
+      "  skFrontColour = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
+      "  skBackColour = " + std::string(features.TwoSided ? "clamp(sk_shade(vertexVCVSOutput.xyz, -skN, skV), 0.0, 1.0)" : "skFrontColour") + ";\n");
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", "in vec3 skFrontColour;\nin vec3 skBackColour;\n");
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
       "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColour : skBackColour, opacity);\n"

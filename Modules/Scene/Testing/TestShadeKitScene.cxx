@@ -168,12 +168,14 @@ TEST(ShadeKitSceneRenderer, KeepsHighDynamicRangeWithoutMultisampling)
   const std::string text = R"({"image": {"width": 16, "height": 16, "multisamples": SAMPLES},
     "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0]},
     "lights": [{"type": "directional", "direction": [0, 0, -1], "diffuse": 4}],
-    "objects": [{"source": {"type": "plane", "width": 8, "height": 8},
+    "objects": [{"source": {"type": "plane", "width": 8, "height": 8}, "shading": "SHADING",
                  "material": {"ambient": 0, "diffuse": [1, 0.5, 0.125]}}]})";
+  // Per-fragment (Phong) lighting keeps values above 1 in the float target.
   for (int samples : { 0, 4 })
   {
     std::string scene_text = text;
     scene_text.replace(scene_text.find("SAMPLES"), 7, std::to_string(samples));
+    scene_text.replace(scene_text.find("SHADING"), 7, "phong");
     vtkNew<vtkShadeKitScene> scene;
     ASSERT_TRUE(Load(scene, scene_text));
     vtkNew<vtkShadeKitSceneRenderer> renderer;
@@ -192,4 +194,23 @@ TEST(ShadeKitSceneRenderer, KeepsHighDynamicRangeWithoutMultisampling)
       EXPECT_NEAR(centre[2], 0.5, 1.0 / 255);
     }
   }
+}
+
+TEST(ShadeKitSceneRenderer, GouraudClampsEachVertexAsOpenGLDoes)
+{
+  // OpenGL clamps the lit colour of each vertex to [0, 1] before interpolating it: a Gouraud
+  // surface never exceeds 1, even in the float target.
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"image": {"width": 16, "height": 16},
+    "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0]},
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "diffuse": 4}],
+    "objects": [{"source": {"type": "plane", "width": 8, "height": 8}, "shading": "gouraud",
+                 "material": {"ambient": 0, "diffuse": [1, 0.5, 0.125]}}]})"));
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+  ASSERT_TRUE(renderer->IsFloatImage());
+  const auto centre = Pixel(renderer->GetImage(), 8, 8);
+  EXPECT_FLOAT_EQ(centre[0], 1.0);
+  EXPECT_FLOAT_EQ(centre[1], 1.0);
+  EXPECT_FLOAT_EQ(centre[2], 0.5);
 }
