@@ -38,8 +38,6 @@ find_package(GLEW REQUIRED)
 # Warnings are errors in ShadeKit's own code (not in VTK's headers, which come in as system includes).
 # (No -Wpedantic: VTK's own macros, vtkTypeMacro(...); among them, trip its extra-semicolon rule.)
 set(SHADEKIT_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Werror)
-add_library(shadekit_warnings INTERFACE)
-target_compile_options(shadekit_warnings INTERFACE ${SHADEKIT_WARNING_FLAGS})
 if (SHADEKIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

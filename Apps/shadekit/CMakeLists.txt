@@ -6,7 +6,8 @@ add_executable(shadekit
   shadekitInfo.cxx)
 target_link_libraries(shadekit PRIVATE
   ShadeKit::Scene ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
-  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 shadekit_warnings)
+  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
+target_compile_options(shadekit PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit MODULES
   ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
 install(TARGETS shadekit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -2,7 +2,6 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
-#include "vtkCellArray.h"
 #include "vtkCompositeDataGeometryFilter.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"

@@ -164,17 +164,17 @@ std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* re
 }
 
 //------------------------------------------------------------------------------
-vtkShadeKitShaderFeatures vtkShadingPolyDataMapper::FeaturesFor(vtkRenderer* ren, vtkActor* act) const
+vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(vtkRenderer* ren, vtkActor* act) const
 {
-  vtkShadeKitShaderFeatures f = vtkShadeKitShaderFeatures::FromScene(
-    this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), this->GetShadingModelFor(act));
+  Draw d{ this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), {} };
+  d.Features = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
   // Lit per fragment, the colours are VTK's own per-fragment ones (scalars, colour textures,
   // backface properties). Per vertex (Gouraud) they are the property's.
   const bool vertexNormals =
     this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals() != nullptr;
-  f.ExternalColours = f.ShadingModel != Shading::Constant &&
-    !(f.ShadingModel == Shading::Gouraud && vertexNormals);
-  return f;
+  d.Features.ExternalColours = d.Features.ShadingModel != Shading::Constant &&
+    !(d.Features.ShadingModel == Shading::Gouraud && vertexNormals);
+  return d;
 }
 
 //------------------------------------------------------------------------------
@@ -183,10 +183,11 @@ bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(
 {
   // The base class also refreshes its record of the lighting; always let it run.
   const bool base = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
-  const std::uint64_t key = this->FeaturesFor(ren, act).Key();
-  auto built = this->BuiltKeys.find(&cellBO);
-  const bool changed = built == this->BuiltKeys.end() || built->second != key;
-  this->BuiltKeys[&cellBO] = key;
+  Draw draw = this->DrawFor(ren, act);
+  auto previous = this->Draws.find(&cellBO);
+  const bool changed =
+    previous == this->Draws.end() || previous->second.Features.Key() != draw.Features.Key();
+  this->Draws[&cellBO] = std::move(draw);
   return base || changed;
 }
 
@@ -202,7 +203,8 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
     this->Superclass::ReplaceShaderLight(shaders, ren, act);
     return;
   }
-  const vtkShadeKitShaderFeatures features = this->FeaturesFor(ren, act);
+  // GetNeedToRebuildShaders() has just gathered this draw (VTK calls it first).
+  const vtkShadeKitShaderFeatures& features = this->Draws[this->LastBoundBO].Features;
   this->LastFeatures = features;
   const std::string& lighting = vtkShadeKitShaderBuilder::LightingSource(features);
   const std::string viewer =
@@ -210,7 +212,7 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   // Per-vertex lighting needs per-vertex normals; without them VTK derives the normal per
-  // fragment from the surface itself, and the lighting is per fragment too (FeaturesFor()).
+  // fragment from the surface itself, and the lighting is per fragment too (DrawFor()).
   if (!features.ExternalColours)
   {
     // Per vertex, front and back (the fragment picks by facing, as OpenGL's two-sided lighting).
@@ -269,10 +271,10 @@ void vtkShadingPolyDataMapper::SetLightingShaderParameters(
     this->Superclass::SetLightingShaderParameters(cellBO, ren, act);
     return;
   }
-  const vtkShadeKitShaderFeatures features = this->FeaturesFor(ren, act);
+  const Draw& draw = this->Draws[&cellBO]; // gathered this frame by GetNeedToRebuildShaders()
   vtkShaderProgram* program = cellBO.Program;
-  for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, this->LightingModelOf(ren),
-         this->LightsOf(ren), this->MaterialOf(act)))
+  for (const auto& u :
+    vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material))
   {
     const int count = static_cast<int>(u.Values.size()) / u.Components;
     if (u.Components == 3)

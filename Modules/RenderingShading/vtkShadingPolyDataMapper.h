@@ -89,7 +89,16 @@ private:
   vtkShadingPolyDataMapper(const vtkShadingPolyDataMapper&) = delete;
   void operator=(const vtkShadingPolyDataMapper&) = delete;
 
-  vtkShadeKitShaderFeatures FeaturesFor(vtkRenderer* ren, vtkActor* act) const;
+  // What one draw of one primitive type lights with, gathered once per frame in
+  // GetNeedToRebuildShaders() (VTK calls it first) and used to build the shader and set uniforms.
+  struct Draw
+  {
+    vtkShadeKitLightingModel Model;
+    std::vector<vtkShadeKitLight> Lights;
+    vtkShadeKitMaterial Material;
+    vtkShadeKitShaderFeatures Features;
+  };
+  Draw DrawFor(vtkRenderer* ren, vtkActor* act) const;
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;
@@ -99,7 +108,7 @@ private:
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
   vtkShadeKitShaderFeatures LastFeatures;
   std::string LastVertexShader, LastFragmentShader;
-  std::map<const vtkOpenGLHelper*, std::uint64_t> BuiltKeys;
+  std::map<const vtkOpenGLHelper*, Draw> Draws;
 };
 
 #endif

@@ -1,7 +1,6 @@
 #include "vtkShadeKitScene.h"
 
 #include "vtkActor.h"
-#include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
