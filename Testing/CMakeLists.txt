@@ -141,6 +141,20 @@ shadekit_add_cli_test(Render.DumpShadersPhong 0
 shadekit_add_cli_test(Render.DumpShadersNoAbsentFeatures 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models4.png" --dump-shaders "${dump}4"
   FILE_DOES_NOT_MATCH "${dump}4/3_phong.frag|sk_attenuation|sk_spot|SK_POINT_LIGHTS|sk_blinn_specular|skEmission")
+# Flat shading lights each face once, in the geometry shader; constant shading has no lighting
+# and no normals at all.
+shadekit_add_cli_test(Render.DumpShadersFlatLightsFaces 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models5.png" --dump-shaders "${dump}5"
+  FILE_MATCHES "${dump}5/1_flat.geom|sk_shade\\(skFaceP, skFaceN")
+shadekit_add_cli_test(Render.DumpShadersFlatFragmentUnlit 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models6.png" --dump-shaders "${dump}6"
+  FILE_DOES_NOT_MATCH "${dump}6/1_flat.frag|sk_shade|sk_lambert")
+shadekit_add_cli_test(Render.DumpShadersConstantHasNoNormals 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models7.png" --dump-shaders "${dump}7"
+  FILE_DOES_NOT_MATCH "${dump}7/0_constant.vert|normalMC|sk_shade|sk_lambert")
+shadekit_add_cli_test(Render.DumpShadersConstantFragment 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models8.png" --dump-shaders "${dump}8"
+  FILE_DOES_NOT_MATCH "${dump}8/0_constant.frag|normalVC|sk_shade|sk_lambert")
 shadekit_add_cli_test(Render.ShadingOverride 0
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/flat.png" --shading flat --reflection phong
     --dump-shaders "${cli_out}/override"

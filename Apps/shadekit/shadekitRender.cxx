@@ -35,8 +35,9 @@ options:
   --size WxH         image size in pixels, overriding the scene's image.width/height
   --shading MODEL    constant, flat, gouraud or phong for every object
   --reflection MODEL phong, blinn, lambert or cook-torrance for every object
-  --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag, and
-                     its feature key to .key
+  --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag
+                     (and .geom for flat shading, which lights each face in a geometry
+                     shader), and its feature key to .key
 )";
 
 bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
@@ -77,10 +78,15 @@ bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene
     }
     const std::string base = folder + "/" + std::to_string(index) + "_" + name;
     const std::pair<const char*, std::string> files[] = {
-      { ".vert", mapper->GetLastVertexShader() }, { ".frag", mapper->GetLastFragmentShader() },
+      { ".vert", mapper->GetLastVertexShader() }, { ".geom", mapper->GetLastGeometryShader() },
+      { ".frag", mapper->GetLastFragmentShader() },
       { ".key", mapper->GetLastFeatures().Describe() + "\n" } };
     for (const auto& [extension, text] : files)
     {
+      if (text.empty())
+      {
+        continue; // no geometry shader
+      }
       std::ofstream out(base + extension);
       out << text;
       if (!out)

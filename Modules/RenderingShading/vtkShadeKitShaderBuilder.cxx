@@ -148,9 +148,9 @@ std::string Build(const Features& f)
   out << "// ShadeKit lighting variant: " << f.Describe() << "\n";
   if (f.ShadingModel == Features::Shading::Constant)
   {
-    out << "uniform vec3 skDiffuse;\n"
-           "// Constant shading: the object's diffuse colour, unlit.\n"
-           "vec3 sk_shade(vec3 P, vec3 N, vec3 V) { return skDiffuse; }\n";
+    out << "uniform vec3 skAmbient;\nuniform vec3 skDiffuse;\n"
+           "// Constant shading: ambient plus diffuse colour, unlit (VTK's colour with lighting off).\n"
+           "vec3 sk_shade(vec3 P, vec3 N, vec3 V) { return skAmbient + skDiffuse; }\n";
     return out.str();
   }
   if (f.ExternalColours)
@@ -276,6 +276,7 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
   }
   if (f.ShadingModel == Features::Shading::Constant)
   {
+    Add(u, "skAmbient", std::vector<vec3>{ m.Ambient });
     return u;
   }
   if (!f.ExternalColours && (f.GlobalAmbient || f.LightAmbient))

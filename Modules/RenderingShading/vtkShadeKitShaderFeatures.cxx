@@ -60,7 +60,7 @@ vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKit
 //------------------------------------------------------------------------------
 std::uint64_t vtkShadeKitShaderFeatures::Key() const
 {
-  // 2 bits shading, 2 reflection, 1 Fresnel, 8 per light count, 9 flags.
+  // 2 bits shading, 2 reflection, 1 Fresnel, 8 per light count, 12 flags.
   std::uint64_t key = static_cast<std::uint64_t>(this->ShadingModel);
   key |= static_cast<std::uint64_t>(this->Reflection) << 2;
   key |= static_cast<std::uint64_t>(this->Fresnel) << 4;
@@ -69,8 +69,9 @@ std::uint64_t vtkShadeKitShaderFeatures::Key() const
   key |= static_cast<std::uint64_t>(this->SpotLights & 0xff) << 21;
   const bool flags[] = { this->Attenuation, this->Emission, this->Specular, this->LightAmbient,
     this->GlobalAmbient, this->LocalViewer, this->LectureAttenuation, this->TwoSided,
-    this->ExternalColours };
-  for (int i = 0; i < 9; ++i)
+    this->ExternalColours, this->LitPerFragment, this->ProvokingVertex,
+    this->ScreenSpaceInterpolation };
+  for (int i = 0; i < 12; ++i)
   {
     key |= static_cast<std::uint64_t>(flags[i]) << (29 + i);
   }
@@ -99,7 +100,9 @@ std::string vtkShadeKitShaderFeatures::Describe() const
     { this->Emission, "emission" }, { this->Specular, "specular" },
     { this->LightAmbient, "light-ambient" }, { this->GlobalAmbient, "global-ambient" },
     { this->LocalViewer, "local-viewer" }, { this->LectureAttenuation, "lecture" },
-    { this->TwoSided, "two-sided" }, { this->ExternalColours, "vtk-colours" } };
+    { this->TwoSided, "two-sided" }, { this->ExternalColours, "vtk-colours" },
+    { this->LitPerFragment, "per-fragment" }, { this->ProvokingVertex, "provoking-vertex" },
+    { this->ScreenSpaceInterpolation, "noperspective" } };
   for (const auto& [on, name] : flags)
   {
     if (on)

@@ -25,7 +25,7 @@ class SHADEKITRENDERINGSHADING_EXPORT vtkShadeKitShaderFeatures
 public:
   enum class Shading : std::uint8_t
   {
-    Constant, // one colour for the object: its diffuse colour, unlit
+    Constant, // one colour for the object: ambient plus diffuse colour, unlit (VTK's lighting off)
     Flat,     // lit per face
     Gouraud,  // lit per vertex, colours interpolated
     Phong     // normals interpolated, lit per fragment
@@ -48,6 +48,15 @@ public:
   // The caller defines skAmbient and skDiffuse before calling sk_shade (the mapper takes VTK's
   // per-fragment colours: scalars, colour textures, backface properties); else they are uniforms.
   bool ExternalColours = false;
+  // Flat or Gouraud lit per fragment, with the face's or the interpolated normal, because the
+  // draw's colours exist only per fragment (cell scalars, textures, a backface property) or,
+  // for Gouraud, the mesh has no vertex normals. (Phong is always lit per fragment.)
+  bool LitPerFragment = false;
+  // Flat: the colour of the triangle's provoking (last) vertex, lit with its own normal, as
+  // OpenGL's GL_FLAT; otherwise the face lit once at its centroid with its geometric normal.
+  bool ProvokingVertex = false;
+  // Varyings interpolated linearly in screen space (GLSL noperspective), not perspective-correct.
+  bool ScreenSpaceInterpolation = false;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
     const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,

@@ -7,12 +7,17 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitShaderBuilder.h"
+#include "vtkShadeKitShaderChunks.h"
 #include "vtkShaderProgram.h"
+
+#include <regex>
+#include <sstream>
 
 vtkStandardNewMacro(vtkShadingPolyDataMapper);
 
@@ -32,9 +37,45 @@ vec3 TransformPoint(vtkMatrix4x4* m, const double* p)
   return vec3(out[0] / out[3], out[1] / out[3], out[2] / out[3]);
 }
 
+// Declares every smoothly interpolated varying of a shader stage `noperspective`: a vertex
+// shader's outputs, a fragment shader's inputs, a geometry shader's both (flat ones stay flat).
+std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type type)
+{
+  std::istringstream in(source);
+  std::ostringstream out;
+  static const std::regex output("^(\\s*)out ((float|vec[234]) \\w+(\\[\\])?;.*)$");
+  static const std::regex input("^(\\s*)in ((float|vec[234]) \\w+(\\[\\])?;.*)$");
+  for (std::string line; std::getline(in, line);)
+  {
+    if (type != vtkShader::Fragment && std::regex_match(line, output))
+    {
+      line = std::regex_replace(line, output, "$1noperspective out $2");
+    }
+    else if (type != vtkShader::Vertex && std::regex_match(line, input))
+    {
+      line = std::regex_replace(line, input, "$1noperspective in $2");
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
 } // namespace
 
 vtkShadingPolyDataMapper::vtkShadingPolyDataMapper() = default;
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::SetFlatShadingRule(FlatShadingRule rule)
+{
+  this->FlatRule = rule;
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetPerspectiveCorrectInterpolation(bool on)
+{
+  this->PerspectiveCorrect = on;
+  this->Modified();
+}
 
 //------------------------------------------------------------------------------
 void vtkShadingPolyDataMapper::SetShadingModel(Shading model)
@@ -164,16 +205,39 @@ std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* re
 }
 
 //------------------------------------------------------------------------------
-vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(vtkRenderer* ren, vtkActor* act) const
+vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   Draw d{ this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), {} };
-  d.Features = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
-  // Lit per fragment, the colours are VTK's own per-fragment ones (scalars, colour textures,
-  // backface properties). Per vertex (Gouraud) they are the property's.
-  const bool vertexNormals =
-    this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals() != nullptr;
-  d.Features.ExternalColours = d.Features.ShadingModel != Shading::Constant &&
-    !(d.Features.ShadingModel == Shading::Gouraud && vertexNormals);
+  vtkShadeKitShaderFeatures& f = d.Features;
+  f = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
+  if (f.ShadingModel == Shading::Constant)
+  {
+    return d;
+  }
+  f.ScreenSpaceInterpolation = !this->PerspectiveCorrect;
+  f.ProvokingVertex = f.ShadingModel == Shading::Flat && this->FlatRule == FlatShadingRule::ProvokingVertex;
+  // Where the colours come from decides where the lighting can be evaluated: colours that
+  // exist only per fragment (cell scalars, textures, a backface property) make flat and
+  // Gouraud light per fragment, with the face's or the interpolated normal.
+  const bool fragmentColours =
+    this->HaveCellScalars || this->HaveTextures(act) || act->GetBackfaceProperty() != nullptr;
+  const bool pointColours = this->VBOs->GetNumberOfComponents("scalarColor") != 0;
+  const bool vertexNormals = this->VBOs->GetNumberOfComponents("normalMC") == 3;
+  const bool triangles =
+    &cellBO == &this->Primitives[PrimitiveTris] || &cellBO == &this->Primitives[PrimitiveTriStrips];
+  switch (f.ShadingModel)
+  {
+    case Shading::Flat:
+      f.LitPerFragment = fragmentColours || !triangles;
+      break;
+    case Shading::Gouraud:
+      f.LitPerFragment = fragmentColours || !vertexNormals;
+      break;
+    default:
+      break;
+  }
+  f.ExternalColours = f.ShadingModel == Shading::Phong || f.LitPerFragment || pointColours;
   return d;
 }
 
@@ -181,9 +245,23 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(vtkRenderer* re
 bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
+  // Constant shading is drawn as VTK draws unlit surfaces (no normals in the shaders): it lowers
+  // the light complexity VTK records; restore it first so that VTK sees no change of its own.
+  auto& info = this->PrimitiveInfo[&cellBO];
+  auto lowered = this->LoweredLightComplexity.find(&cellBO);
+  if (lowered != this->LoweredLightComplexity.end())
+  {
+    info.LastLightComplexity = lowered->second;
+    this->LoweredLightComplexity.erase(lowered);
+  }
   // The base class also refreshes its record of the lighting; always let it run.
   const bool base = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
-  Draw draw = this->DrawFor(ren, act);
+  Draw draw = this->DrawFor(cellBO, ren, act);
+  if (draw.Features.ShadingModel == Shading::Constant && info.LastLightComplexity > 0)
+  {
+    this->LoweredLightComplexity[&cellBO] = info.LastLightComplexity;
+    info.LastLightComplexity = 0;
+  }
   auto previous = this->Draws.find(&cellBO);
   const bool changed =
     previous == this->Draws.end() || previous->second.Features.Key() != draw.Features.Key();
@@ -192,61 +270,186 @@ bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(
 }
 
 //------------------------------------------------------------------------------
+bool vtkShadingPolyDataMapper::LitPerFace(const vtkShadeKitShaderFeatures& f)
+{
+  return f.ShadingModel == Shading::Flat && !f.LitPerFragment;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::GetShaderTemplate(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::GetShaderTemplate(shaders, ren, act);
+  // Flat shading lights each triangle once, in a geometry shader. VTK's own one (for edges)
+  // has the same tags and is kept; a user's shader code is left alone.
+  const auto draw = this->Draws.find(this->LastBoundBO);
+  if (draw != this->Draws.end() && LitPerFace(draw->second.Features) &&
+    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0 &&
+    shaders[vtkShader::Geometry]->GetSource().empty())
+  {
+    shaders[vtkShader::Geometry]->SetSource(vtkShadeKitShaderChunk("flat_face_geometry"));
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkShadingPolyDataMapper::ReplaceShaderLight(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   if (this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity == 0)
   {
-    // Lighting off (or lines and points without normals): VTK's unlit colour.
+    // Unlit (constant shading, lighting off, lines and points without normals).
+    this->Superclass::ReplaceShaderLight(shaders, ren, act);
+    // Constant shading is this colour: ambient plus diffuse, VTK's colour with lighting off.
     this->LastFeatures = vtkShadeKitShaderFeatures();
     this->LastFeatures.ShadingModel = Shading::Constant;
-    this->Superclass::ReplaceShaderLight(shaders, ren, act);
     return;
   }
   // GetNeedToRebuildShaders() has just gathered this draw (VTK calls it first).
   const vtkShadeKitShaderFeatures& features = this->Draws[this->LastBoundBO].Features;
   this->LastFeatures = features;
-  const std::string& lighting = vtkShadeKitShaderBuilder::LightingSource(features);
-  const std::string viewer =
-    features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  if (LitPerFace(features))
+  {
+    this->LightPerFace(shaders, features);
+  }
+  else if (features.ShadingModel == Shading::Gouraud && !features.LitPerFragment)
+  {
+    this->LightPerVertex(shaders, features);
+  }
+  else
+  {
+    this->LightPerFragment(shaders, features);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::LightPerVertex(
+  std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features)
+{
+  // Front and back colours per vertex; the fragment picks by facing, as OpenGL's two-sided
+  // lighting does.
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  // Per-vertex lighting needs per-vertex normals; without them VTK derives the normal per
-  // fragment from the surface itself, and the lighting is per fragment too (DrawFor()).
-  if (!features.ExternalColours)
+  std::string declarations = vtkShadeKitShaderBuilder::LightingSource(features);
+  std::string colours;
+  if (features.ExternalColours)
   {
-    // Per vertex, front and back (the fragment picks by facing, as OpenGL's two-sided lighting).
-    vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
-      lighting + "\nout vec3 skFrontColour;\nout vec3 skBackColour;\n");
-    const std::string vsViewer =
-      features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
-    vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
-      // (Only sk_shade and what it calls are in the variant: no helper of the formulas here.)
-      "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : vec3(0.0, 0.0, 1.0);\n"
-      "  vec3 skV = " + vsViewer + ";\n"
-      // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
-      "  skFrontColour = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
-      "  skBackColour = " + std::string(features.TwoSided ? "clamp(sk_shade(vertexVCVSOutput.xyz, -skN, skV), 0.0, 1.0)" : "skFrontColour") + ";\n");
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", "in vec3 skFrontColour;\nin vec3 skBackColour;\n");
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-      "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColour : skBackColour, opacity);\n"
-      "  //VTK::Light::Impl\n",
-      false);
+    // Point scalars are the vertex's ambient and diffuse colour (OpenGL's GL_COLOR_MATERIAL,
+    // VTK's default scalar mode), times the property's coefficients.
+    declarations += "uniform float skAmbientCoefficient;\nuniform float skDiffuseCoefficient;\n";
+    colours = "  skAmbient = skAmbientCoefficient * scalarColor.rgb;\n"
+              "  skDiffuse = skDiffuseCoefficient * scalarColor.rgb;\n";
+  }
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
+    declarations + "\nout vec3 skFrontColourVSOutput;\nout vec3 skBackColourVSOutput;\n");
+  const std::string viewer =
+    features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
+    // A zero-length normal (a degenerate mesh's) is lit as if it faced the viewer.
+    "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : vec3(0.0, 0.0, 1.0);\n"
+    "  vec3 skV = " + viewer + ";\n" + colours +
+    // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
+    "  skFrontColourVSOutput = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
+    "  skBackColourVSOutput = " +
+    std::string(features.TwoSided ? "clamp(sk_shade(vertexVCVSOutput.xyz, -skN, skV), 0.0, 1.0)"
+                                  : "skFrontColourVSOutput") + ";\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+    "in vec3 skFrontColourVSOutput;\nin vec3 skBackColourVSOutput;\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n"
+    "  //VTK::Light::Impl\n",
+    false);
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::LightPerFace(
+  std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features)
+{
+  std::string gs = shaders[vtkShader::Geometry]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  std::string declarations = vtkShadeKitShaderBuilder::LightingSource(features);
+  std::string face = vtkShadeKitShaderChunk("flat_face");
+  // The point the face is lit at: its centroid, or (GL_FLAT) its provoking vertex with that
+  // vertex's own normal where the mesh has one.
+  std::string point;
+  const bool vertexNormals = gs.find("in vec3 normalVCVSOutput[]") != std::string::npos;
+  if (features.ProvokingVertex)
+  {
+    point = "  vec3 skFaceP = vertexVCVSOutput[2].xyz;\n";
+    if (vertexNormals)
+    {
+      point += "  skFaceN = length(normalVCVSOutput[2]) > 0.0 ? normalize(normalVCVSOutput[2]) : skFaceN;\n";
+    }
+  }
+  else
+  {
+    point = "  vec3 skFaceP = (vertexVCVSOutput[0].xyz + vertexVCVSOutput[1].xyz + vertexVCVSOutput[2].xyz) / 3.0;\n";
+  }
+  std::string colours;
+  if (features.ExternalColours)
+  {
+    // Point scalars: the face's colour is theirs at the point it is lit at.
+    declarations += "uniform float skAmbientCoefficient;\nuniform float skDiffuseCoefficient;\n";
+    colours = std::string("  vec3 skFaceColour = ") +
+      (features.ProvokingVertex ? "vertexColorVSOutput[2].rgb;\n"
+                                : "(vertexColorVSOutput[0].rgb + vertexColorVSOutput[1].rgb + vertexColorVSOutput[2].rgb) / 3.0;\n") +
+      "  skAmbient = skAmbientCoefficient * skFaceColour;\n"
+      "  skDiffuse = skDiffuseCoefficient * skFaceColour;\n";
+  }
+  vtkShaderProgram::Substitute(face, "//SK::FacePoint\n", point);
+  vtkShaderProgram::Substitute(face, "//SK::FaceColours\n", colours);
+  vtkShaderProgram::Substitute(face, "@VIEWER@", features.LocalViewer ? "normalize(-skFaceP)" : "vec3(0.0, 0.0, 1.0)");
+  vtkShaderProgram::Substitute(face, "@BACK@",
+    features.TwoSided ? "clamp(sk_shade(skFaceP, -skFaceN, skFaceV), 0.0, 1.0)" : "skFaceFront");
+  vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec",
+    declarations + "\nflat out vec3 skFaceFrontGSOutput;\nflat out vec3 skFaceBackGSOutput;\n");
+  vtkShaderProgram::Substitute(gs, "//VTK::Normal::Start", "//VTK::Normal::Start\n" + face);
+  vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl",
+    "skFaceFrontGSOutput = skFaceFront;\n    skFaceBackGSOutput = skFaceBack;");
+  // (VTK's shader cache renames the fragment shader's VSOutput inputs to GSOutput.)
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+    "flat in vec3 skFaceFrontVSOutput;\nflat in vec3 skFaceBackVSOutput;\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFaceFrontVSOutput : skFaceBackVSOutput, opacity);\n"
+    "  //VTK::Light::Impl\n",
+    false);
+  shaders[vtkShader::Geometry]->SetSource(gs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::LightPerFragment(
+  std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features)
+{
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  std::string normal;
+  if (features.ShadingModel == Shading::Flat)
+  {
+    // The face's normal from the surface itself (VTK's interpolated normal would be smooth),
+    // facing the viewer as VTK's normal does; one-sided lighting turns it back on back faces.
+    normal = "  vec3 skN = normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz)));\n"
+             "  skN = dot(skN, cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : -vertexVC.xyz) < 0.0 ? -skN : skN;\n";
+    if (!features.TwoSided)
+    {
+      normal += "  skN = gl_FrontFacing ? skN : -skN;\n";
+    }
   }
   else
   {
     // VTK has turned normalVCVSOutput towards the viewer on back faces (two-sided lighting);
     // one-sided lighting turns it back.
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", lighting);
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-      std::string("  vec3 skN = ") +
-        (features.TwoSided ? "normalVCVSOutput" : "gl_FrontFacing ? normalVCVSOutput : -normalVCVSOutput") +
-        ";\n  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
-        "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
-        "  //VTK::Light::Impl\n",
-      false);
+    normal = std::string("  vec3 skN = ") +
+      (features.TwoSided ? "normalVCVSOutput" : "gl_FrontFacing ? normalVCVSOutput : -normalVCVSOutput") + ";\n";
   }
-  shaders[vtkShader::Vertex]->SetSource(vs);
+  const std::string viewer =
+    features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", vtkShadeKitShaderBuilder::LightingSource(features));
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+    normal + "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
+      "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
+      "  //VTK::Light::Impl\n",
+    false);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
@@ -255,9 +458,20 @@ void vtkShadingPolyDataMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  const auto draw = this->Draws.find(this->LastBoundBO);
+  if (draw != this->Draws.end() && draw->second.Features.ScreenSpaceInterpolation &&
+    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
+  {
+    // The lecture's anomaly: every varying interpolated linearly in screen space.
+    for (auto type : { vtkShader::Vertex, vtkShader::Geometry, vtkShader::Fragment })
+    {
+      shaders[type]->SetSource(ScreenSpaceVaryings(shaders[type]->GetSource(), type));
+    }
+  }
   if (this->LastBoundBO == &this->Primitives[PrimitiveTris])
   {
     this->LastVertexShader = shaders[vtkShader::Vertex]->GetSource();
+    this->LastGeometryShader = shaders[vtkShader::Geometry]->GetSource();
     this->LastFragmentShader = shaders[vtkShader::Fragment]->GetSource();
   }
 }
@@ -273,6 +487,14 @@ void vtkShadingPolyDataMapper::SetLightingShaderParameters(
   }
   const Draw& draw = this->Draws[&cellBO]; // gathered this frame by GetNeedToRebuildShaders()
   vtkShaderProgram* program = cellBO.Program;
+  const auto& f = draw.Features;
+  if (f.ExternalColours && !f.LitPerFragment && f.ShadingModel != Shading::Phong)
+  {
+    // Point scalars lit per vertex or per face (LightPerVertex, LightPerFace).
+    vtkProperty* p = act->GetProperty();
+    program->SetUniformf("skAmbientCoefficient", static_cast<float>(p->GetAmbient()));
+    program->SetUniformf("skDiffuseCoefficient", static_cast<float>(p->GetDiffuse()));
+  }
   for (const auto& u :
     vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material))
   {

@@ -53,6 +53,22 @@ public:
   void SetShadingModelToPhong() { this->SetShadingModel(Shading::Phong); }
   ///@}
 
+  /** How flat shading picks a face's one colour. */
+  enum class FlatShadingRule
+  {
+    FaceCentroid,   // lit once at the triangle's centroid with its geometric normal (default)
+    ProvokingVertex // OpenGL's GL_FLAT: lit at the last vertex, with its normal if it has one
+  };
+  void SetFlatShadingRule(FlatShadingRule rule);
+  FlatShadingRule GetFlatShadingRule() const { return this->FlatRule; }
+
+  /**
+   * Perspective-correct interpolation of colours and normals (the default). Off, they are
+   * interpolated linearly in screen space (GLSL noperspective), the lecture's anomaly.
+   */
+  void SetPerspectiveCorrectInterpolation(bool on);
+  bool GetPerspectiveCorrectInterpolation() const { return this->PerspectiveCorrect; }
+
   /** The parts of the material and light model vtkProperty and vtkRenderer have no field for. */
   void SetReflection(Reflection model);
   void SetEmission(double r, double g, double b);
@@ -68,6 +84,8 @@ public:
   /** The complete vertex and fragment shaders last built for triangles (for --dump-shaders). */
   const std::string& GetLastVertexShader() const { return this->LastVertexShader; }
   const std::string& GetLastFragmentShader() const { return this->LastFragmentShader; }
+  /** Empty unless the draw had one (flat shading lights each face in a geometry shader). */
+  const std::string& GetLastGeometryShader() const { return this->LastGeometryShader; }
 
   /** The material and lights, in eye coordinates, this mapper would draw `actor` with. */
   vtkShadeKitMaterial MaterialOf(vtkActor* actor) const;
@@ -79,6 +97,8 @@ protected:
   ~vtkShadingPolyDataMapper() override = default;
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void GetShaderTemplate(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderLight(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
@@ -98,7 +118,13 @@ private:
     vtkShadeKitMaterial Material;
     vtkShadeKitShaderFeatures Features;
   };
-  Draw DrawFor(vtkRenderer* ren, vtkActor* act) const;
+  Draw DrawFor(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act);
+
+  // Where the lighting equation is evaluated: one of these replaces VTK's light code.
+  static bool LitPerFace(const vtkShadeKitShaderFeatures& features);
+  void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
+  void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
+  void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;
@@ -106,9 +132,13 @@ private:
   vtkShadeKitMaterial Extras; // reflection, emission, Fresnel parameters
   vtkShadeKitLightingModel Model;
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
+  FlatShadingRule FlatRule = FlatShadingRule::FaceCentroid;
+  bool PerspectiveCorrect = true;
   vtkShadeKitShaderFeatures LastFeatures;
-  std::string LastVertexShader, LastFragmentShader;
+  std::string LastVertexShader, LastGeometryShader, LastFragmentShader;
   std::map<const vtkOpenGLHelper*, Draw> Draws;
+  // VTK's light complexity of each constant-shaded draw, lowered to 0 while it is drawn.
+  std::map<const vtkOpenGLHelper*, int> LoweredLightComplexity;
 };
 
 #endif

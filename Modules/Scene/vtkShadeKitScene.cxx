@@ -282,7 +282,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     ApplyMaterial(material, property);
     if (object.Shading == "constant")
     {
-      property->LightingOff(); // VTK's unlit colour: ambient + diffuse
+      mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
     }
     else if (object.Shading == "flat")
     {

@@ -23,3 +23,11 @@ shadekit_add_gtest(ShadeKitFixedFunctionTests
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore OpenGL::OpenGL OpenGL::EGL GLEW::GLEW
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+# Every shading, reflection and light type against the core on the mesh itself (what each
+# model defines at each pixel), flat's rules, screen-space interpolation, point scalars.
+shadekit_add_gtest(ShadeKitShadingAccuracyTests
+  SOURCES TestShadingAccuracy.cxx
+  LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
+    VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -89,7 +89,7 @@ TEST(ShaderBuilder, AmbientConventions)
 TEST(ShaderBuilder, ConstantShadingHasNoLighting)
 {
   const std::string s = Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, Material(Reflection::Blinn, vec3(1), 30), Shading::Constant);
-  EXPECT_TRUE(Has(s, "return skDiffuse;"));
+  EXPECT_TRUE(Has(s, "return skAmbient + skDiffuse;"));
   EXPECT_FALSE(Has(s, "sk_"  "lambert"));
   EXPECT_FALSE(Has(s, "SK_POINT_LIGHTS"));
 }

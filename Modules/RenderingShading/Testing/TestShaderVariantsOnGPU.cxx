@@ -137,7 +137,7 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
         const vec3 N(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
         const vec3 P = vec3(0.3, -0.2, -3.0) + 0.5 * N;
         const vec3 expected = c.ShadingModel == Shading::Constant
-          ? c.Material.Diffuse
+          ? c.Material.Ambient + c.Material.Diffuse
           : vtkShadeKitLightingEquation::Colour(c.Model, c.Lights, c.Material, P, N, viewer);
         for (int k = 0; k < 3; ++k)
         {

@@ -1,0 +1,472 @@
+// Every shading model against the lighting core, on the mesh the GPU draws: for each pixel the
+// test finds the triangle under the pixel's centre and its barycentric coordinates, and computes
+// what the model defines in double precision (constant: ambient + diffuse; flat: the face lit
+// once; Gouraud: the vertices lit, clamped, then interpolated; Phong: the interpolated normal,
+// re-normalised, lit at the point), for every reflection model and light type.
+#include "vtkShadingPolyDataMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkLight.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShadeKitLightingEquation.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <string>
+
+using vtkShadeKitGLSL::vec3;
+using Shading = vtkShadingPolyDataMapper::Shading;
+using Reflection = vtkShadingPolyDataMapper::Reflection;
+
+namespace
+{
+const int Size = 101;
+
+// Which triangle covers a pixel's centre, and where: barycentric coordinates in screen space and
+// perspective-corrected. Pixels within a hair of an edge are left out: there the rasteriser
+// and this test may pick different triangles, rightly.
+struct Hit
+{
+  vtkIdType Cell = -1;
+  std::array<vtkIdType, 3> Points{};
+  std::array<double, 3> Screen{}, Perspective{};
+};
+
+std::vector<Hit> Rasterize(vtkPolyData* mesh, vtkRenderer* renderer)
+{
+  vtkMatrix4x4* m =
+    renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0);
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<std::array<double, 4>> window(n); // pixel x, y, NDC depth, clip w
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[4] = { 0, 0, 0, 1 }, c[4];
+    mesh->GetPoint(i, p);
+    m->MultiplyPoint(p, c);
+    window[i] = { (c[0] / c[3] + 1) * 0.5 * Size, (c[1] / c[3] + 1) * 0.5 * Size, c[2] / c[3], c[3] };
+  }
+  std::vector<Hit> hits(Size * Size);
+  std::vector<double> depth(Size * Size, 2.0);
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkIdType* ids = nullptr;
+  vtkIdType count = 0;
+  vtkIdType cell = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++cell)
+  {
+    const auto &a = window[ids[0]], &b = window[ids[1]], &c = window[ids[2]];
+    const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    if (std::fabs(area) < 1e-12)
+    {
+      continue;
+    }
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({ a[0], b[0], c[0] }))));
+    const int x1 = std::min(Size - 1, static_cast<int>(std::ceil(std::max({ a[0], b[0], c[0] }))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({ a[1], b[1], c[1] }))));
+    const int y1 = std::min(Size - 1, static_cast<int>(std::ceil(std::max({ a[1], b[1], c[1] }))));
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        const double px = x + 0.5, py = y + 0.5;
+        const double s0 = ((b[0] - px) * (c[1] - py) - (c[0] - px) * (b[1] - py)) / area;
+        const double s1 = ((c[0] - px) * (a[1] - py) - (a[0] - px) * (c[1] - py)) / area;
+        const double s2 = 1 - s0 - s1;
+        if (std::min({ s0, s1, s2 }) < 1e-3)
+        {
+          if (std::min({ s0, s1, s2 }) > -1e-3)
+          {
+            depth[y * Size + x] = -2; // on an edge: ambiguous, left out
+            hits[y * Size + x].Cell = -1;
+          }
+          continue;
+        }
+        const double z = s0 * a[2] + s1 * b[2] + s2 * c[2];
+        if (z < depth[y * Size + x])
+        {
+          depth[y * Size + x] = z;
+          Hit& h = hits[y * Size + x];
+          h.Cell = cell;
+          h.Points = { ids[0], ids[1], ids[2] };
+          h.Screen = { s0, s1, s2 };
+          // Perspective-correct: weights over clip w, renormalised.
+          const double w0 = s0 / a[3], w1 = s1 / b[3], w2 = s2 / c[3], sum = w0 + w1 + w2;
+          h.Perspective = { w0 / sum, w1 / sum, w2 / sum };
+        }
+      }
+    }
+  }
+  return hits;
+}
+
+struct Scene
+{
+  vtkNew<vtkHeadlessEGLRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkShadingPolyDataMapper> Mapper;
+  vtkSmartPointer<vtkPolyData> Mesh;
+
+  explicit Scene(vtkPolyData* mesh)
+    : Mesh(mesh)
+  {
+    this->Mapper->SetInputData(mesh);
+    this->Actor->SetMapper(this->Mapper);
+    vtkProperty* p = this->Actor->GetProperty();
+    p->SetAmbient(1.0);
+    p->SetAmbientColor(0.1, 0.1, 0.2);
+    p->SetDiffuse(1.0);
+    p->SetDiffuseColor(0.7, 0.4, 0.2);
+    p->SetSpecular(0.5);
+    p->SetSpecularColor(1, 1, 1);
+    p->SetSpecularPower(40);
+    this->Mapper->SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel::Exact, 1.5, 0.3, 0.0);
+    vtkShadeKitLightingModel model; // one-sided, OpenGL's
+    model.GlobalAmbient = vec3(0.2);
+    this->Mapper->SetLightingModel(model);
+    this->Renderer->AddActor(this->Actor);
+    this->Renderer->AutomaticLightCreationOff();
+    this->Window->SetSize(Size, Size);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  void LookFrom(const vec3& eye, bool parallel)
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(eye.x, eye.y, eye.z);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelProjection(parallel);
+    camera->SetParallelScale(1.1);
+    camera->SetViewAngle(30);
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  void SetLight(const std::string& kind)
+  {
+    this->Renderer->RemoveAllLights();
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetDiffuseColor(0.9, 0.85, 0.8);
+    light->SetSpecularColor(1, 1, 1);
+    light->SetFocalPoint(0, 0, 0);
+    if (kind == "directional")
+    {
+      light->PositionalOff();
+      light->SetPosition(-1, 1, 1);
+    }
+    else
+    {
+      light->PositionalOn();
+      light->SetPosition(1.5, 1.0, 2.5);
+      light->SetAttenuationValues(1, 0.1, 0.02);
+      light->SetConeAngle(kind == "spot" ? 18 : 180);
+      light->SetExponent(kind == "spot" ? 6 : 0);
+    }
+    this->Renderer->AddLight(light);
+  }
+
+  vtkSmartPointer<vtkFloatArray> Render()
+  {
+    this->Window->Render();
+    auto pixels = vtkSmartPointer<vtkFloatArray>::New();
+    pixels->SetNumberOfComponents(4);
+    this->Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, pixels);
+    return pixels;
+  }
+
+  // What the shading model defines for the pixel `hit` covers.
+  vec3 Expected(const Hit& hit, bool perspectiveCorrect, bool provoking) const
+  {
+    const auto model = this->Mapper->LightingModelOf(this->Renderer);
+    const auto lights = this->Mapper->LightsOf(this->Renderer);
+    const auto material = this->Mapper->MaterialOf(this->Actor);
+    vtkMatrix4x4* view = this->Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+    vtkDataArray* normals = this->Mesh->GetPointData()->GetNormals();
+    vec3 P[3], N[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double p[4] = { 0, 0, 0, 1 }, e[4];
+      this->Mesh->GetPoint(hit.Points[k], p);
+      view->MultiplyPoint(p, e);
+      P[k] = vec3(e[0], e[1], e[2]);
+      double n[4] = { 0, 0, 0, 0 };
+      if (normals)
+      {
+        normals->GetTuple(hit.Points[k], n);
+      }
+      view->MultiplyPoint(n, e); // a rotation: normals transform as points without translation
+      N[k] = vec3(e[0], e[1], e[2]);
+    }
+    vtkShadeKitLightingEquation::Viewer viewer; // eye coordinates: eye at 0, looking down -z
+    viewer.Position = vec3(0.0);
+    viewer.Direction = vec3(0, 0, 1);
+    const auto& b = perspectiveCorrect ? hit.Perspective : hit.Screen;
+    const auto colour = [&](const vec3& p, const vec3& n) {
+      return vtkShadeKitLightingEquation::Clamp(
+        vtkShadeKitLightingEquation::Colour(model, lights, material, p, n, viewer));
+    };
+    switch (this->Mapper->GetShadingModelFor(this->Actor))
+    {
+      case Shading::Constant:
+        return vtkShadeKitLightingEquation::Clamp(material.Ambient + material.Diffuse);
+      case Shading::Flat:
+      {
+        const vec3 face = normalize(cross(P[1] - P[0], P[2] - P[0]));
+        return provoking ? colour(P[2], normals ? N[2] : face) : colour((P[0] + P[1] + P[2]) * (1.0 / 3.0), face);
+      }
+      case Shading::Gouraud:
+        return b[0] * colour(P[0], N[0]) + b[1] * colour(P[1], N[1]) + b[2] * colour(P[2], N[2]);
+      case Shading::Phong:
+      default:
+        return colour(b[0] * P[0] + b[1] * P[1] + b[2] * P[2], b[0] * N[0] + b[1] * N[1] + b[2] * N[2]);
+    }
+  }
+
+  // The fraction of covered pixels within `tolerance` (per channel) of the definition.
+  double FractionWithin(double tolerance, double* worst, int* covered, bool perspectiveCorrect = true,
+    bool provoking = false)
+  {
+    const auto pixels = this->Render();
+    const auto hits = Rasterize(this->Mesh, this->Renderer);
+    int good = 0;
+    *covered = 0;
+    *worst = 0;
+    for (int k = 0; k < Size * Size; ++k)
+    {
+      if (hits[k].Cell < 0)
+      {
+        continue;
+      }
+      const vec3 expected = this->Expected(hits[k], perspectiveCorrect, provoking);
+      double error = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        error = std::max(error, std::fabs(pixels->GetComponent(k, c) - expected[c]));
+      }
+      *worst = std::max(*worst, error);
+      ++*covered;
+      good += error <= tolerance ? 1 : 0;
+    }
+    return *covered > 0 ? static_cast<double>(good) / *covered : 0.0;
+  }
+};
+
+vtkSmartPointer<vtkPolyData> Sphere(int resolution)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+const char* Name(Shading s)
+{
+  static const char* const names[] = { "constant", "flat", "gouraud", "phong" };
+  return names[static_cast<int>(s)];
+}
+
+const char* Name(Reflection r)
+{
+  static const char* const names[] = { "lambert", "phong", "blinn", "cook-torrance" };
+  return names[static_cast<int>(r)];
+}
+} // namespace
+
+TEST(ShadingAccuracy, EveryShadingReflectionAndLightMatchesTheCore)
+{
+  // A coarse sphere, so that the shading models differ visibly from each other.
+  Scene scene(Sphere(20));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  for (const char* light : { "directional", "point", "spot" })
+  {
+    scene.SetLight(light);
+    for (auto shading : { Shading::Constant, Shading::Flat, Shading::Gouraud, Shading::Phong })
+    {
+      scene.Mapper->SetShadingModel(shading);
+      for (auto reflection : { Reflection::Lambert, Reflection::Phong, Reflection::Blinn, Reflection::CookTorrance })
+      {
+        scene.Mapper->SetReflection(reflection);
+        double worst = 0;
+        int covered = 0;
+        const double fraction = scene.FractionWithin(2.0 / 255, &worst, &covered);
+        std::cout << Name(shading) << " shading, " << Name(reflection) << " reflection, " << light
+                  << " light: " << fraction * 100 << "% of " << covered << " pixels within 2/255, worst "
+                  << worst * 255 << "/255\n";
+        EXPECT_GT(covered, 6000); // pi / (2.2 / 101)^2 = 6620 pixels, less the edges
+        EXPECT_GE(fraction, 0.999) << Name(shading) << " " << Name(reflection) << " " << light << ": "
+                                   << scene.Mapper->GetLastFeatures().Describe();
+      }
+      if (shading == Shading::Constant)
+      {
+        EXPECT_EQ(scene.Mapper->GetLastFeatures().ShadingModel, Shading::Constant);
+      }
+    }
+  }
+}
+
+TEST(ShadingAccuracy, FlatIsOneColourPerFaceWhateverThePropertySays)
+{
+  // SetShadingModelToFlat() on a mesh with vertex normals and a Gouraud property: still the face
+  // lit once at its centroid, by a point light (whose direction differs across the face).
+  Scene scene(Sphere(12));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("point");
+  scene.Actor->GetProperty()->SetInterpolationToGouraud();
+  scene.Mapper->SetShadingModelToFlat();
+  double worst = 0;
+  int covered = 0;
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+  EXPECT_NE(scene.Mapper->GetLastGeometryShader().find("sk_shade(skFaceP"), std::string::npos);
+  EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos)
+    << "no lighting per fragment";
+}
+
+TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
+{
+  Scene scene(Sphere(12));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("point");
+  scene.Mapper->SetShadingModelToFlat();
+  scene.Mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
+  double worst = 0;
+  int covered = 0;
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.999)
+    << "worst " << worst * 255 << "/255";
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().ProvokingVertex);
+  // And the two rules differ on this scene.
+  scene.Mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::FaceCentroid);
+  EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.5);
+}
+
+TEST(ShadingAccuracy, ScreenSpaceInterpolationShowsTheLecturesAnomaly)
+{
+  // A floor receding from a perspective camera, lit per vertex by a light near its far end:
+  // perspective-correct interpolation and screen-space interpolation differ, and each matches
+  // its own definition.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-1, -1, 0);
+  plane->SetPoint1(1, -1, 0);
+  plane->SetPoint2(-1, 1, 0);
+  plane->SetResolution(1, 1);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  triangles->Update();
+  Scene scene(triangles->GetOutput());
+  scene.Actor->GetProperty()->SetSpecular(0.0);
+  scene.LookFrom(vec3(0, -2.2, 0.6), false);
+  scene.Renderer->RemoveAllLights();
+  vtkNew<vtkLight> lamp;
+  lamp->SetLightTypeToSceneLight();
+  lamp->PositionalOn();
+  lamp->SetConeAngle(180);
+  lamp->SetPosition(0, 1, 0.3);
+  lamp->SetAttenuationValues(0, 0, 1); // 1 / d^2: strong change along the floor
+  lamp->SetDiffuseColor(0.4, 0.4, 0.4);
+  scene.Renderer->AddLight(lamp);
+  scene.Mapper->SetShadingModelToGouraud();
+  double worst = 0;
+  int covered = 0;
+  const double correct = scene.FractionWithin(2.0 / 255, &worst, &covered, true);
+  std::cout << "perspective-correct: " << correct * 100 << "% of " << covered << " within 2/255\n";
+  EXPECT_GT(covered, 2000);
+  EXPECT_GE(correct, 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, false), 0.9) << "the two differ";
+  scene.Mapper->SetPerspectiveCorrectInterpolation(false);
+  const double screen = scene.FractionWithin(2.0 / 255, &worst, &covered, false);
+  std::cout << "screen-space: " << screen * 100 << "% of " << covered << " within 2/255\n";
+  EXPECT_GE(screen, 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, true), 0.9) << "the two differ";
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().ScreenSpaceInterpolation);
+  EXPECT_NE(scene.Mapper->GetLastVertexShader().find("noperspective out vec3 skFrontColourVSOutput"), std::string::npos);
+}
+
+TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
+{
+  // Colour by point scalars: the scalars are each vertex's ambient and diffuse colour, lit in
+  // the vertex shader (GL_COLOR_MATERIAL); the core does the same with the vertex's colour.
+  auto mesh = Sphere(16);
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("colours");
+  colours->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    colours->InsertNextTuple3(128 + 127 * p[0], 128 + 127 * p[1], 200);
+  }
+  mesh->GetPointData()->SetScalars(colours);
+  Scene scene(mesh);
+  scene.Mapper->SetScalarModeToUsePointData();
+  scene.Mapper->ScalarVisibilityOn();
+  scene.Mapper->SetColorModeToDirectScalars();
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("point");
+  scene.Mapper->SetShadingModelToGouraud();
+  const auto pixels = scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().ExternalColours);
+  const auto hits = Rasterize(mesh, scene.Renderer);
+  // The reference: Gouraud with each vertex's material taking its colour.
+  const auto model = scene.Mapper->LightingModelOf(scene.Renderer);
+  const auto lights = scene.Mapper->LightsOf(scene.Renderer);
+  vtkMatrix4x4* view = scene.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  vtkShadeKitLightingEquation::Viewer viewer;
+  viewer.Position = vec3(0.0);
+  int covered = 0, good = 0;
+  for (int k = 0; k < Size * Size; ++k)
+  {
+    if (hits[k].Cell < 0)
+    {
+      continue;
+    }
+    vec3 expected(0.0);
+    for (int v = 0; v < 3; ++v)
+    {
+      const vtkIdType id = hits[k].Points[v];
+      auto material = scene.Mapper->MaterialOf(scene.Actor);
+      const vec3 c(colours->GetComponent(id, 0) / 255.0, colours->GetComponent(id, 1) / 255.0,
+        colours->GetComponent(id, 2) / 255.0);
+      material.Ambient = c; // Ka = Kd = 1
+      material.Diffuse = c;
+      double p[4] = { 0, 0, 0, 1 }, e[4], n[4] = { 0, 0, 0, 0 }, ne[4];
+      mesh->GetPoint(id, p);
+      view->MultiplyPoint(p, e);
+      mesh->GetPointData()->GetNormals()->GetTuple(id, n);
+      view->MultiplyPoint(n, ne);
+      expected = expected + hits[k].Perspective[v] *
+        vtkShadeKitLightingEquation::Clamp(vtkShadeKitLightingEquation::Colour(model, lights,
+          material, vec3(e[0], e[1], e[2]), vec3(ne[0], ne[1], ne[2]), viewer));
+    }
+    double error = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      error = std::max(error, std::fabs(pixels->GetComponent(k, c) - expected[c]));
+    }
+    ++covered;
+    good += error <= 2.0 / 255 ? 1 : 0;
+  }
+  EXPECT_GT(covered, 6000);
+  EXPECT_GE(static_cast<double>(good) / covered, 0.999);
+}
