@@ -1,6 +1,7 @@
 // Frame time of each ShadeKit shading model against VTK's stock vtkOpenGLPolyDataMapper, on the
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
-// and machine. One iteration = Render() + reading the pixels back (which waits for the GPU).
+// and machine; and of ShadeKit's specialised shaders against its all-features variant (the
+// same image). One iteration = Render() + reading the pixels back (which waits for the GPU).
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkShadingPolyDataMapper.h"
 
@@ -19,44 +20,41 @@
 
 namespace
 {
-// range(0): 0 stock VTK, 1 constant, 2 flat, 3 Gouraud, 4 Phong; range(1): image size;
-// range(2): sphere resolution r (2 r (r - 1) triangles).
-void ShadingModel(benchmark::State& state)
+const vtkShadingPolyDataMapper::Shading Models[] = { vtkShadingPolyDataMapper::Shading::Constant,
+  vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
+  vtkShadingPolyDataMapper::Shading::Phong };
+
+vtkSmartPointer<vtkLight> Light(bool positional)
 {
-  const int model = static_cast<int>(state.range(0));
-  const int size = static_cast<int>(state.range(1));
-  const int resolution = static_cast<int>(state.range(2));
+  auto light = vtkSmartPointer<vtkLight>::New();
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(positional);
+  light->SetPosition(positional ? 2 : -1, 1, positional ? 3 : 1);
+  light->SetConeAngle(180);
+  return light;
+}
+
+// Renders a sphere of resolution r (2 r (r - 1) triangles) drawn by `mapper` in a size x size
+// window, one frame per iteration.
+void Measure(benchmark::State& state, vtkOpenGLPolyDataMapper* mapper, int interpolation,
+  const std::vector<vtkSmartPointer<vtkLight>>& lights, int size, int resolution)
+{
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(resolution);
   sphere->SetPhiResolution(resolution);
-  vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper;
-  if (model == 0)
-  {
-    mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
-  }
-  else
-  {
-    auto shading = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
-    const vtkShadingPolyDataMapper::Shading models[] = { vtkShadingPolyDataMapper::Shading::Constant,
-      vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-      vtkShadingPolyDataMapper::Shading::Phong };
-    shading->SetShadingModel(models[model - 1]);
-    mapper = shading;
-  }
   mapper->SetInputConnection(sphere->GetOutputPort());
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetSpecular(0.5);
   actor->GetProperty()->SetSpecularPower(30);
-  actor->GetProperty()->SetInterpolation(model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG));
+  actor->GetProperty()->SetInterpolation(interpolation);
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
   renderer->AutomaticLightCreationOff();
-  vtkNew<vtkLight> light;
-  light->SetLightTypeToSceneLight();
-  light->PositionalOff();
-  light->SetPosition(-1, 1, 1);
-  renderer->AddLight(light);
+  for (const auto& light : lights)
+  {
+    renderer->AddLight(light);
+  }
   vtkNew<vtkHeadlessEGLRenderWindow> window;
   window->SetMultiSamples(0);
   window->SetSize(size, size);
@@ -77,6 +75,26 @@ void ShadingModel(benchmark::State& state)
   state.counters["triangles"] = 2.0 * resolution * (resolution - 1);
 }
 
+// range(0): 0 stock VTK, 1 constant, 2 flat, 3 Gouraud, 4 Phong; range(1): image size;
+// range(2): sphere resolution.
+void ShadingModel(benchmark::State& state)
+{
+  const int model = static_cast<int>(state.range(0));
+  vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper;
+  if (model == 0)
+  {
+    mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+  }
+  else
+  {
+    auto shading = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
+    shading->SetShadingModel(Models[model - 1]);
+    mapper = shading;
+  }
+  Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG), { Light(false) },
+    static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+}
+
 void Matrix(benchmark::internal::Benchmark* b)
 {
   for (int size : { 512, 2048 })
@@ -91,7 +109,39 @@ void Matrix(benchmark::internal::Benchmark* b)
   }
   b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
 }
+
+// range(0): 2 flat, 3 Gouraud, 4 Phong; range(1): 1 specialised, 0 all-features; range(2): image
+// size; range(3): sphere resolution. A directional and a point light with Blinn specular: the
+// all-features variant adds attenuation, the spot cone, emission and the ambient terms.
+void Specialisation(benchmark::State& state)
+{
+  vtkNew<vtkShadingPolyDataMapper> mapper;
+  const int model = static_cast<int>(state.range(0));
+  mapper->SetShadingModel(Models[model - 1]);
+  mapper->SetShaderSpecialization(state.range(1) != 0);
+  Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG),
+    { Light(false), Light(true) }, static_cast<int>(state.range(2)), static_cast<int>(state.range(3)));
+}
+
+void SpecialisationMatrix(benchmark::internal::Benchmark* b)
+{
+  for (int size : { 512, 2048 })
+  {
+    for (int resolution : { 32, 1000 }) // 2e3 (fill-bound), 2e6 triangles (vertex-bound)
+    {
+      for (int model = 2; model <= 4; ++model)
+      {
+        for (int specialised : { 1, 0 })
+        {
+          b->Args({ model, specialised, size, resolution });
+        }
+      }
+    }
+  }
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+}
 } // namespace
 
 BENCHMARK(ShadingModel)->Apply(Matrix);
+BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
 BENCHMARK_MAIN();

@@ -49,7 +49,8 @@ std::string LightTerms(const Features& f, const std::string& prefix)
     terms += Replace(vtkShadeKitShaderChunk("ambient_light"), "@SCALE@",
       f.LectureAttenuation ? "" : "scale * ");
   }
-  terms += Replace(vtkShadeKitShaderChunk("light_sum"), "@SPECULAR@", specularSum);
+  terms += Replace(Replace(vtkShadeKitShaderChunk("light_sum"), "@SPECULAR@", specularSum), "@SHADOW@",
+    f.Shadows ? " * @LIGHT@Shadow[i]" : "");
   return Replace(terms, "@LIGHT@", prefix);
 }
 
@@ -82,6 +83,11 @@ void DeclareLights(std::ostringstream& out, const Features& f, int count, const 
   if (positional && f.Attenuation)
   {
     declare("vec3", "Attenuation");
+  }
+  if (f.Shadows)
+  {
+    // Not uniforms: the caller sets them from vtkShadowMapPass's factors before sk_shade.
+    out << "float " << prefix << "Shadow[" << define << "];\n";
   }
   if (spot)
   {
@@ -312,7 +318,7 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
   } groups[3]; // directional, point, spot
   for (const vtkShadeKitLight& light : lights)
   {
-    const int g = !light.IsPositional() ? 0 : (Features::IsSpot(light) ? 2 : 1);
+    const int g = !light.IsPositional() ? 0 : (f.DrawsAsSpot(light) ? 2 : 1);
     Group& group = groups[g];
     group.Place.push_back(g == 0 ? vtkShadeKitGLSL::sk_normalize_or(-light.Direction, vec3(0.0, 0.0, 1.0))
                                  : light.Position);

@@ -17,6 +17,31 @@ bool vtkShadeKitShaderFeatures::IsSpot(const vtkShadeKitLight& light)
 }
 
 //------------------------------------------------------------------------------
+bool vtkShadeKitShaderFeatures::DrawsAsSpot(const vtkShadeKitLight& light) const
+{
+  return this->AllFeatures ? light.IsPositional() : IsSpot(light);
+}
+
+//------------------------------------------------------------------------------
+vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::AllFeaturesOf(const vtkShadeKitShaderFeatures& specialised)
+{
+  vtkShadeKitShaderFeatures f = specialised;
+  if (f.ShadingModel == Shading::Constant)
+  {
+    return f; // nothing is lit
+  }
+  f.AllFeatures = true;
+  f.Attenuation = true;
+  f.Emission = true;
+  f.Specular = f.Reflection != vtkShadeKitMaterial::Reflection::Lambert;
+  f.LightAmbient = true;
+  f.GlobalAmbient = true;
+  f.SpotLights += f.PointLights;
+  f.PointLights = 0;
+  return f;
+}
+
+//------------------------------------------------------------------------------
 vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKitLightingModel& model,
   const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material, Shading shading)
 {
@@ -60,7 +85,7 @@ vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKit
 //------------------------------------------------------------------------------
 std::uint64_t vtkShadeKitShaderFeatures::Key() const
 {
-  // 2 bits shading, 2 reflection, 1 Fresnel, 8 per light count, 12 flags.
+  // 2 bits shading, 2 reflection, 1 Fresnel, 8 per light count, 14 flags.
   std::uint64_t key = static_cast<std::uint64_t>(this->ShadingModel);
   key |= static_cast<std::uint64_t>(this->Reflection) << 2;
   key |= static_cast<std::uint64_t>(this->Fresnel) << 4;
@@ -70,8 +95,8 @@ std::uint64_t vtkShadeKitShaderFeatures::Key() const
   const bool flags[] = { this->Attenuation, this->Emission, this->Specular, this->LightAmbient,
     this->GlobalAmbient, this->LocalViewer, this->LectureAttenuation, this->TwoSided,
     this->ExternalColours, this->LitPerFragment, this->ProvokingVertex,
-    this->ScreenSpaceInterpolation };
-  for (int i = 0; i < 12; ++i)
+    this->ScreenSpaceInterpolation, this->AllFeatures, this->Shadows };
+  for (int i = 0; i < 14; ++i)
   {
     key |= static_cast<std::uint64_t>(flags[i]) << (29 + i);
   }
@@ -102,7 +127,8 @@ std::string vtkShadeKitShaderFeatures::Describe() const
     { this->LocalViewer, "local-viewer" }, { this->LectureAttenuation, "lecture" },
     { this->TwoSided, "two-sided" }, { this->ExternalColours, "vtk-colours" },
     { this->LitPerFragment, "per-fragment" }, { this->ProvokingVertex, "provoking-vertex" },
-    { this->ScreenSpaceInterpolation, "noperspective" } };
+    { this->ScreenSpaceInterpolation, "noperspective" }, { this->AllFeatures, "all-features" },
+    { this->Shadows, "shadows" } };
   for (const auto& [on, name] : flags)
   {
     if (on)

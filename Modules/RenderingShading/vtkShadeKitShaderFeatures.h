@@ -57,11 +57,26 @@ public:
   bool ProvokingVertex = false;
   // Varyings interpolated linearly in screen space (GLSL noperspective), not perspective-correct.
   bool ScreenSpaceInterpolation = false;
+  // Each light's diffuse and specular terms times a shadow factor the caller sets per fragment
+  // (skDirectionalShadow[i]...; the mapper takes vtkShadowMapPass's).
+  bool Shadows = false;
+  // The all-features variant (AllFeaturesOf()): every point light is drawn by the spot loop.
+  bool AllFeatures = false;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
     const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,
     Shading shading);
 
+  /**
+   * The all-features variant of `specialised`, for measuring what specialisation saves: it
+   * computes the same colours (the same uniforms, zero where the scene has nothing) with every
+   * term a scene could have: attenuation, emission, specular (unless Lambert), the light and
+   * global ambient terms, and each positional light as a spot (a point light's cutoff is 180).
+   */
+  static vtkShadeKitShaderFeatures AllFeaturesOf(const vtkShadeKitShaderFeatures& specialised);
+
+  /** Whether `light` is drawn by the spot loop of a variant with these features. */
+  bool DrawsAsSpot(const vtkShadeKitLight& light) const;
   /** The light types a spot with this cutoff is drawn as. */
   static bool IsSpot(const vtkShadeKitLight& light);
 

@@ -2,11 +2,13 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -15,6 +17,7 @@
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 #include "vtkShaderProgram.h"
+#include "vtkShadowMapPass.h"
 
 #include <regex>
 #include <sstream>
@@ -35,6 +38,25 @@ vec3 TransformPoint(vtkMatrix4x4* m, const double* p)
   double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
   m->MultiplyPoint(in, out);
   return vec3(out[0] / out[3], out[1] / out[3], out[2] / out[3]);
+}
+
+// Whether vtkShadowMapPass draws this actor: it declares factor<i> (a vec2, .r the light's
+// share) for the renderer's i-th light in the fragment shader.
+bool ShadowMapped(vtkActor* act)
+{
+  vtkInformation* info = act->GetPropertyKeys();
+  if (!info || !info->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return false;
+  }
+  for (int i = 0; i < info->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
+  {
+    if (vtkShadowMapPass::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 // Declares every smoothly interpolated varying of a shader stage `noperspective`: a vertex
@@ -68,6 +90,12 @@ vtkShadingPolyDataMapper::vtkShadingPolyDataMapper() = default;
 void vtkShadingPolyDataMapper::SetFlatShadingRule(FlatShadingRule rule)
 {
   this->FlatRule = rule;
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetShaderSpecialization(bool on)
+{
+  this->Specialize = on;
   this->Modified();
 }
 
@@ -220,8 +248,10 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
   // Where the colours come from decides where the lighting can be evaluated: colours that
   // exist only per fragment (cell scalars, textures, a backface property) make flat and
   // Gouraud light per fragment, with the face's or the interpolated normal.
-  const bool fragmentColours =
-    this->HaveCellScalars || this->HaveTextures(act) || act->GetBackfaceProperty() != nullptr;
+  // Shadow maps are looked up per fragment too.
+  f.Shadows = ShadowMapped(act);
+  const bool fragmentColours = this->HaveCellScalars || this->HaveTextures(act) ||
+    act->GetBackfaceProperty() != nullptr || f.Shadows;
   const bool pointColours = this->VBOs->GetNumberOfComponents("scalarColor") != 0;
   const bool vertexNormals = this->VBOs->GetNumberOfComponents("normalMC") == 3;
   const bool triangles =
@@ -238,6 +268,10 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
       break;
   }
   f.ExternalColours = f.ShadingModel == Shading::Phong || f.LitPerFragment || pointColours;
+  if (!this->Specialize)
+  {
+    f = vtkShadeKitShaderFeatures::AllFeaturesOf(f);
+  }
   return d;
 }
 
@@ -317,7 +351,7 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
   }
   else
   {
-    this->LightPerFragment(shaders, features);
+    this->LightPerFragment(shaders, features, ren);
   }
 }
 
@@ -419,11 +453,36 @@ void vtkShadingPolyDataMapper::LightPerFace(
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::LightPerFragment(
-  std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features)
+void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
+  const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
 {
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  std::string normal;
+  std::string shadowFactors, normal;
+  if (features.Shadows)
+  {
+    // vtkShadowMapPass's factor of the renderer's i-th light (switched on or not) goes to that
+    // light's place in ShadeKit's per-type arrays, in the order LightsOf() lists them.
+    int counts[3] = { 0, 0, 0 };
+    const char* const prefixes[] = { "skDirectional", "skPoint", "skSpot" };
+    vtkCollectionSimpleIterator it;
+    ren->GetLights()->InitTraversal(it);
+    int index = 0;
+    for (vtkLight* light = ren->GetLights()->GetNextLight(it); light; light = ren->GetLights()->GetNextLight(it), ++index)
+    {
+      if (!light->GetSwitch())
+      {
+        continue;
+      }
+      vtkShadeKitLight l;
+      l.Kind = !light->GetPositional() ? vtkShadeKitLight::Type::Directional
+        : light->GetConeAngle() < 180.0 ? vtkShadeKitLight::Type::Spot
+                                        : vtkShadeKitLight::Type::Point;
+      l.SpotCutoff = light->GetConeAngle();
+      const int group = !l.IsPositional() ? 0 : (features.DrawsAsSpot(l) ? 2 : 1);
+      shadowFactors += std::string("  ") + prefixes[group] + "Shadow[" + std::to_string(counts[group]++) +
+        "] = factor" + std::to_string(index) + ".r;\n";
+    }
+  }
   if (features.ShadingModel == Shading::Flat)
   {
     // The face's normal from the surface itself (VTK's interpolated normal would be smooth),
@@ -444,9 +503,10 @@ void vtkShadingPolyDataMapper::LightPerFragment(
   }
   const std::string viewer =
     features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  // (vtkShadowMapPass keeps the tag when it adds its declarations: ours come after them.)
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", vtkShadeKitShaderBuilder::LightingSource(features));
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-    normal + "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
+    shadowFactors + normal + "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
       "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
       "  //VTK::Light::Impl\n",
     false);

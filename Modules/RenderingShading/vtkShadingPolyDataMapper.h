@@ -5,19 +5,31 @@
  * Cook-Torrance reflection, OpenGL's light model, and shaders generated for what the scene uses.
  *
  * VTK builds everything but the lighting (positions, normals, clipping, picking, coincident
- * offsets); this mapper replaces VTK's `//VTK::Light` code by vtkShadeKitShaderBuilder's
- * `sk_shade()` for the draw's feature key: in the vertex shader for Gouraud (front and back
- * colours computed per vertex, as OpenGL's two-sided lighting does), in the fragment shader
- * otherwise. Materials come from the actor's vtkProperty (colour times coefficient for ambient,
- * diffuse and specular, SpecularPower with no upper limit, Opacity); lights from the renderer's
- * vtkLights (switched on ones; a ConeAngle below 180 is a spot, with OpenGL's meaning up to 90),
- * in eye coordinates. What vtkProperty has no field for is set on this mapper.
+ * offsets, depth peeling, shadow maps); this mapper replaces VTK's `//VTK::Light` code by
+ * vtkShadeKitShaderBuilder's `sk_shade()` for the draw's feature key, evaluated where the
+ * shading model says:
+ * - constant: no lighting and no normals; the colour is ambient plus diffuse (VTK's colour with
+ *   lighting off), scalars replacing both as in VTK;
+ * - flat: once per triangle, in a geometry shader, at the centroid with the geometric normal
+ *   (or GL_FLAT's rule: the last vertex, with its own normal), whatever the property's
+ *   interpolation; the colour is passed flat to every fragment;
+ * - Gouraud: per vertex, in the vertex shader, front and back colours clamped to [0, 1] as
+ *   OpenGL does, interpolated perspective-correctly (or in screen space, as an option);
+ * - Phong: per fragment, with the interpolated normal re-normalised.
+ * Materials come from the actor's vtkProperty (colour times coefficient for ambient, diffuse
+ * and specular, SpecularPower, Opacity) and point scalars (each vertex's ambient and diffuse
+ * colour, as GL_COLOR_MATERIAL); lights from the renderer's switched-on vtkLights (a ConeAngle
+ * below 180 is a spot, with OpenGL's meaning up to 90), in eye coordinates. What vtkProperty has
+ * no field for is set on this mapper (SetShininess has no upper limit: vtkProperty clamps
+ * SpecularPower to 128).
+ *
+ * Colours that exist only per fragment (cell scalars, colour textures, texture maps, a backface
+ * property) and vtkShadowMapPass's shadow factors make flat and Gouraud light per fragment,
+ * with the face's normal or the interpolated one (the key then says `per-fragment`); so does a
+ * Gouraud mesh without vertex normals.
  *
  * Without two-sided lighting (vtkShadeKitLightingModel::TwoSided, or the renderer's
  * TwoSidedLighting when no model is set) a back face is lit with its own, averted normal.
- * Lit per fragment (flat, Phong), the ambient and diffuse colours are VTK's own per-fragment
- * ones, so scalar colouring, colour textures and backface properties work as with VTK's mapper;
- * lit per vertex (Gouraud), this version uses the property's colours.
  */
 #ifndef vtkShadingPolyDataMapper_h
 #define vtkShadingPolyDataMapper_h
@@ -68,6 +80,14 @@ public:
    */
   void SetPerspectiveCorrectInterpolation(bool on);
   bool GetPerspectiveCorrectInterpolation() const { return this->PerspectiveCorrect; }
+
+  /**
+   * Shaders specialised to what the scene uses (the default). Off, every draw gets the
+   * all-features variant (vtkShadeKitShaderFeatures::AllFeaturesOf): the same image, for measuring
+   * what specialisation saves.
+   */
+  void SetShaderSpecialization(bool on);
+  bool GetShaderSpecialization() const { return this->Specialize; }
 
   /** The parts of the material and light model vtkProperty and vtkRenderer have no field for. */
   void SetReflection(Reflection model);
@@ -124,7 +144,8 @@ private:
   static bool LitPerFace(const vtkShadeKitShaderFeatures& features);
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
-  void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
+  void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
+    const vtkShadeKitShaderFeatures& features, vtkRenderer* ren);
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;
@@ -134,6 +155,7 @@ private:
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
   FlatShadingRule FlatRule = FlatShadingRule::FaceCentroid;
   bool PerspectiveCorrect = true;
+  bool Specialize = true;
   vtkShadeKitShaderFeatures LastFeatures;
   std::string LastVertexShader, LastGeometryShader, LastFragmentShader;
   std::map<const vtkOpenGLHelper*, Draw> Draws;

@@ -7,6 +7,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCameraPass.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -14,12 +15,17 @@
 #include "vtkLight.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderer.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
+#include "vtkRenderPassCollection.h"
 #include "vtkRenderer.h"
+#include "vtkSequencePass.h"
 #include "vtkShadeKitLightingEquation.h"
+#include "vtkShadowMapBakerPass.h"
+#include "vtkShadowMapPass.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
@@ -469,4 +475,154 @@ TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
   }
   EXPECT_GT(covered, 6000);
   EXPECT_GE(static_cast<double>(good) / covered, 0.999);
+}
+
+TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
+{
+  // What the specialisation benchmark compares: the general shader must compute the same thing.
+  Scene scene(Sphere(20));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("point");
+  scene.Actor->GetProperty()->SetAmbient(0.0); // no ambient term at all in the specialised one
+  scene.Mapper->SetShaderSpecialization(false);
+  for (auto shading : { Shading::Flat, Shading::Gouraud, Shading::Phong })
+  {
+    scene.Mapper->SetShadingModel(shading);
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << Name(shading) << " worst " << worst * 255;
+    EXPECT_TRUE(scene.Mapper->GetLastFeatures().AllFeatures);
+    const std::string lit = shading == Shading::Phong ? scene.Mapper->GetLastFragmentShader()
+      : shading == Shading::Gouraud                    ? scene.Mapper->GetLastVertexShader()
+                                                       : scene.Mapper->GetLastGeometryShader();
+    for (const char* code : { "sk_spot(", "sk_attenuation(", "skEmission", "skGlobalAmbient", "skSpotAmbient" })
+    {
+      EXPECT_NE(lit.find(code), std::string::npos) << Name(shading) << ": " << code;
+    }
+  }
+  scene.Mapper->SetShaderSpecialization(true);
+  scene.Render();
+  const std::string specialised = scene.Mapper->GetLastFragmentShader();
+  for (const char* code : { "sk_spot(", "skEmission", "skGlobalAmbient", "skPointAmbient" })
+  {
+    EXPECT_EQ(specialised.find(code), std::string::npos) << code;
+  }
+}
+
+TEST(ShadingAccuracy, SixteenLightsOfEveryType)
+{
+  Scene scene(Sphere(24));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.Renderer->RemoveAllLights();
+  for (int i = 0; i < 16; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    const double angle = i * 2 * 3.14159265358979 / 16;
+    light->SetPosition(2 * std::cos(angle), 2 * std::sin(angle), 2.5);
+    light->SetFocalPoint(0, 0, 0);
+    light->SetDiffuseColor(0.05 + 0.01 * (i % 4), 0.06, 0.07 - 0.01 * (i % 3));
+    light->SetSpecularColor(0.1, 0.1, 0.1);
+    light->SetPositional(i % 3 != 0);
+    light->SetConeAngle(i % 3 == 2 ? 25 : 180);
+    light->SetExponent(i % 3 == 2 ? 4 : 0);
+    light->SetAttenuationValues(1, 0.05, 0.01);
+    scene.Renderer->AddLight(light);
+  }
+  for (auto shading : { Shading::Flat, Shading::Gouraud, Shading::Phong })
+  {
+    scene.Mapper->SetShadingModel(shading);
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << Name(shading) << " worst " << worst * 255;
+    const auto& f = scene.Mapper->GetLastFeatures();
+    EXPECT_EQ(f.DirectionalLights + f.PointLights + f.SpotLights, 16) << f.Describe();
+    EXPECT_EQ(f.SpotLights, 5) << f.Describe();
+  }
+}
+
+TEST(ShadingAccuracy, WorksWithVTKsShadowMapPass)
+{
+  // A ball over a floor, a directional light from above: with vtkShadowMapPass the floor under
+  // the ball is dark (the light's diffuse term times the shadow factor), the rest of it lit as
+  // without the pass; the ambient term is not shadowed.
+  vtkNew<vtkPlaneSource> floor;
+  floor->SetOrigin(-2, -1, -2); // facing up
+  floor->SetPoint1(-2, -1, 2);
+  floor->SetPoint2(2, -1, -2);
+  floor->SetResolution(8, 8);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(floor->GetOutputPort());
+  triangles->Update();
+  Scene scene(triangles->GetOutput());
+  scene.Actor->GetProperty()->SetSpecular(0.0);
+  scene.Mapper->SetShadingModelToPhong();
+  vtkNew<vtkShadingPolyDataMapper> ballMapper;
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(0.5);
+  ball->SetThetaResolution(32);
+  ball->SetPhiResolution(32);
+  ballMapper->SetInputConnection(ball->GetOutputPort());
+  vtkNew<vtkActor> ballActor;
+  ballActor->SetMapper(ballMapper);
+  scene.Renderer->AddActor(ballActor);
+  scene.Renderer->RemoveAllLights();
+  vtkNew<vtkLight> sun;
+  sun->SetLightTypeToSceneLight();
+  sun->PositionalOff();
+  sun->SetPosition(0, 1, 0);
+  sun->SetFocalPoint(0, 0, 0);
+  sun->SetDiffuseColor(0.8, 0.8, 0.8);
+  scene.Renderer->AddLight(sun);
+  scene.LookFrom(vec3(0, 3, 3), false);
+  scene.Renderer->ResetCameraClippingRange(-2, 2, -1, 1, -2, 2);
+  const auto lit = scene.Render();
+  const auto shade = [&](vtkFloatArray* pixels, int x, int y) { return pixels->GetComponent(y * Size + x, 1); };
+
+  vtkNew<vtkShadowMapPass> shadows;
+  vtkNew<vtkSequencePass> sequence;
+  vtkNew<vtkRenderPassCollection> passes;
+  passes->AddItem(shadows->GetShadowMapBakerPass());
+  passes->AddItem(shadows);
+  sequence->SetPasses(passes);
+  vtkNew<vtkCameraPass> camera;
+  camera->SetDelegatePass(sequence);
+  vtkOpenGLRenderer::SafeDownCast(scene.Renderer)->SetPass(camera);
+  const auto shadowed = scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().Shadows) << scene.Mapper->GetLastFeatures().Describe();
+  EXPECT_NE(scene.Mapper->GetLastFragmentShader().find("skDirectionalShadow[0] = factor0.r;"), std::string::npos);
+
+  // The floor's expected colours: lit, Ka Ca ga + Kd Cd * 0.8 (N.L = 1); shadowed, Ka Ca ga.
+  const double litGreen = 0.1 * 0.2 + 0.4 * 0.8, darkGreen = 0.1 * 0.2;
+  int darkened = 0, unchanged = 0, floorPixels = 0;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size; ++x)
+    {
+      const double before = shade(lit, x, y), after = shade(shadowed, x, y);
+      if (std::fabs(before - litGreen) > 2.0 / 255)
+      {
+        continue; // not the lit floor (the ball, the background)
+      }
+      ++floorPixels;
+      darkened += std::fabs(after - darkGreen) <= 2.0 / 255 ? 1 : 0;
+      unchanged += std::fabs(after - before) <= 2.0 / 255 ? 1 : 0;
+    }
+  }
+  std::cout << "floor: " << floorPixels << " pixels, " << darkened << " in the ball's shadow, " << unchanged
+            << " lit as without the pass\n";
+  EXPECT_GT(floorPixels, 3000);
+  EXPECT_GT(darkened, 200) << "the ball's shadow";
+  EXPECT_GT(darkened + unchanged, 0.95 * floorPixels) << "only the shadow (and its soft edge) changes";
+
+  // Gouraud and flat take the shadow factor per fragment: they are then lit per fragment.
+  scene.Mapper->SetShadingModelToGouraud();
+  const auto gouraud = scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerFragment) << scene.Mapper->GetLastFeatures().Describe();
+  int same = 0;
+  for (int k = 0; k < Size * Size; ++k)
+  {
+    same += std::fabs(gouraud->GetComponent(k, 1) - shadowed->GetComponent(k, 1)) <= 2.0 / 255 ? 1 : 0;
+  }
+  EXPECT_GT(same, 0.99 * Size * Size) << "the floor's normal is constant: the same image";
 }

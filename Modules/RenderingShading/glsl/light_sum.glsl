@@ -1,2 +1,2 @@
-    // Attenuation and spot factor scale diffuse and specular.
-    colour += scale * (diffuse@SPECULAR@);
+    // Attenuation and spot factor (and a shadow map's factor) scale diffuse and specular.
+    colour += scale@SHADOW@ * (diffuse@SPECULAR@);
