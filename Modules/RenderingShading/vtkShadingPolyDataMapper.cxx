@@ -379,8 +379,8 @@ void vtkShadingPolyDataMapper::LightPerVertex(
     features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
     // A zero-length normal (a degenerate mesh's) is lit as if it faced the viewer.
-    "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : vec3(0.0, 0.0, 1.0);\n"
-    "  vec3 skV = " + viewer + ";\n" + colours +
+    "  vec3 skV = " + viewer + ";\n"
+    "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : skV;\n" + colours +
     // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
     "  skFrontColourVSOutput = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
     "  skBackColourVSOutput = " +
@@ -506,8 +506,13 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
   // (vtkShadowMapPass keeps the tag when it adds its declarations: ours come after them.)
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", vtkShadeKitShaderBuilder::LightingSource(features));
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-    shadowFactors + normal + "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
-      "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, " + viewer + "), opacity);\n"
+    shadowFactors + normal +
+      // VTK normalised the interpolated normal: a zero one (a degenerate mesh's) is now NaN or
+      // zero, and is lit as if it faced the viewer (NaN fails the comparison too).
+      "  vec3 skV = " + viewer + ";\n"
+      "  skN = dot(skN, skN) > 0.25 ? skN : skV;\n"
+      "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
+      "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, skV), opacity);\n"
       "  //VTK::Light::Impl\n",
     false);
   shaders[vtkShader::Fragment]->SetSource(fs);

@@ -11,6 +11,7 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
+#include "vtkOpenGLPolyDataMapper.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPropPicker.h"
 #include "vtkProperty.h"
@@ -337,25 +338,88 @@ TEST(ShadingPolyDataMapper, ColoursByScalarsWhenLitPerFragment)
   EXPECT_NE(mapper->GetLastFeatures().Describe().find("vtk-colours"), std::string::npos);
 }
 
-TEST(ShadingPolyDataMapper, WorksWithDepthPeelingAndPicking)
+TEST(ShadingPolyDataMapper, WorksWithDepthPeelingOITAndPicking)
 {
-  // VTK's machinery around the lighting: translucency by depth peeling, and hardware picking
-  // (vtkPropPicker renders ids with the mapper's own shaders).
-  for (auto shading : { vtkShadingPolyDataMapper::Shading::Gouraud, vtkShadingPolyDataMapper::Shading::Phong })
+  // VTK's machinery around the lighting: translucency by depth peeling or (VTK's default) order-
+  // independent translucency, and hardware picking (vtkPropPicker renders ids with the mapper's
+  // own shaders).
+  for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
+         vtkShadingPolyDataMapper::Shading::Phong })
+  for (int peeling : { 1, 0 })
   {
     Rendered r(shading, 32, true);
     r.Renderer->SetBackground(0, 1, 0);
-    r.Renderer->SetUseDepthPeeling(1);
+    r.Renderer->SetUseDepthPeeling(peeling);
     r.Renderer->SetMaximumNumberOfPeels(4);
     r.Actor->GetProperty()->SetOpacity(0.5);
     r.Window->Render();
     r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
     const double green = r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 1);
-    EXPECT_GT(green, 0.3) << "the green background shows through the half-transparent sphere";
-    EXPECT_LT(green, 0.95);
+    EXPECT_GT(green, 0.3) << "the green background shows through the half-transparent sphere; peeling " << peeling;
+    EXPECT_LT(green, 0.95) << "peeling " << peeling;
     vtkNew<vtkPropPicker> picker;
     ASSERT_TRUE(picker->Pick(Size / 2, Size / 2, 0, r.Renderer));
     EXPECT_EQ(picker->GetActor(), r.Actor.GetPointer());
     EXPECT_FALSE(picker->Pick(2, 2, 0, r.Renderer)) << "a corner shows only background";
   }
+}
+
+TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
+{
+  // A surface with its own edges drawn over it: VTK's polygon offset pushes the surface back so
+  // that the coincident lines show. With ShadeKit's mapper drawing the surface, as many edge
+  // pixels show as with VTK's stock mapper, and more than without the offset.
+  const auto edgePixels = [](bool shadeKit) {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(24);
+    vtkSmartPointer<vtkPolyDataMapper> surfaceMapper;
+    if (shadeKit)
+    {
+      surfaceMapper = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
+    }
+    else
+    {
+      surfaceMapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    }
+    surfaceMapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> surface;
+    surface->SetMapper(surfaceMapper);
+    surface->GetProperty()->SetColor(0.2, 0.0, 0.0);
+    vtkNew<vtkOpenGLPolyDataMapper> edgeMapper;
+    edgeMapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> edges;
+    edges->SetMapper(edgeMapper);
+    edges->GetProperty()->SetRepresentationToWireframe();
+    edges->GetProperty()->LightingOff();
+    edges->GetProperty()->SetColor(0, 1, 0);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(surface);
+    renderer->AddActor(edges);
+    renderer->ResetCamera();
+    vtkNew<vtkHeadlessEGLRenderWindow> window;
+    window->SetSize(128, 128);
+    window->SetMultiSamples(0);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkFloatArray> pixels;
+    window->GetRGBAPixelData(0, 0, 127, 127, 1, pixels);
+    int shown = 0;
+    for (vtkIdType k = 0; k < 128 * 128; ++k)
+    {
+      shown += pixels->GetComponent(k, 1) > 0.9 ? 1 : 0;
+    }
+    return shown;
+  };
+  const int previous = vtkMapper::GetResolveCoincidentTopology();
+  vtkMapper::SetResolveCoincidentTopologyToOff();
+  const int without = edgePixels(true);
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  const int stock = edgePixels(false), shadeKit = edgePixels(true);
+  vtkMapper::SetResolveCoincidentTopology(previous);
+  std::cout << "edge pixels shown: stock VTK " << stock << ", ShadeKit " << shadeKit << ", ShadeKit without offsets "
+            << without << "\n";
+  EXPECT_GT(stock, 1000);
+  EXPECT_NEAR(shadeKit, stock, 0.01 * stock);
+  EXPECT_GT(shadeKit, without + 50) << "the offset shows lines the depth test hid";
 }

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 
 namespace
@@ -165,5 +166,39 @@ TEST(ShadingExtremes, FarFromTheOriginLooksTheSame)
     }
     // Stated tolerance: at most 1% of the samples (silhouette pixels) more than 2/255 apart.
     EXPECT_LE(differing, 64 * 64 * 3 / 100) << "offset " << offset;
+  }
+}
+
+TEST(ShadingExtremes, ZeroAreaTrianglesAndZeroLengthNormals)
+{
+  // A square of two triangles facing the viewer, one with the normal (0, 0, 1) at its vertices,
+  // one with zero-length normals; plus a zero-area triangle (collinear corners) and one with a
+  // repeated corner. No NaN or Inf in any shading, and the documented fallback: a zero normal
+  // is lit as if it faced the viewer, so both halves have the same colour.
+  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/degenerate.obj";
+  {
+    std::ofstream obj(path);
+    obj << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 0\nv 0.5 0.5 0\n"
+           "vn 0 0 0\nvn 0 0 1\n"
+           "f 1//1 2//1 3//1\nf 1//2 3//2 4//2\nf 5//1 6//1 3//1\nf 5//2 5//2 6//2\n";
+  }
+  for (const char* shading : { "constant", "flat", "gouraud", "phong" })
+  {
+    const std::string text = R"({"image": {"width": 64, "height": 64},
+      "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
+      "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+      "objects": [{"mesh": ")" + path + R"(", "shading": ")" + shading +
+      R"(", "material": {"diffuse": [0.8, 0.5, 0.3], "specular": 0.5, "shininess": 20}}]})";
+    vtkSmartPointer<vtkImageData> image;
+    const Counts c = Render(text, &image);
+    EXPECT_EQ(c.NaN + c.Inf, 0) << shading;
+    vtkDataArray* rgba = image->GetPointData()->GetScalars();
+    // (0.5, -0.5) lies in the zero-normal triangle, (-0.5, 0.5) in the other: pixels (47, 17), (17, 47).
+    for (int k = 0; k < 3; ++k)
+    {
+      const double zeroNormals = rgba->GetComponent(17 * 64 + 47, k), realNormals = rgba->GetComponent(47 * 64 + 17, k);
+      EXPECT_GT(realNormals, 0.05) << shading;
+      EXPECT_NEAR(zeroNormals, realNormals, 2.0 / 255) << shading << " channel " << k;
+    }
   }
 }
