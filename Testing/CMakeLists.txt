@@ -40,6 +40,8 @@ shadekit_add_image_test(lecture_spot_cone)
 shadekit_add_image_test(lecture_attenuation_opengl)
 shadekit_add_image_test(lecture_attenuation_lecture)
 shadekit_add_image_test(lecture_gouraud_highlight)
+shadekit_add_image_test(lecture_interpolation)
+shadekit_add_image_test(flat_rules)
 
 # Every scene of Data/Scenes must have its image test (a scene added without one fails here).
 add_test(NAME Image.EverySceneHasATest

@@ -299,6 +299,11 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
       property->SetInterpolationToPhong();
       mapper->SetShadingModelToPhong();
     }
+    if (object.FlatRule == "provoking-vertex")
+    {
+      mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
+    }
+    mapper->SetPerspectiveCorrectInterpolation(object.Interpolation == "perspective");
     const auto& placement = object.Placement;
     vtkNew<vtkTransform> transform;
     transform->PostMultiply(); // scale, then rotate, then translate

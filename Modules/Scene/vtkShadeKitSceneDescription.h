@@ -94,6 +94,8 @@ struct vtkShadeKitSceneDescription
     Material Surface;
     std::string Shading = "gouraud"; // "constant" | "flat" | "gouraud" | "phong"
     std::string Reflection = "blinn"; // "phong" | "blinn" | "lambert" | "cook-torrance"
+    std::string FlatRule = "centroid"; // "centroid" | "provoking-vertex"
+    std::string Interpolation = "perspective"; // "perspective" | "screen-space"
     Transform Placement;
   };
 

@@ -479,6 +479,8 @@ vtkShadeKitSceneDescription::Object ParseObject(
   object.Shading = r.Choice("shading", object.Shading, { "constant", "flat", "gouraud", "phong" });
   object.Reflection =
     r.Choice("reflection", object.Reflection, { "phong", "blinn", "lambert", "cook-torrance" });
+  object.FlatRule = r.Choice("flat_rule", object.FlatRule, { "centroid", "provoking-vertex" });
+  object.Interpolation = r.Choice("interpolation", object.Interpolation, { "perspective", "screen-space" });
   if (const json* transform = r.Find("transform"))
   {
     ParseTransform(*transform, r.Child("transform"), object.Placement);

@@ -626,3 +626,54 @@ TEST(ShadingAccuracy, WorksWithVTKsShadowMapPass)
   }
   EXPECT_GT(same, 0.99 * Size * Size) << "the floor's normal is constant: the same image";
 }
+
+TEST(ShadingAccuracy, HeadlightsAndCameraLightsFollowTheCamera)
+{
+  // A headlight, a camera light at the camera (in camera coordinates, (0, 0, 1) looking at
+  // (0, 0, 0)) and a scene light placed where the camera is: the same image, for every camera.
+  Scene scene(Sphere(24));
+  scene.Mapper->SetShadingModelToPhong();
+  for (const vec3& eye : { vec3(0, 0, 5), vec3(3, 1, 4), vec3(-4, 2, -2) })
+  {
+    scene.LookFrom(eye, false);
+    std::vector<vtkSmartPointer<vtkFloatArray>> images;
+    for (int kind = 0; kind < 3; ++kind)
+    {
+      scene.Renderer->RemoveAllLights();
+      vtkNew<vtkLight> light;
+      light->SetDiffuseColor(0.8, 0.7, 0.6);
+      if (kind == 0)
+      {
+        light->SetLightTypeToHeadlight();
+      }
+      else if (kind == 1)
+      {
+        light->SetLightTypeToCameraLight();
+        light->SetPosition(0, 0, 1);
+        light->SetFocalPoint(0, 0, 0);
+      }
+      else
+      {
+        light->SetLightTypeToSceneLight();
+        light->SetPosition(eye.x, eye.y, eye.z);
+        light->SetFocalPoint(0, 0, 0);
+      }
+      scene.Renderer->AddLight(light);
+      images.push_back(scene.Render());
+    }
+    for (int kind = 1; kind < 3; ++kind)
+    {
+      int differing = 0;
+      for (vtkIdType k = 0; k < Size * Size; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          differing += std::fabs(images[kind]->GetComponent(k, c) - images[0]->GetComponent(k, c)) > 2.0 / 255 ? 1 : 0;
+        }
+      }
+      EXPECT_EQ(differing, 0) << "light kind " << kind << ", eye " << eye.x << " " << eye.y << " " << eye.z;
+    }
+    // And lit: the sphere's centre faces the light.
+    EXPECT_GT(images[0]->GetComponent((Size / 2) * Size + Size / 2, 0), 0.5);
+  }
+}
