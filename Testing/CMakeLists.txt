@@ -198,6 +198,8 @@ shadekit_add_cli_test(Render.MissingMesh 2 COMMAND ${sk} render "${invalid}/miss
   STDERR "objects\\[0\\]\\.mesh: .*no_such_mesh\\.obj: cannot read the mesh file" NO_FILE "${never}")
 shadekit_add_cli_test(Render.CorruptMesh 2 COMMAND ${sk} render "${invalid}/corrupt_mesh.json" -o "${never}"
   STDERR "truncated\\.off:4: file ends after 2 of 4 vertices" NO_FILE "${never}")
+shadekit_add_cli_test(Render.NumberOverflow 2 COMMAND ${sk} render "${invalid}/overflow_number.json" -o "${never}"
+  STDERR "overflow_number\\.json: invalid JSON: number overflow parsing '1e999'" NO_FILE "${never}")
 shadekit_add_cli_test(Render.NaNMesh 2 COMMAND ${sk} render "${invalid}/nan_mesh.json" -o "${never}"
   STDERR "nan_vertex\\.stl: vertex 1 has a NaN" NO_FILE "${never}")
 shadekit_add_cli_test(Render.NoObjects 2 COMMAND ${sk} render "${invalid}/empty_objects.json" -o "${never}"

@@ -592,6 +592,15 @@ bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::strin
       (detail == std::string::npos ? what : what.substr(detail));
     return false;
   }
+  catch (const json::exception& e)
+  {
+    // A number too large for a double (1e400): nlohmann reports no position for it.
+    std::string what = e.what();
+    const size_t detail = what.find("] ");
+    error = fileName + ": invalid JSON: " + (detail == std::string::npos ? what : what.substr(detail + 2)) +
+      " (not a finite double)";
+    return false;
+  }
   vtkShadeKitSceneDescription parsed;
   parsed.FileName = fileName;
   try

@@ -214,3 +214,28 @@ TEST(SceneParser, FailureLeavesTheDescriptionUntouched)
   EXPECT_FALSE(Parse(R"({"image": {"width": 300}, "objects": [{"source": {"type": "blob"}}]})", scene, error));
   EXPECT_EQ(scene.Output.Width, 77);
 }
+
+TEST(SceneParser, RejectsNegativeAndNonFiniteLightingParameters)
+{
+  // JSON has no NaN; a number too large for a double reads as infinity, and is rejected too.
+  const struct
+  {
+    std::string Material, Light, Expected;
+  } cases[] = {
+    { R"({"shininess": -1})", "", "objects[0].material.shininess: must be >= 0" },
+    { R"({"diffuse": [0.5, -0.1, 0.5]})", "", "objects[0].material.diffuse" },
+    { R"({"specular": 1e400})", "", "test.json: invalid JSON: number overflow parsing '1e400' (not a finite double)" },
+    { "{}", R"({"type": "point", "position": [0, 0, 1], "attenuation": [1, -0.1, 0]})", "lights[0].attenuation" },
+    { "{}", R"({"type": "spot", "position": [0, 0, 1], "direction": [0, 0, -1], "spot_exponent": -2})",
+      "lights[0].spot_exponent" },
+    { "{}", R"({"type": "point", "position": [0, -1e400, 1]})", "number overflow parsing '-1e400'" },
+    { "{}", R"({"type": "directional", "direction": [0, 0, 0]})", "lights[0].direction" },
+  };
+  for (const auto& c : cases)
+  {
+    const std::string light = c.Light.empty() ? "" : R"("lights": [)" + c.Light + "], ";
+    const std::string error =
+      ErrorOf("{" + light + R"("objects": [{"source": {"type": "sphere"}, "material": )" + c.Material + "}]}");
+    EXPECT_NE(error.find(c.Expected), std::string::npos) << "expected '" << c.Expected << "', got: " << error;
+  }
+}
