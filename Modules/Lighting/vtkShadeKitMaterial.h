@@ -37,6 +37,17 @@ struct vtkShadeKitMaterial
   double IndexOfRefraction = 1.5; // relative to the medium the light comes from; gives F0
   double Roughness = 0.5;         // GGX alpha = Roughness^2
   double Metallic = 0.0;          // 0 dielectric; 1 metal: F0 is the diffuse colour, no diffuse
+
+  /**
+   * The index of refraction whose normal-incidence reflectance is `f0` (0 <= f0 < 1), for a
+   * dielectric given by its F0: n = (1 + sqrt(F0)) / (1 - sqrt(F0)). Both Fresnel models then
+   * reflect exactly F0 at normal incidence.
+   */
+  static double IndexOfRefractionForF0(double f0)
+  {
+    const double r = vtkShadeKitGLSL::sqrt(f0);
+    return (1.0 + r) / (1.0 - r);
+  }
 };
 
 #endif

@@ -173,3 +173,17 @@ TEST(LightingFormulas, GLSLSourceIsTheSameFile)
     EXPECT_EQ(code.find(word), std::string::npos) << word;
   }
 }
+
+TEST(LightingFormulas, FresnelFromAGivenF0)
+{
+  // A dielectric given by its reflectance at normal incidence: both models reflect exactly F0
+  // there, and glass's 0.04 is n = 1.5.
+  EXPECT_NEAR(vtkShadeKitMaterial::IndexOfRefractionForF0(0.04), 1.5, 1e-12);
+  for (double f0 : { 0.0, 0.02, 0.04, 0.5, 0.9 })
+  {
+    const double eta = vtkShadeKitMaterial::IndexOfRefractionForF0(f0);
+    EXPECT_NEAR(vtkShadeKitGLSL::sk_fresnel_f0(eta), f0, 1e-12) << f0;
+    EXPECT_NEAR(vtkShadeKitGLSL::sk_fresnel_exact(1.0, eta), f0, 1e-12) << f0;
+    EXPECT_NEAR(vtkShadeKitGLSL::sk_fresnel_schlick(1.0, eta), f0, 1e-12) << f0;
+  }
+}

@@ -9,6 +9,7 @@
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkHeadlessEGLRenderWindow.h"
@@ -676,4 +677,104 @@ TEST(ShadingAccuracy, HeadlightsAndCameraLightsFollowTheCamera)
     // And lit: the sphere's centre faces the light.
     EXPECT_GT(images[0]->GetComponent((Size / 2) * Size + Size / 2, 0), 0.5);
   }
+}
+
+TEST(ShadingAccuracy, FlatColoursByPointAndCellScalars)
+{
+  // Point scalars: the face is lit once, with the mean of its vertices' colours (its colour at
+  // the centroid). Cell scalars exist only per fragment (VTK looks them up by primitive): the
+  // face's normal is then lit at each fragment, with the cell's colour.
+  for (bool cells : { false, true })
+  {
+    auto mesh = Sphere(12);
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    const vtkIdType n = cells ? mesh->GetNumberOfCells() : mesh->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      colours->InsertNextTuple3(60 + (i * 37) % 190, 60 + (i * 91) % 190, 200);
+    }
+    if (cells)
+    {
+      mesh->GetCellData()->SetScalars(colours);
+    }
+    else
+    {
+      mesh->GetPointData()->SetScalars(colours);
+    }
+    Scene scene(mesh);
+    scene.Mapper->SetScalarModeToDefault();
+    scene.Mapper->SetColorModeToDirectScalars();
+    scene.Mapper->SetShadingModelToFlat();
+    scene.LookFrom(vec3(0, 0, 5), true);
+    scene.SetLight("point");
+    const auto pixels = scene.Render();
+    EXPECT_EQ(scene.Mapper->GetLastFeatures().LitPerFragment, cells) << scene.Mapper->GetLastFeatures().Describe();
+    const auto hits = Rasterize(mesh, scene.Renderer);
+    const auto model = scene.Mapper->LightingModelOf(scene.Renderer);
+    const auto lights = scene.Mapper->LightsOf(scene.Renderer);
+    vtkMatrix4x4* view = scene.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+    vtkShadeKitLightingEquation::Viewer viewer;
+    viewer.Position = vec3(0.0);
+    const auto colourOf = [&](vtkIdType id) {
+      return vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1), colours->GetComponent(id, 2)) * (1.0 / 255);
+    };
+    int covered = 0, good = 0;
+    for (int k = 0; k < Size * Size; ++k)
+    {
+      const Hit& hit = hits[k];
+      if (hit.Cell < 0)
+      {
+        continue;
+      }
+      vec3 P[3];
+      for (int v = 0; v < 3; ++v)
+      {
+        double p[4] = { 0, 0, 0, 1 }, e[4];
+        mesh->GetPoint(hit.Points[v], p);
+        view->MultiplyPoint(p, e);
+        P[v] = vec3(e[0], e[1], e[2]);
+      }
+      auto material = scene.Mapper->MaterialOf(scene.Actor);
+      const vec3 c = cells ? colourOf(hit.Cell)
+                           : (colourOf(hit.Points[0]) + colourOf(hit.Points[1]) + colourOf(hit.Points[2])) * (1.0 / 3.0);
+      material.Ambient = c; // Ka = Kd = 1
+      material.Diffuse = c;
+      const vec3 face = normalize(cross(P[1] - P[0], P[2] - P[0]));
+      const auto& b = hit.Perspective;
+      const vec3 at = cells ? b[0] * P[0] + b[1] * P[1] + b[2] * P[2] : (P[0] + P[1] + P[2]) * (1.0 / 3.0);
+      const vec3 expected = vtkShadeKitLightingEquation::Clamp(
+        vtkShadeKitLightingEquation::Colour(model, lights, material, at, face, viewer));
+      double error = 0;
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        error = std::max(error, std::fabs(pixels->GetComponent(k, ch) - expected[ch]));
+      }
+      ++covered;
+      good += error <= 2.0 / 255 ? 1 : 0;
+    }
+    EXPECT_GT(covered, 5500); // a 12-sided polygon's silhouette, less the edges
+    EXPECT_GE(static_cast<double>(good) / covered, 0.999) << (cells ? "cell" : "point") << " scalars";
+  }
+}
+
+TEST(ShadingAccuracy, FlatFacesWithVTKsEdges)
+{
+  // With edge visibility VTK draws the edges in its own geometry shader; flat shading adds its
+  // face lighting to that one. The faces keep their colour away from the edges.
+  Scene scene(Sphere(12));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("point");
+  scene.Mapper->SetShadingModelToFlat();
+  scene.Actor->GetProperty()->EdgeVisibilityOn();
+  scene.Actor->GetProperty()->SetEdgeColor(0, 1, 0);
+  double worst = 0;
+  int covered = 0;
+  const double fraction = scene.FractionWithin(2.0 / 255, &worst, &covered);
+  std::cout << "flat with edges: " << fraction * 100 << "% of pixels as without edges\n";
+  EXPECT_GT(fraction, 0.5);
+  EXPECT_LT(fraction, 0.99) << "the edges are drawn";
+  const std::string& gs = scene.Mapper->GetLastGeometryShader();
+  EXPECT_NE(gs.find("edgeEqn"), std::string::npos);
+  EXPECT_NE(gs.find("sk_shade(skFaceP"), std::string::npos);
 }
