@@ -200,15 +200,11 @@ struct Scene
     return pixels;
   }
 
-  // What the shading model defines for the pixel `hit` covers.
-  vec3 Expected(const Hit& hit, bool perspectiveCorrect, bool provoking) const
+  // The corners of the triangle `hit` covers, and their normals, in eye coordinates.
+  void Corners(const Hit& hit, vec3 P[3], vec3 N[3]) const
   {
-    const auto model = this->Mapper->LightingModelOf(this->Renderer);
-    const auto lights = this->Mapper->LightsOf(this->Renderer);
-    const auto material = this->Mapper->MaterialOf(this->Actor);
     vtkMatrix4x4* view = this->Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
     vtkDataArray* normals = this->Mesh->GetPointData()->GetNormals();
-    vec3 P[3], N[3];
     for (int k = 0; k < 3; ++k)
     {
       double p[4] = { 0, 0, 0, 1 }, e[4];
@@ -223,14 +219,27 @@ struct Scene
       view->MultiplyPoint(n, e); // a rotation: normals transform as points without translation
       N[k] = vec3(e[0], e[1], e[2]);
     }
+  }
+
+  // The lighting core's clamped colour at P with normal N for `material` (eye coordinates).
+  vec3 Core(const vtkShadeKitMaterial& material, const vec3& P, const vec3& N) const
+  {
     vtkShadeKitLightingEquation::Viewer viewer; // eye coordinates: eye at 0, looking down -z
     viewer.Position = vec3(0.0);
     viewer.Direction = vec3(0, 0, 1);
+    return vtkShadeKitLightingEquation::Clamp(vtkShadeKitLightingEquation::Colour(
+      this->Mapper->LightingModelOf(this->Renderer), this->Mapper->LightsOf(this->Renderer), material, P, N, viewer));
+  }
+
+  // What the shading model defines for the pixel `hit` covers.
+  vec3 Expected(const Hit& hit, bool perspectiveCorrect, bool provoking) const
+  {
+    const auto material = this->Mapper->MaterialOf(this->Actor);
+    const bool normals = this->Mesh->GetPointData()->GetNormals() != nullptr;
+    vec3 P[3], N[3];
+    this->Corners(hit, P, N);
     const auto& b = perspectiveCorrect ? hit.Perspective : hit.Screen;
-    const auto colour = [&](const vec3& p, const vec3& n) {
-      return vtkShadeKitLightingEquation::Clamp(
-        vtkShadeKitLightingEquation::Colour(model, lights, material, p, n, viewer));
-    };
+    const auto colour = [&](const vec3& p, const vec3& n) { return this->Core(material, p, n); };
     switch (this->Mapper->GetShadingModelFor(this->Actor))
     {
       case Shading::Constant:
@@ -248,9 +257,10 @@ struct Scene
     }
   }
 
-  // The fraction of covered pixels within `tolerance` (per channel) of the definition.
-  double FractionWithin(double tolerance, double* worst, int* covered, bool perspectiveCorrect = true,
-    bool provoking = false)
+  // Renders, and gives the fraction of covered pixels within `tolerance` (per channel) of
+  // reference(hit), the colour the test defines for the pixel.
+  template <class Reference>
+  double FractionMatching(Reference reference, double tolerance, double* worst, int* covered)
   {
     const auto pixels = this->Render();
     const auto hits = Rasterize(this->Mesh, this->Renderer);
@@ -263,7 +273,7 @@ struct Scene
       {
         continue;
       }
-      const vec3 expected = this->Expected(hits[k], perspectiveCorrect, provoking);
+      const vec3 expected = reference(hits[k]);
       double error = 0;
       for (int c = 0; c < 3; ++c)
       {
@@ -274,6 +284,14 @@ struct Scene
       good += error <= tolerance ? 1 : 0;
     }
     return *covered > 0 ? static_cast<double>(good) / *covered : 0.0;
+  }
+
+  // The same against the shading model's definition.
+  double FractionWithin(double tolerance, double* worst, int* covered, bool perspectiveCorrect = true,
+    bool provoking = false)
+  {
+    return this->FractionMatching(
+      [&](const Hit& hit) { return this->Expected(hit, perspectiveCorrect, provoking); }, tolerance, worst, covered);
   }
 };
 
@@ -431,51 +449,26 @@ TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
   scene.LookFrom(vec3(0, 0, 5), true);
   scene.SetLight("point");
   scene.Mapper->SetShadingModelToGouraud();
-  const auto pixels = scene.Render();
-  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
-  EXPECT_TRUE(scene.Mapper->GetLastFeatures().ExternalColours);
-  const auto hits = Rasterize(mesh, scene.Renderer);
-  // The reference: Gouraud with each vertex's material taking its colour.
-  const auto model = scene.Mapper->LightingModelOf(scene.Renderer);
-  const auto lights = scene.Mapper->LightsOf(scene.Renderer);
-  vtkMatrix4x4* view = scene.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
-  vtkShadeKitLightingEquation::Viewer viewer;
-  viewer.Position = vec3(0.0);
-  int covered = 0, good = 0;
-  for (int k = 0; k < Size * Size; ++k)
-  {
-    if (hits[k].Cell < 0)
-    {
-      continue;
-    }
-    vec3 expected(0.0);
+  // The reference: Gouraud with each vertex's material taking its colour (Ka = Kd = 1).
+  const auto reference = [&](const Hit& hit) {
+    vec3 P[3], N[3], expected(0.0);
+    scene.Corners(hit, P, N);
     for (int v = 0; v < 3; ++v)
     {
-      const vtkIdType id = hits[k].Points[v];
       auto material = scene.Mapper->MaterialOf(scene.Actor);
-      const vec3 c(colours->GetComponent(id, 0) / 255.0, colours->GetComponent(id, 1) / 255.0,
-        colours->GetComponent(id, 2) / 255.0);
-      material.Ambient = c; // Ka = Kd = 1
-      material.Diffuse = c;
-      double p[4] = { 0, 0, 0, 1 }, e[4], n[4] = { 0, 0, 0, 0 }, ne[4];
-      mesh->GetPoint(id, p);
-      view->MultiplyPoint(p, e);
-      mesh->GetPointData()->GetNormals()->GetTuple(id, n);
-      view->MultiplyPoint(n, ne);
-      expected = expected + hits[k].Perspective[v] *
-        vtkShadeKitLightingEquation::Clamp(vtkShadeKitLightingEquation::Colour(model, lights,
-          material, vec3(e[0], e[1], e[2]), vec3(ne[0], ne[1], ne[2]), viewer));
+      const vtkIdType id = hit.Points[v];
+      material.Ambient = material.Diffuse = vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1),
+                                              colours->GetComponent(id, 2)) * (1.0 / 255);
+      expected = expected + hit.Perspective[v] * scene.Core(material, P[v], N[v]);
     }
-    double error = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      error = std::max(error, std::fabs(pixels->GetComponent(k, c) - expected[c]));
-    }
-    ++covered;
-    good += error <= 2.0 / 255 ? 1 : 0;
-  }
+    return expected;
+  };
+  double worst = 0;
+  int covered = 0;
+  EXPECT_GE(scene.FractionMatching(reference, 2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255;
   EXPECT_GT(covered, 6000);
-  EXPECT_GE(static_cast<double>(good) / covered, 0.999);
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().ExternalColours);
 }
 
 TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
@@ -708,53 +701,26 @@ TEST(ShadingAccuracy, FlatColoursByPointAndCellScalars)
     scene.Mapper->SetShadingModelToFlat();
     scene.LookFrom(vec3(0, 0, 5), true);
     scene.SetLight("point");
-    const auto pixels = scene.Render();
-    EXPECT_EQ(scene.Mapper->GetLastFeatures().LitPerFragment, cells) << scene.Mapper->GetLastFeatures().Describe();
-    const auto hits = Rasterize(mesh, scene.Renderer);
-    const auto model = scene.Mapper->LightingModelOf(scene.Renderer);
-    const auto lights = scene.Mapper->LightsOf(scene.Renderer);
-    vtkMatrix4x4* view = scene.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
-    vtkShadeKitLightingEquation::Viewer viewer;
-    viewer.Position = vec3(0.0);
     const auto colourOf = [&](vtkIdType id) {
       return vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1), colours->GetComponent(id, 2)) * (1.0 / 255);
     };
-    int covered = 0, good = 0;
-    for (int k = 0; k < Size * Size; ++k)
-    {
-      const Hit& hit = hits[k];
-      if (hit.Cell < 0)
-      {
-        continue;
-      }
-      vec3 P[3];
-      for (int v = 0; v < 3; ++v)
-      {
-        double p[4] = { 0, 0, 0, 1 }, e[4];
-        mesh->GetPoint(hit.Points[v], p);
-        view->MultiplyPoint(p, e);
-        P[v] = vec3(e[0], e[1], e[2]);
-      }
+    const auto reference = [&](const Hit& hit) {
+      vec3 P[3], N[3];
+      scene.Corners(hit, P, N);
       auto material = scene.Mapper->MaterialOf(scene.Actor);
-      const vec3 c = cells ? colourOf(hit.Cell)
-                           : (colourOf(hit.Points[0]) + colourOf(hit.Points[1]) + colourOf(hit.Points[2])) * (1.0 / 3.0);
-      material.Ambient = c; // Ka = Kd = 1
-      material.Diffuse = c;
-      const vec3 face = normalize(cross(P[1] - P[0], P[2] - P[0]));
+      material.Ambient = material.Diffuse = cells
+        ? colourOf(hit.Cell)
+        : (colourOf(hit.Points[0]) + colourOf(hit.Points[1]) + colourOf(hit.Points[2])) * (1.0 / 3.0);
       const auto& b = hit.Perspective;
       const vec3 at = cells ? b[0] * P[0] + b[1] * P[1] + b[2] * P[2] : (P[0] + P[1] + P[2]) * (1.0 / 3.0);
-      const vec3 expected = vtkShadeKitLightingEquation::Clamp(
-        vtkShadeKitLightingEquation::Colour(model, lights, material, at, face, viewer));
-      double error = 0;
-      for (int ch = 0; ch < 3; ++ch)
-      {
-        error = std::max(error, std::fabs(pixels->GetComponent(k, ch) - expected[ch]));
-      }
-      ++covered;
-      good += error <= 2.0 / 255 ? 1 : 0;
-    }
+      return scene.Core(material, at, normalize(cross(P[1] - P[0], P[2] - P[0])));
+    };
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionMatching(reference, 2.0 / 255, &worst, &covered), 0.999)
+      << (cells ? "cell" : "point") << " scalars, worst " << worst * 255;
     EXPECT_GT(covered, 5500); // a 12-sided polygon's silhouette, less the edges
-    EXPECT_GE(static_cast<double>(good) / covered, 0.999) << (cells ? "cell" : "point") << " scalars";
+    EXPECT_EQ(scene.Mapper->GetLastFeatures().LitPerFragment, cells) << scene.Mapper->GetLastFeatures().Describe();
   }
 }
 
