@@ -19,7 +19,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
 
-#include <regex>
+#include <cctype>
+#include <cstring>
 #include <sstream>
 
 vtkStandardNewMacro(vtkShadingPolyDataMapper);
@@ -59,23 +60,51 @@ bool ShadowMapped(vtkActor* act)
   return false;
 }
 
+// Whether `declaration` (what follows "in " or "out ") is a plain float or vector varying:
+// "vec3 name;" or "vec4 name[];", possibly followed by a comment.
+bool PlainVarying(const std::string& declaration)
+{
+  size_t at = 0;
+  for (const char* type : { "float ", "vec2 ", "vec3 ", "vec4 " })
+  {
+    if (declaration.compare(0, std::strlen(type), type) == 0)
+    {
+      at = std::strlen(type);
+    }
+  }
+  const size_t nameStart = at;
+  while (at < declaration.size() && (std::isalnum(static_cast<unsigned char>(declaration[at])) || declaration[at] == '_'))
+  {
+    ++at;
+  }
+  if (nameStart == 0 || at == nameStart)
+  {
+    return false;
+  }
+  if (declaration.compare(at, 2, "[]") == 0)
+  {
+    at += 2;
+  }
+  return at < declaration.size() && declaration[at] == ';';
+}
+
 // Declares every smoothly interpolated varying of a shader stage `noperspective`: a vertex
 // shader's outputs, a fragment shader's inputs, a geometry shader's both (flat ones stay flat).
 std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type type)
 {
   std::istringstream in(source);
   std::ostringstream out;
-  static const std::regex output("^(\\s*)out ((float|vec[234]) \\w+(\\[\\])?;.*)$");
-  static const std::regex input("^(\\s*)in ((float|vec[234]) \\w+(\\[\\])?;.*)$");
   for (std::string line; std::getline(in, line);)
   {
-    if (type != vtkShader::Fragment && std::regex_match(line, output))
+    const size_t start = line.find_first_not_of(" \t");
+    if (start != std::string::npos)
     {
-      line = std::regex_replace(line, output, "$1noperspective out $2");
-    }
-    else if (type != vtkShader::Vertex && std::regex_match(line, input))
-    {
-      line = std::regex_replace(line, input, "$1noperspective in $2");
+      const bool output = type != vtkShader::Fragment && line.compare(start, 4, "out ") == 0;
+      const bool input = type != vtkShader::Vertex && line.compare(start, 3, "in ") == 0;
+      if ((output || input) && PlainVarying(line.substr(start + (output ? 4 : 3))))
+      {
+        line.insert(start, "noperspective ");
+      }
     }
     out << line << "\n";
   }
