@@ -34,6 +34,10 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(GLEW REQUIRED)
+# CGAL 5.5 is header-only; its package brings GMP, MPFR and Boost. (It would otherwise warn that
+# it prefers a Release build: ours is set above.)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
 
 # Warnings are errors in ShadeKit's own code (not in VTK's headers, which come in as system includes).
 # (No -Wpedantic: VTK's own macros, vtkTypeMacro(...); among them, trip its extra-semicolon rule.)
@@ -53,7 +57,7 @@ vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modul
 vtk_module_scan(
   MODULE_FILES      ${shadekit_module_files}
   REQUEST_MODULES   ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry
-                    ShadeKit::Scene
+                    ShadeKit::Geometry ShadeKit::Scene
   PROVIDES_MODULES  shadekit_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 vtk_module_build(

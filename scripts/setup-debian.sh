@@ -14,6 +14,9 @@ packages=(
   libopenimageio-dev
   # scene files
   nlohmann-json3-dev
+  # CGAL 5.5 (header-only: exact predicates, OFF and INR reading, subdivision, remeshing), and the
+  # real meshes and images of libcgal-demo's data.tar.gz, extracted into the build tree by CMake
+  libcgal-dev libcgal-demo
   # tests: GoogleTest, the JSON Schema check of every scene, and Xvfb for the X-window comparison bench
   libgtest-dev python3 python3-jsonschema
   # benchmarks (EGL window vs the stock X window under Xvfb)
