@@ -4,6 +4,7 @@
 #include "vtkShadeKitPolyDataNormals.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCleanPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkDataArray.h"
@@ -19,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -158,7 +160,7 @@ vtkSmartPointer<vtkPolyData> Normals(vtkPolyData* mesh, int weighting, double fe
   return out;
 }
 
-[[maybe_unused]] vtkIdType Count(vtkPolyData* output, const char* name)
+vtkIdType Count(vtkPolyData* output, const char* name)
 {
   vtkDataArray* a = output->GetFieldData()->GetArray(name);
   return a ? static_cast<vtkIdType>(a->GetTuple1(0)) : -1;
@@ -194,4 +196,185 @@ TEST(PolyDataNormals, VertexNormalsConvergeToTheAnalyticNormals)
       EXPECT_LT(errors[3], 0.1) << s.Name << " " << weightings[w] << ": degrees at 128";
     }
   }
+}
+
+TEST(PolyDataNormals, ThreeVertexFormulaFailsOnNearlyCollinearCornersNewellDoesNot)
+{
+  // A planar 12-gon in a tilted plane, stored in float as a mesh file would store it, whose first
+  // three vertices are nearly collinear (the second one 1e-5 off the line of the first and
+  // third). The three-vertex formula turns float rounding into degrees of error; Newell's
+  // method, summing every edge, stays at the rounding level.
+  const vec3 normal = normalize(vec3(0.3, -0.5, 0.8));
+  const vec3 e1 = normalize(cross(normal, vec3(1, 0, 0))), e2 = cross(normal, e1);
+  const vec3 origin(1e3, -2e3, 5e2); // far from the origin, as real coordinates are
+  std::vector<vec3> corners;
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < 12; ++k)
+  {
+    const double a = k * 2 * pi / 12;
+    corners.push_back(origin + e1 * std::cos(a) + e2 * std::sin(a));
+  }
+  // Between corners 0 and 1, almost on the chord: the polygon's first three vertices are then
+  // nearly collinear.
+  corners.insert(corners.begin() + 1, (corners[0] + corners[1]) * 0.5 + (normalize(corners[0] - origin)) * 1e-5);
+  vtkNew<vtkPoints> points; // float
+  for (const vec3& c : corners)
+  {
+    points->InsertNextPoint(c.x, c.y, c.z);
+  }
+  vtkNew<vtkCellArray> polygon;
+  polygon->InsertNextCell(static_cast<vtkIdType>(corners.size()));
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(corners.size()); ++i)
+  {
+    polygon->InsertCellPoint(i);
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polygon);
+  double errors[3];
+  for (int method : { vtkShadeKitPolyDataNormals::TRIANGLE, vtkShadeKitPolyDataNormals::NEWELL,
+         vtkShadeKitPolyDataNormals::THREE_VERTEX })
+  {
+    vtkNew<vtkShadeKitPolyDataNormals> filter;
+    filter->SetInputData(mesh);
+    filter->SetFaceMethod(method);
+    filter->ConsistencyOff(); // keep the given orientation
+    filter->Update();
+    double n[3];
+    filter->GetOutput()->GetCellData()->GetNormals()->GetTuple(0, n);
+    errors[method] = vtkShadeKitNormals::AngleBetween(vec3(n[0], n[1], n[2]), normal);
+  }
+  std::cout << "angular error of the face normal: triangle fan " << errors[0] << ", Newell " << errors[1]
+            << ", three-vertex " << errors[2] << " degrees\n";
+  EXPECT_LT(errors[vtkShadeKitPolyDataNormals::NEWELL], 1e-3);
+  EXPECT_LT(errors[vtkShadeKitPolyDataNormals::TRIANGLE], 1e-3);
+  EXPECT_GT(errors[vtkShadeKitPolyDataNormals::THREE_VERTEX], 0.1) << "the lecture's warning";
+}
+
+TEST(PolyDataNormals, AFeatureAngleKeepsACubeFaceted)
+{
+  // A cube with shared corners: without splitting each corner's normal is the diagonal (the
+  // lecture's complaint about smoothing an edge that should stay); with a 30 degree feature
+  // angle each face gets its own corners and its own normal.
+  vtkNew<vtkCubeSource> cube;
+  auto mesh = Triangulated(cube);
+  ASSERT_EQ(mesh->GetNumberOfPoints(), 8);
+  const auto smooth = Normals(mesh, vtkShadeKitPolyDataNormals::ANGLE);
+  EXPECT_EQ(smooth->GetNumberOfPoints(), 8);
+  for (vtkIdType i = 0; i < 8; ++i)
+  {
+    double p[3], n[3];
+    smooth->GetPoint(i, p);
+    smooth->GetPointData()->GetNormals()->GetTuple(i, n);
+    EXPECT_LT(vtkShadeKitNormals::AngleBetween(vec3(n[0], n[1], n[2]), normalize(vec3(p[0], p[1], p[2]))), 1e-9);
+  }
+  const auto faceted = Normals(mesh, vtkShadeKitPolyDataNormals::ANGLE, 30);
+  EXPECT_EQ(faceted->GetNumberOfPoints(), 24);
+  EXPECT_EQ(Count(faceted, "SplitVertices"), 16);
+  vtkDataArray* cellNormals = faceted->GetCellData()->GetNormals();
+  const vtkIdType* ids = nullptr;
+  vtkIdType size = 0;
+  vtkIdType cell = 0;
+  for (faceted->GetPolys()->InitTraversal(); faceted->GetPolys()->GetNextCell(size, ids); ++cell)
+  {
+    double face[3];
+    cellNormals->GetTuple(cell, face);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      double n[3];
+      faceted->GetPointData()->GetNormals()->GetTuple(ids[k], n);
+      EXPECT_LT(vtkShadeKitNormals::AngleBetween(vec3(n[0], n[1], n[2]), vec3(face[0], face[1], face[2])), 1e-9);
+    }
+  }
+  // 180 degrees never splits; 0 splits every edge of a curved surface.
+  EXPECT_EQ(Normals(mesh, vtkShadeKitPolyDataNormals::ANGLE, 180)->GetNumberOfPoints(), 8);
+}
+
+TEST(PolyDataNormals, FacesAreTurnedConsistentlyAndOutwards)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(13);
+  auto mesh = Triangulated(sphere);
+  // Reverse every third face, and then the whole mesh inside out.
+  for (bool insideOut : { false, true })
+  {
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType* ids = nullptr;
+    vtkIdType size = 0;
+    vtkIdType cell = 0, reversed = 0;
+    for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(size, ids); ++cell)
+    {
+      std::vector<vtkIdType> c(ids, ids + size);
+      if (insideOut || cell % 3 == 0)
+      {
+        std::reverse(c.begin(), c.end());
+        ++reversed;
+      }
+      polys->InsertNextCell(size, c.data());
+    }
+    vtkNew<vtkPolyData> scrambled;
+    scrambled->SetPoints(mesh->GetPoints());
+    scrambled->SetPolys(polys);
+    vtkNew<vtkShadeKitPolyDataNormals> filter;
+    filter->SetInputData(scrambled);
+    filter->Update();
+    EXPECT_EQ(filter->GetFlippedFaces(), reversed);
+    vtkPolyData* out = filter->GetOutput();
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double p[3], n[3];
+      out->GetPoint(i, p);
+      out->GetPointData()->GetNormals()->GetTuple(i, n);
+      EXPECT_GT(vtkMath::Dot(p, n) / vtkMath::Norm(p), 0.9) << "outwards at point " << i;
+    }
+  }
+}
+
+TEST(PolyDataNormals, DegenerateInputIsCountedAndNeverNaN)
+{
+  // Two good triangles and, around them: a zero-area triangle (collinear corners), one with a
+  // repeated vertex, one touching a NaN point, and a fin making an edge non-manifold.
+  vtkNew<vtkPoints> points;
+  const double nan = std::nan("");
+  const double coordinates[][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 2, 2, 0 },
+    { nan, 0, 0 }, { 0.5, 0.5, 1 } };
+  for (const auto& c : coordinates)
+  {
+    points->InsertNextPoint(c);
+  }
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType faces[][3] = { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 2, 4 }, { 1, 1, 2 }, { 1, 5, 2 }, { 0, 2, 6 } };
+  for (const auto& f : faces)
+  {
+    polys->InsertNextCell(3, f);
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  vtkNew<vtkShadeKitPolyDataNormals> filter;
+  filter->SetInputData(mesh);
+  filter->Update();
+  EXPECT_EQ(filter->GetDegenerateFaces(), 2); // collinear, and the repeated vertex's
+  EXPECT_EQ(filter->GetRepeatedVertices(), 1);
+  EXPECT_EQ(filter->GetNonFinitePoints(), 1);
+  EXPECT_EQ(filter->GetNonFiniteFaces(), 1);
+  EXPECT_EQ(filter->GetNonManifoldEdges(), 1); // 0-2: the two good faces and the fin
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_EQ(Count(out, "DegenerateFaces"), 2);
+  EXPECT_EQ(Count(out, "NonManifoldEdges"), 1);
+  for (vtkDataArray* normals : { out->GetPointData()->GetNormals(), out->GetCellData()->GetNormals() })
+  {
+    ASSERT_NE(normals, nullptr);
+    for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+    {
+      double n[3];
+      normals->GetTuple(i, n);
+      EXPECT_TRUE(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2])) << i;
+      EXPECT_NEAR(vtkMath::Norm(n), 1.0, 1e-6) << i;
+    }
+  }
+  double n[3];
+  out->GetPointData()->GetNormals()->GetTuple(1, n); // only good faces (and skipped ones) meet here
+  EXPECT_NEAR(n[2], 1.0, 1e-9);
 }
