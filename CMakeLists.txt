@@ -51,6 +51,36 @@ if (BUILD_TESTING)
   include(CMake/ShadeKitTesting.cmake)
 endif ()
 
+# --- Real data from Debian's packages, never committed ----------------------------------------
+# libcgal-demo ships CGAL's data archive; the meshes and images ShadeKit renders are extracted
+# from it into the build tree, where scenes name them "@cgal/<file>".
+set(SHADEKIT_EXTERNAL_DATA_DIR "${PROJECT_BINARY_DIR}/ExternalData")
+set(shadekit_cgal_archive "/usr/share/doc/libcgal-dev/data.tar.gz")
+set(shadekit_cgal_files meshes/fandisk.off meshes/elephant.off meshes/bunny00.off meshes/sphere966.off
+  images/skull_2.9.inr images/liver.inr.gz)
+if (NOT EXISTS "${shadekit_cgal_archive}")
+  message(FATAL_ERROR "${shadekit_cgal_archive} is missing: install libcgal-demo (scripts/setup-debian.sh)")
+endif ()
+set(shadekit_cgal_missing FALSE)
+foreach (f IN LISTS shadekit_cgal_files)
+  get_filename_component(name "${f}" NAME)
+  if (NOT EXISTS "${SHADEKIT_EXTERNAL_DATA_DIR}/cgal/${name}")
+    set(shadekit_cgal_missing TRUE)
+  endif ()
+endforeach ()
+if (shadekit_cgal_missing)
+  set(patterns "")
+  foreach (f IN LISTS shadekit_cgal_files)
+    list(APPEND patterns "data/${f}")
+  endforeach ()
+  file(ARCHIVE_EXTRACT INPUT "${shadekit_cgal_archive}" DESTINATION "${PROJECT_BINARY_DIR}/cgal-data"
+    PATTERNS ${patterns})
+  foreach (f IN LISTS shadekit_cgal_files)
+    file(COPY "${PROJECT_BINARY_DIR}/cgal-data/data/${f}" DESTINATION "${SHADEKIT_EXTERNAL_DATA_DIR}/cgal")
+  endforeach ()
+  file(REMOVE_RECURSE "${PROJECT_BINARY_DIR}/cgal-data")
+endif ()
+
 # --- VTK modules ------------------------------------------------------------------------------
 set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
 vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")

@@ -42,6 +42,8 @@ shadekit_add_image_test(lecture_attenuation_lecture)
 shadekit_add_image_test(lecture_gouraud_highlight)
 shadekit_add_image_test(lecture_interpolation)
 shadekit_add_image_test(flat_rules)
+shadekit_add_image_test(fandisk_normals)
+shadekit_add_image_test(real_meshes)
 
 # Every scene of Data/Scenes must have its image test (a scene added without one fails here).
 add_test(NAME Image.EverySceneHasATest

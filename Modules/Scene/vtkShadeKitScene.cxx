@@ -13,7 +13,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
+#include "vtkShadeKitPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitSceneParser.h"
@@ -252,12 +252,30 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     {
       geometry = MakeSource(object);
     }
-    if (!geometry->GetPointData()->GetNormals() && object.Shading != "flat" &&
-      object.Shading != "constant")
+    const auto& normal = object.Normal;
+    if (normal.Given && normal.Method == "file")
     {
-      // Smooth shading needs vertex normals; the file had none. (Split at 30 degrees.)
-      vtkNew<vtkPolyDataNormals> normals;
+      if (!geometry->GetPointData()->GetNormals())
+      {
+        this->ErrorMessage = scene.FileName + ": objects[" + std::to_string(index) +
+          "].normals.method: 'file', but " + (object.Mesh.empty() ? "the source" : object.Mesh) + " has no normals";
+        return false;
+      }
+    }
+    else if (normal.Given ||
+      (!geometry->GetPointData()->GetNormals() && object.Shading != "flat" && object.Shading != "constant"))
+    {
+      // As the scene says; or, where smooth shading needs vertex normals the file lacks,
+      // Newell's, angle-weighted, split at 30 degrees (VTK's default feature angle).
+      vtkNew<vtkShadeKitPolyDataNormals> normals;
       normals->SetInputData(geometry);
+      normals->SetFaceMethod(normal.Method == "triangle" ? vtkShadeKitPolyDataNormals::TRIANGLE
+          : normal.Method == "three_vertex"             ? vtkShadeKitPolyDataNormals::THREE_VERTEX
+                                                         : vtkShadeKitPolyDataNormals::NEWELL);
+      normals->SetWeighting(normal.Weighting == "uniform" ? vtkShadeKitPolyDataNormals::UNIFORM
+          : normal.Weighting == "area"                    ? vtkShadeKitPolyDataNormals::AREA
+                                                          : vtkShadeKitPolyDataNormals::ANGLE);
+      normals->SetFeatureAngle(normal.Given ? normal.FeatureAngle : 30.0);
       normals->Update();
       geometry = normals->GetOutput();
     }

@@ -85,6 +85,16 @@ struct vtkShadeKitSceneDescription
     vtkShadeKitVector Scale{ { 1.0, 1.0, 1.0 } };
   };
 
+  // How an object's normals are made (the "normals" key); absent: the file's or the source's,
+  // else computed as by Newell's method, angle-weighted, split at 30 degrees.
+  struct Normals
+  {
+    bool Given = false;
+    std::string Method = "newell";   // "file" | "triangle" | "newell" | "three_vertex"
+    std::string Weighting = "angle"; // "uniform" | "area" | "angle"
+    double FeatureAngle = -1.0;      // degrees; < 0: no splitting
+  };
+
   struct Object
   {
     std::string Name;
@@ -96,6 +106,7 @@ struct vtkShadeKitSceneDescription
     std::string Reflection = "blinn"; // "phong" | "blinn" | "lambert" | "cook-torrance"
     std::string FlatRule = "centroid"; // "centroid" | "provoking-vertex"
     std::string Interpolation = "perspective"; // "perspective" | "screen-space"
+    Normals Normal;
     Transform Placement;
   };
 

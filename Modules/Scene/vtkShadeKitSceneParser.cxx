@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -452,7 +453,13 @@ vtkShadeKitSceneDescription::Object ParseObject(
   {
     Require(mesh->is_string(), r.Child("mesh"), "expected a file path, got " + TypeName(*mesh));
     std::string file = mesh->get<std::string>();
-    if (!file.empty() && file[0] != '/')
+    if (!file.empty() && file[0] == '@')
+    {
+      // Data installed by Debian packages and extracted at configure time, not committed:
+      // "@cgal/fandisk.off" is <external data>/cgal/fandisk.off.
+      file = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + file.substr(1);
+    }
+    else if (!file.empty() && file[0] != '/')
     {
       file = baseDirectory + "/" + file;
     }
@@ -480,6 +487,18 @@ vtkShadeKitSceneDescription::Object ParseObject(
   object.Reflection =
     r.Choice("reflection", object.Reflection, { "phong", "blinn", "lambert", "cook-torrance" });
   object.FlatRule = r.Choice("flat_rule", object.FlatRule, { "centroid", "provoking-vertex" });
+  if (const json* normals = r.Find("normals"))
+  {
+    ObjectReader n(*normals, r.Child("normals"));
+    auto& normal = object.Normal;
+    normal.Given = true;
+    normal.Method = n.Choice("method", normal.Method, { "file", "triangle", "newell", "three_vertex" });
+    normal.Weighting = n.Choice("weighting", normal.Weighting, { "uniform", "area", "angle" });
+    normal.FeatureAngle = n.Number("feature_angle", normal.FeatureAngle);
+    Require(n.Find("feature_angle") == nullptr || (normal.FeatureAngle >= 0 && normal.FeatureAngle <= 180),
+      n.Child("feature_angle"), "must be from 0 to 180 degrees");
+    n.Finish();
+  }
   object.Interpolation = r.Choice("interpolation", object.Interpolation, { "perspective", "screen-space" });
   if (const json* transform = r.Find("transform"))
   {
@@ -573,6 +592,13 @@ bool vtkShadeKitSceneParser::ParseFile(
     return false;
   }
   return ParseText(text.str(), fileName, DirectoryOf(fileName), scene, error);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitSceneParser::ExternalDataDirectory()
+{
+  const char* given = std::getenv("SHADEKIT_EXTERNAL_DATA");
+  return given && *given ? given : SHADEKIT_EXTERNAL_DATA_DIR;
 }
 
 //------------------------------------------------------------------------------

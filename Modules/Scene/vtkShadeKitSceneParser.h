@@ -26,6 +26,13 @@ public:
   static bool ParseText(const std::string& text, const std::string& fileName,
     const std::string& baseDirectory, vtkShadeKitSceneDescription& scene, std::string& error);
 
+  /**
+   * Where a mesh path "@dir/file" points: $SHADEKIT_EXTERNAL_DATA if set, else the build tree's
+   * ExternalData folder, into which CMake extracts the real meshes and images that Debian's
+   * packages ship (libcgal-demo: @cgal/fandisk.off, @cgal/elephant.off, ...).
+   */
+  static std::string ExternalDataDirectory();
+
   /** A scene made of one mesh file, with the default camera (framing it) and a headlight. */
   static bool DescribeMesh(
     const std::string& meshFile, vtkShadeKitSceneDescription& scene, std::string& error);
