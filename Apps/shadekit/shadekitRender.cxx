@@ -204,6 +204,10 @@ int shadekitRender(const std::vector<std::string>& args)
     Fail("render", renderer->GetErrorMessage());
     return contextFailed ? RenderFailed : BadInput;
   }
+  for (const std::string& warning : scene->GetWarnings())
+  {
+    std::cerr << "shadekit render: warning: " << warning << "\n";
+  }
   std::string error;
   if (!dumpFolder.empty() && !DumpShaders(renderer->GetRenderer(), scene->GetDescription(), dumpFolder, error))
   {

@@ -218,6 +218,7 @@ void vtkShadeKitScene::SetDescription(const vtkShadeKitSceneDescription& descrip
 bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
 {
   const vtkShadeKitSceneDescription& scene = this->Description;
+  this->Warnings.clear();
   vtkShadeKitLightingModel lightingModel;
   const auto& ambient = scene.Model.GlobalAmbient;
   lightingModel.GlobalAmbient = vtkShadeKitGLSL::vec3(ambient[0], ambient[1], ambient[2]);
@@ -278,6 +279,25 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
       normals->SetFeatureAngle(normal.Given ? normal.FeatureAngle : 30.0);
       normals->Update();
       geometry = normals->GetOutput();
+      std::string report;
+      const std::pair<vtkIdType, const char*> counts[] = {
+        { normals->GetDegenerateFaces(), "zero-area faces skipped" },
+        { normals->GetRepeatedVertices(), "repeated vertices ignored" },
+        { normals->GetNonManifoldEdges(), "non-manifold edges" },
+        { normals->GetFlippedFaces(), "faces re-oriented" },
+        { normals->GetVerticesWithoutNormal(), "vertices with no valid face, given (0, 0, 1)" } };
+      for (const auto& [count, what] : counts)
+      {
+        if (count > 0)
+        {
+          report += (report.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+        }
+      }
+      if (!report.empty())
+      {
+        this->Warnings.push_back(scene.FileName + ": objects[" + std::to_string(index) + "] (" + object.Name +
+          "): normals: " + report);
+      }
     }
     // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
     // emission, shininess without VTK's clamp at 128, and OpenGL's light model.

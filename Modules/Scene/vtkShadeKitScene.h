@@ -15,6 +15,7 @@
 #include "vtkShadeKitSceneDescription.h" // for the description
 
 #include <string>
+#include <vector>
 
 class vtkRenderer;
 
@@ -42,6 +43,12 @@ public:
    */
   bool Populate(vtkRenderer* renderer);
 
+  /**
+   * What the last Populate() repaired or skipped without failing, one line each (for example
+   * "scene.json: objects[0] (part): normals: 2 zero-area faces skipped"). The CLI prints them.
+   */
+  const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
+
 protected:
   vtkShadeKitScene() = default;
   ~vtkShadeKitScene() override = default;
@@ -52,6 +59,7 @@ private:
 
   vtkShadeKitSceneDescription Description;
   std::string ErrorMessage;
+  std::vector<std::string> Warnings;
 };
 
 #endif

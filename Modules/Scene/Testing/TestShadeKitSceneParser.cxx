@@ -239,3 +239,26 @@ TEST(SceneParser, RejectsNegativeAndNonFiniteLightingParameters)
     EXPECT_NE(error.find(c.Expected), std::string::npos) << "expected '" << c.Expected << "', got: " << error;
   }
 }
+
+TEST(SceneParser, ReadsTheNormalsKey)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"},
+    "normals": {"method": "three_vertex", "weighting": "area", "feature_angle": 45}}]})", scene, error)) << error;
+  const auto& n = scene.Objects.at(0).Normal;
+  EXPECT_TRUE(n.Given);
+  EXPECT_EQ(n.Method, "three_vertex");
+  EXPECT_EQ(n.Weighting, "area");
+  EXPECT_EQ(n.FeatureAngle, 45);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"feature_angle": 200}}]})")
+              .find("objects[0].normals.feature_angle: must be from 0 to 180 degrees"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"method": "magic"}}]})")
+              .find("objects[0].normals.method: 'magic' is not one of: file, triangle, newell, three_vertex"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"smooth": true}}]})")
+              .find("objects[0].normals.smooth: unknown key"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@cgal/no_such_mesh.off"}]})").find("no_such_mesh.off"), std::string::npos);
+}

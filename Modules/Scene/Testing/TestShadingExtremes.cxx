@@ -202,3 +202,47 @@ TEST(ShadingExtremes, ZeroAreaTrianglesAndZeroLengthNormals)
     }
   }
 }
+
+TEST(ShadingExtremes, DegenerateMeshWithComputedNormals)
+{
+  // A mesh file without normals, with a zero-area face, a repeated vertex and a non-manifold
+  // fin: ShadeKit's normals skip what has no normal, say so, and the EXR has no NaN or Inf.
+  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/degenerate_nonormals.obj";
+  {
+    std::ofstream obj(path);
+    obj << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 2 2 0\nv 0 0 1\n"
+           "f 1 2 3\nf 1 3 4\nf 1 3 5\nf 2 2 3\nf 1 3 6\n";
+  }
+  for (const char* shading : { "flat", "gouraud", "phong" })
+  {
+    const std::string text = R"({"image": {"width": 64, "height": 64},
+      "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
+      "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+      "objects": [{"mesh": ")" + path + R"(", "shading": ")" + shading + R"(",
+                   "normals": {"method": "newell", "weighting": "area", "feature_angle": 60}}]})";
+    vtkShadeKitSceneDescription description;
+    std::string error;
+    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text, "degenerate.json", SHADEKIT_DATA_DIR, description, error)) << error;
+    vtkNew<vtkShadeKitScene> scene;
+    scene->SetDescription(description);
+    vtkNew<vtkShadeKitSceneRenderer> renderer;
+    ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+    ASSERT_EQ(scene->GetWarnings().size(), 1u);
+    const std::string& warning = scene->GetWarnings()[0];
+    EXPECT_NE(warning.find("degenerate.json: objects[0] (degenerate_nonormals.obj): normals: 2 zero-area faces skipped"),
+      std::string::npos) << warning;
+    EXPECT_NE(warning.find("1 non-manifold edges"), std::string::npos) << warning;
+    vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+    long bad = 0, lit = 0;
+    for (vtkIdType i = 0; i < rgba->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        bad += std::isfinite(rgba->GetComponent(i, c)) ? 0 : 1;
+      }
+      lit += rgba->GetComponent(i, 0) > 0.1 ? 1 : 0;
+    }
+    EXPECT_EQ(bad, 0) << shading;
+    EXPECT_GT(lit, 500) << shading;
+  }
+}
