@@ -37,7 +37,7 @@ find_package(GLEW REQUIRED)
 # CGAL 5.5 is header-only; its package brings GMP, MPFR and Boost. (It would otherwise warn that
 # it prefers a Release build: ours is set above.)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL 5.5 REQUIRED)
+find_package(CGAL 5.5 REQUIRED COMPONENTS ImageIO)
 
 # Warnings are errors in ShadeKit's own code (not in VTK's headers, which come in as system includes).
 # (No -Wpedantic: VTK's own macros, vtkTypeMacro(...); among them, trip its extra-semicolon rule.)

@@ -1,7 +1,16 @@
 vtk_module_add_module(ShadeKit::Geometry
   CLASSES
     vtkShadeKitPolyDataNormals
+    vtkShadeKitCGALOFFReader
+    vtkShadeKitINRReader
+    vtkShadeKitLoopSubdivision
+    vtkShadeKitIsotropicRemeshing
   HEADERS
-    vtkShadeKitNormalFormulas.h)
-# CGAL is header-only here (exact predicates); GMP and MPFR come with it.
-vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL)
+    vtkShadeKitNormalFormulas.h
+  PRIVATE_HEADERS
+    vtkShadeKitCGALMesh.h
+  SOURCES
+    vtkShadeKitCGALMesh.cxx)
+# CGAL is header-only here (exact predicates, Surface_mesh, subdivision, remeshing, ImageIO with
+# zlib for .inr.gz); GMP and MPFR come with it.
+vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)

@@ -3,3 +3,11 @@
 shadekit_add_gtest(ShadeKitGeometryTests
   SOURCES TestPolyDataNormals.cxx
   LIBRARIES ShadeKit::Geometry ShadeKit::Lighting VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
+
+# CGAL: OFF and INR reading (the real data extracted from libcgal-demo), Loop subdivision and
+# isotropic remeshing, and their fallbacks when CGAL rejects a mesh.
+shadekit_add_gtest(ShadeKitGeometryCGALTests
+  SOURCES TestCGALGeometry.cxx
+  LIBRARIES ShadeKit::Geometry VTK::FiltersSources VTK::FiltersCore VTK::CommonDataModel)
+target_compile_definitions(ShadeKitGeometryCGALTests PRIVATE
+  SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")
