@@ -5,6 +5,8 @@ vtk_module_add_module(ShadeKit::Geometry
     vtkShadeKitINRReader
     vtkShadeKitLoopSubdivision
     vtkShadeKitIsotropicRemeshing
+    vtkShadeKitParametricSurface
+    vtkShadeKitImplicitNormals
   HEADERS
     vtkShadeKitNormalFormulas.h
   PRIVATE_HEADERS

@@ -1,6 +1,8 @@
 // vtkShadeKitPolyDataNormals: vertex normals against the analytic normals of smooth surfaces,
 // face-normal methods on slivers, feature-angle splitting, orientation, and degenerate input.
 #include "vtkShadeKitNormalFormulas.h"
+#include "vtkShadeKitImplicitNormals.h"
+#include "vtkShadeKitParametricSurface.h"
 #include "vtkShadeKitPolyDataNormals.h"
 
 #include "vtkCellArray.h"
@@ -9,8 +11,11 @@
 #include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkParametricEllipsoid.h"
+#include "vtkQuadric.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -377,4 +382,121 @@ TEST(PolyDataNormals, DegenerateInputIsCountedAndNeverNaN)
   double n[3];
   out->GetPointData()->GetNormals()->GetTuple(1, n); // only good faces (and skipped ones) meet here
   EXPECT_NEAR(n[2], 1.0, 1e-9);
+}
+
+TEST(ParametricSurface, CrossProductOfTheDerivativesWithPolesHandled)
+{
+  // A unit sphere as a parametric ellipsoid: dP/du vanishes at both poles (every u is the same
+  // point there); the normal is the limit from inside the domain, the radial direction.
+  vtkNew<vtkParametricEllipsoid> sphere;
+  for (bool differences : { false, true })
+  {
+    vtkNew<vtkShadeKitParametricSurface> surface;
+    surface->SetParametricFunction(sphere);
+    surface->SetUResolution(33);
+    surface->SetVResolution(17);
+    surface->SetFiniteDifferences(differences);
+    surface->Update();
+    vtkPolyData* out = surface->GetOutput();
+    EXPECT_EQ(surface->GetDegeneratePoints(), 2 * 33) << "both poles, once per u";
+    double worst = 0, side = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double p[3], n[3];
+      out->GetPoint(i, p);
+      out->GetPointData()->GetNormals()->GetTuple(i, n);
+      ASSERT_TRUE(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2])) << i;
+      const vec3 radial = normalize(vec3(p[0], p[1], p[2])), normal(n[0], n[1], n[2]);
+      side = side == 0 ? vtkShadeKitGLSL::dot(radial, normal) : side;
+      // Every normal on the same side as the first: one orientation over the whole surface.
+      EXPECT_GT(vtkShadeKitGLSL::dot(radial, normal) * side, 0) << i;
+      worst = std::max(worst, vtkShadeKitNormals::AngleBetween(side > 0 ? normal : -normal, radial));
+    }
+    std::cout << (differences ? "central differences" : "analytic derivatives") << ": worst " << worst << " degrees\n";
+    EXPECT_LT(worst, differences ? 0.01 : 0.001); // (the poles: a step of 1e-6 of the domain away)
+  }
+}
+
+TEST(ImplicitNormals, TheGradientAnalyticallyAndOnAnAnisotropicGrid)
+{
+  // An ellipsoid x^2 + (y/0.6)^2 + (z/0.3)^2 = 1: points on it from the grid mesh, normals from
+  // vtkQuadric's analytic gradient and from the field sampled on voxels of 0.02 x 0.02 x 0.05.
+  auto mesh = Grid(48, true, [](double u, double v) {
+    return vec3(std::sin(v) * std::cos(u), 0.6 * std::sin(v) * std::sin(u), 0.3 * std::cos(v));
+  });
+  const auto exact = [](const vec3& p) { return normalize(vec3(p.x, p.y / 0.36, p.z / 0.09)); };
+  vtkNew<vtkQuadric> quadric;
+  quadric->SetCoefficients(1, 1 / 0.36, 1 / 0.09, 0, 0, 0, 0, 0, 0, -1);
+  vtkNew<vtkShadeKitImplicitNormals> analytic;
+  analytic->SetInputData(mesh);
+  analytic->SetImplicitFunction(quadric);
+  analytic->Update();
+  EXPECT_LT(NormalError(analytic->GetOutput(), exact).second, 1e-5); // the normals are stored as floats
+
+  std::vector<double> errors;
+  for (double h : { 0.04, 0.02, 0.01 })
+  {
+    vtkNew<vtkImageData> field;
+    const double spacing[3] = { h, h, 2.5 * h };
+    const int dims[3] = { int(2.4 / spacing[0]) + 1, int(1.6 / spacing[1]) + 1, int(1.0 / spacing[2]) + 1 };
+    field->SetDimensions(dims);
+    field->SetSpacing(spacing);
+    field->SetOrigin(-1.2, -0.8, -0.5);
+    field->AllocateScalars(VTK_DOUBLE, 1);
+    for (int k = 0; k < dims[2]; ++k)
+    {
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          double p[3];
+          const int ijk[3] = { i, j, k };
+          field->GetPoint(field->ComputePointId(const_cast<int*>(ijk)), p);
+          // Not a polynomial (central differences would be exact for the quadric itself): an
+          // ellipsoidal distance, whose zero set is the same ellipsoid.
+          field->SetScalarComponentFromDouble(i, j, k, 0, std::sqrt(quadric->EvaluateFunction(p) + 1) - 1);
+        }
+      }
+    }
+    vtkNew<vtkShadeKitImplicitNormals> sampled;
+    sampled->SetInputData(mesh);
+    sampled->SetField(field);
+    sampled->Update();
+    EXPECT_EQ(sampled->GetZeroGradients(), 0);
+    errors.push_back(NormalError(sampled->GetOutput(), exact).first);
+    std::cout << "field at " << h << " x " << h << " x " << 2.5 * h << ": mean error " << errors.back() << " degrees\n";
+  }
+  EXPECT_LT(errors[2], 0.1);
+  EXPECT_LT(errors[2], errors[0] / 3) << "the error falls as the voxels shrink";
+}
+
+TEST(ImplicitNormals, ZeroGradientsKeepAFiniteNormal)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->Update();
+  vtkNew<vtkImageData> flat; // a plateau: the gradient is zero everywhere
+  flat->SetDimensions(8, 8, 8);
+  flat->SetSpacing(0.2, 0.2, 0.2);
+  flat->SetOrigin(-0.7, -0.7, -0.7);
+  flat->AllocateScalars(VTK_FLOAT, 1);
+  flat->GetPointData()->GetScalars()->Fill(3.0);
+  vtkNew<vtkShadeKitImplicitNormals> normals;
+  normals->SetInputConnection(sphere->GetOutputPort());
+  normals->SetField(flat);
+  normals->Update();
+  EXPECT_EQ(normals->GetZeroGradients(), sphere->GetOutput()->GetNumberOfPoints());
+  vtkDataArray* out = normals->GetOutput()->GetPointData()->GetNormals();
+  vtkDataArray* kept = sphere->GetOutput()->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(out->GetComponent(i, c), kept->GetComponent(i, c)) << "the point keeps its normal";
+    }
+  }
+  // Zero spacing is an error, not a division by zero.
+  flat->SetSpacing(0.2, 0.0, 0.2);
+  normals->Modified();
+  normals->Update();
+  EXPECT_EQ(normals->GetOutput()->GetNumberOfPoints(), 0);
 }
