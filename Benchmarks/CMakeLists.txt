@@ -17,3 +17,10 @@ target_link_libraries(shadekit-shading-bench PRIVATE
   VTK::FiltersCore benchmark::benchmark)
 target_compile_options(shadekit-shading-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit-shading-bench MODULES ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+add_executable(shadekit-normals-bench NormalsBenchmark.cxx)
+target_link_libraries(shadekit-normals-bench PRIVATE
+  ShadeKit::Geometry VTK::FiltersCore VTK::FiltersSources benchmark::benchmark)
+target_compile_options(shadekit-normals-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
+target_compile_definitions(shadekit-normals-bench PRIVATE
+  SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The benchmarks: EGL window against VTK's X window (under Xvfb), ShadeKit's shading models against
-# VTK's stock mapper.
+# VTK's stock mapper, ShadeKit's normals against vtkPolyDataNormals.
 # Writes out/bench/window.json (Google Benchmark) and prints the table of the README.
 set -euo pipefail
 build=${1:-build}
@@ -16,3 +16,8 @@ python3 scripts/summarize-window-bench.py "$out/window.json"
 "$build/bin/shadekit-shading-bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/shading.json" --benchmark_out_format=json > /dev/null
 python3 scripts/summarize-shading-bench.py "$out/shading.json"
+
+# ShadeKit's normals against vtkPolyDataNormals on the same meshes.
+"$build/bin/shadekit-normals-bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$out/normals.json" --benchmark_out_format=json > /dev/null
+python3 scripts/summarize-normals-bench.py "$out/normals.json"

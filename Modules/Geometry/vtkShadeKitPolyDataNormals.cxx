@@ -20,7 +20,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkShadeKitPolyDataNormals);
@@ -119,6 +118,12 @@ int vtkShadeKitPolyDataNormals::RequestData(
   const vtkIdType numberOfFaces = polys->GetNumberOfCells();
   std::vector<vtkIdType> offsets{ 0 }, ids, cornerOffsets{ 0 }, cornerVertex;
   std::vector<vtkIdType> cornerOfId; // for each given vertex of a face, its corner (-1: none)
+  const vtkIdType connectivity = polys->GetNumberOfConnectivityIds();
+  offsets.reserve(numberOfFaces + 1);
+  cornerOffsets.reserve(numberOfFaces + 1);
+  ids.reserve(connectivity);
+  cornerOfId.reserve(connectivity);
+  cornerVertex.reserve(connectivity);
   std::vector<vec3> faceNormal(numberOfFaces, vec3(0.0));
   std::vector<char> valid(numberOfFaces, 0);
   const auto method = static_cast<vtkShadeKitNormals::FaceMethod>(this->FaceMethod);
@@ -177,22 +182,38 @@ int vtkShadeKitPolyDataNormals::RequestData(
     }
   }
 
-  // Edges of valid faces, sorted, to find neighbours: (low, high, face, whether low -> high).
-  std::vector<std::tuple<vtkIdType, vtkIdType, vtkIdType, bool>> edges;
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
+  // Edges of valid faces, bucketed by their lower vertex (then sorted within each small
+  // bucket), to find the faces that share each edge.
+  struct HalfEdge
   {
-    if (!valid[f])
+    vtkIdType High, Face;
+    bool Forward; // the face runs it from the lower vertex to the higher
+    bool operator<(const HalfEdge& o) const { return this->High < o.High || (this->High == o.High && this->Face < o.Face); }
+  };
+  std::vector<vtkIdType> bucket(numberOfPoints + 1, 0);
+  const auto forEachEdge = [&](auto&& visit) {
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
     {
-      continue;
+      if (!valid[f])
+      {
+        continue;
+      }
+      const vtkIdType begin = cornerOffsets[f], n = cornerOffsets[f + 1] - begin;
+      for (vtkIdType c = 0; c < n; ++c)
+      {
+        visit(f, cornerVertex[begin + c], cornerVertex[begin + (c + 1) % n]);
+      }
     }
-    const vtkIdType begin = cornerOffsets[f], n = cornerOffsets[f + 1] - begin;
-    for (vtkIdType c = 0; c < n; ++c)
-    {
-      const vtkIdType a = cornerVertex[begin + c], b = cornerVertex[begin + (c + 1) % n];
-      edges.emplace_back(std::min(a, b), std::max(a, b), f, a < b);
-    }
+  };
+  forEachEdge([&](vtkIdType, vtkIdType a, vtkIdType b) { ++bucket[std::min(a, b) + 1]; });
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<HalfEdge> halfEdges(bucket.back());
+  {
+    std::vector<vtkIdType> cursor(bucket.begin(), bucket.end() - 1);
+    forEachEdge([&](vtkIdType f, vtkIdType a, vtkIdType b) {
+      halfEdges[cursor[std::min(a, b)]++] = { std::max(a, b), f, a < b };
+    });
   }
-  std::sort(edges.begin(), edges.end());
   // The manifold edges: exactly two faces.
   struct Shared
   {
@@ -200,29 +221,33 @@ int vtkShadeKitPolyDataNormals::RequestData(
     bool SameDirection;
   };
   std::vector<Shared> shared;
+  shared.reserve(halfEdges.size() / 2);
   std::vector<char> closedFace(numberOfFaces, 1); // every edge of the face has two faces
-  for (size_t i = 0; i < edges.size();)
+  for (vtkIdType low = 0; low < numberOfPoints; ++low)
   {
-    size_t j = i;
-    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
-      std::get<1>(edges[j]) == std::get<1>(edges[i]))
+    const auto begin = halfEdges.begin() + bucket[low], last = halfEdges.begin() + bucket[low + 1];
+    std::sort(begin, last);
+    for (auto i = begin; i != last;)
     {
-      ++j;
-    }
-    if (j - i == 2)
-    {
-      shared.push_back({ std::get<0>(edges[i]), std::get<1>(edges[i]), std::get<2>(edges[i]),
-        std::get<2>(edges[i + 1]), std::get<3>(edges[i]) == std::get<3>(edges[i + 1]) });
-    }
-    else
-    {
-      this->NonManifoldEdges += j - i > 2 ? 1 : 0;
-      for (size_t k = i; k < j; ++k)
+      auto j = i;
+      while (j != last && j->High == i->High)
       {
-        closedFace[std::get<2>(edges[k])] = 0;
+        ++j;
       }
+      if (j - i == 2)
+      {
+        shared.push_back({ low, i->High, i->Face, (i + 1)->Face, i->Forward == (i + 1)->Forward });
+      }
+      else
+      {
+        this->NonManifoldEdges += j - i > 2 ? 1 : 0;
+        for (auto k = i; k != j; ++k)
+        {
+          closedFace[k->Face] = 0;
+        }
+      }
+      i = j;
     }
-    i = j;
   }
 
   // Consistent orientation: across each manifold edge the two faces must run it in opposite
@@ -231,11 +256,22 @@ int vtkShadeKitPolyDataNormals::RequestData(
   std::vector<char> flip(numberOfFaces, 0);
   if (this->Consistency)
   {
-    std::vector<std::vector<std::pair<vtkIdType, bool>>> neighbours(numberOfFaces);
-    for (const Shared& s : shared)
+    // Each face's neighbours across manifold edges, in one array (first[f] .. first[f + 1]).
+    std::vector<vtkIdType> first(numberOfFaces + 1, 0);
+    for (const Shared& e : shared)
     {
-      neighbours[s.F].emplace_back(s.G, s.SameDirection);
-      neighbours[s.G].emplace_back(s.F, s.SameDirection);
+      ++first[e.F + 1];
+      ++first[e.G + 1];
+    }
+    std::partial_sum(first.begin(), first.end(), first.begin());
+    std::vector<std::pair<vtkIdType, bool>> across(first.back());
+    {
+      std::vector<vtkIdType> cursor(first.begin(), first.end() - 1);
+      for (const Shared& e : shared)
+      {
+        across[cursor[e.F]++] = { e.G, e.SameDirection };
+        across[cursor[e.G]++] = { e.F, e.SameDirection };
+      }
     }
     std::vector<char> visited(numberOfFaces, 0);
     std::vector<vtkIdType> component;
@@ -252,8 +288,9 @@ int vtkShadeKitPolyDataNormals::RequestData(
       {
         const vtkIdType f = component[k];
         closed = closed && closedFace[f];
-        for (const auto& [g, sameDirection] : neighbours[f])
+        for (vtkIdType a = first[f]; a < first[f + 1]; ++a)
         {
+          const auto [g, sameDirection] = across[a];
           if (!visited[g])
           {
             visited[g] = 1;
