@@ -500,3 +500,30 @@ TEST(ImplicitNormals, ZeroGradientsKeepAFiniteNormal)
   normals->Update();
   EXPECT_EQ(normals->GetOutput()->GetNumberOfPoints(), 0);
 }
+
+TEST(PolyDataNormals, ASliverIsNotDegenerateAndAStraightTriangleIs)
+{
+  // CGAL's exact predicate decides: a triangle 1e-12 high is a valid face with the exact normal;
+  // one whose third corner is exactly on the first edge has no normal of its own.
+  for (double height : { 1e-12, 0.0 })
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(1, 0, 0);
+    points->InsertNextPoint(0.5, height, 0);
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType t[3] = { 0, 1, 2 };
+    polys->InsertNextCell(3, t);
+    vtkNew<vtkPolyData> mesh;
+    mesh->SetPoints(points);
+    mesh->SetPolys(polys);
+    vtkNew<vtkShadeKitPolyDataNormals> filter;
+    filter->SetInputData(mesh);
+    filter->Update();
+    EXPECT_EQ(filter->GetDegenerateFaces(), height > 0 ? 0 : 1) << height;
+    double n[3];
+    filter->GetOutput()->GetCellData()->GetNormals()->GetTuple(0, n);
+    EXPECT_NEAR(n[2], 1.0, 1e-12) << height << ": the sliver's exact normal, or the fallback";
+  }
+}
