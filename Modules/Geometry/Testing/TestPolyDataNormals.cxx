@@ -185,7 +185,14 @@ TEST(PolyDataNormals, VertexNormalsConvergeToTheAnalyticNormals)
       std::vector<double> errors;
       for (int resolution : { 16, 32, 64, 128 })
       {
-        errors.push_back(NormalError(Normals(s.Mesh(resolution), w), s.Normal).first);
+        const auto mesh = s.Mesh(resolution);
+        errors.push_back(NormalError(Normals(mesh, w), s.Normal).first);
+        // On triangles the three face methods are one formula: the same error to rounding.
+        for (int method : { vtkShadeKitPolyDataNormals::TRIANGLE, vtkShadeKitPolyDataNormals::THREE_VERTEX })
+        {
+          EXPECT_NEAR(NormalError(Normals(mesh, w, -1, method), s.Normal).first, errors.back(), 1e-6)
+            << s.Name << " " << weightings[w] << " method " << method << " at " << resolution;
+        }
       }
       const double order = std::log2(errors[2] / errors[3]);
       std::cout << "| " << s.Name << " | " << weightings[w] << std::setprecision(3);
