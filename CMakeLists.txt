@@ -25,7 +25,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms CommonComputationalGeometry
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry
   IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
-  RenderingCore RenderingOpenGL2
+  RenderingCore RenderingOpenGL2 RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
   TestingRendering)
 # OpenImageIO through pkg-config: Debian's CMake package for it names OpenCV's headers and OIIO's
 # command-line tools, neither of which the library needs.

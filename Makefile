@@ -23,6 +23,8 @@ build: configure
 # Renders every scene of Data/Scenes into out/gallery/ and lists what it wrote.
 demo: build
 	env -u DISPLAY bash scripts/render-gallery.sh $(BUILD_DIR)/bin/shadekit Data/Scenes out/gallery
+	env -u DISPLAY $(BUILD_DIR)/bin/shadekit bench --quick --out out/bench | tail -4
+	python3 scripts/summarize-study.py out/bench/results.csv
 
 # The whole suite, headless (DISPLAY unset: the EGL window).
 test: build

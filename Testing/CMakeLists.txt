@@ -44,6 +44,7 @@ shadekit_add_image_test(lecture_interpolation)
 shadekit_add_image_test(flat_rules)
 shadekit_add_image_test(fandisk_normals)
 shadekit_add_image_test(real_meshes)
+shadekit_add_image_test(auto_shading)
 
 # Every scene of Data/Scenes must have its image test (a scene added without one fails here).
 add_test(NAME Image.EverySceneHasATest
@@ -145,6 +146,18 @@ shadekit_add_cli_test(Render.DumpShadersPhong 0
 shadekit_add_cli_test(Render.DumpShadersNoAbsentFeatures 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models4.png" --dump-shaders "${dump}4"
   FILE_DOES_NOT_MATCH "${dump}4/3_phong.frag|sk_attenuation|sk_spot|SK_POINT_LIGHTS|sk_blinn_specular|skEmission")
+# The speed/accuracy study, quick: its files and columns, and how the automatic choice did (at
+# least 95% of the scenes within the budget, at most 1.2 times the cheapest method's cost).
+set(bench_out "${cli_out}/bench")
+shadekit_add_cli_test(Bench.Quick 0
+  COMMAND ${sk} bench --quick --out "${bench_out}"
+  STDOUT "auto: budget met on (9[5-9]|100)\\.[0-9]% of scenes.auto: cost ratio (0\\.[0-9]+|1\\.[01][0-9]|1\\.20) \\(median, against the cheapest method within budget\\).$"
+  FILE_MATCHES "${bench_out}/results.csv|^scene,method,chose,triangles,width,height,samples,ms_median,ms_min,ms_max,build_ms,gpu_bytes,rmse,max_error,highlight_error,baseline"
+  THEN ${sk} compare "${bench_out}/plots/sphere64_n10_l1_blinn_256.png" "${bench_out}/plots/sphere64_n10_l1_blinn_256.png"
+  THEN_STDOUT "of 268800 ")
+shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
+  STDERR "--budget '2': expected a number in \\(0, 1\\]")
+
 # Flat shading lights each face once, in the geometry shader; constant shading has no lighting
 # and no normals at all.
 shadekit_add_cli_test(Render.DumpShadersFlatLightsFaces 0
@@ -165,7 +178,7 @@ shadekit_add_cli_test(Render.ShadingOverride 0
   FILE_MATCHES "${cli_out}/override/0_sphere.key|^flat phong directional=1")
 shadekit_add_cli_test(Render.BadShading 2
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}" --shading toon
-  STDERR "--shading 'toon': expected constant, flat, gouraud or phong" NO_FILE "${never}")
+  STDERR "--shading 'toon': expected constant, flat, gouraud, phong or auto" NO_FILE "${never}")
 shadekit_add_cli_test(Render.BadReflection 2
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}" --reflection mirror
   STDERR "--reflection 'mirror': expected phong, blinn, lambert or cook-torrance" NO_FILE "${never}")

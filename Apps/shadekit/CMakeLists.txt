@@ -3,12 +3,15 @@ add_executable(shadekit
   shadekitArguments.cxx
   shadekitRender.cxx
   shadekitCompare.cxx
-  shadekitInfo.cxx)
+  shadekitInfo.cxx
+  shadekitBench.cxx)
 target_link_libraries(shadekit PRIVATE
   ShadeKit::Scene ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
-  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
+  ShadeKit::Lighting VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
+  VTK::CommonComputationalGeometry VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
+  VTK::RenderingContextOpenGL2 VTK::CommonDataModel)
 target_compile_options(shadekit PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit MODULES
-  ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+  ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)
 install(TARGETS shadekit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 target_compile_definitions(shadekit PRIVATE SHADEKIT_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@ commands:
   render SCENE.json|MESH -o OUT [--size WxH]   render a scene file (or one mesh) to an image
   compare A B [--threshold T] [--tolerance E]   image differences; exit 1 when RMSE > T
   info                                          window class, EGL, OpenGL and VTK versions
+  bench [--quick] [--out DIR]                   the speed/accuracy study: CSV, Markdown, plots
 
   shadekit <command> --help   options of one command
   shadekit --version          ShadeKit and VTK versions
@@ -54,6 +55,10 @@ int main(int argc, char* argv[])
   if (command == "info")
   {
     return shadekitInfo(args);
+  }
+  if (command == "bench")
+  {
+    return shadekitBench(args);
   }
   std::cerr << "shadekit: unknown command '" << command << "'\n" << Usage;
   return shadekit::BadInput;

@@ -31,5 +31,6 @@ bool IsHelp(const std::vector<std::string>& args);
 int shadekitRender(const std::vector<std::string>& args);
 int shadekitCompare(const std::vector<std::string>& args);
 int shadekitInfo(const std::vector<std::string>& args);
+int shadekitBench(const std::vector<std::string>& args);
 
 #endif

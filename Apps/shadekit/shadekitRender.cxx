@@ -33,7 +33,7 @@ Renders a scene file (Data/Scenes/README.md) or a mesh file alone (.vtp .vtk .st
 options:
   -o, --output OUT   the image to write (required)
   --size WxH         image size in pixels, overriding the scene's image.width/height
-  --shading MODEL    constant, flat, gouraud or phong for every object
+  --shading MODEL    constant, flat, gouraud, phong or auto for every object
   --reflection MODEL phong, blinn, lambert or cook-torrance for every object
   --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag
                      (and .geom for flat shading, which lights each face in a geometry
@@ -130,9 +130,9 @@ int shadekitRender(const std::vector<std::string>& args)
       }
       else if (a == "--shading")
       {
-        if (!OneOf(value, { "constant", "flat", "gouraud", "phong" }))
+        if (!OneOf(value, { "constant", "flat", "gouraud", "phong", "auto" }))
         {
-          return Fail("render", "--shading '" + value + "': expected constant, flat, gouraud or phong");
+          return Fail("render", "--shading '" + value + "': expected constant, flat, gouraud, phong or auto");
         }
         shading = value;
       }

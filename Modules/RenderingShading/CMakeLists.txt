@@ -15,6 +15,7 @@ vtk_module_add_module(ShadeKit::RenderingShading
   CLASSES
     vtkShadeKitShaderFeatures
     vtkShadeKitShaderBuilder
+    vtkShadeKitShadingPredictor
     vtkShadingPolyDataMapper
     vtkShadingObjectFactory
   HEADERS

@@ -16,10 +16,13 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
+#include "vtkShadeKitShadingPredictor.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -139,6 +142,20 @@ void vtkShadingPolyDataMapper::SetShadingModel(Shading model)
 {
   this->ShadingModel = model;
   this->ShadingModelSet = true;
+  this->AutoShading = false;
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetShadingModelToAuto()
+{
+  this->ShadingModelSet = true;
+  this->AutoShading = true;
+  this->Modified();
+}
+
+void vtkShadingPolyDataMapper::SetErrorBudget(double rmse)
+{
+  this->ErrorBudget = rmse;
   this->Modified();
 }
 
@@ -146,7 +163,7 @@ vtkShadingPolyDataMapper::Shading vtkShadingPolyDataMapper::GetShadingModelFor(v
 {
   if (this->ShadingModelSet)
   {
-    return this->ShadingModel;
+    return this->AutoShading ? this->AutoChoice : this->ShadingModel;
   }
   switch (actor->GetProperty()->GetInterpolation())
   {
@@ -266,6 +283,39 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   Draw d{ this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), {} };
+  if (this->AutoShading)
+  {
+    if (this->CurrentInput && this->CurrentInput->GetMTime() != this->DeviationTime)
+    {
+      this->NormalDeviation = vtkShadeKitShadingPredictor::MeanNormalDeviation(this->CurrentInput);
+      this->DeviationTime = this->CurrentInput->GetMTime();
+    }
+    // The object's radius on screen, for the silhouette's share of the error.
+    double radiusPixels = 0;
+    if (this->CurrentInput && ren->GetRenderWindow())
+    {
+      double bounds[6];
+      act->GetBounds(bounds);
+      const double radius = 0.5 * std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+        std::pow(bounds[5] - bounds[4], 2)) / std::sqrt(3.0); // a sphere's inscribed in its box
+      vtkCamera* camera = ren->GetActiveCamera();
+      const double height = ren->GetSize()[1];
+      double worldHeight = 2 * camera->GetParallelScale();
+      if (!camera->GetParallelProjection())
+      {
+        const double* c = act->GetCenter();
+        const double* eye = camera->GetPosition();
+        const double distance = std::sqrt(std::pow(c[0] - eye[0], 2) + std::pow(c[1] - eye[1], 2) + std::pow(c[2] - eye[2], 2));
+        worldHeight = 2 * distance * std::tan(camera->GetViewAngle() * 3.14159265358979 / 360);
+      }
+      radiusPixels = worldHeight > 0 ? radius * height / worldHeight : 0;
+    }
+    const double ambient = std::max({ d.Material.Ambient.x * d.Model.GlobalAmbient.x, d.Material.Ambient.y * d.Model.GlobalAmbient.y,
+      d.Material.Ambient.z * d.Model.GlobalAmbient.z });
+    this->PredictedErrors = vtkShadeKitShadingPredictor::PredictErrors(
+      d.Material, d.Lights, this->NormalDeviation, radiusPixels, ambient);
+    this->AutoChoice = vtkShadeKitShadingPredictor::Choose(this->PredictedErrors, this->ErrorBudget);
+  }
   vtkShadeKitShaderFeatures& f = d.Features;
   f = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
   if (f.ShadingModel == Shading::Constant)

@@ -38,6 +38,7 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkShadeKitShaderFeatures.h" // for the feature key
 
+#include <array>
 #include <map>
 #include <string>
 
@@ -63,6 +64,21 @@ public:
   void SetShadingModelToFlat() { this->SetShadingModel(Shading::Flat); }
   void SetShadingModelToGouraud() { this->SetShadingModel(Shading::Gouraud); }
   void SetShadingModelToPhong() { this->SetShadingModel(Shading::Phong); }
+  ///@}
+
+  ///@{
+  /**
+   * Automatic shading: at each draw, the cheapest model whose error predicted by
+   * vtkShadeKitShadingPredictor (from the mesh's normal deviation, the material and the lights)
+   * stays within the budget, an RMSE over the object's pixels with colours in [0, 1]
+   * (default 0.01). GetAutoChoice() and GetPredictedErrors() tell what was chosen and why.
+   */
+  void SetShadingModelToAuto();
+  bool GetShadingModelIsAuto() const { return this->AutoShading; }
+  void SetErrorBudget(double rmse);
+  double GetErrorBudget() const { return this->ErrorBudget; }
+  Shading GetAutoChoice() const { return this->AutoChoice; }
+  const std::array<double, 4>& GetPredictedErrors() const { return this->PredictedErrors; }
   ///@}
 
   /** How flat shading picks a face's one colour. */
@@ -156,6 +172,12 @@ private:
   FlatShadingRule FlatRule = FlatShadingRule::FaceCentroid;
   bool PerspectiveCorrect = true;
   bool Specialize = true;
+  bool AutoShading = false;
+  double ErrorBudget = 0.01;
+  Shading AutoChoice = Shading::Phong;
+  std::array<double, 4> PredictedErrors{ { 0.0, 0.0, 0.0, 0.0 } };
+  double NormalDeviation = 0.0; // of the input, at DeviationTime
+  vtkMTimeType DeviationTime = 0;
   vtkShadeKitShaderFeatures LastFeatures;
   std::string LastVertexShader, LastGeometryShader, LastFragmentShader;
   std::map<const vtkOpenGLHelper*, Draw> Draws;

@@ -322,6 +322,12 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     {
       mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
     }
+    else if (object.Shading == "auto")
+    {
+      property->SetInterpolationToPhong();
+      mapper->SetShadingModelToAuto();
+      mapper->SetErrorBudget(object.ErrorBudget);
+    }
     else if (object.Shading == "flat")
     {
       property->SetInterpolationToFlat();

@@ -102,7 +102,8 @@ struct vtkShadeKitSceneDescription
     std::string SourceType;  // "sphere" | "plane" | "cube" | "cylinder" | "torus"
     std::map<std::string, std::vector<double>> SourceParameters; // filled with defaults
     Material Surface;
-    std::string Shading = "gouraud"; // "constant" | "flat" | "gouraud" | "phong"
+    std::string Shading = "gouraud"; // "constant" | "flat" | "gouraud" | "phong" | "auto"
+    double ErrorBudget = 0.01;       // "auto": the RMSE the choice must stay within
     std::string Reflection = "blinn"; // "phong" | "blinn" | "lambert" | "cook-torrance"
     std::string FlatRule = "centroid"; // "centroid" | "provoking-vertex"
     std::string Interpolation = "perspective"; // "perspective" | "screen-space"

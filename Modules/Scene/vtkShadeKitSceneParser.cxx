@@ -483,7 +483,9 @@ vtkShadeKitSceneDescription::Object ParseObject(
   {
     ParseMaterial(*material, r.Child("material"), object.Surface);
   }
-  object.Shading = r.Choice("shading", object.Shading, { "constant", "flat", "gouraud", "phong" });
+  object.Shading = r.Choice("shading", object.Shading, { "constant", "flat", "gouraud", "phong", "auto" });
+  object.ErrorBudget = r.Number("error_budget", object.ErrorBudget);
+  Require(object.ErrorBudget > 0 && object.ErrorBudget <= 1, r.Child("error_budget"), "must be in (0, 1]");
   object.Reflection =
     r.Choice("reflection", object.Reflection, { "phong", "blinn", "lambert", "cook-torrance" });
   object.FlatRule = r.Choice("flat_rule", object.FlatRule, { "centroid", "provoking-vertex" });

@@ -141,7 +141,7 @@ TEST(SceneParser, WrongTypeNamesItsPath)
               .find("camera.view_angle: expected a number, got string"),
     std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "shading": "toon"}]})")
-              .find("objects[0].shading: 'toon' is not one of: constant, flat, gouraud, phong"),
+              .find("objects[0].shading: 'toon' is not one of: constant, flat, gouraud, phong, auto"),
     std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": {"source": 1}})").find("objects: expected a list"), std::string::npos);
   EXPECT_NE(ErrorOf(R"([1, 2])").find("(top level): expected an object"), std::string::npos);
