@@ -1,5 +1,5 @@
 shadekit_add_gtest(ShadeKitRenderingShadingTests
-  SOURCES TestShaderFeatures.cxx TestShaderBuilder.cxx
+  SOURCES TestShaderFeatures.cxx TestShaderBuilder.cxx TestShadingPredictor.cxx
   LIBRARIES ShadeKit::RenderingShading)
 
 # Every variant compiled by the OpenGL driver (headless EGL) and evaluated against the double

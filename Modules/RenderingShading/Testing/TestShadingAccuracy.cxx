@@ -744,3 +744,35 @@ TEST(ShadingAccuracy, FlatFacesWithVTKsEdges)
   EXPECT_NE(gs.find("edgeEqn"), std::string::npos);
   EXPECT_NE(gs.find("sk_shade(skFaceP"), std::string::npos);
 }
+
+TEST(ShadingAccuracy, AutomaticShadingStaysWithinItsBudget)
+{
+  // A fine sphere with a broad highlight: Gouraud is predicted within an RMSE of 0.02, and is
+  // chosen; with a budget of 0.001 only Phong is. The choice's measured error against the
+  // model's definition is then the chosen model's (as the accuracy test above measures).
+  Scene scene(Sphere(96));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("directional");
+  scene.Actor->GetProperty()->SetSpecularPower(10);
+  scene.Mapper->SetShininess(10);
+  scene.Mapper->SetShadingModelToAuto();
+  for (double budget : { 0.02, 0.001 })
+  {
+    scene.Mapper->SetErrorBudget(budget);
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999);
+    const Shading expected = budget > 0.01 ? Shading::Gouraud : Shading::Phong;
+    EXPECT_EQ(scene.Mapper->GetAutoChoice(), expected) << "budget " << budget;
+    EXPECT_EQ(scene.Mapper->GetLastFeatures().ShadingModel, expected);
+    const auto& e = scene.Mapper->GetPredictedErrors();
+    if (expected == Shading::Gouraud)
+    {
+      EXPECT_LE(e[static_cast<int>(Shading::Gouraud)], budget);
+    }
+    else
+    {
+      EXPECT_GT(e[static_cast<int>(Shading::Gouraud)], budget) << "why Gouraud was not chosen";
+    }
+  }
+}
