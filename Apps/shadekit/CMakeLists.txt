@@ -7,7 +7,7 @@ add_executable(shadekit
   shadekitBench.cxx)
 target_link_libraries(shadekit PRIVATE
   ShadeKit::Scene ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
-  ShadeKit::Lighting VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
+  ShadeKit::Lighting ShadeKit::Geometry VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
   VTK::CommonComputationalGeometry VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::CommonDataModel)
 target_compile_options(shadekit PRIVATE ${SHADEKIT_WARNING_FLAGS})

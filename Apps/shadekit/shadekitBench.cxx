@@ -3,7 +3,12 @@
 // pixel on the exact (analytic) surface; results.csv, results.md and one plot per scene.
 #include "shadekitArguments.h"
 
+#include "vtkShadeKitCGALOFFReader.h"
 #include "vtkShadeKitLightingEquation.h"
+#include "vtkShadeKitLoopSubdivision.h"
+#include "vtkShadeKitPolyDataNormals.h"
+#include "vtkShadeKitSceneParser.h"
+#include "vtkShadeKitTriangleRasterizer.h"
 #include "vtkShadingPolyDataMapper.h"
 #include "vtkOpenImageIOWriter.h"
 
@@ -14,7 +19,12 @@
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextActor.h"
+#include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPointData.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
@@ -50,7 +60,7 @@ using vtkShadeKitGLSL::vec3;
 using Shading = vtkShadingPolyDataMapper::Shading;
 using Reflection = vtkShadingPolyDataMapper::Reflection;
 
-const char* const Help = R"(usage: shadekit bench [--quick] [--out DIR] [--budget E]
+const char* const Help = R"(usage: shadekit bench [--quick] [--out DIR] [--budget E] [--scenes TEXT]
 
 Renders a matrix of scenes (spheres and tori at several tessellations, shininess, 1 to 16
 lights of every type, image sizes, multisampling) with every method (constant, flat, Gouraud,
@@ -65,6 +75,7 @@ options:
   --quick      a subset that runs in about a minute (make demo, the tests)
   --out DIR    where to write (default out/bench)
   --budget E   the automatic choice's error budget, an RMSE in [0, 1] (default 0.01)
+  --scenes T   only the scenes whose name contains T (e.g. fandisk, torus48, _l16_)
 )";
 
 const double Eye = 5.0; // the camera sits at (0, 0, Eye), looking down -z, parallel projection
@@ -86,7 +97,8 @@ struct SceneSpec
         << reflections[static_cast<int>(this->Model)] << "_" << this->Size << (this->Samples ? "_msaa" + std::to_string(this->Samples) : "");
     return out.str();
   }
-  double Scale() const { return this->Shape == "sphere" ? 1.1 : 1.5; } // half the view's height
+  double Scale() const { return this->Shape == "torus" ? 1.5 : 1.1; } // half the view's height
+  bool IsMesh() const { return this->Shape != "sphere" && this->Shape != "torus"; } // Resolution: Loop levels
 };
 
 struct Row
@@ -101,8 +113,49 @@ struct Row
   std::string Chose;   // for "auto": the model it picked
 };
 
+// A real mesh (libcgal-demo's), centred, scaled to a bounding radius of 1, Loop-subdivided
+// `levels` times, with ShadeKit's normals (split at 40 degrees: sharp edges stay sharp).
+vtkSmartPointer<vtkPolyData> RealMesh(const std::string& name, int levels)
+{
+  static std::map<std::pair<std::string, int>, vtkSmartPointer<vtkPolyData>> cache;
+  auto& cached = cache[{ name, levels }];
+  if (cached)
+  {
+    return cached;
+  }
+  vtkNew<vtkShadeKitCGALOFFReader> reader;
+  reader->SetFileName((vtkShadeKitSceneParser::ExternalDataDirectory() + "/cgal/" + name + ".off").c_str());
+  reader->Update();
+  double bounds[6];
+  reader->GetOutput()->GetBounds(bounds);
+  const double radius = 0.5 * std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+    std::pow(bounds[5] - bounds[4], 2));
+  vtkNew<vtkTransform> fit;
+  fit->RotateX(-60);
+  fit->RotateY(30);
+  fit->Scale(1 / radius, 1 / radius, 1 / radius);
+  fit->Translate(-(bounds[0] + bounds[1]) / 2, -(bounds[2] + bounds[3]) / 2, -(bounds[4] + bounds[5]) / 2);
+  vtkNew<vtkTransformPolyDataFilter> place;
+  place->SetInputConnection(reader->GetOutputPort());
+  place->SetTransform(fit);
+  vtkNew<vtkShadeKitLoopSubdivision> loop;
+  loop->SetInputConnection(place->GetOutputPort());
+  loop->SetNumberOfSubdivisions(levels);
+  vtkNew<vtkShadeKitPolyDataNormals> normals;
+  normals->SetInputConnection(loop->GetOutputPort());
+  normals->SetFeatureAngle(40);
+  normals->Update();
+  cached = vtkSmartPointer<vtkPolyData>::New();
+  cached->ShallowCopy(normals->GetOutput());
+  return cached;
+}
+
 vtkSmartPointer<vtkPolyData> Geometry(const SceneSpec& s)
 {
+  if (s.IsMesh())
+  {
+    return RealMesh(s.Shape, s.Resolution);
+  }
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   if (s.Shape == "sphere")
   {
@@ -281,6 +334,10 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
   for (int k = 0; k < spec.Size * spec.Size; ++k)
   {
     const vec3& exact = reference[k];
+    if (exact.x < -1.5)
+    {
+      continue; // on an edge of the reference mesh: left out
+    }
     const bool exactCovers = exact.x >= 0;
     const vec3 got(pixels->GetComponent(k, 0), pixels->GetComponent(k, 1), pixels->GetComponent(k, 2));
     const bool rendered = got.x + got.y + got.z > 0;
@@ -328,6 +385,43 @@ std::vector<vec3> Reference(const SceneSpec& spec)
   viewer.Position = vec3(0.0);
   std::vector<vec3> image(static_cast<size_t>(spec.Size) * spec.Size, vec3(-1.0));
   const double scale = spec.Scale();
+  if (spec.IsMesh())
+  {
+    // No analytic surface: the finest tessellation (three Loop levels), its normals
+    // interpolated at the exact point of each pixel.
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(scale);
+    camera->SetClippingRange(1, 10);
+    vtkPolyData* finest = RealMesh(spec.Shape, 3);
+    const auto hits = vtkShadeKitTriangleRasterizer::Rasterize(
+      finest, camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0), spec.Size, spec.Size);
+    vtkDataArray* normals = finest->GetPointData()->GetNormals();
+    for (size_t k = 0; k < hits.size(); ++k)
+    {
+      const auto& hit = hits[k];
+      if (hit.Ambiguous)
+      {
+        image[k] = vec3(-2.0);
+        continue;
+      }
+      if (hit.Cell < 0)
+      {
+        continue;
+      }
+      vec3 point(0.0), normal(0.0);
+      for (int v = 0; v < 3; ++v)
+      {
+        double p[3], n[3];
+        finest->GetPoint(hit.Points[v], p);
+        normals->GetTuple(hit.Points[v], n);
+        point = point + vec3(p[0], p[1], p[2]) * hit.Perspective[v];
+        normal = normal + vec3(n[0], n[1], n[2]) * hit.Perspective[v];
+      }
+      image[k] = vtkShadeKitLightingEquation::Clamp(vtkShadeKitLightingEquation::Colour(
+        model, lights, material, point - vec3(0, 0, Eye), normal, viewer));
+    }
+    return image;
+  }
   for (int j = 0; j < spec.Size; ++j)
   {
     for (int i = 0; i < spec.Size; ++i)
@@ -447,15 +541,20 @@ int shadekitBench(const std::vector<std::string>& args)
   bool quick = false;
   std::string out = "out/bench";
   double budget = 0.01;
+  std::string only;
   for (size_t i = 0; i < args.size(); ++i)
   {
     if (args[i] == "--quick")
     {
       quick = true;
     }
-    else if ((args[i] == "--out" || args[i] == "--budget") && i + 1 < args.size())
+    else if ((args[i] == "--out" || args[i] == "--budget" || args[i] == "--scenes") && i + 1 < args.size())
     {
-      if (args[i] == "--out")
+      if (args[i] == "--scenes")
+      {
+        only = args[++i];
+      }
+      else if (args[i] == "--out")
       {
         out = args[++i];
       }
@@ -492,6 +591,11 @@ int shadekitBench(const std::vector<std::string>& args)
               scenes.push_back({ shape, r, n, l, m, size, 0 });
   if (!quick)
   {
+    // The real meshes, as given and Loop-subdivided once and twice.
+    for (const char* mesh : { "fandisk", "elephant" })
+      for (int level : { 0, 1, 2 })
+        for (double n : { 10.0, 200.0 })
+          scenes.push_back({ mesh, level, n, 4, Reflection::Blinn, 512, 0 });
     // 2048x2048 for a few, and multisampling: silhouettes are part of the error.
     for (int r : { 48, 192 })
     {
@@ -502,6 +606,16 @@ int shadekitBench(const std::vector<std::string>& args)
     {
       scenes.push_back({ "sphere", 48, 100, 4, Reflection::Blinn, 512, samples });
       scenes.push_back({ "sphere", 192, 100, 4, Reflection::Blinn, 512, samples });
+    }
+  }
+  if (!only.empty())
+  {
+    scenes.erase(std::remove_if(scenes.begin(), scenes.end(),
+                   [&](const SceneSpec& spec) { return spec.Name().find(only) == std::string::npos; }),
+      scenes.end());
+    if (scenes.empty())
+    {
+      return Fail("bench", "--scenes '" + only + "': no scene's name contains it");
     }
   }
   const std::vector<std::string> methods = { "stock", "constant", "flat", "gouraud", "phong", "auto" };

@@ -7,6 +7,7 @@ vtk_module_add_module(ShadeKit::Geometry
     vtkShadeKitIsotropicRemeshing
     vtkShadeKitParametricSurface
     vtkShadeKitImplicitNormals
+    vtkShadeKitTriangleRasterizer
   HEADERS
     vtkShadeKitNormalFormulas.h
   PRIVATE_HEADERS

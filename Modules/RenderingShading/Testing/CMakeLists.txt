@@ -28,6 +28,6 @@ shadekit_add_gtest(ShadeKitFixedFunctionTests LSAN_WITHOUT_TLS
 # model defines at each pixel), flat's rules, screen-space interpolation, point scalars.
 shadekit_add_gtest(ShadeKitShadingAccuracyTests
   SOURCES TestShadingAccuracy.cxx
-  LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
+  LIBRARIES ShadeKit::RenderingShading ShadeKit::Geometry ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
