@@ -514,10 +514,13 @@ bool Plot(const std::vector<Row>& rows, const std::string& file)
   }
   front->AddColumn(fx);
   front->AddColumn(fy);
-  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-  line->SetInputData(front, 0, 1);
-  line->SetColor(0, 0, 0, 255);
-  line->SetWidth(1.5);
+  if (fx->GetNumberOfTuples() > 1) // (one method can be both the fastest and the most exact)
+  {
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(front, 0, 1);
+    line->SetColor(0, 0, 0, 255);
+    line->SetWidth(1.5);
+  }
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
