@@ -474,7 +474,10 @@ bool Plot(const std::vector<Row>& rows, const std::string& file)
   chart->SetShowLegend(true);
   chart->SetTitle(rows.front().Scene);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per frame (median)");
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against the exact surface");
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against the reference (log)");
+  // A log scale shows Gouraud against Phong next to constant's errors ten times larger.
+  const bool positive = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.Rmse > 0; });
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(positive);
   const unsigned char colours[][3] = { { 228, 26, 28 }, { 55, 126, 184 }, { 77, 175, 74 }, { 152, 78, 163 },
     { 255, 127, 0 }, { 120, 120, 120 } };
   int colour = 0;
