@@ -120,6 +120,7 @@ install(FILES
   DESTINATION "${shadekit_cmake_destination}")
 
 # --- The application, tests and benchmarks ------------------------------------------------------
+add_subdirectory(Plugins/VTKAutoload)
 add_subdirectory(Apps/shadekit)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

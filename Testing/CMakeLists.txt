@@ -281,3 +281,23 @@ add_test(NAME Example.HeadlessSphereInstalled
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/InstallAndBuildExample.cmake")
 set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)
+
+# An unmodified Python script on Debian's python3-vtk9 (Testing/Python/plain_vtk_script.py), with
+# the VTK_AUTOLOAD_PATH plugin and DISPLAY unset: ShadeKit's window, and with
+# SHADEKIT_SHADING_MAPPER=1 ShadeKit's mapper. (/usr/bin/python3: Debian's, which has vtk.)
+find_program(SHADEKIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
+foreach (variant window mapper)
+  add_test(NAME Python.PlainVTKScript.${variant}
+    COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py")
+  set_tests_properties(Python.PlainVTKScript.${variant} PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS python)
+endforeach ()
+set_tests_properties(Python.PlainVTKScript.window PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}"
+  PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)")
+set_tests_properties(Python.PlainVTKScript.mapper PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
+  PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+shadekit_add_cli_test(Info.Env 0 COMMAND ${sk} info --env
+  STDOUT "^export VTK_AUTOLOAD_PATH=${autoload_dir}\n")

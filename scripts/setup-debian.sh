@@ -19,6 +19,8 @@ packages=(
   libcgal-dev libcgal-demo
   # tests: GoogleTest, the JSON Schema check of every scene, and Xvfb for the X-window comparison bench
   libgtest-dev python3 python3-jsonschema
+  # unmodified VTK scripts run through the VTK_AUTOLOAD_PATH plugin
+  python3-vtk9
   # benchmarks (EGL window vs the stock X window under Xvfb)
   libbenchmark-dev xvfb xauth
 )

@@ -13,15 +13,45 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
+
+#include <unistd.h>
 
 namespace
 {
-const char* const Help = R"(usage: shadekit info
+const char* const Help = R"(usage: shadekit info [--env]
 
 Prints the render window class that vtkRenderWindow::New() returns here (set by DISPLAY and
 VTK_DEFAULT_OPENGL_WINDOW), the EGL platform, vendor and version when it is the headless EGL
 window, and the OpenGL vendor, renderer and version, and VTK's version.
+
+  --env   print the lines to export so that unmodified VTK programs and scripts (Debian's VTK
+          9.1, python3-vtk9) get ShadeKit: VTK_AUTOLOAD_PATH, and the optional mapper switch
 )";
+
+// The folder of ShadeKit's VTK_AUTOLOAD_PATH plugin: beside this program's lib/ in the build
+// tree (lib/vtk-autoload) or in an install (lib/shadekit/vtk-autoload); empty if neither.
+std::string AutoloadFolder()
+{
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+  if (n <= 0)
+  {
+    return "";
+  }
+  std::string dir(exe, static_cast<size_t>(n));
+  dir = dir.substr(0, dir.find_last_of('/'));
+  const std::string prefix = dir.substr(0, dir.find_last_of('/'));
+  for (const char* candidate : { "/lib/vtk-autoload", "/lib/shadekit/vtk-autoload" })
+  {
+    const std::string folder = prefix + candidate;
+    if (access((folder + "/libShadeKitAutoload.so").c_str(), R_OK) == 0)
+    {
+      return folder;
+    }
+  }
+  return "";
+}
 
 const char* Env(const char* name)
 {
@@ -36,6 +66,18 @@ int shadekitInfo(const std::vector<std::string>& args)
   if (IsHelp(args))
   {
     std::cout << Help;
+    return Success;
+  }
+  if (args.size() == 1 && args.front() == "--env")
+  {
+    const std::string folder = AutoloadFolder();
+    if (folder.empty())
+    {
+      return Fail("info", "the VTK_AUTOLOAD_PATH plugin (libShadeKitAutoload.so) is not beside this shadekit");
+    }
+    std::cout << "export VTK_AUTOLOAD_PATH=" << folder << "\n"
+              << "# optional: ShadeKit's shading mapper for every vtkPolyDataMapper (true Gouraud, flat, Phong)\n"
+              << "# export SHADEKIT_SHADING_MAPPER=1\n";
     return Success;
   }
   if (!args.empty())

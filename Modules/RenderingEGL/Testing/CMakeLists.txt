@@ -54,3 +54,34 @@ vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoinit MODULES
 target_link_libraries(shadekit-plain-vtk-app-loaded PRIVATE
   "-Wl,--no-as-needed" ShadeKit::RenderingEGL "-Wl,--as-needed")
 vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-loaded MODULES VTK::RenderingOpenGL2 VTK::FiltersSources)
+
+# The VTK_AUTOLOAD_PATH plugin: a program linked against VTK alone (no ShadeKit library at all)
+# gets the EGL window from the environment; with SHADEKIT_SHADING_MAPPER=1 also ShadeKit's mapper.
+add_executable(shadekit-plain-vtk-app-autoload PlainVTKApplication.cxx)
+target_link_libraries(shadekit-plain-vtk-app-autoload PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources)
+vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoload MODULES VTK::RenderingOpenGL2 VTK::FiltersSources)
+add_dependencies(shadekit-plain-vtk-app-autoload ShadeKitAutoload)
+set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
+add_test(NAME ShadeKitRenderingEGL.Autoload.Window COMMAND shadekit-plain-vtk-app-autoload)
+set_tests_properties(ShadeKitRenderingEGL.Autoload.Window PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+  PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)" LABELS unit)
+add_test(NAME ShadeKitRenderingEGL.Autoload.ShadingMapper COMMAND shadekit-plain-vtk-app-autoload)
+set_tests_properties(ShadeKitRenderingEGL.Autoload.ShadingMapper PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+  PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)" LABELS unit)
+# With a display the plugin changes nothing: the program keeps VTK's X window (under Xvfb), with
+# the plugin's variable set or not.
+find_program(SHADEKIT_XVFB_RUN xvfb-run)
+if (SHADEKIT_XVFB_RUN)
+  foreach (variant set unset)
+    add_test(NAME ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.${variant}
+      COMMAND "${SHADEKIT_XVFB_RUN}" -a $<TARGET_FILE:shadekit-plain-vtk-app-autoload>)
+    set_tests_properties(ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.${variant} PROPERTIES
+      PASS_REGULAR_EXPRESSION "vtkXOpenGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)" LABELS unit)
+  endforeach ()
+  set_tests_properties(ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.set PROPERTIES
+    ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}")
+  set_tests_properties(ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.unset PROPERTIES
+    ENVIRONMENT_MODIFICATION "VTK_AUTOLOAD_PATH=unset:")
+endif ()

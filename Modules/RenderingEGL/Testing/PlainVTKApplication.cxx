@@ -2,6 +2,7 @@
 // it must render without an X server. Prints "<window class> rendered" when a sphere shows.
 #include <vtkActor.h>
 #include <vtkNew.h>
+#include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -30,6 +31,6 @@ int main()
     std::cerr << window->GetClassName() << ": nothing rendered\n";
     return 1;
   }
-  std::cout << window->GetClassName() << " rendered\n";
+  std::cout << window->GetClassName() << " rendered (mapper " << mapper->GetClassName() << ")\n";
   return 0;
 }
