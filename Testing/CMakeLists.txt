@@ -299,5 +299,19 @@ set_tests_properties(Python.PlainVTKScript.window PROPERTIES
 set_tests_properties(Python.PlainVTKScript.mapper PROPERTIES
   ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
   PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+# The same script's image headless (plugin) and in VTK's X window (Xvfb): equal to an RMSE of 0.01.
+find_program(SHADEKIT_XVFB_RUN xvfb-run)
+if (SHADEKIT_XVFB_RUN)
+  add_test(NAME Python.PlainVTKScript.SameImageAsTheXWindow
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=${SHADEKIT_SYSTEM_PYTHON};${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py"
+      -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
+      -DOUT=${cli_out} -DNAME=python -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
+  add_test(NAME CLI.PlainVTKProgram.SameImageAsTheXWindow
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:shadekit-plain-vtk-app-autoload>"
+      -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
+      -DOUT=${cli_out} -DNAME=cxx -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
+  set_tests_properties(CLI.PlainVTKProgram.SameImageAsTheXWindow PROPERTIES LABELS cli)
+  set_tests_properties(Python.PlainVTKScript.SameImageAsTheXWindow PROPERTIES LABELS python)
+endif ()
 shadekit_add_cli_test(Info.Env 0 COMMAND ${sk} info --env
   STDOUT "^export VTK_AUTOLOAD_PATH=${autoload_dir}\n")

@@ -1,5 +1,7 @@
 # An ordinary VTK script for Debian's python3-vtk9: nothing in it knows ShadeKit. Prints the
-# window and mapper classes it got when a sphere shows.
+# window and mapper classes it got when a sphere shows; writes the image to argv[1] if given.
+import sys
+
 import vtk
 
 sphere = vtk.vtkSphereSource()
@@ -11,10 +13,19 @@ actor.GetProperty().SetInterpolationToGouraud()
 renderer = vtk.vtkRenderer()
 renderer.AddActor(actor)
 window = vtk.vtkRenderWindow()
-window.SetSize(64, 64)
+window.SetSize(160, 120)
+window.SetMultiSamples(0)
 window.AddRenderer(renderer)
 window.Render()
 pixels = vtk.vtkUnsignedCharArray()
-window.GetPixelData(32, 32, 32, 32, 1, pixels)
+window.GetPixelData(80, 60, 80, 60, 0, pixels, 0)
 shown = pixels.GetNumberOfTuples() > 0 and pixels.GetValue(0) > 0
 print(window.GetClassName(), "rendered" if shown else "showed nothing", "(mapper " + mapper.GetClassName() + ")")
+if len(sys.argv) > 1:
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    writer = vtk.vtkPNGWriter()
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.SetFileName(sys.argv[1])
+    writer.Write()

@@ -42,7 +42,7 @@ endforeach ()
 #    with --no-as-needed so that the library is loaded although no symbol of it is used.
 foreach (variant autoinit loaded)
   add_executable(shadekit-plain-vtk-app-${variant} PlainVTKApplication.cxx)
-  target_link_libraries(shadekit-plain-vtk-app-${variant} PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources)
+  target_link_libraries(shadekit-plain-vtk-app-${variant} PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOImage)
   add_test(NAME ShadeKitRenderingEGL.PlainVTKApplication.${variant} COMMAND shadekit-plain-vtk-app-${variant})
   set_tests_properties(ShadeKitRenderingEGL.PlainVTKApplication.${variant} PROPERTIES
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
@@ -58,7 +58,7 @@ vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-loaded MODULES VTK::Rendering
 # The VTK_AUTOLOAD_PATH plugin: a program linked against VTK alone (no ShadeKit library at all)
 # gets the EGL window from the environment; with SHADEKIT_SHADING_MAPPER=1 also ShadeKit's mapper.
 add_executable(shadekit-plain-vtk-app-autoload PlainVTKApplication.cxx)
-target_link_libraries(shadekit-plain-vtk-app-autoload PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources)
+target_link_libraries(shadekit-plain-vtk-app-autoload PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOImage)
 vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoload MODULES VTK::RenderingOpenGL2 VTK::FiltersSources)
 add_dependencies(shadekit-plain-vtk-app-autoload ShadeKitAutoload)
 set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")

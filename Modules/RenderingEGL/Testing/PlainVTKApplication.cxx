@@ -3,16 +3,18 @@
 #include <vtkActor.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
+#include <vtkPNGWriter.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <iostream>
 
-int main()
+int main(int argc, char* argv[])
 {
   vtkNew<vtkSphereSource> sphere;
   vtkNew<vtkPolyDataMapper> mapper;
@@ -23,6 +25,7 @@ int main()
   renderer->AddActor(actor);
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetSize(64, 64);
+  window->SetMultiSamples(0);
   window->AddRenderer(renderer);
   window->Render();
   vtkNew<vtkUnsignedCharArray> rgb;
@@ -32,5 +35,15 @@ int main()
     return 1;
   }
   std::cout << window->GetClassName() << " rendered (mapper " << mapper->GetClassName() << ")\n";
+  if (argc > 1)
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName(argv[1]);
+    writer->Write();
+  }
   return 0;
 }
