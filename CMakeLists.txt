@@ -26,6 +26,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry
   IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
   RenderingCore RenderingOpenGL2 RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
+  RenderingUI RenderingFreeType RenderingAnnotation
   TestingRendering)
 # OpenImageIO through pkg-config: Debian's CMake package for it names OpenCV's headers and OIIO's
 # command-line tools, neither of which the library needs.

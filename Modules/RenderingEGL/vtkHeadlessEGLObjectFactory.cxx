@@ -1,5 +1,6 @@
 #include "vtkHeadlessEGLObjectFactory.h"
 
+#include "vtkGenericRenderWindowInteractor.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkObjectFactoryCollection.h"
 #include "vtkVersion.h"
@@ -25,6 +26,11 @@ vtkObject* CreateWindowIfHeadless()
                                                             : nullptr;
 }
 
+vtkObject* CreateInteractorIfHeadless()
+{
+  return vtkHeadlessEGLObjectFactory::HeadlessWindowWanted() ? vtkGenericRenderWindowInteractor::New() : nullptr;
+}
+
 // Registers at library load, so that linking the module is enough even without autoinit.
 struct LoadTimeRegistration
 {
@@ -38,6 +44,10 @@ vtkHeadlessEGLObjectFactory::vtkHeadlessEGLObjectFactory()
 {
   this->RegisterOverride("vtkRenderWindow", "vtkHeadlessEGLRenderWindow",
     "Headless EGL render window (no X server needed)", 1, CreateWindowIfHeadless);
+  // Without a display VTK's X interactor crashes in XSync; a generic one (no event loop: Start()
+  // returns) lets programs that create an interactor run headless.
+  this->RegisterOverride("vtkRenderWindowInteractor", "vtkGenericRenderWindowInteractor",
+    "Interactor without an event loop, for the headless window", 1, CreateInteractorIfHeadless);
 }
 
 const char* vtkHeadlessEGLObjectFactory::GetVTKSourceVersion()

@@ -1,3 +1,11 @@
+# What real applications do with a window (viewports, text, scalar bars, tiled screenshots, an
+# interactor), headless.
+shadekit_add_gtest(ShadeKitRealApplicationTests
+  SOURCES TestRealApplications.cxx
+  LIBRARIES ShadeKit::RenderingEGL VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::RenderingUI VTK::RenderingFreeType VTK::RenderingAnnotation VTK::CommonColor
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI)
+
 shadekit_add_gtest(ShadeKitRenderingEGLTests
   SOURCES TestHeadlessEGLRenderWindow.cxx
   LIBRARIES ShadeKit::RenderingEGL VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
