@@ -285,8 +285,11 @@ set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
 # An unmodified Python script on Debian's python3-vtk9 (Testing/Python/plain_vtk_script.py), with
 # the VTK_AUTOLOAD_PATH plugin and DISPLAY unset: ShadeKit's window, and with
 # SHADEKIT_SHADING_MAPPER=1 ShadeKit's mapper. (/usr/bin/python3: Debian's, which has vtk.)
+# (Not in the sanitizer build: Debian's Python is not instrumented, and cannot load a plugin that
+# is; the plugin's code is exercised there by ShadeKitRenderingEGL.Autoload.*.)
 find_program(SHADEKIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
+if (NOT SHADEKIT_SANITIZE)
 foreach (variant window mapper)
   add_test(NAME Python.PlainVTKScript.${variant}
     COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py")
@@ -299,9 +302,10 @@ set_tests_properties(Python.PlainVTKScript.window PROPERTIES
 set_tests_properties(Python.PlainVTKScript.mapper PROPERTIES
   ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
   PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+endif ()
 # The same script's image headless (plugin) and in VTK's X window (Xvfb): equal to an RMSE of 0.01.
 find_program(SHADEKIT_XVFB_RUN xvfb-run)
-if (SHADEKIT_XVFB_RUN)
+if (SHADEKIT_XVFB_RUN AND NOT SHADEKIT_SANITIZE) # (the X run: see Modules/RenderingEGL/Testing)
   add_test(NAME Python.PlainVTKScript.SameImageAsTheXWindow
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=${SHADEKIT_SYSTEM_PYTHON};${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py"
       -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>

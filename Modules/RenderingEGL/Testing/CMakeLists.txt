@@ -80,8 +80,10 @@ set_tests_properties(ShadeKitRenderingEGL.Autoload.ShadingMapper PROPERTIES
   PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)" LABELS unit)
 # With a display the plugin changes nothing: the program keeps VTK's X window (under Xvfb), with
 # the plugin's variable set or not.
+# (Not in the sanitizer build: VTK's own X window path, which these exercise, leaks in Mesa's and
+# Xlib's code, which LeakSanitizer reports; ShadeKit's code is not on that path.)
 find_program(SHADEKIT_XVFB_RUN xvfb-run)
-if (SHADEKIT_XVFB_RUN)
+if (SHADEKIT_XVFB_RUN AND NOT SHADEKIT_SANITIZE)
   foreach (variant set unset)
     add_test(NAME ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.${variant}
       COMMAND "${SHADEKIT_XVFB_RUN}" -a $<TARGET_FILE:shadekit-plain-vtk-app-autoload>)
