@@ -10,8 +10,9 @@ set(SHADEKIT_UNIT_TEMP_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary/unit")
 file(MAKE_DIRECTORY "${SHADEKIT_UNIT_TEMP_DIR}")
 
 # shadekit_add_gtest(<name> SOURCES ... LIBRARIES ... [AUTOINIT modules...] [ENV_ONLY suites...]
-#                    [LSAN_WITHOUT_TLS]):
-# one executable, one ctest per TEST(). ENV_ONLY suites need an environment that only their own
+#                    [LSAN_WITHOUT_TLS] [PROPERTIES name value ...]):
+# one executable, one ctest per TEST(), each with the given test PROPERTIES (one variable at most
+# in an ENVIRONMENT there, and none with LSAN_WITHOUT_TLS, which sets its own). ENV_ONLY suites need an environment that only their own
 # add_test() sets up (see shadekit_add_env_test), so discovery leaves them out.
 # LSAN_WITHOUT_TLS, in the sanitizer build: LeakSanitizer does not scan thread-local storage
 # for this executable. GCC 12's LeakSanitizer crashes ("Tracer caught signal 11") on a dynamic-
@@ -19,7 +20,7 @@ file(MAKE_DIRECTORY "${SHADEKIT_UNIT_TEMP_DIR}")
 # compatibility-profile EGL context of its own beside VTK's), when ctest runs it; leaks are
 # still reported, less one of glibc's own (Testing/Support/lsan.supp).
 function (shadekit_add_gtest name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "LSAN_WITHOUT_TLS" "" "SOURCES;LIBRARIES;AUTOINIT;ENV_ONLY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "LSAN_WITHOUT_TLS" "" "SOURCES;LIBRARIES;AUTOINIT;ENV_ONLY;PROPERTIES")
   set(environment "")
   if (arg_LSAN_WITHOUT_TLS AND SHADEKIT_SANITIZE)
     set(environment ENVIRONMENT "LSAN_OPTIONS=use_tls=0:suppressions=${PROJECT_SOURCE_DIR}/Testing/Support/lsan.supp")
@@ -42,7 +43,7 @@ function (shadekit_add_gtest name)
   gtest_discover_tests("${name}"
     TEST_PREFIX "${name}."
     TEST_FILTER "${filter}"
-    PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS unit ${environment}
+    PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS unit ${environment} ${arg_PROPERTIES}
     DISCOVERY_TIMEOUT 60)
 endfunction ()
 

@@ -282,40 +282,62 @@ add_test(NAME Example.HeadlessSphereInstalled
 set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)
 
-# An unmodified Python script on Debian's python3-vtk9 (Testing/Python/plain_vtk_script.py), with
-# the VTK_AUTOLOAD_PATH plugin and DISPLAY unset: ShadeKit's window, and with
-# SHADEKIT_SHADING_MAPPER=1 ShadeKit's mapper. (/usr/bin/python3: Debian's, which has vtk.)
+# Unmodified Python scripts for Debian's python3-vtk9, with the VTK_AUTOLOAD_PATH plugin and
+# DISPLAY unset: ShadeKit's window, and with SHADEKIT_SHADING_MAPPER=1 ShadeKit's mapper.
+#  - plain_vtk_script.py: ten lines that draw a Gouraud sphere;
+#  - real_application.py: what real applications do with windows (depth peeling, textures, the
+#    GPU volume ray caster, FXAA, multisampling, text, scalar bars, resizing, an interactor, a
+#    tiled screenshot, a large window, windows created and destroyed), with its own checks.
+# Any VTK error or warning they print fails the test. (/usr/bin/python3: Debian's, which has vtk.)
 # (Not in the sanitizer build: Debian's Python is not instrumented, and cannot load a plugin that
-# is; the plugin's code is exercised there by ShadeKitRenderingEGL.Autoload.*.)
+# is; the plugin's code is exercised there by ShadeKitRenderingEGL.Autoload.* and
+# ShadeKitRealApplicationTests.)
 find_program(SHADEKIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
-if (NOT SHADEKIT_SANITIZE)
-foreach (variant window mapper)
-  add_test(NAME Python.PlainVTKScript.${variant}
-    COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py")
-  set_tests_properties(Python.PlainVTKScript.${variant} PROPERTIES
-    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS python)
-endforeach ()
-set_tests_properties(Python.PlainVTKScript.window PROPERTIES
-  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}"
-  PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)")
-set_tests_properties(Python.PlainVTKScript.mapper PROPERTIES
-  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
-  PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
-endif ()
-# The same script's image headless (plugin) and in VTK's X window (Xvfb): equal to an RMSE of 0.01.
+set(vtk_diagnostics "ERR\\||WARN\\||ERROR: In |Warning: In |Generic Warning|Generic Error|Traceback")
+set(python_scripts PlainVTKScript plain_vtk_script.py RealApplication real_application.py)
 find_program(SHADEKIT_XVFB_RUN xvfb-run)
-if (SHADEKIT_XVFB_RUN AND NOT SHADEKIT_SANITIZE) # (the X run: see Modules/RenderingEGL/Testing)
-  add_test(NAME Python.PlainVTKScript.SameImageAsTheXWindow
+if (NOT SHADEKIT_SANITIZE)
+  while (python_scripts)
+    list(POP_FRONT python_scripts name script)
+    set(script "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}")
+    foreach (variant window mapper)
+      add_test(NAME Python.${name}.${variant} COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${script}")
+      set_tests_properties(Python.${name}.${variant} PROPERTIES
+        ENVIRONMENT_MODIFICATION "DISPLAY=unset:" FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}" LABELS python)
+    endforeach ()
+    set_tests_properties(Python.${name}.window PROPERTIES
+      ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}"
+      PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)")
+    set_tests_properties(Python.${name}.mapper PROPERTIES
+      ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
+      PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+    # The script's image headless (plugin) and in VTK's X window (Xvfb, no plugin): equal to an
+    # RMSE of 0.01, and nothing printed to stderr headless.
+    if (SHADEKIT_XVFB_RUN) # (the X run: see Modules/RenderingEGL/Testing)
+      add_test(NAME Python.${name}.SameImageAsTheXWindow
+        COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=${SHADEKIT_SYSTEM_PYTHON};${script}"
+          -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
+          -DOUT=${cli_out} -DNAME=${name} -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
+      set_tests_properties(Python.${name}.SameImageAsTheXWindow PROPERTIES LABELS python)
+    endif ()
+  endwhile ()
+  # With the mapper option, the script's Gouraud sphere is ShadeKit's own Gouraud rendering of the
+  # same scene (plain_vtk_script.json), to an RMSE of 0.001; with VTK's mapper it is not.
+  add_test(NAME Python.PlainVTKScript.GouraudIsShadeKitsGouraud
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=${SHADEKIT_SYSTEM_PYTHON};${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py"
-      -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
-      -DOUT=${cli_out} -DNAME=python -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
+      -DAUTOLOAD=${autoload_dir} -DSHADEKIT=$<TARGET_FILE:shadekit>
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.json -DTHRESHOLD=0.001
+      -DOUT=${cli_out} -DNAME=gouraud -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithShadeKitScene.cmake")
+  set_tests_properties(Python.PlainVTKScript.GouraudIsShadeKitsGouraud PROPERTIES LABELS python)
+endif ()
+# The C++ program built against VTK alone, headless and in VTK's X window.
+if (SHADEKIT_XVFB_RUN AND NOT SHADEKIT_SANITIZE)
   add_test(NAME CLI.PlainVTKProgram.SameImageAsTheXWindow
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:shadekit-plain-vtk-app-autoload>"
       -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
       -DOUT=${cli_out} -DNAME=cxx -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
   set_tests_properties(CLI.PlainVTKProgram.SameImageAsTheXWindow PROPERTIES LABELS cli)
-  set_tests_properties(Python.PlainVTKScript.SameImageAsTheXWindow PROPERTIES LABELS python)
 endif ()
 shadekit_add_cli_test(Info.Env 0 COMMAND ${sk} info --env
   STDOUT "^export VTK_AUTOLOAD_PATH=${autoload_dir}\n")

@@ -1,5 +1,6 @@
 # An ordinary VTK script for Debian's python3-vtk9: nothing in it knows ShadeKit. Prints the
 # window and mapper classes it got when a sphere shows; writes the image to argv[1] if given.
+# plain_vtk_script.json is the same scene as a ShadeKit scene file.
 import sys
 
 import vtk
@@ -12,6 +13,11 @@ actor.SetMapper(mapper)
 actor.GetProperty().SetInterpolationToGouraud()
 renderer = vtk.vtkRenderer()
 renderer.AddActor(actor)
+camera = renderer.GetActiveCamera()
+camera.SetPosition(0, 0, 3)
+camera.SetFocalPoint(0, 0, 0)
+camera.SetViewUp(0, 1, 0)
+camera.SetViewAngle(30)
 window = vtk.vtkRenderWindow()
 window.SetSize(160, 120)
 window.SetMultiSamples(0)

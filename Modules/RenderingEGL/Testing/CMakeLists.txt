@@ -1,10 +1,27 @@
-# What real applications do with a window (viewports, text, scalar bars, tiled screenshots, an
-# interactor), headless.
+# What real applications do with a window (viewports, text, scalar bars, depth peeling, volume
+# ray casting, FXAA, multisampling, tiled and large screenshots, resizing, an interactor, many
+# windows), headless. The program is linked against VTK alone and gets ShadeKit's window from the
+# VTK_AUTOLOAD_PATH plugin, as an unmodified application does; any VTK error or warning it prints
+# fails the test, so a clean exit is part of it.
+set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
+# (VTK 9.1 prints its errors and warnings through vtkLogger as "ERR|" and "WARN|" lines, or as
+# "ERROR: In" and "Warning: In" without it.)
+set(vtk_diagnostics "ERR\\||WARN\\||ERROR: In |Warning: In |Generic Warning|Generic Error")
 shadekit_add_gtest(ShadeKitRealApplicationTests
   SOURCES TestRealApplications.cxx
-  LIBRARIES ShadeKit::RenderingEGL VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::RenderingUI VTK::RenderingFreeType VTK::RenderingAnnotation VTK::CommonColor
-  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI)
+  LIBRARIES VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
+    VTK::RenderingFreeType VTK::RenderingAnnotation VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+    VTK::CommonColor VTK::InteractionStyle
+  AUTOINIT VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::RenderingVolumeOpenGL2
+    VTK::InteractionStyle
+  PROPERTIES ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}"
+    FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}")
+add_dependencies(ShadeKitRealApplicationTests ShadeKitAutoload)
+# All of it again with the plugin's other option, ShadeKit's mapper in place of VTK's.
+add_test(NAME ShadeKitRealApplicationTests.WithShadingMapper COMMAND ShadeKitRealApplicationTests)
+set_tests_properties(ShadeKitRealApplicationTests.WithShadingMapper PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:" FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}" LABELS unit)
 
 shadekit_add_gtest(ShadeKitRenderingEGLTests
   SOURCES TestHeadlessEGLRenderWindow.cxx
@@ -69,7 +86,6 @@ add_executable(shadekit-plain-vtk-app-autoload PlainVTKApplication.cxx)
 target_link_libraries(shadekit-plain-vtk-app-autoload PRIVATE VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOImage)
 vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoload MODULES VTK::RenderingOpenGL2 VTK::FiltersSources)
 add_dependencies(shadekit-plain-vtk-app-autoload ShadeKitAutoload)
-set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
 add_test(NAME ShadeKitRenderingEGL.Autoload.Window COMMAND shadekit-plain-vtk-app-autoload)
 set_tests_properties(ShadeKitRenderingEGL.Autoload.Window PROPERTIES
   ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
