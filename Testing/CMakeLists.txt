@@ -320,6 +320,14 @@ if (NOT SHADEKIT_SANITIZE)
           -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
           -DOUT=${cli_out} -DNAME=${name} -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
       set_tests_properties(Python.${name}.SameImageAsTheXWindow PROPERTIES LABELS python)
+      # With a display and both variables set, the plugin breaks nothing: VTK's X window, with
+      # ShadeKit's mapper in it.
+      add_test(NAME Python.${name}.DisplayKeepsTheXWindow
+        COMMAND "${SHADEKIT_XVFB_RUN}" -a "${SHADEKIT_SYSTEM_PYTHON}" "${script}")
+      set_tests_properties(Python.${name}.DisplayKeepsTheXWindow PROPERTIES
+        ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
+        PASS_REGULAR_EXPRESSION "^vtkXOpenGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)"
+        FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}" LABELS python)
     endif ()
   endwhile ()
   # With the mapper option, the script's Gouraud sphere is ShadeKit's own Gouraud rendering of the
