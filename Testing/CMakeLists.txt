@@ -270,7 +270,9 @@ add_test(NAME Example.HeadlessSphere
 set_tests_properties(Example.HeadlessSphere PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)
 
-# The same example against an installed ShadeKit (cmake --install into a scratch prefix).
+# The same example against an installed ShadeKit (cmake --install into a scratch prefix); and the
+# installed VTK_AUTOLOAD_PATH plugin, from the folder the installed `shadekit info --env` names,
+# gives a program built against VTK alone the headless window.
 add_test(NAME Example.HeadlessSphereInstalled
   COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
@@ -278,6 +280,7 @@ add_test(NAME Example.HeadlessSphereInstalled
     -DEXAMPLE_BUILD=${CMAKE_CURRENT_BINARY_DIR}/HeadlessSphereInstalled
     -DGENERATOR=${CMAKE_GENERATOR} -DCTEST=${CMAKE_CTEST_COMMAND}
     -DLIBDIR=${CMAKE_INSTALL_LIBDIR} "-DEXTRA_OPTIONS=${example_flags}"
+    -DPLAIN_PROGRAM=$<TARGET_FILE:shadekit-plain-vtk-app-autoload>
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/InstallAndBuildExample.cmake")
 set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS example)

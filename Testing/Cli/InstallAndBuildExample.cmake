@@ -26,3 +26,17 @@ execute_process(COMMAND "${PREFIX}/bin/shadekit" info RESULT_VARIABLE status OUT
 if (NOT status EQUAL 0 OR NOT out MATCHES "window_class vtkHeadlessEGLRenderWindow")
   message(FATAL_ERROR "installed shadekit info failed (${status}):\n${out}")
 endif ()
+# The installed plugin: `shadekit info --env` names its installed folder, and with that folder in
+# VTK_AUTOLOAD_PATH a program built against VTK alone renders headless, with ShadeKit's mapper
+# when asked (the plugin finds the installed libraries through its RPATH).
+set(folder "${PREFIX}/${LIBDIR}/shadekit/vtk-autoload")
+execute_process(COMMAND "${PREFIX}/bin/shadekit" info --env RESULT_VARIABLE status OUTPUT_VARIABLE out)
+if (NOT status EQUAL 0 OR NOT out MATCHES "^export VTK_AUTOLOAD_PATH=${folder}\n")
+  message(FATAL_ERROR "installed shadekit info --env (${status}) does not name ${folder}:\n${out}")
+endif ()
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "VTK_AUTOLOAD_PATH=${folder}"
+    SHADEKIT_SHADING_MAPPER=1 "${PLAIN_PROGRAM}"
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+  message(FATAL_ERROR "the installed plugin did not take effect (${status}):\n${out}\n${err}")
+endif ()
