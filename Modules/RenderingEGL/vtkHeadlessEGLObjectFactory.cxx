@@ -3,6 +3,7 @@
 #include "vtkGenericRenderWindowInteractor.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkObjectFactoryCollection.h"
+#include "vtkSmartPointer.h"
 #include "vtkVersion.h"
 
 #include <cstdlib>
@@ -17,7 +18,10 @@ void vtkRenderingOpenGL2_AutoInit_Construct();
 namespace
 {
 unsigned int RegistrationCount = 0;
-vtkHeadlessEGLObjectFactory* RegisteredFactory = nullptr;
+// Owned here as well as by VTK's registry: when the VTK_AUTOLOAD_PATH plugin loaded this library,
+// VTK deletes its registry and unloads the plugin at exit without our Unregister() having run, and
+// this pointer's destructor is then what frees the factory.
+vtkSmartPointer<vtkHeadlessEGLObjectFactory> RegisteredFactory;
 
 vtkObject* CreateWindowIfHeadless()
 {
@@ -89,7 +93,7 @@ void vtkHeadlessEGLObjectFactory::RegisterFirst()
     return;
   }
   vtkRenderingOpenGL2_AutoInit_Construct();
-  RegisteredFactory = vtkHeadlessEGLObjectFactory::New();
+  RegisteredFactory = vtkSmartPointer<vtkHeadlessEGLObjectFactory>::New();
 
   // vtkObjectFactory asks factories in registration order and has no "register first". Moving
   // ours to the front of the collection keeps the others (and the libraries of dynamically loaded
@@ -108,7 +112,6 @@ void vtkHeadlessEGLObjectFactory::Unregister()
     return;
   }
   vtkObjectFactory::UnRegisterFactory(RegisteredFactory);
-  RegisteredFactory->Delete();
   RegisteredFactory = nullptr;
 }
 
