@@ -48,6 +48,29 @@ std::array<int, 3> Pixel(vtkRenderWindow* window, int x, int y)
   window->GetPixelData(x, y, x, y, 0, rgb, 0);
   return { rgb->GetValue(0), rgb->GetValue(1), rgb->GetValue(2) };
 }
+
+// A screenshot of the window's back buffer at `scale` times its size (tiled when above 1), as
+// applications take it.
+vtkSmartPointer<vtkImageData> Screenshot(vtkRenderWindow* window, int scale)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetScale(scale);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  return grab->GetOutput();
+}
+
+std::array<int, 2> Size(vtkImageData* image)
+{
+  return { image->GetDimensions()[0], image->GetDimensions()[1] };
+}
+
+std::array<int, 3> Pixel(vtkImageData* image, int x, int y)
+{
+  const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+  return { p[0], p[1], p[2] };
+}
 } // namespace
 
 TEST(RealApplications, SeveralRenderersInViewports)
@@ -123,20 +146,11 @@ TEST(RealApplications, AMagnifiedScreenshotIsTiled)
   renderer->AddActor(actor);
   window->AddRenderer(renderer);
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetScale(3);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  int dims[3];
-  grab->GetOutput()->GetDimensions(dims);
-  EXPECT_EQ(dims[0], 360);
-  EXPECT_EQ(dims[1], 240);
+  auto shot = Screenshot(window, 3);
+  EXPECT_EQ(Size(shot), (std::array<int, 2>{ 360, 240 }));
   // The corner is background and the centre is the sphere, at the magnified size too.
-  auto* pixels = static_cast<unsigned char*>(grab->GetOutput()->GetScalarPointer(2, 2, 0));
-  EXPECT_NEAR(pixels[1], 128, 1);
-  pixels = static_cast<unsigned char*>(grab->GetOutput()->GetScalarPointer(180, 120, 0));
-  EXPECT_GT(pixels[0], 100);
+  EXPECT_NEAR(Pixel(shot, 2, 2)[1], 128, 1);
+  EXPECT_GT(Pixel(shot, 180, 120)[0], 100);
   int size[2] = { window->GetSize()[0], window->GetSize()[1] };
   EXPECT_EQ(size[0], 120) << "the window is back to its size";
 }
@@ -416,25 +430,14 @@ TEST(RealApplications, LargeWindowAndLargeScreenshot)
   window->Render();
   EXPECT_EQ(Pixel(window, 2999, 1999), (std::array<int, 3>{ 0, 128, 0 }));
   EXPECT_EQ(Pixel(window, 1500, 1000), (std::array<int, 3>{ 255, 255, 255 }));
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetScale(2);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  int dims[3];
-  grab->GetOutput()->GetDimensions(dims);
-  ASSERT_EQ(dims[0], 6000);
-  ASSERT_EQ(dims[1], 4000);
-  auto pixel = [&](int x, int y) {
-    auto* p = static_cast<unsigned char*>(grab->GetOutput()->GetScalarPointer(x, y, 0));
-    return std::array<int, 3>{ p[0], p[1], p[2] };
-  };
-  EXPECT_EQ(pixel(5999, 3999), (std::array<int, 3>{ 0, 128, 0 }));
-  EXPECT_EQ(pixel(3000, 2000), (std::array<int, 3>{ 255, 255, 255 }));
+  auto shot = Screenshot(window, 2);
+  ASSERT_EQ(Size(shot), (std::array<int, 2>{ 6000, 4000 }));
+  EXPECT_EQ(Pixel(shot, 5999, 3999), (std::array<int, 3>{ 0, 128, 0 }));
+  EXPECT_EQ(Pixel(shot, 3000, 2000), (std::array<int, 3>{ 255, 255, 255 }));
   // Either side of the triangle's left corner (-0.8, -0.7), in a view 3 wide and 2 high: every
   // tile is joined in its place.
-  EXPECT_EQ(pixel(1000, 1000), (std::array<int, 3>{ 0, 128, 0 })) << "(-1, 0), left of it";
-  EXPECT_EQ(pixel(1700, 800), (std::array<int, 3>{ 255, 255, 255 })) << "(-0.65, -0.6), inside";
+  EXPECT_EQ(Pixel(shot, 1000, 1000), (std::array<int, 3>{ 0, 128, 0 })) << "(-1, 0), left of it";
+  EXPECT_EQ(Pixel(shot, 1700, 800), (std::array<int, 3>{ 255, 255, 255 })) << "(-0.65, -0.6), inside";
 }
 
 TEST(RealApplications, ResizeAfterTheFirstRender)
@@ -451,14 +454,7 @@ TEST(RealApplications, ResizeAfterTheFirstRender)
   {
     window->SetSize(size.first, size.second);
     window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    int dims[3];
-    grab->GetOutput()->GetDimensions(dims);
-    EXPECT_EQ(dims[0], size.first);
-    EXPECT_EQ(dims[1], size.second);
+    EXPECT_EQ(Size(Screenshot(window, 1)), (std::array<int, 2>{ size.first, size.second }));
     // The far corner is cleared to the background, and the view's centre is the triangle's.
     EXPECT_EQ(Pixel(window, size.first - 1, size.second - 1), (std::array<int, 3>{ 0, 128, 0 }))
       << size.first << " x " << size.second;
