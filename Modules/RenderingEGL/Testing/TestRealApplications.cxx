@@ -22,6 +22,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkScalarBarActor.h"
 #include "vtkLookupTable.h"
 #include "vtkSphereSource.h"
@@ -222,10 +223,17 @@ int IntermediatePixels(vtkRenderWindow* window)
   return count;
 }
 
-// A white triangle at a slant on black, unlit: every edge pixel is either fully in or out
-// unless something anti-aliases it.
-void AddSlantedTriangle(vtkRenderer* renderer)
+// A window of one renderer, of the given size, samples and background, showing a white triangle
+// at a slant, unlit: every edge pixel is either fully in or out unless something anti-aliases it.
+vtkSmartPointer<vtkRenderWindow> SlantedTriangleWindow(int width, int height, int samples = 0,
+  std::array<double, 3> background = { 0, 0, 0 })
 {
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(width, height);
+  window->SetMultiSamples(samples);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(background.data());
+  window->AddRenderer(renderer);
   vtkNew<vtkPoints> points;
   points->InsertNextPoint(-0.8, -0.7, 0);
   points->InsertNextPoint(0.9, -0.3, 0);
@@ -244,6 +252,7 @@ void AddSlantedTriangle(vtkRenderer* renderer)
   actor->GetProperty()->SetColor(1, 1, 1);
   renderer->AddActor(actor);
   LookAtTheUnitSquare(renderer);
+  return window;
 }
 } // namespace
 
@@ -378,15 +387,10 @@ TEST(RealApplications, GPUVolumeRayCaster)
 
 TEST(RealApplications, FXAA)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(160, 160);
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  AddSlantedTriangle(renderer);
+  auto window = SlantedTriangleWindow(160, 160);
   window->Render();
   const int aliased = IntermediatePixels(window);
-  renderer->UseFXAAOn();
+  window->GetRenderers()->GetFirstRenderer()->UseFXAAOn();
   window->Render();
   const int smoothed = IntermediatePixels(window);
   EXPECT_LT(aliased, 5);
@@ -399,12 +403,7 @@ TEST(RealApplications, Multisampling)
   int edge[2] = { 0, 0 };
   for (int samples : { 0, 8 })
   {
-    vtkNew<vtkRenderWindow> window;
-    window->SetSize(160, 160);
-    window->SetMultiSamples(samples);
-    vtkNew<vtkRenderer> renderer;
-    window->AddRenderer(renderer);
-    AddSlantedTriangle(renderer);
+    auto window = SlantedTriangleWindow(160, 160, samples);
     window->Render();
     edge[samples ? 1 : 0] = IntermediatePixels(window);
     if (samples)
@@ -420,13 +419,7 @@ TEST(RealApplications, Multisampling)
 TEST(RealApplications, LargeWindowAndLargeScreenshot)
 {
   // Bigger than any usual screen, and a 2x screenshot of it: 6000 x 4000 pixels.
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(3000, 2000);
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0.5, 0);
-  window->AddRenderer(renderer);
-  AddSlantedTriangle(renderer);
+  auto window = SlantedTriangleWindow(3000, 2000, 0, { 0, 0.5, 0 });
   window->Render();
   EXPECT_EQ(Pixel(window, 2999, 1999), (std::array<int, 3>{ 0, 128, 0 }));
   EXPECT_EQ(Pixel(window, 1500, 1000), (std::array<int, 3>{ 255, 255, 255 }));
@@ -442,13 +435,7 @@ TEST(RealApplications, LargeWindowAndLargeScreenshot)
 
 TEST(RealApplications, ResizeAfterTheFirstRender)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(100, 100);
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0.5, 0);
-  window->AddRenderer(renderer);
-  AddSlantedTriangle(renderer);
+  auto window = SlantedTriangleWindow(100, 100, 0, { 0, 0.5, 0 });
   window->Render();
   for (auto size : { std::make_pair(400, 300), std::make_pair(80, 60), std::make_pair(333, 77) })
   {
@@ -472,14 +459,8 @@ TEST(RealApplications, SeveralWindowsCreatedAndDestroyedRepeatedly)
     std::vector<vtkSmartPointer<vtkRenderWindow>> windows;
     for (int w = 0; w < 3; ++w)
     {
-      auto window = vtkSmartPointer<vtkRenderWindow>::New();
-      window->SetSize(64 + 8 * w, 48);
-      window->SetMultiSamples(0);
-      vtkNew<vtkRenderer> renderer;
-      renderer->SetBackground(w == 0, w == 1, w == 2);
-      window->AddRenderer(renderer);
-      AddSlantedTriangle(renderer);
-      windows.push_back(window);
+      windows.push_back(SlantedTriangleWindow(64 + 8 * w, 48, 0,
+        { double(w == 0), double(w == 1), double(w == 2) }));
     }
     for (int pass = 0; pass < 2; ++pass)
     {
