@@ -48,6 +48,9 @@ if (SHADEKIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
+# Where the VTK_AUTOLOAD_PATH plugin is built (Plugins/VTKAutoload); the tests point VTK there.
+set(SHADEKIT_AUTOLOAD_DIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
+
 if (BUILD_TESTING)
   include(CMake/ShadeKitTesting.cmake)
 endif ()

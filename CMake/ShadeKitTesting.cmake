@@ -9,6 +9,11 @@ set(SHADEKIT_TEST_TEMP_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary")
 set(SHADEKIT_UNIT_TEMP_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary/unit")
 file(MAKE_DIRECTORY "${SHADEKIT_UNIT_TEMP_DIR}")
 
+# What VTK 9.1 prints for its errors and warnings (through vtkLogger as "ERR|" and "WARN|" lines,
+# or as "ERROR: In" and "Warning: In" without it), and Python for an exception: tests of programs
+# that must run cleanly fail on any of it.
+set(SHADEKIT_VTK_DIAGNOSTICS "ERR\\||WARN\\||ERROR: In |Warning: In |Generic Warning|Generic Error|Traceback")
+
 # shadekit_add_gtest(<name> SOURCES ... LIBRARIES ... [AUTOINIT modules...] [ENV_ONLY suites...]
 #                    [LSAN_WITHOUT_TLS] [PROPERTIES name value ...]):
 # one executable, one ctest per TEST(), each with the given test PROPERTIES (one variable at most

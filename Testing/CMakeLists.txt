@@ -296,8 +296,6 @@ set_tests_properties(Example.HeadlessSphereInstalled PROPERTIES
 # is; the plugin's code is exercised there by ShadeKitRenderingEGL.Autoload.* and
 # ShadeKitRealApplicationTests.)
 find_program(SHADEKIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
-set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
-set(vtk_diagnostics "ERR\\||WARN\\||ERROR: In |Warning: In |Generic Warning|Generic Error|Traceback")
 set(python_scripts PlainVTKScript plain_vtk_script.py RealApplication real_application.py)
 find_program(SHADEKIT_XVFB_RUN xvfb-run)
 if (NOT SHADEKIT_SANITIZE)
@@ -307,20 +305,20 @@ if (NOT SHADEKIT_SANITIZE)
     foreach (variant window mapper)
       add_test(NAME Python.${name}.${variant} COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${script}")
       set_tests_properties(Python.${name}.${variant} PROPERTIES
-        ENVIRONMENT_MODIFICATION "DISPLAY=unset:" FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}" LABELS python)
+        ENVIRONMENT_MODIFICATION "DISPLAY=unset:" FAIL_REGULAR_EXPRESSION "${SHADEKIT_VTK_DIAGNOSTICS}" LABELS python)
     endforeach ()
     set_tests_properties(Python.${name}.window PROPERTIES
-      ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}"
+      ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}"
       PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)")
     set_tests_properties(Python.${name}.mapper PROPERTIES
-      ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
+      ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1"
       PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
     # The script's image headless (plugin) and in VTK's X window (Xvfb, no plugin): equal to an
     # RMSE of 0.01, and nothing printed to stderr headless.
     if (SHADEKIT_XVFB_RUN) # (the X run: see Modules/RenderingEGL/Testing)
       add_test(NAME Python.${name}.SameImageAsTheXWindow
         COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=${SHADEKIT_SYSTEM_PYTHON};${script}"
-          -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
+          -DAUTOLOAD=${SHADEKIT_AUTOLOAD_DIR} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
           -DOUT=${cli_out} -DNAME=${name} -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
       set_tests_properties(Python.${name}.SameImageAsTheXWindow PROPERTIES LABELS python)
       # With a display and both variables set, the plugin breaks nothing: VTK's X window, with
@@ -328,16 +326,16 @@ if (NOT SHADEKIT_SANITIZE)
       add_test(NAME Python.${name}.DisplayKeepsTheXWindow
         COMMAND "${SHADEKIT_XVFB_RUN}" -a "${SHADEKIT_SYSTEM_PYTHON}" "${script}")
       set_tests_properties(Python.${name}.DisplayKeepsTheXWindow PROPERTIES
-        ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
+        ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1"
         PASS_REGULAR_EXPRESSION "^vtkXOpenGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)"
-        FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}" LABELS python)
+        FAIL_REGULAR_EXPRESSION "${SHADEKIT_VTK_DIAGNOSTICS}" LABELS python)
     endif ()
   endwhile ()
   # With the mapper option, the script's Gouraud sphere is ShadeKit's own Gouraud rendering of the
   # same scene (plain_vtk_script.json), to an RMSE of 0.001; with VTK's mapper it is not.
   add_test(NAME Python.PlainVTKScript.GouraudIsShadeKitsGouraud
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=${SHADEKIT_SYSTEM_PYTHON};${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.py"
-      -DAUTOLOAD=${autoload_dir} -DSHADEKIT=$<TARGET_FILE:shadekit>
+      -DAUTOLOAD=${SHADEKIT_AUTOLOAD_DIR} -DSHADEKIT=$<TARGET_FILE:shadekit>
       -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vtk_script.json -DTHRESHOLD=0.001
       -DOUT=${cli_out} -DNAME=gouraud -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithShadeKitScene.cmake")
   set_tests_properties(Python.PlainVTKScript.GouraudIsShadeKitsGouraud PROPERTIES LABELS python)
@@ -346,9 +344,9 @@ endif ()
 if (SHADEKIT_XVFB_RUN AND NOT SHADEKIT_SANITIZE)
   add_test(NAME CLI.PlainVTKProgram.SameImageAsTheXWindow
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:shadekit-plain-vtk-app-autoload>"
-      -DAUTOLOAD=${autoload_dir} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
+      -DAUTOLOAD=${SHADEKIT_AUTOLOAD_DIR} -DXVFB_RUN=${SHADEKIT_XVFB_RUN} -DSHADEKIT=$<TARGET_FILE:shadekit>
       -DOUT=${cli_out} -DNAME=cxx -P "${CMAKE_CURRENT_SOURCE_DIR}/Cli/CompareWithXWindow.cmake")
   set_tests_properties(CLI.PlainVTKProgram.SameImageAsTheXWindow PROPERTIES LABELS cli)
 endif ()
 shadekit_add_cli_test(Info.Env 0 COMMAND ${sk} info --env
-  STDOUT "^export VTK_AUTOLOAD_PATH=${autoload_dir}\n")
+  STDOUT "^export VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}\n")

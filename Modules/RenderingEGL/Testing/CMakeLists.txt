@@ -3,10 +3,6 @@
 # windows), headless. The program is linked against VTK alone and gets ShadeKit's window from the
 # VTK_AUTOLOAD_PATH plugin, as an unmodified application does; any VTK error or warning it prints
 # fails the test, so a clean exit is part of it.
-set(autoload_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/vtk-autoload")
-# (VTK 9.1 prints its errors and warnings through vtkLogger as "ERR|" and "WARN|" lines, or as
-# "ERROR: In" and "Warning: In" without it.)
-set(vtk_diagnostics "ERR\\||WARN\\||ERROR: In |Warning: In |Generic Warning|Generic Error")
 shadekit_add_gtest(ShadeKitRealApplicationTests
   SOURCES TestRealApplications.cxx
   LIBRARIES VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
@@ -14,14 +10,14 @@ shadekit_add_gtest(ShadeKitRealApplicationTests
     VTK::CommonColor VTK::InteractionStyle
   AUTOINIT VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::RenderingVolumeOpenGL2
     VTK::InteractionStyle
-  PROPERTIES ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}"
-    FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}")
+  PROPERTIES ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}"
+    FAIL_REGULAR_EXPRESSION "${SHADEKIT_VTK_DIAGNOSTICS}")
 add_dependencies(ShadeKitRealApplicationTests ShadeKitAutoload)
 # All of it again with the plugin's other option, ShadeKit's mapper in place of VTK's.
 add_test(NAME ShadeKitRealApplicationTests.WithShadingMapper COMMAND ShadeKitRealApplicationTests)
 set_tests_properties(ShadeKitRealApplicationTests.WithShadingMapper PROPERTIES
-  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1"
-  ENVIRONMENT_MODIFICATION "DISPLAY=unset:" FAIL_REGULAR_EXPRESSION "${vtk_diagnostics}" LABELS unit)
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:" FAIL_REGULAR_EXPRESSION "${SHADEKIT_VTK_DIAGNOSTICS}" LABELS unit)
 
 shadekit_add_gtest(ShadeKitRenderingEGLTests
   SOURCES TestHeadlessEGLRenderWindow.cxx
@@ -88,11 +84,11 @@ vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoload MODULES VTK::Renderi
 add_dependencies(shadekit-plain-vtk-app-autoload ShadeKitAutoload)
 add_test(NAME ShadeKitRenderingEGL.Autoload.Window COMMAND shadekit-plain-vtk-app-autoload)
 set_tests_properties(ShadeKitRenderingEGL.Autoload.Window PROPERTIES
-  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
   PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)" LABELS unit)
 add_test(NAME ShadeKitRenderingEGL.Autoload.ShadingMapper COMMAND shadekit-plain-vtk-app-autoload)
 set_tests_properties(ShadeKitRenderingEGL.Autoload.ShadingMapper PROPERTIES
-  ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir};SHADEKIT_SHADING_MAPPER=1" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
   PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)" LABELS unit)
 # With a display the plugin changes nothing: the program keeps VTK's X window (under Xvfb), with
 # the plugin's variable set or not.
@@ -107,7 +103,7 @@ if (SHADEKIT_XVFB_RUN AND NOT SHADEKIT_SANITIZE)
       PASS_REGULAR_EXPRESSION "vtkXOpenGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)" LABELS unit)
   endforeach ()
   set_tests_properties(ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.set PROPERTIES
-    ENVIRONMENT "VTK_AUTOLOAD_PATH=${autoload_dir}")
+    ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}")
   set_tests_properties(ShadeKitRenderingEGL.Autoload.DisplayKeepsTheXWindow.unset PROPERTIES
     ENVIRONMENT_MODIFICATION "VTK_AUTOLOAD_PATH=unset:")
 endif ()
