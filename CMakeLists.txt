@@ -33,6 +33,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 find_package(nlohmann_json 3.10 REQUIRED)
+# tinygltf (libtinygltf-dev) reads glTF for ShadeKit::IOGeometry, which compiles its
+# implementation itself without image decoding or file access (see vtkShadeKitGLTFReader.cxx).
+find_path(SHADEKIT_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(GLEW REQUIRED)
 # CGAL 5.5 is header-only; its package brings GMP, MPFR and Boost. (It would otherwise warn that
@@ -85,12 +88,18 @@ if (shadekit_cgal_missing)
   file(REMOVE_RECURSE "${PROJECT_BINARY_DIR}/cgal-data")
 endif ()
 
+# ShadeKit's own small meshes, one per format, are a data root too: scenes name them "@meshes/...".
+file(MAKE_DIRECTORY "${SHADEKIT_EXTERNAL_DATA_DIR}")
+if (NOT IS_SYMLINK "${SHADEKIT_EXTERNAL_DATA_DIR}/meshes")
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/Data/Meshes" "${SHADEKIT_EXTERNAL_DATA_DIR}/meshes" SYMBOLIC)
+endif ()
+
 # --- VTK modules ------------------------------------------------------------------------------
 set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
 vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${shadekit_module_files}
-  REQUEST_MODULES   ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry
+  REQUEST_MODULES   ShadeKit::IOCore ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry
                     ShadeKit::Geometry ShadeKit::Scene
   PROVIDES_MODULES  shadekit_modules
   ENABLE_TESTS      "${BUILD_TESTING}")

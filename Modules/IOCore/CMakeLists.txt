@@ -1,0 +1,6 @@
+vtk_module_add_module(ShadeKit::IOCore
+  CLASSES
+    vtkShadeKitInputFile
+    vtkShadeKitPathPolicy
+    vtkShadeKitOutputFile
+    vtkShadeKitOutputWindow)

@@ -1,0 +1,3 @@
+shadekit_add_gtest(ShadeKitIOCoreTests
+  SOURCES TestInputFile.cxx TestPathPolicy.cxx TestOutputFile.cxx TestOutputWindow.cxx
+  LIBRARIES ShadeKit::IOCore VTK::CommonCore)
