@@ -12,8 +12,8 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglew-dev
   # image files (PNG, EXR, TIFF, JPEG) and image comparison
   libopenimageio-dev
-  # scene files
-  nlohmann-json3-dev
+  # scene files; glTF meshes (tinygltf validates what VTK's glTF loader trusted)
+  nlohmann-json3-dev libtinygltf-dev
   # CGAL 5.5 (header-only: exact predicates, OFF and INR reading, subdivision, remeshing), and the
   # real meshes and images of libcgal-demo's data.tar.gz, extracted into the build tree by CMake
   libcgal-dev libcgal-demo

@@ -1,32 +1,43 @@
 #include "vtkMeshFileReader.h"
 
-#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
-#include "vtkCompositeDataGeometryFilter.h"
-#include "vtkDataSet.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkExecutive.h"
-#include "vtkGLTFReader.h"
-#include "vtkGenericDataObjectReader.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkOFFReader.h"
 #include "vtkObjectFactory.h"
-#include "vtkPLYReader.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSTLReader.h"
+#include "vtkPolyDataReader.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkRectilinearGridReader.h"
+#include "vtkShadeKitGLTFReader.h"
+#include "vtkShadeKitInputFile.h"
+#include "vtkShadeKitOBJReader.h"
+#include "vtkShadeKitOFFReader.h"
+#include "vtkShadeKitPLYReader.h"
+#include "vtkShadeKitSTLReader.h"
+#include "vtkStructuredGrid.h"
+#include "vtkStructuredGridReader.h"
+#include "vtkStructuredPointsReader.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <limits>
+#include <new>
 #include <sstream>
 
 vtkStandardNewMacro(vtkMeshFileReader);
@@ -51,14 +62,15 @@ struct ErrorCatcher
   ErrorCatcher()
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
+    this->Command->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
       auto* catcher = static_cast<ErrorCatcher*>(self);
-      if (catcher->First.empty() && message)
+      if (catcher->First.empty() && message && event == vtkCommand::ErrorEvent)
       {
         std::string text = static_cast<const char*>(message);
         // VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the text.
         const size_t cut = text.find("): ");
         catcher->First = cut == std::string::npos ? text : text.substr(cut + 3);
+        std::replace(catcher->First.begin(), catcher->First.end(), '\n', ' ');
         while (!catcher->First.empty() && std::isspace(static_cast<unsigned char>(catcher->First.back())))
         {
           catcher->First.pop_back();
@@ -75,11 +87,233 @@ struct ErrorCatcher
   }
 };
 
-std::string Trim(const std::string& s)
+// Each cell type the surface filter may meet, with its number of points (0: any, at least
+// `Minimum`). Others (polyhedra, higher order) are refused rather than trusted.
+struct CellTypeSize
 {
-  const size_t a = s.find_first_not_of(" \t\r");
-  const size_t b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+  int Type;
+  vtkIdType Points;
+  vtkIdType Minimum;
+};
+const CellTypeSize CellSizes[] = { { VTK_VERTEX, 1, 1 }, { VTK_POLY_VERTEX, 0, 1 }, { VTK_LINE, 2, 2 },
+  { VTK_POLY_LINE, 0, 2 }, { VTK_TRIANGLE, 3, 3 }, { VTK_TRIANGLE_STRIP, 0, 3 }, { VTK_POLYGON, 0, 3 },
+  { VTK_PIXEL, 4, 4 }, { VTK_QUAD, 4, 4 }, { VTK_TETRA, 4, 4 }, { VTK_VOXEL, 8, 8 }, { VTK_HEXAHEDRON, 8, 8 },
+  { VTK_WEDGE, 6, 6 }, { VTK_PYRAMID, 5, 5 }, { VTK_PENTAGONAL_PRISM, 10, 10 }, { VTK_HEXAGONAL_PRISM, 12, 12 },
+  { VTK_QUADRATIC_EDGE, 3, 3 }, { VTK_QUADRATIC_TRIANGLE, 6, 6 }, { VTK_QUADRATIC_QUAD, 8, 8 },
+  { VTK_QUADRATIC_TETRA, 10, 10 }, { VTK_QUADRATIC_HEXAHEDRON, 20, 20 }, { VTK_QUADRATIC_WEDGE, 15, 15 },
+  { VTK_QUADRATIC_PYRAMID, 13, 13 } };
+
+// Offsets start at 0, never decrease, end at the connectivity's size; ids lie in [0, points).
+template <typename Id>
+bool CheckCells(const Id* offsets, vtkIdType offsetCount, const Id* ids, vtkIdType idCount, vtkIdType points,
+  vtkIdType minimum, const char* what, std::string& problem)
+{
+  if (offsetCount < 1 || offsets[0] != 0 || offsets[offsetCount - 1] != idCount)
+  {
+    problem = std::string("its ") + what + " have inconsistent offsets";
+    return false;
+  }
+  for (vtkIdType c = 0; c + 1 < offsetCount; ++c)
+  {
+    const Id begin = offsets[c], end = offsets[c + 1];
+    if (end < begin || end > idCount)
+    {
+      problem = std::string("its ") + what + " have inconsistent offsets at cell " + std::to_string(c);
+      return false;
+    }
+    if (end - begin < minimum)
+    {
+      problem = std::string(what) + " " + std::to_string(c) + " has " + std::to_string(end - begin) +
+        " points; it needs at least " + std::to_string(minimum);
+      return false;
+    }
+    for (Id k = begin; k < end; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= points)
+      {
+        problem = std::string(what) + " " + std::to_string(c) + " refers to point " + std::to_string(ids[k]) +
+          ", outside 0.." + std::to_string(points - 1);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool CheckCellArray(vtkCellArray* cells, vtkIdType points, vtkIdType minimum, const char* what, std::string& problem)
+{
+  if (!cells || cells->GetNumberOfCells() == 0)
+  {
+    return true;
+  }
+  if (cells->IsStorage64Bit())
+  {
+    return CheckCells(cells->GetOffsetsArray64()->GetPointer(0), cells->GetOffsetsArray64()->GetNumberOfValues(),
+      cells->GetConnectivityArray64()->GetPointer(0), cells->GetConnectivityArray64()->GetNumberOfValues(), points,
+      minimum, what, problem);
+  }
+  return CheckCells(cells->GetOffsetsArray32()->GetPointer(0), cells->GetOffsetsArray32()->GetNumberOfValues(),
+    cells->GetConnectivityArray32()->GetPointer(0), cells->GetConnectivityArray32()->GetNumberOfValues(), points,
+    minimum, what, problem);
+}
+
+bool CheckPoints(vtkPoints* points, std::string& problem)
+{
+  vtkDataArray* data = points ? points->GetData() : nullptr;
+  if (!data || data->GetNumberOfComponents() != 3)
+  {
+    problem = "the mesh has no points";
+    return false;
+  }
+  const vtkIdType count = data->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    double p[3];
+    data->GetTuple(i, p);
+    for (double x : p)
+    {
+      if (!std::isfinite(x))
+      {
+        problem = "vertex " + std::to_string(i) + " has a NaN or infinite coordinate";
+        return false;
+      }
+      if (std::fabs(x) > static_cast<double>(FLT_MAX))
+      {
+        problem = "vertex " + std::to_string(i) + " has a coordinate beyond the range of a float";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Every attribute array holds a tuple for each element it describes.
+bool CheckAttributes(vtkFieldData* data, vtkIdType needed, const char* what, std::string& problem)
+{
+  for (int a = 0; data && a < data->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = data->GetAbstractArray(a);
+    if (array && array->GetNumberOfTuples() < needed)
+    {
+      problem = std::string(what) + " array '" + (array->GetName() ? array->GetName() : "") + "' has " +
+        std::to_string(array->GetNumberOfTuples()) + " tuples for " + std::to_string(needed) + " " + what + "s";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CheckFinite(vtkDataArray* array, const char* what, std::string& problem)
+{
+  if (!array)
+  {
+    return true;
+  }
+  const vtkIdType tuples = array->GetNumberOfTuples();
+  const int components = array->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < tuples; ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      const double v = array->GetComponent(i, c);
+      if (!std::isfinite(v) || std::fabs(v) > static_cast<double>(FLT_MAX))
+      {
+        problem = std::string(what) + " of point " + std::to_string(i) + " is NaN, infinite or beyond a float's range";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Checks a non-polygonal data set before the surface filter walks its cells.
+bool ValidateDataSet(vtkDataSet* data, std::string& problem)
+{
+  const vtkIdType points = data->GetNumberOfPoints();
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    if (!CheckPoints(grid->GetPoints(), problem))
+    {
+      return false;
+    }
+    vtkCellArray* cells = grid->GetCells();
+    vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+    const vtkIdType count = cells ? cells->GetNumberOfCells() : 0;
+    if (count > 0 && (!types || types->GetNumberOfValues() != count))
+    {
+      problem = "its cell types do not match its cells";
+      return false;
+    }
+    if (!CheckCellArray(cells, points, 1, "cell", problem))
+    {
+      return false;
+    }
+    for (vtkIdType c = 0; c < count; ++c)
+    {
+      const int type = types->GetValue(c);
+      const vtkIdType size = cells->GetCellSize(c);
+      const auto* entry = std::find_if(std::begin(CellSizes), std::end(CellSizes),
+        [type](const CellTypeSize& s) { return s.Type == type; });
+      if (entry == std::end(CellSizes))
+      {
+        problem = "cell " + std::to_string(c) + " has type " + std::to_string(type) + ", which ShadeKit does not read";
+        return false;
+      }
+      if ((entry->Points > 0 && size != entry->Points) || size < entry->Minimum)
+      {
+        problem = "cell " + std::to_string(c) + " of type " + std::to_string(type) + " has " + std::to_string(size) +
+          " points (expected " + std::to_string(entry->Points > 0 ? entry->Points : entry->Minimum) + ")";
+        return false;
+      }
+    }
+  }
+  else if (auto* structured = vtkStructuredGrid::SafeDownCast(data))
+  {
+    int dims[3];
+    structured->GetDimensions(dims);
+    if (!CheckPoints(structured->GetPoints(), problem))
+    {
+      return false;
+    }
+    if (static_cast<long long>(dims[0]) * dims[1] * dims[2] != points)
+    {
+      problem = "its dimensions do not match its points";
+      return false;
+    }
+  }
+  else if (auto* rectilinear = vtkRectilinearGrid::SafeDownCast(data))
+  {
+    int dims[3];
+    rectilinear->GetDimensions(dims);
+    vtkDataArray* axes[3] = { rectilinear->GetXCoordinates(), rectilinear->GetYCoordinates(),
+      rectilinear->GetZCoordinates() };
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!axes[a] || axes[a]->GetNumberOfTuples() != dims[a] || !CheckFinite(axes[a], "a coordinate", problem))
+      {
+        problem = problem.empty() ? "its coordinates do not match its dimensions" : problem;
+        return false;
+      }
+    }
+  }
+  else if (!vtkImageData::SafeDownCast(data))
+  {
+    problem = std::string("holds a ") + data->GetClassName() + ", which ShadeKit does not read";
+    return false;
+  }
+  return CheckAttributes(data->GetPointData(), points, "point", problem) &&
+    CheckAttributes(data->GetCellData(), data->GetNumberOfCells(), "cell", problem);
+}
+
+// The text of a legacy file's line starting at `p` (up to 200 characters), for its keywords.
+std::string LineAt(const char* p, const char* end)
+{
+  const char* stop = p;
+  while (stop < end && *stop != '\n' && stop - p < 200)
+  {
+    ++stop;
+  }
+  return std::string(p, stop);
 }
 } // namespace
 
@@ -100,24 +334,14 @@ bool vtkMeshFileReader::CheckReadable(const std::string& fileName, std::string& 
       "' (known: .vtp .vtk .stl .ply .obj .off .gltf .glb)";
     return false;
   }
-  struct stat info;
-  if (stat(fileName.c_str(), &info) != 0)
-  {
-    problem = fileName + ": cannot read the mesh file: " + std::strerror(errno);
-    return false;
-  }
-  if (!S_ISREG(info.st_mode))
-  {
-    problem = fileName + ": cannot read the mesh file: not a regular file";
-    return false;
-  }
-  std::ifstream probe(fileName, std::ios::binary);
-  if (!probe)
-  {
-    problem = fileName + ": cannot read the mesh file: permission denied";
-    return false;
-  }
-  return true;
+  return vtkShadeKitInputFile::Check(fileName, "mesh file", vtkShadeKitInputFile::MeshLimit, problem);
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshFileReader::SetPathPolicy(const vtkShadeKitPathPolicy& policy)
+{
+  this->Policy = policy;
+  this->HasPolicy = true;
 }
 
 //------------------------------------------------------------------------------
@@ -126,79 +350,244 @@ bool vtkMeshFileReader::Read()
   this->Output = nullptr;
   this->Material = FileMaterial();
   this->ErrorMessage.clear();
-  std::string problem;
-  if (!CheckReadable(this->FileName, problem))
+  if (!IsMeshFileName(this->FileName))
   {
-    this->ErrorMessage = problem;
+    return CheckReadable(this->FileName, this->ErrorMessage);
+  }
+  std::string contents;
+  if (!vtkShadeKitInputFile::Read(this->FileName, "mesh file", vtkShadeKitInputFile::MeshLimit, contents, this->ErrorMessage))
+  {
     return false;
   }
+  return this->ReadBuffer(contents.data(), contents.size());
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshFileReader::ReadBuffer(const char* data, size_t size)
+{
+  this->Output = nullptr;
+  this->Material = FileMaterial();
+  this->ErrorMessage.clear();
+  if (!IsMeshFileName(this->FileName))
+  {
+    return CheckReadable(this->FileName, this->ErrorMessage);
+  }
+  bool ok = false;
+  try
+  {
+    ok = this->Parse(data, size);
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->ErrorMessage = this->FileName + ": the mesh does not fit in memory";
+  }
+  catch (const std::exception& e)
+  {
+    this->ErrorMessage = this->FileName + ": cannot read the mesh: " + e.what();
+  }
+  if (!ok)
+  {
+    this->Output = nullptr;
+    this->Material = FileMaterial();
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshFileReader::CheckLegacyCounts(const char* data, size_t size, std::string& problem)
+{
+  // Keywords followed by counts of values; each value takes at least one byte of the file.
+  struct Keyword
+  {
+    const char* Name;
+    int Numbers;    // how many counts follow
+    int Multiplier; // values per counted item (POINTS: 3 coordinates)
+  };
+  const Keyword keywords[] = { { "POINTS", 1, 3 }, { "VERTICES", 2, 1 }, { "LINES", 2, 1 }, { "POLYGONS", 2, 1 },
+    { "TRIANGLE_STRIPS", 2, 1 }, { "CELLS", 2, 1 }, { "CELL_TYPES", 1, 1 }, { "POINT_DATA", 1, 1 },
+    { "CELL_DATA", 1, 1 }, { "X_COORDINATES", 1, 1 }, { "Y_COORDINATES", 1, 1 }, { "Z_COORDINATES", 1, 1 },
+    { "LOOKUP_TABLE", 0, 4 }, { "COLOR_SCALARS", 0, 1 } };
+  const char* end = data + size;
+  for (const char* p = data; p < end;)
+  {
+    const std::string line = LineAt(p, end);
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    for (const Keyword& k : keywords)
+    {
+      if (word != k.Name)
+      {
+        continue;
+      }
+      if (k.Numbers == 0) // LOOKUP_TABLE name n, COLOR_SCALARS name n
+      {
+        std::string name;
+        words >> name;
+      }
+      for (int i = 0; i < std::max(k.Numbers, 1); ++i)
+      {
+        long long count = 0;
+        if (!(words >> count))
+        {
+          break;
+        }
+        if (count < 0 || static_cast<unsigned long long>(count) > size / static_cast<unsigned long long>(k.Multiplier))
+        {
+          problem = "'" + line.substr(0, 60) + "' declares " + std::to_string(count) + " items, more than the file's " +
+            std::to_string(size) + " bytes can hold";
+          return false;
+        }
+      }
+    }
+    if (word == "DIMENSIONS")
+    {
+      long long d[3] = { 0, 0, 0 };
+      words >> d[0] >> d[1] >> d[2];
+      // An image's points take no bytes at all: its size is bounded instead (2^27 points).
+      if (d[0] < 1 || d[1] < 1 || d[2] < 1 || d[0] > (1 << 27) || d[1] > (1 << 27) || d[2] > (1 << 27) ||
+        d[0] * d[1] * d[2] > (1ll << 27))
+      {
+        problem = "'" + line.substr(0, 60) + "': dimensions must be at least 1 and at most 2^27 points in all";
+        return false;
+      }
+    }
+    const void* next = std::memchr(p, '\n', static_cast<size_t>(end - p));
+    p = next ? static_cast<const char*>(next) + 1 : end;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshFileReader::Parse(const char* data, size_t size)
+{
   const std::string ext = LowerExtension(this->FileName);
   ErrorCatcher errors;
-  auto open = [this](auto reader) {
-    reader->SetFileName(this->FileName.c_str());
-    return vtkSmartPointer<vtkAlgorithm>(reader);
-  };
-  vtkSmartPointer<vtkAlgorithm> reader;
-  vtkSmartPointer<vtkAlgorithm> last;
-  if (ext == "vtp")
+  vtkSmartPointer<vtkDataObject> result;
+  if (ext == "vtp" || ext == "vtk")
   {
-    reader = open(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+    vtkSmartPointer<vtkAlgorithm> reader;
+    if (ext == "vtp")
+    {
+      auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      xml->ReadFromInputStringOn();
+      xml->SetInputString(std::string(data, size));
+      reader = xml;
+    }
+    else
+    {
+      std::string problem;
+      if (size > static_cast<size_t>(std::numeric_limits<int>::max()))
+      {
+        this->ErrorMessage = this->FileName + ": legacy VTK files of 2 GiB or more are not supported";
+        return false;
+      }
+      if (!CheckLegacyCounts(data, size, problem))
+      {
+        this->ErrorMessage = this->FileName + ": " + problem;
+        return false;
+      }
+      // The data set type is on the header's fourth line: "DATASET POLYDATA".
+      std::istringstream header(std::string(data, std::min<size_t>(size, 4096)));
+      std::string line, dataset;
+      for (int i = 0; i < 4 && std::getline(header, line); ++i)
+      {
+        if (i == 0 && line.rfind("# vtk DataFile", 0) != 0)
+        {
+          this->ErrorMessage = this->FileName + ": not a legacy VTK file (no '# vtk DataFile' header)";
+          return false;
+        }
+        if (i == 3)
+        {
+          std::istringstream words(line);
+          std::string keyword;
+          words >> keyword >> dataset;
+          if (keyword != "DATASET")
+          {
+            dataset.clear();
+          }
+        }
+      }
+      vtkSmartPointer<vtkDataReader> legacy;
+      if (dataset == "POLYDATA") legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+      else if (dataset == "UNSTRUCTURED_GRID") legacy = vtkSmartPointer<vtkUnstructuredGridReader>::New();
+      else if (dataset == "STRUCTURED_GRID") legacy = vtkSmartPointer<vtkStructuredGridReader>::New();
+      else if (dataset == "STRUCTURED_POINTS") legacy = vtkSmartPointer<vtkStructuredPointsReader>::New();
+      else if (dataset == "RECTILINEAR_GRID") legacy = vtkSmartPointer<vtkRectilinearGridReader>::New();
+      else
+      {
+        this->ErrorMessage = this->FileName + ": holds no data set ShadeKit reads (line 4: '" +
+          line.substr(0, 40) + "'; expected DATASET POLYDATA, UNSTRUCTURED_GRID, STRUCTURED_GRID, "
+                               "STRUCTURED_POINTS or RECTILINEAR_GRID)";
+        return false;
+      }
+      legacy->ReadFromInputStringOn();
+      legacy->SetBinaryInputString(data, static_cast<int>(size));
+      reader = legacy;
+    }
+    errors.Watch(reader);
+    reader->Update();
+    if (!errors.First.empty())
+    {
+      this->ErrorMessage = this->FileName + ": " + errors.First;
+      return false;
+    }
+    result = reader->GetOutputDataObject(0);
   }
-  else if (ext == "vtk")
+  else
   {
-    reader = open(vtkSmartPointer<vtkGenericDataObjectReader>::New());
+    vtkSmartPointer<vtkShadeKitMeshReader> reader;
+    vtkShadeKitOBJReader* obj = nullptr;
+    if (ext == "stl") reader = vtkSmartPointer<vtkShadeKitSTLReader>::New();
+    else if (ext == "ply") reader = vtkSmartPointer<vtkShadeKitPLYReader>::New();
+    else if (ext == "off") reader = vtkSmartPointer<vtkShadeKitOFFReader>::New();
+    else if (ext == "obj")
+    {
+      auto objReader = vtkSmartPointer<vtkShadeKitOBJReader>::New();
+      obj = objReader;
+      reader = objReader;
+    }
+    else reader = vtkSmartPointer<vtkShadeKitGLTFReader>::New();
+    reader->SetFileName(this->FileName);
+    reader->SetInputBuffer(data, size);
+    if (this->HasPolicy)
+    {
+      reader->SetPathPolicy(this->Policy);
+    }
+    errors.Watch(reader);
+    reader->Update();
+    if (!reader->GetErrorMessage().empty())
+    {
+      this->ErrorMessage = reader->GetErrorMessage();
+      return false;
+    }
+    if (obj)
+    {
+      this->Material = obj->GetMaterial();
+    }
+    result = reader->GetOutputDataObject(0);
   }
-  else if (ext == "stl")
-  {
-    reader = open(vtkSmartPointer<vtkSTLReader>::New());
-  }
-  else if (ext == "ply")
-  {
-    reader = open(vtkSmartPointer<vtkPLYReader>::New());
-  }
-  else if (ext == "obj")
-  {
-    reader = open(vtkSmartPointer<vtkOBJReader>::New());
-  }
-  else if (ext == "off")
-  {
-    reader = open(vtkSmartPointer<vtkOFFReader>::New());
-  }
-  else // gltf, glb: a multiblock of meshes, merged into one
-  {
-    reader = open(vtkSmartPointer<vtkGLTFReader>::New());
-    auto merge = vtkSmartPointer<vtkCompositeDataGeometryFilter>::New();
-    merge->SetInputConnection(reader->GetOutputPort());
-    errors.Watch(merge);
-    last = merge;
-  }
-  errors.Watch(reader);
-  if (!last)
-  {
-    last = reader;
-  }
-  last->Update();
 
-  vtkDataObject* data = last->GetOutputDataObject(0);
-  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
-  if (!errors.First.empty())
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(result);
+  std::string problem;
+  if (!mesh && vtkDataSet::SafeDownCast(result))
   {
-    // Our own readers already start their messages with the file (and line).
-    const bool named = errors.First.compare(0, this->FileName.size(), this->FileName) == 0;
-    this->ErrorMessage = named ? errors.First : this->FileName + ": " + errors.First;
-    return false;
-  }
-  if (!mesh && vtkDataSet::SafeDownCast(data))
-  {
+    auto* dataset = vtkDataSet::SafeDownCast(result);
+    if (!ValidateDataSet(dataset, problem))
+    {
+      this->ErrorMessage = this->FileName + ": " + problem;
+      return false;
+    }
     vtkNew<vtkDataSetSurfaceFilter> surface;
-    surface->SetInputData(data);
+    surface->SetInputData(dataset);
+    errors.Watch(surface);
     surface->Update();
     mesh = surface->GetOutput();
   }
   if (!mesh)
   {
     this->ErrorMessage = this->FileName + ": holds no surface data (" +
-      (data ? data->GetClassName() : std::string("nothing")) + ")";
+      (result ? result->GetClassName() : std::string("nothing")) + ")";
     return false;
   }
   if (mesh->GetNumberOfPoints() == 0)
@@ -206,25 +595,14 @@ bool vtkMeshFileReader::Read()
     this->ErrorMessage = this->FileName + ": the mesh is empty (no points; corrupt or not a mesh?)";
     return false;
   }
+  if (!Validate(mesh, problem))
+  {
+    this->ErrorMessage = this->FileName + ": " + problem;
+    return false;
+  }
   if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
   {
     this->ErrorMessage = this->FileName + ": the mesh has no faces to shade";
-    return false;
-  }
-  vtkPoints* points = mesh->GetPoints();
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      this->ErrorMessage = this->FileName + ": vertex " + std::to_string(i) +
-        " has a NaN or infinite coordinate";
-      return false;
-    }
-  }
-  if (ext == "obj" && !this->ReadMaterialLibrary())
-  {
     return false;
   }
   this->Output = mesh;
@@ -232,122 +610,24 @@ bool vtkMeshFileReader::Read()
 }
 
 //------------------------------------------------------------------------------
-// OBJ names its material library (`mtllib`) and the material of its faces (`usemtl`). ShadeKit
-// gives one material per object: the first one used.
-bool vtkMeshFileReader::ReadMaterialLibrary()
+bool vtkMeshFileReader::Validate(vtkPolyData* mesh, std::string& problem)
 {
-  std::ifstream obj(this->FileName);
-  std::string line, library, used;
-  while (std::getline(obj, line) && (library.empty() || used.empty()))
+  if (!mesh || !CheckPoints(mesh->GetPoints(), problem))
   {
-    line = Trim(line);
-    if (library.empty() && line.compare(0, 7, "mtllib ") == 0)
-    {
-      library = Trim(line.substr(7));
-    }
-    else if (used.empty() && line.compare(0, 7, "usemtl ") == 0)
-    {
-      used = Trim(line.substr(7));
-    }
-  }
-  if (library.empty())
-  {
-    return true;
-  }
-  const size_t slash = this->FileName.find_last_of('/');
-  const std::string path =
-    (slash == std::string::npos ? std::string() : this->FileName.substr(0, slash + 1)) + library;
-  std::ifstream mtl(path);
-  if (!mtl)
-  {
-    this->ErrorMessage = this->FileName + ": cannot read its material library " + path;
     return false;
   }
-  FileMaterial material;
-  bool inWanted = false;
-  int lineNumber = 0;
-  while (std::getline(mtl, line))
+  const vtkIdType points = mesh->GetNumberOfPoints();
+  if (!CheckCellArray(mesh->GetVerts(), points, 1, "vertex cell", problem) ||
+    !CheckCellArray(mesh->GetLines(), points, 2, "line", problem) ||
+    !CheckCellArray(mesh->GetPolys(), points, 3, "face", problem) ||
+    !CheckCellArray(mesh->GetStrips(), points, 3, "triangle strip", problem))
   {
-    ++lineNumber;
-    std::istringstream words(Trim(line));
-    std::string key;
-    if (!(words >> key) || key[0] == '#')
-    {
-      continue;
-    }
-    if (key == "newmtl")
-    {
-      if (inWanted)
-      {
-        break; // the wanted material is complete
-      }
-      std::string name;
-      std::getline(words, name);
-      name = Trim(name);
-      inWanted = used.empty() || name == used;
-      if (inWanted)
-      {
-        material.Name = name;
-        material.Present = true;
-      }
-      continue;
-    }
-    if (!inWanted)
-    {
-      continue;
-    }
-    auto readNumbers = [&](double* out, int count) {
-      for (int i = 0; i < count; ++i)
-      {
-        if (!(words >> out[i]) || !std::isfinite(out[i]))
-        {
-          this->ErrorMessage = path + ":" + std::to_string(lineNumber) + ": '" + key +
-            "' expects " + std::to_string(count) + " number" + (count > 1 ? "s" : "");
-          return false;
-        }
-      }
-      return true;
-    };
-    std::array<double, 3>* colour = nullptr;
-    bool* has = nullptr;
-    if (key == "Ka") { colour = &material.Ambient; has = &material.HasAmbient; }
-    else if (key == "Kd") { colour = &material.Diffuse; has = &material.HasDiffuse; }
-    else if (key == "Ks") { colour = &material.Specular; has = &material.HasSpecular; }
-    else if (key == "Ke") { colour = &material.Emission; has = &material.HasEmission; }
-    if (colour)
-    {
-      if (!readNumbers(colour->data(), 3))
-      {
-        return false;
-      }
-      *has = true;
-    }
-    else if (key == "Ns")
-    {
-      if (!readNumbers(&material.Shininess, 1))
-      {
-        return false;
-      }
-      material.HasShininess = true;
-    }
-    else if (key == "d" || key == "Tr")
-    {
-      double value = 1;
-      if (!readNumbers(&value, 1))
-      {
-        return false;
-      }
-      material.Opacity = key == "d" ? value : 1.0 - value;
-      material.HasOpacity = true;
-    }
-  }
-  if (!material.Present && !used.empty())
-  {
-    this->ErrorMessage = this->FileName + ": material '" + used + "' is not in " + path;
     return false;
   }
-  this->Material = material;
-  return true;
+  return CheckAttributes(mesh->GetPointData(), points, "point", problem) &&
+    CheckAttributes(mesh->GetCellData(), mesh->GetNumberOfCells(), "cell", problem) &&
+    CheckFinite(mesh->GetPointData()->GetNormals(), "the normal", problem) &&
+    CheckFinite(mesh->GetPointData()->GetTCoords(), "the texture coordinate", problem);
 }
 
 //------------------------------------------------------------------------------

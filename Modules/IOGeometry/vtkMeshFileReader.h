@@ -1,21 +1,29 @@
 /**
  * @class vtkMeshFileReader
- * @brief Reads any mesh file ShadeKit knows, chosen by extension, into checked vtkPolyData.
+ * @brief ShadeKit's one entry point for mesh files: any format, chosen by extension, validated.
  *
- * .vtp, .vtk (legacy; non-polygonal data sets are reduced to their surface), .stl, .ply,
- * .obj (with the material its .mtl gives: Ka Kd Ks Ns Ke d), .off, .gltf and .glb (all meshes
- * of the file, merged). Normals in the file are kept. Errors name the file and the problem:
- * missing or unreadable file, unknown extension, a reader's own error, no faces, NaN or Inf
- * coordinates. Nothing is returned on error.
+ * .stl, .ply, .obj (with the material its .mtl gives: Ka Kd Ks Ke Ns d), .off, .gltf and .glb
+ * are read by ShadeKit's own readers (vtkShadeKitSTLReader, vtkShadeKitPLYReader,
+ * vtkShadeKitOBJReader, vtkShadeKitOFFReader, vtkShadeKitGLTFReader), which check every count,
+ * index and number as they go. .vtp and legacy .vtk go to VTK's readers, from memory: a legacy
+ * file's declared counts are checked against its size first, and non-polygonal data sets are
+ * reduced to their surface. Whatever the format, the result is then validated as a whole before
+ * anything downstream sees it (Validate()): every cell's ids within the points, finite
+ * coordinates within a float's range, attribute arrays as long as what they describe, finite
+ * normals, faces with at least three corners. Normals in the file are kept.
+ *
+ * The file must be a regular file within vtkShadeKitInputFile::MeshLimit. Errors name the file,
+ * and where the reader can, the line, element and value. Nothing is returned on error.
  */
 #ifndef vtkMeshFileReader_h
 #define vtkMeshFileReader_h
 
 #include "ShadeKitIOGeometryModule.h" // for the export macro
 #include "vtkObject.h"
-#include "vtkSmartPointer.h" // for the output
+#include "vtkShadeKitFileMaterial.h" // for the material
+#include "vtkShadeKitPathPolicy.h"   // for the policy
+#include "vtkSmartPointer.h"         // for the output
 
-#include <array>  // for colours
 #include <string> // for names
 
 class vtkPolyData;
@@ -27,22 +35,22 @@ public:
   vtkTypeMacro(vtkMeshFileReader, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** The material a mesh file carries (OBJ's .mtl, first material used). */
-  struct FileMaterial
-  {
-    bool Present = false;
-    bool HasAmbient = false, HasDiffuse = false, HasSpecular = false, HasEmission = false;
-    bool HasShininess = false, HasOpacity = false;
-    std::array<double, 3> Ambient{}, Diffuse{}, Specular{}, Emission{};
-    double Shininess = 0, Opacity = 1;
-    std::string Name;
-  };
+  using FileMaterial = vtkShadeKitFileMaterial;
 
   void SetFileName(const std::string& fileName) { this->FileName = fileName; }
   const std::string& GetFileName() const { return this->FileName; }
 
+  /** Where files the mesh names (an OBJ's .mtl, glTF buffers) may be read from. */
+  void SetPathPolicy(const vtkShadeKitPathPolicy& policy);
+
   /** Read the file. False on any error (see GetErrorMessage()). */
   bool Read();
+
+  /**
+   * Parse `data` as the format FileName's extension names, without touching the file itself
+   * (FileName names it in messages; files it refers to are still read). For tests and fuzzing.
+   */
+  bool ReadBuffer(const char* data, size_t size);
 
   vtkPolyData* GetOutput();
   const FileMaterial& GetMaterial() const { return this->Material; }
@@ -53,6 +61,18 @@ public:
   /** Checks that the file exists, is a readable regular file with a known extension. */
   static bool CheckReadable(const std::string& fileName, std::string& problem);
 
+  /**
+   * The checks every mesh passes before ShadeKit uses it. False with `problem` (without the
+   * file name) naming the first cell, point or array that is wrong.
+   */
+  static bool Validate(vtkPolyData* mesh, std::string& problem);
+
+  /**
+   * A legacy .vtk file's declared counts against its size: each count of values needs at least
+   * a byte each, so a header declaring billions is refused before VTK allocates for it.
+   */
+  static bool CheckLegacyCounts(const char* data, size_t size, std::string& problem);
+
 protected:
   vtkMeshFileReader() = default;
   ~vtkMeshFileReader() override = default;
@@ -61,9 +81,11 @@ private:
   vtkMeshFileReader(const vtkMeshFileReader&) = delete;
   void operator=(const vtkMeshFileReader&) = delete;
 
-  bool ReadMaterialLibrary();
+  bool Parse(const char* data, size_t size);
 
   std::string FileName;
+  bool HasPolicy = false;
+  vtkShadeKitPathPolicy Policy;
   vtkSmartPointer<vtkPolyData> Output;
   FileMaterial Material;
   std::string ErrorMessage;

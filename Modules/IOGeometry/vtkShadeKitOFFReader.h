@@ -1,44 +1,36 @@
 /**
- * @class vtkOFFReader
- * @brief Reads Object File Format (OFF) meshes: ASCII "OFF", "COFF", "NOFF" and "CNOFF" headers.
+ * @class vtkShadeKitOFFReader
+ * @brief Object File Format (OFF, COFF, NOFF, CNOFF) in ASCII, with line-numbered errors.
  *
- * Vertices become points, faces become polygons; NOFF normals become point normals. Per-face or
- * per-vertex colours are skipped. A malformed file gives an error naming the file, the line and
- * the problem (GetErrorMessage()), and an empty output.
+ * The counts of the header are checked against the text that follows before anything is
+ * allocated (memory is reserved only for what the text can hold), every face must have at least
+ * three corners, each an existing vertex, and coordinates must be finite and within a float's
+ * range.
+ * Colours (anything after a vertex or a face on its line) are skipped; NOFF's normals are kept.
+ * Points are stored in double precision, as the decimal text gives them (CGAL's meshes rely on
+ * it). Binary OFF is refused with that reason.
  */
-#ifndef vtkOFFReader_h
-#define vtkOFFReader_h
+#ifndef vtkShadeKitOFFReader_h
+#define vtkShadeKitOFFReader_h
 
 #include "ShadeKitIOGeometryModule.h" // for the export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkShadeKitMeshReader.h"
 
-#include <string>
-
-class SHADEKITIOGEOMETRY_EXPORT vtkOFFReader : public vtkPolyDataAlgorithm
+class SHADEKITIOGEOMETRY_EXPORT vtkShadeKitOFFReader : public vtkShadeKitMeshReader
 {
 public:
-  static vtkOFFReader* New();
-  vtkTypeMacro(vtkOFFReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
-
-  /** Empty after a successful read. */
-  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+  static vtkShadeKitOFFReader* New();
+  vtkTypeMacro(vtkShadeKitOFFReader, vtkShadeKitMeshReader);
 
 protected:
-  vtkOFFReader();
-  ~vtkOFFReader() override = default;
+  vtkShadeKitOFFReader() = default;
+  ~vtkShadeKitOFFReader() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool Parse(const char* data, size_t size, vtkPolyData* output) override;
 
 private:
-  vtkOFFReader(const vtkOFFReader&) = delete;
-  void operator=(const vtkOFFReader&) = delete;
-
-  std::string FileName;
-  std::string ErrorMessage;
+  vtkShadeKitOFFReader(const vtkShadeKitOFFReader&) = delete;
+  void operator=(const vtkShadeKitOFFReader&) = delete;
 };
 
 #endif

@@ -1,6 +1,6 @@
-// vtkMeshFileReader and vtkOFFReader: every format of Data/Meshes, and every kind of bad input.
+// vtkMeshFileReader and vtkShadeKitOFFReader: every format of Data/Meshes, and every kind of bad input.
 #include "vtkMeshFileReader.h"
-#include "vtkOFFReader.h"
+#include "vtkShadeKitOFFReader.h"
 
 #include "vtkCellArray.h"
 #include "vtkNew.h"
@@ -201,7 +201,7 @@ TEST(MeshFileReader, MaterialNotInLibrary)
 TEST(OFFReader, ReportsTheLineOfAMalformedVertex)
 {
   const std::string path = WriteText("bad-vertex.off", "OFF\n# comment\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n");
-  vtkNew<vtkOFFReader> reader;
+  vtkNew<vtkShadeKitOFFReader> reader;
   reader->SetFileName(path.c_str());
   reader->GlobalWarningDisplayOff();
   reader->Update();
@@ -226,7 +226,7 @@ TEST(OFFReader, ReadsNormalsOfNOFF)
 {
   const std::string path =
     WriteText("normals.off", "NOFF 3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n");
-  vtkNew<vtkOFFReader> reader;
+  vtkNew<vtkShadeKitOFFReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
   EXPECT_TRUE(reader->GetErrorMessage().empty()) << reader->GetErrorMessage();
