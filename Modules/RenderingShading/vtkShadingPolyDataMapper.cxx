@@ -63,16 +63,17 @@ bool ShadowMapped(vtkActor* act)
   return false;
 }
 
-// Whether `declaration` (what follows "in " or "out ") is a plain float or vector varying:
-// "vec3 name;" or "vec4 name[];", possibly followed by a comment.
-bool PlainVarying(const std::string& declaration)
+// A plain float or vector varying: what follows "in " or "out " is "vec3 name;" (possibly with a
+// comment after it). Arrays and flat varyings are not.
+bool PlainVarying(const std::string& declaration, std::string& type, std::string& name)
 {
   size_t at = 0;
-  for (const char* type : { "float ", "vec2 ", "vec3 ", "vec4 " })
+  for (const char* candidate : { "float ", "vec2 ", "vec3 ", "vec4 " })
   {
-    if (declaration.compare(0, std::strlen(type), type) == 0)
+    if (declaration.compare(0, std::strlen(candidate), candidate) == 0)
     {
-      at = std::strlen(type);
+      at = std::strlen(candidate);
+      type = std::string(candidate, at - 1);
     }
   }
   const size_t nameStart = at;
@@ -80,38 +81,76 @@ bool PlainVarying(const std::string& declaration)
   {
     ++at;
   }
-  if (nameStart == 0 || at == nameStart)
+  if (nameStart == 0 || at == nameStart || at >= declaration.size() || declaration[at] != ';')
   {
     return false;
   }
-  if (declaration.compare(at, 2, "[]") == 0)
-  {
-    at += 2;
-  }
-  return at < declaration.size() && declaration[at] == ';';
+  name = declaration.substr(nameStart, at - nameStart);
+  return true;
 }
 
-// Declares every smoothly interpolated varying of a shader stage `noperspective`: a vertex
-// shader's outputs, a fragment shader's inputs, a geometry shader's both (flat ones stay flat).
-std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type type)
+// Screen-space (affine) interpolation of every smooth varying, the lecture's anomaly, without
+// GLSL's `noperspective`: Mesa's clipper turns noperspective varyings of a clipped triangle into
+// NaN. The stage that feeds the rasteriser writes a * w and w, interpolated perspective-correctly
+// (clipping handles those exactly); the fragment shader divides them, which gives the
+// screen-space interpolation of a: sum(l_i a_i w_i / w_i) / sum(l_i / w_i) over sum(l_i) / sum(l_i / w_i).
+// `stage` is the last stage before the rasteriser (vertex, or geometry when there is one) or the
+// fragment shader.
+std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type stage)
 {
+  const bool fragment = stage == vtkShader::Fragment;
+  const std::string qualifier = fragment ? "in " : "out ";
   std::istringstream in(source);
   std::ostringstream out;
+  std::string conversions; // "name_skW = name * gl_Position.w;" or "name = name_skW / skScreenW;"
+  bool declared = false;
   for (std::string line; std::getline(in, line);)
   {
     const size_t start = line.find_first_not_of(" \t");
-    if (start != std::string::npos)
+    std::string type, name;
+    if (start != std::string::npos && line.compare(start, qualifier.size(), qualifier) == 0 &&
+      PlainVarying(line.substr(start + qualifier.size()), type, name))
     {
-      const bool output = type != vtkShader::Fragment && line.compare(start, 4, "out ") == 0;
-      const bool input = type != vtkShader::Vertex && line.compare(start, 3, "in ") == 0;
-      if ((output || input) && PlainVarying(line.substr(start + (output ? 4 : 3))))
-      {
-        line.insert(start, "noperspective ");
-      }
+      // The varying carries a * w; `name` becomes a global the shader reads or writes as before.
+      out << qualifier << type << " " << name << "_skW;\n" << type << " " << name << ";\n";
+      conversions += fragment ? "  " + name + " = " + name + "_skW / skScreenW;\n"
+                              : "  " + name + "_skW = " + name + " * gl_Position.w;\n";
+      continue;
+    }
+    if (!declared && line.compare(0, 11, "void main()") == 0)
+    {
+      out << qualifier << "float skScreenW;\n";
+      declared = true;
     }
     out << line << "\n";
   }
-  return out.str();
+  std::string result = out.str();
+  if (conversions.empty() || !declared)
+  {
+    return source;
+  }
+  if (fragment)
+  {
+    // Before anything in main() reads them.
+    const size_t body = result.find('{', result.find("void main()"));
+    result.insert(body + 1, "\n" + conversions);
+  }
+  else if (stage == vtkShader::Geometry)
+  {
+    const std::string emit = "EmitVertex();";
+    const std::string writes = conversions + "  skScreenW = gl_Position.w;\n";
+    for (size_t at = result.find(emit); at != std::string::npos; at = result.find(emit, at + writes.size() + emit.size()))
+    {
+      result.insert(at, writes);
+    }
+  }
+  else
+  {
+    // The end of main(), the last function of VTK's vertex shader: gl_Position is final there.
+    const size_t end = result.find_last_of('}');
+    result.insert(end, conversions + "  skScreenW = gl_Position.w;\n");
+  }
+  return result;
 }
 
 } // namespace
@@ -607,10 +646,11 @@ void vtkShadingPolyDataMapper::ReplaceShaderValues(
     this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
   {
     // The lecture's anomaly: every varying interpolated linearly in screen space.
-    for (auto type : { vtkShader::Vertex, vtkShader::Geometry, vtkShader::Fragment })
-    {
-      shaders[type]->SetSource(ScreenSpaceVaryings(shaders[type]->GetSource(), type));
-    }
+    const bool geometry = !shaders[vtkShader::Geometry]->GetSource().empty();
+    const auto last = geometry ? vtkShader::Geometry : vtkShader::Vertex;
+    shaders[last]->SetSource(ScreenSpaceVaryings(shaders[last]->GetSource(), last));
+    shaders[vtkShader::Fragment]->SetSource(
+      ScreenSpaceVaryings(shaders[vtkShader::Fragment]->GetSource(), vtkShader::Fragment));
   }
   if (this->LastBoundBO == &this->Primitives[PrimitiveTris])
   {

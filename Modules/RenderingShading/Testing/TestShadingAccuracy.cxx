@@ -357,7 +357,8 @@ TEST(ShadingAccuracy, ScreenSpaceInterpolationShowsTheLecturesAnomaly)
   EXPECT_GE(screen, 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, true), 0.9) << "the two differ";
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().ScreenSpaceInterpolation);
-  EXPECT_NE(scene.Mapper->GetLastVertexShader().find("noperspective out vec3 skFrontColourVSOutput"), std::string::npos);
+  EXPECT_NE(scene.Mapper->GetLastVertexShader().find("skFrontColourVSOutput_skW = skFrontColourVSOutput * gl_Position.w;"), std::string::npos);
+  EXPECT_NE(scene.Mapper->GetLastFragmentShader().find("skFrontColourVSOutput = skFrontColourVSOutput_skW / skScreenW;"), std::string::npos);
 }
 
 TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
