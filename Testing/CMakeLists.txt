@@ -202,7 +202,7 @@ shadekit_add_cli_test(Render.UnwritableOutput 2
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/no/such/dir/out.png"
   STDERR "no/such/dir/out.png: cannot write" NO_FILE "${cli_out}/no/such/dir/out.png")
 shadekit_add_cli_test(Render.MissingScene 2 COMMAND ${sk} render "${invalid}/no_such_scene.json" -o "${never}"
-  STDERR "no_such_scene.json: cannot open the scene file" NO_FILE "${never}")
+  STDERR "no_such_scene.json: cannot read the scene file: No such file or directory" NO_FILE "${never}")
 shadekit_add_cli_test(Render.InvalidJson 2 COMMAND ${sk} render "${invalid}/invalid_json.json" -o "${never}"
   STDERR "invalid_json.json:5:3: invalid JSON" NO_FILE "${never}")
 shadekit_add_cli_test(Render.UnknownKey 2 COMMAND ${sk} render "${invalid}/unknown_key.json" -o "${never}"
@@ -210,17 +210,17 @@ shadekit_add_cli_test(Render.UnknownKey 2 COMMAND ${sk} render "${invalid}/unkno
 shadekit_add_cli_test(Render.WrongType 2 COMMAND ${sk} render "${invalid}/wrong_type.json" -o "${never}"
   STDERR "wrong_type.json: lights\\[0\\]\\.position: expected an array of 3 numbers, got string" NO_FILE "${never}")
 shadekit_add_cli_test(Render.MissingMesh 2 COMMAND ${sk} render "${invalid}/missing_mesh.json" -o "${never}"
-  STDERR "objects\\[0\\]\\.mesh: .*no_such_mesh\\.obj: cannot read the mesh file" NO_FILE "${never}")
+  STDERR "objects\\[0\\]\\.mesh: .*no_such_mesh\\.obj: cannot read the file: No such file" NO_FILE "${never}")
 shadekit_add_cli_test(Render.CorruptMesh 2 COMMAND ${sk} render "${invalid}/corrupt_mesh.json" -o "${never}"
   STDERR "truncated\\.off:4: file ends after 2 of 4 vertices" NO_FILE "${never}")
 shadekit_add_cli_test(Render.NumberOverflow 2 COMMAND ${sk} render "${invalid}/overflow_number.json" -o "${never}"
   STDERR "overflow_number\\.json: invalid JSON: number overflow parsing '1e999'" NO_FILE "${never}")
 shadekit_add_cli_test(Render.NaNMesh 2 COMMAND ${sk} render "${invalid}/nan_mesh.json" -o "${never}"
-  STDERR "nan_vertex\\.stl: vertex 1 has a NaN" NO_FILE "${never}")
+  STDERR "nan_vertex\\.stl: triangle 0, vertex 1 has a NaN" NO_FILE "${never}")
 shadekit_add_cli_test(Render.NoObjects 2 COMMAND ${sk} render "${invalid}/empty_objects.json" -o "${never}"
   STDERR "objects: is empty" NO_FILE "${never}")
 shadekit_add_cli_test(Render.MeshUnknownFormat 2 COMMAND ${sk} render "${invalid}/truncated.xyz" -o "${never}"
-  STDERR "cannot open the scene file" NO_FILE "${never}")
+  STDERR "truncated\\.xyz: not a scene \\(\\.json\\) nor a mesh file ShadeKit reads" NO_FILE "${never}")
 shadekit_add_cli_test(Render.NoEGL 3
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}"
   ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"

@@ -1,8 +1,10 @@
 // shadekit: render scene files, compare images, report the rendering setup.
 #include "shadekitArguments.h"
 
+#include "vtkShadeKitOutputWindow.h"
 #include "vtkVersion.h"
 
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@ commands:
 
   shadekit <command> --help   options of one command
   shadekit --version          ShadeKit and VTK versions
+  --verbose                   with any command: also print VTK's own messages
 
 exit status: 0 success, 1 compare over threshold, 2 bad usage or input, 3 no OpenGL context
 )";
@@ -26,7 +29,15 @@ exit status: 0 success, 1 compare over threshold, 2 bad usage or input, 3 no Ope
 
 int main(int argc, char* argv[])
 {
+  // VTK's warnings and errors are kept, not printed: an error is one line, ShadeKit's own.
+  vtkShadeKitOutputWindow* vtkMessages = vtkShadeKitOutputWindow::Install();
   std::vector<std::string> args(argv + 1, argv + argc);
+  const auto verbose = std::find(args.begin(), args.end(), "--verbose");
+  if (verbose != args.end())
+  {
+    vtkMessages->SetEcho(true);
+    args.erase(verbose);
+  }
   if (args.empty())
   {
     std::cerr << Usage;

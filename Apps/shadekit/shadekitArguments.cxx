@@ -6,10 +6,33 @@
 
 namespace shadekit
 {
-int Fail(const std::string& command, const std::string& message)
+int Fail(const std::string& command, const std::string& message, int status)
 {
-  std::cerr << "shadekit " << command << ": " << message << "\n";
-  return BadInput;
+  // One line, whatever the message holds (EGL's attempts, a reader's multi-line text).
+  std::string line;
+  for (size_t i = 0; i < message.size(); ++i)
+  {
+    const char c = message[i];
+    if (c == '\n' || c == '\r')
+    {
+      while (!line.empty() && (line.back() == ' ' || line.back() == ':'))
+      {
+        line.pop_back();
+      }
+      if (!line.empty() && i + 1 < message.size())
+      {
+        line += "; ";
+      }
+      while (i + 1 < message.size() && (message[i + 1] == ' ' || message[i + 1] == '\n'))
+      {
+        ++i;
+      }
+      continue;
+    }
+    line += c == '\t' ? ' ' : c;
+  }
+  std::cerr << "shadekit " << command << ": " << line << "\n";
+  return status;
 }
 
 bool ParseSize(const std::string& text, int& width, int& height)

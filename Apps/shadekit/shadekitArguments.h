@@ -16,8 +16,8 @@ enum ExitStatus
   RenderFailed = 3   // no OpenGL context could be created
 };
 
-// Prints "shadekit <command>: message" on stderr and returns BadInput.
-int Fail(const std::string& command, const std::string& message);
+// Prints "shadekit <command>: message" on stderr, as one line, and returns `status`.
+int Fail(const std::string& command, const std::string& message, int status = BadInput);
 
 // "WxH" with both in 1..16384; false on anything else.
 bool ParseSize(const std::string& text, int& width, int& height);

@@ -11,6 +11,7 @@
 #include "vtkShadeKitTriangleRasterizer.h"
 #include "vtkShadingPolyDataMapper.h"
 #include "vtkOpenImageIOWriter.h"
+#include "vtkShadeKitOutputFile.h"
 
 #include "vtkActor.h"
 #include "vtkAxis.h"
@@ -554,8 +555,12 @@ int shadekitBench(const std::vector<std::string>& args)
     {
       quick = true;
     }
-    else if ((args[i] == "--out" || args[i] == "--budget" || args[i] == "--scenes") && i + 1 < args.size())
+    else if (args[i] == "--out" || args[i] == "--budget" || args[i] == "--scenes")
     {
+      if (i + 1 >= args.size())
+      {
+        return Fail("bench", args[i] + " needs a value (see shadekit bench --help)");
+      }
       if (args[i] == "--scenes")
       {
         only = args[++i];
@@ -571,13 +576,8 @@ int shadekitBench(const std::vector<std::string>& args)
     }
     else
     {
-      return Fail("bench", "unknown option '" + args[i] + "'\n" + Help);
+      return Fail("bench", "unknown option '" + args[i] + "' (see shadekit bench --help)");
     }
-  }
-  std::string error;
-  if (!MakeFolder(out + "/plots", error))
-  {
-    return Fail("bench", error);
   }
   // The matrix. --quick: what runs in about a minute here.
   std::vector<SceneSpec> scenes;
@@ -624,12 +624,18 @@ int shadekitBench(const std::vector<std::string>& args)
       return Fail("bench", "--scenes '" + only + "': no scene's name contains it");
     }
   }
+  // Folders only now that every argument is known to be good: a refused run leaves nothing.
+  std::string error;
+  if (!MakeFolder(out + "/plots", error))
+  {
+    return Fail("bench", error);
+  }
   const std::vector<std::string> methods = { "stock", "constant", "flat", "gouraud", "phong", "auto" };
   const int frames = quick ? 5 : 9;
-  std::ofstream csv(out + "/results.csv");
+  std::ostringstream csv;
   csv << "scene,method,chose,triangles,width,height,samples,ms_median,ms_min,ms_max,build_ms,gpu_bytes,rmse,max_error,"
          "highlight_error,baseline\n";
-  std::ofstream md(out + "/results.md");
+  std::ostringstream md;
   md << "# shadekit bench" << (quick ? " --quick" : "") << "\n\nFrame times in ms (median of " << frames
      << " warm frames), errors against the lighting core on the exact surface (colours in [0, 1]); baseline: VTK's stock "
         "mapper on the same scene. Automatic choice within an RMSE of "
@@ -688,6 +694,11 @@ int shadekitBench(const std::vector<std::string>& args)
   }
   std::sort(ratios.begin(), ratios.end());
   const double ratio = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
+  if (!vtkShadeKitOutputFile::WriteWhole(out + "/results.csv", csv.str(), error) ||
+    !vtkShadeKitOutputFile::WriteWhole(out + "/results.md", md.str(), error))
+  {
+    return Fail("bench", error);
+  }
   std::cout << "wrote " << out << "/results.csv, " << out << "/results.md and " << scenes.size() << " plots in " << out
             << "/plots\n";
   std::cout << "auto: " << judged << " of " << scenes.size() << " scenes have a method within the budget of " << budget
@@ -695,5 +706,5 @@ int shadekitBench(const std::vector<std::string>& args)
   std::cout << std::fixed << "auto: budget met on " << std::setprecision(1) << (judged ? 100.0 * met / judged : 0.0)
             << "% of scenes\n";
   std::cout << "auto: cost ratio " << std::setprecision(2) << ratio << " (median, against the cheapest method within budget)\n";
-  return csv && md ? Success : Fail("bench", out + ": cannot write the results");
+  return Success;
 }

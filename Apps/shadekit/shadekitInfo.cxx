@@ -91,8 +91,7 @@ int shadekitInfo(const std::vector<std::string>& args)
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   if (!window)
   {
-    std::cerr << "shadekit info: VTK returned no render window (no OpenGL factory registered)\n";
-    return RenderFailed;
+    return Fail("info", "VTK returned no render window (no OpenGL factory registered)", RenderFailed);
   }
   std::cout << "window_class " << window->GetClassName() << "\n";
   if (auto* egl = vtkHeadlessEGLRenderWindow::SafeDownCast(window))
@@ -103,8 +102,7 @@ int shadekitInfo(const std::vector<std::string>& args)
     egl->RemoveObserver(tag);
     if (!ok)
     {
-      std::cerr << "shadekit info: no EGL context; tried:\n" << egl->GetContextAttempts();
-      return RenderFailed;
+      return Fail("info", "no EGL context; tried:\n" + egl->GetContextAttempts(), RenderFailed);
     }
     std::cout << "egl_platform " << egl->GetEGLPlatform() << "\n";
     std::cout << "egl_vendor " << egl->GetEGLVendor() << "\n";

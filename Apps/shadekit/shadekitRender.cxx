@@ -8,22 +8,24 @@
 #include "vtkOpenImageIOWriter.h"
 #include "vtkShadeKitScene.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitOutputFile.h"
+#include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitSceneRenderer.h"
 #include "vtkShadingPolyDataMapper.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-
 #include <iostream>
 
 namespace
 {
 const char* const Help = R"(usage: shadekit render SCENE.json|MESH -o OUT [--size WxH] [--shading MODEL]
-                       [--reflection MODEL] [--dump-shaders DIR]
+                       [--reflection MODEL] [--dump-shaders DIR] [--allow-any-path]
 
 Renders a scene file (Data/Scenes/README.md) or a mesh file alone (.vtp .vtk .stl .ply .obj .off
 .gltf .glb; default camera framing it, one headlight) and writes OUT through OpenImageIO:
@@ -38,6 +40,11 @@ options:
   --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag
                      (and .geom for flat shading, which lights each face in a geometry
                      shader), and its feature key to .key
+  --allow-any-path   let the scene read files outside its folder and the data roots it
+                     names (@cgal/...): absolute paths, '..', links that point out
+  --verbose          also print VTK's own messages (kept quiet otherwise)
+
+Images are at most 16384 pixels a side and 8192x8192 pixels in all.
 )";
 
 bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
@@ -50,6 +57,52 @@ bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
     }
   }
   return false;
+}
+
+// The image's folder exists and is writable, and `output` is not a folder: checked before
+// rendering, so that a typo costs nothing.
+bool CheckOutputPath(const std::string& output, const char* what, std::string& problem)
+{
+  struct stat info;
+  if (stat(output.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+  {
+    problem = output + ": cannot write the " + what + ": it is a directory";
+    return false;
+  }
+  const size_t slash = output.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : output.substr(0, slash));
+  if (stat(folder.c_str(), &info) != 0)
+  {
+    problem = output + ": cannot write the " + what + ": " + folder + ": " + std::strerror(errno);
+    return false;
+  }
+  if (!S_ISDIR(info.st_mode))
+  {
+    problem = output + ": cannot write the " + what + ": " + folder + " is not a folder";
+    return false;
+  }
+  if (access(folder.c_str(), W_OK) != 0)
+  {
+    problem = output + ": cannot write the " + what + ": " + folder + ": " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+// --dump-shaders DIR: an existing folder, or one that can be made in an existing folder.
+bool CheckOutputFolder(const std::string& folder, std::string& problem)
+{
+  struct stat info;
+  if (stat(folder.c_str(), &info) == 0)
+  {
+    if (!S_ISDIR(info.st_mode))
+    {
+      problem = folder + ": --dump-shaders needs a folder, and this is a file";
+      return false;
+    }
+    return true;
+  }
+  return CheckOutputPath(folder, "folder", problem);
 }
 
 // Writes the shaders of every object; false (with `error`) if a file cannot be written.
@@ -87,11 +140,8 @@ bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene
       {
         continue; // no geometry shader
       }
-      std::ofstream out(base + extension);
-      out << text;
-      if (!out)
+      if (!vtkShadeKitOutputFile::WriteWhole(base + extension, text, error))
       {
-        error = base + extension + ": cannot write the file";
         return false;
       }
     }
@@ -110,6 +160,7 @@ int shadekitRender(const std::vector<std::string>& args)
   }
   std::string input, output, shading, reflection, dumpFolder;
   int width = 0, height = 0;
+  bool allowAnyPath = false;
   for (size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -126,6 +177,11 @@ int shadekitRender(const std::vector<std::string>& args)
         if (!ParseSize(value, width, height))
         {
           return Fail("render", "--size '" + value + "': expected WxH, each from 1 to 16384");
+        }
+        const std::string tooLarge = vtkShadeKitSceneParser::CheckImageSize(width, height);
+        if (!tooLarge.empty())
+        {
+          return Fail("render", "--size " + tooLarge);
         }
       }
       else if (a == "--shading")
@@ -153,6 +209,10 @@ int shadekitRender(const std::vector<std::string>& args)
         output = value;
       }
     }
+    else if (a == "--allow-any-path")
+    {
+      allowAnyPath = true;
+    }
     else if (!a.empty() && a[0] == '-')
     {
       return Fail("render", "unknown option '" + a + "' (see shadekit render --help)");
@@ -178,10 +238,23 @@ int shadekitRender(const std::vector<std::string>& args)
   {
     return Fail("render", output + ": unknown image format (use .png .exr .tif or .jpg)");
   }
+  // Where the image goes must be writable before minutes are spent rendering it.
+  std::string problem;
+  if (!CheckOutputPath(output, "image", problem) || (!dumpFolder.empty() && !CheckOutputFolder(dumpFolder, problem)))
+  {
+    return Fail("render", problem);
+  }
+  const bool isMesh = vtkMeshFileReader::IsMeshFileName(input);
+  const std::string extension = vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(input));
+  if (!isMesh && extension != ".json")
+  {
+    return Fail("render", input + ": not a scene (.json) nor a mesh file ShadeKit reads (" +
+      "'" + extension + "'; meshes: .vtp .vtk .stl .ply .obj .off .gltf .glb)");
+  }
 
   vtkNew<vtkShadeKitScene> scene;
-  const bool loaded = vtkMeshFileReader::IsMeshFileName(input) ? scene->LoadMesh(input)
-                                                               : scene->LoadFile(input);
+  scene->SetAllowAnyPath(allowAnyPath);
+  const bool loaded = isMesh ? scene->LoadMesh(input) : scene->LoadFile(input);
   if (!loaded)
   {
     return Fail("render", scene->GetErrorMessage());
@@ -201,8 +274,7 @@ int shadekitRender(const std::vector<std::string>& args)
   if (!renderer->Render(scene))
   {
     const bool contextFailed = renderer->GetErrorMessage().rfind("no OpenGL context", 0) == 0;
-    Fail("render", renderer->GetErrorMessage());
-    return contextFailed ? RenderFailed : BadInput;
+    return Fail("render", renderer->GetErrorMessage(), contextFailed ? RenderFailed : BadInput);
   }
   for (const std::string& warning : scene->GetWarnings())
   {

@@ -1,11 +1,16 @@
 /**
  * @class vtkImageErrorMetrics
- * @brief Differences between two image files, computed with OpenImageIO's ImageBufAlgo::compare.
+ * @brief Differences between two image files, read by OpenImageIO and compared in double.
  *
  * Samples are compared as floats in [0, 1] (8-bit files are divided by 255), over the channels
  * both images have (RGB of an RGBA file against an RGB one). Reported: RMSE, PSNR (dB; infinite
  * for identical images), mean and maximum absolute error, where the maximum is, and how many
- * pixels differ by more than the tolerance in some channel.
+ * pixels differ by more than the tolerance in some channel. A NaN or infinite sample in either
+ * image is a difference larger than any: it is counted (NonFiniteSamples), its pixel is over the
+ * tolerance, and RMSE, mean and maximum error are infinite, so no threshold accepts it.
+ *
+ * Only regular files are read, and only images of at most MaximumSamples samples (the header is
+ * read first), so a FIFO, a device or a small file declaring a huge image fails at once.
  */
 #ifndef vtkImageErrorMetrics_h
 #define vtkImageErrorMetrics_h
@@ -27,7 +32,11 @@ public:
     long long PixelsOverTolerance = 0;
     long long Pixels = 0;
     int Channels = 0;
+    long long NonFiniteSamples = 0;
   };
+
+  /** The largest image compared: 16384 x 16384 RGBA. */
+  static constexpr double MaximumSamples = 16384.0 * 16384.0 * 4.0;
 
   /** Compare two files. False (with `error` naming the file and the problem) if unreadable or of different sizes. */
   static bool CompareFiles(const std::string& a, const std::string& b, double tolerance,

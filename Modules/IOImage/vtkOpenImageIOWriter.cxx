@@ -5,13 +5,14 @@
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkShadeKitOutputFile.h"
 
 #include "vtksys/SystemTools.hxx"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
-
+#include <cmath>
 #include <cstdio>
 
 vtkStandardNewMacro(vtkOpenImageIOWriter);
@@ -78,6 +79,22 @@ bool vtkOpenImageIOWriter::Write()
     samples->DeepCopy(scalars);
   }
   const bool bytes = samples->GetDataType() == VTK_UNSIGNED_CHAR;
+  if (!bytes)
+  {
+    const float* values = static_cast<const float*>(samples->GetVoidPointer(0));
+    const vtkIdType count = samples->GetNumberOfValues();
+    vtkIdType bad = 0;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      bad += std::isfinite(values[i]) ? 0 : 1;
+    }
+    if (bad > 0)
+    {
+      this->ErrorMessage = this->FileName + ": the image has " + std::to_string(bad) +
+        " NaN or infinite samples; it is not written";
+      return false;
+    }
+  }
   const OIIO::TypeDesc sampleType = bytes ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
   const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(channels) * sampleType.size();
   const OIIO::stride_t rowBytes = pixelBytes * width;
@@ -99,31 +116,38 @@ bool vtkOpenImageIOWriter::Write()
   // would divide them by alpha on the way into a PNG wherever alpha is below 1.
   spec.attribute("oiio:UnassociatedAlpha", 1);
 
-  // Same folder, same extension (OpenImageIO picks the format from it), hidden and unique.
-  const size_t slash = this->FileName.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? "" : this->FileName.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? this->FileName : this->FileName.substr(slash + 1);
-  const std::string partial =
-    folder + "." + base + ".partial-" + std::to_string(getpid()) + "." + ext;
-
-  auto out = OIIO::ImageOutput::create(partial);
+  // An exclusive temporary file beside the target, written through an IOProxy where the format
+  // supports one (so OpenImageIO never opens a path itself), renamed into place when complete.
+  vtkShadeKitOutputFile file;
+  std::string problem;
+  if (!file.Open(this->FileName, problem))
+  {
+    this->ErrorMessage = problem;
+    return false;
+  }
+  auto out = OIIO::ImageOutput::create(this->FileName);
   if (!out)
   {
     this->ErrorMessage = this->FileName + ": OpenImageIO cannot write ." + ext + ": " + OIIO::geterror();
     return false;
   }
-  bool ok = out->open(partial, spec) && out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
+  OIIO::Filesystem::IOFile proxy(file.GetStream(), OIIO::Filesystem::IOProxy::Write);
+  if (out->supports("ioproxy"))
+  {
+    out->set_ioproxy(&proxy);
+  }
+  bool ok = out->open(file.GetTemporaryPath(), spec) &&
+    out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
   std::string why = ok ? "" : out->geterror();
   ok = out->close() && ok;
-  if (ok && std::rename(partial.c_str(), this->FileName.c_str()) != 0)
-  {
-    ok = false;
-    why = "cannot rename the finished file into place";
-  }
   if (!ok)
   {
-    std::remove(partial.c_str());
     this->ErrorMessage = this->FileName + ": cannot write the image" + (why.empty() ? "" : ": " + why);
+    return false;
+  }
+  if (!file.Commit(problem))
+  {
+    this->ErrorMessage = problem;
     return false;
   }
   return true;

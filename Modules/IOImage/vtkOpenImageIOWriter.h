@@ -2,11 +2,12 @@
  * @class vtkOpenImageIOWriter
  * @brief Writes a 2-D vtkImageData through OpenImageIO; the file extension picks the format.
  *
- * .png and .jpg are written as 8 bits per channel, .tif as 16 bits, .exr as 32-bit float (NaN
- * and Inf are kept, so numerical failures stay visible). Input scalars may be unsigned char
- * (0-255) or float (0-1), with 1 to 4 components; VTK's bottom-up rows are flipped to the top-down
- * order image files use. The file is written under a temporary name and renamed when complete:
- * an error leaves no file behind.
+ * .png and .jpg are written as 8 bits per channel, .tif as 16 bits, .exr as 32-bit float (values
+ * above 1 kept). Input scalars may be unsigned char (0-255) or float (0-1), with 1 to 4
+ * components; VTK's bottom-up rows are flipped to the top-down order image files use. A float
+ * image with a NaN or infinite sample is refused, never written. The file is written through
+ * vtkShadeKitOutputFile (an exclusive temporary file in the target's folder, renamed into place
+ * when complete), so an error leaves no file behind and a planted link is never written through.
  */
 #ifndef vtkOpenImageIOWriter_h
 #define vtkOpenImageIOWriter_h

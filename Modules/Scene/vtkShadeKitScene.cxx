@@ -186,7 +186,7 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
 bool vtkShadeKitScene::LoadFile(const std::string& fileName)
 {
   vtkShadeKitSceneDescription parsed;
-  if (!vtkShadeKitSceneParser::ParseFile(fileName, parsed, this->ErrorMessage))
+  if (!vtkShadeKitSceneParser::ParseFile(fileName, parsed, this->ErrorMessage, this->AllowAnyPath))
   {
     return false;
   }
@@ -198,7 +198,7 @@ bool vtkShadeKitScene::LoadFile(const std::string& fileName)
 bool vtkShadeKitScene::LoadMesh(const std::string& fileName)
 {
   vtkShadeKitSceneDescription parsed;
-  if (!vtkShadeKitSceneParser::DescribeMesh(fileName, parsed, this->ErrorMessage))
+  if (!vtkShadeKitSceneParser::DescribeMesh(fileName, parsed, this->ErrorMessage, this->AllowAnyPath))
   {
     return false;
   }
@@ -239,6 +239,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     {
       vtkNew<vtkMeshFileReader> reader;
       reader->SetFileName(object.Mesh);
+      reader->SetPathPolicy(scene.Files);
       if (!reader->Read())
       {
         this->ErrorMessage = scene.FileName == object.Mesh

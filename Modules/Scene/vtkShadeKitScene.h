@@ -30,6 +30,13 @@ public:
   bool LoadFile(const std::string& fileName);
   /** A scene of one mesh file with a default camera and a headlight. */
   bool LoadMesh(const std::string& fileName);
+  /**
+   * By default a scene reads files only under its own folder and the data roots it names
+   * ("@cgal/..."); true lifts that confinement for later LoadFile() and LoadMesh() calls.
+   */
+  void SetAllowAnyPath(bool allow) { this->AllowAnyPath = allow; }
+  bool GetAllowAnyPath() const { return this->AllowAnyPath; }
+
   /** Use a description built in code. */
   void SetDescription(const vtkShadeKitSceneDescription& description);
 
@@ -58,6 +65,7 @@ private:
   void operator=(const vtkShadeKitScene&) = delete;
 
   vtkShadeKitSceneDescription Description;
+  bool AllowAnyPath = false;
   std::string ErrorMessage;
   std::vector<std::string> Warnings;
 };

@@ -9,6 +9,8 @@
 #ifndef vtkShadeKitSceneDescription_h
 #define vtkShadeKitSceneDescription_h
 
+#include "vtkShadeKitPathPolicy.h" // for the folders a scene may read
+
 #include <array>
 #include <map>
 #include <set>
@@ -112,6 +114,9 @@ struct vtkShadeKitSceneDescription
   };
 
   std::string FileName; // where it was read from, for messages
+  // Where the scene's files (meshes, and the files they name) may be read from: the scene's
+  // folder and the data roots it names ("@cgal/..."), unless confinement is lifted.
+  vtkShadeKitPathPolicy Files;
   Image Output;
   Camera View;
   Lighting Model;

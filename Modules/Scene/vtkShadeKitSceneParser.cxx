@@ -1,10 +1,12 @@
 #include "vtkShadeKitSceneParser.h"
 
 #include "vtkMeshFileReader.h"
+#include "vtkShadeKitInputFile.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -133,6 +135,11 @@ public:
     {
       throw SceneError{ path, "expected a finite number" };
     }
+    // Every number of a scene reaches the GPU as a float: 1e300 would be infinite there.
+    if (std::fabs(d) > static_cast<double>(FLT_MAX))
+    {
+      throw SceneError{ path, "must be within the range of a float (at most 3.4e38 in magnitude)" };
+    }
     return d;
   }
 
@@ -190,9 +197,11 @@ void ParseImage(const json& value, vtkShadeKitSceneDescription::Image& image)
   const double h = r.Number("height", image.Height);
   for (auto [name, d] : { std::make_pair("width", w), std::make_pair("height", h) })
   {
-    Require(d == std::floor(d) && d >= 1 && d <= 16384, r.Child(name),
-      "must be a whole number from 1 to 16384");
+    Require(d == std::floor(d) && d >= 1 && d <= vtkShadeKitSceneParser::MaximumImageSide, r.Child(name),
+      "must be a whole number from 1 to " + std::to_string(vtkShadeKitSceneParser::MaximumImageSide));
   }
+  const std::string tooLarge = vtkShadeKitSceneParser::CheckImageSize(static_cast<long long>(w), static_cast<long long>(h));
+  Require(tooLarge.empty(), "image", tooLarge);
   image.Width = static_cast<int>(w);
   image.Height = static_cast<int>(h);
   image.Background = r.Triple("background", image.Background, true);
@@ -436,8 +445,8 @@ void ParseTransform(const json& value, const std::string& path,
   r.Finish();
 }
 
-vtkShadeKitSceneDescription::Object ParseObject(
-  const json& value, const std::string& path, const std::string& baseDirectory)
+vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::string& path,
+  const std::string& baseDirectory, vtkShadeKitPathPolicy& files)
 {
   ObjectReader r(value, path);
   vtkShadeKitSceneDescription::Object object;
@@ -452,18 +461,21 @@ vtkShadeKitSceneDescription::Object ParseObject(
   if (mesh)
   {
     Require(mesh->is_string(), r.Child("mesh"), "expected a file path, got " + TypeName(*mesh));
-    std::string file = mesh->get<std::string>();
-    if (!file.empty() && file[0] == '@')
+    std::string reference = mesh->get<std::string>();
+    if (!reference.empty() && reference[0] == '@')
     {
-      // Data installed by Debian packages and extracted at configure time, not committed:
-      // "@cgal/fandisk.off" is <external data>/cgal/fandisk.off.
-      file = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + file.substr(1);
+      // A data root: "@cgal/fandisk.off" is <external data>/cgal/fandisk.off, and naming it lets
+      // the scene read under <external data>/cgal.
+      const size_t slash = reference.find('/');
+      const std::string root = reference.substr(1, slash == std::string::npos ? std::string::npos : slash - 1);
+      Require(!root.empty() && slash != std::string::npos && root != "." && root != "..", r.Child("mesh"),
+        "'" + reference + "': expected @root/file");
+      const std::string folder = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + root;
+      files.AddRoot(folder, "@" + root);
+      reference = folder + reference.substr(slash);
     }
-    else if (!file.empty() && file[0] != '/')
-    {
-      file = baseDirectory + "/" + file;
-    }
-    std::string problem;
+    std::string file, problem;
+    Require(files.Resolve(reference, baseDirectory, file, problem), r.Child("mesh"), problem);
     Require(vtkMeshFileReader::CheckReadable(file, problem), r.Child("mesh"), problem);
     object.Mesh = file;
     if (object.Name.empty())
@@ -512,6 +524,7 @@ vtkShadeKitSceneDescription::Object ParseObject(
 
 void ParseScene(const json& root, const std::string& baseDirectory, vtkShadeKitSceneDescription& scene)
 {
+  scene.Files.AddRoot(baseDirectory, "the scene's folder");
   ObjectReader r(root, "");
   if (const json* v = r.Find("$schema"))
   {
@@ -545,7 +558,7 @@ void ParseScene(const json& root, const std::string& baseDirectory, vtkShadeKitS
   for (size_t i = 0; i < objects->size(); ++i)
   {
     scene.Objects.push_back(
-      ParseObject((*objects)[i], "objects[" + std::to_string(i) + "]", baseDirectory));
+      ParseObject((*objects)[i], "objects[" + std::to_string(i) + "]", baseDirectory, scene.Files));
   }
   r.Finish();
 }
@@ -569,31 +582,35 @@ std::string LineAndColumn(const std::string& text, size_t byte)
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-std::string DirectoryOf(const std::string& fileName)
-{
-  const size_t slash = fileName.find_last_of('/');
-  return slash == std::string::npos ? "." : (slash == 0 ? "/" : fileName.substr(0, slash));
-}
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitSceneParser::ParseFile(
-  const std::string& fileName, vtkShadeKitSceneDescription& scene, std::string& error)
+bool vtkShadeKitSceneParser::ParseFile(const std::string& fileName, vtkShadeKitSceneDescription& scene,
+  std::string& error, bool allowAnyPath)
 {
-  std::ifstream in(fileName, std::ios::binary);
-  if (!in)
+  std::string text;
+  if (!vtkShadeKitInputFile::Read(fileName, "scene file", vtkShadeKitInputFile::SceneLimit, text, error))
   {
-    error = fileName + ": cannot open the scene file";
     return false;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
+  return ParseText(text, fileName, vtkShadeKitPathPolicy::FolderOf(fileName), scene, error, allowAnyPath);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitSceneParser::CheckImageSize(long long width, long long height)
+{
+  if (width < 1 || height < 1 || width > MaximumImageSide || height > MaximumImageSide)
   {
-    error = fileName + ": cannot read the scene file";
-    return false;
+    return std::to_string(width) + "x" + std::to_string(height) + ": each side must be from 1 to " +
+      std::to_string(MaximumImageSide);
   }
-  return ParseText(text.str(), fileName, DirectoryOf(fileName), scene, error);
+  if (width * height > MaximumImagePixels)
+  {
+    return std::to_string(width) + "x" + std::to_string(height) + " is " + std::to_string(width * height) +
+      " pixels, more than the " + std::to_string(MaximumImagePixels) +
+      " (8192x8192) ShadeKit renders in one image";
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------
@@ -605,7 +622,7 @@ std::string vtkShadeKitSceneParser::ExternalDataDirectory()
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::string& fileName,
-  const std::string& baseDirectory, vtkShadeKitSceneDescription& scene, std::string& error)
+  const std::string& baseDirectory, vtkShadeKitSceneDescription& scene, std::string& error, bool allowAnyPath)
 {
   json root;
   try
@@ -631,6 +648,7 @@ bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::strin
   }
   vtkShadeKitSceneDescription parsed;
   parsed.FileName = fileName;
+  parsed.Files.SetAllowAnyPath(allowAnyPath);
   try
   {
     ParseScene(root, baseDirectory, parsed);
@@ -645,8 +663,8 @@ bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::strin
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitSceneParser::DescribeMesh(
-  const std::string& meshFile, vtkShadeKitSceneDescription& scene, std::string& error)
+bool vtkShadeKitSceneParser::DescribeMesh(const std::string& meshFile, vtkShadeKitSceneDescription& scene,
+  std::string& error, bool allowAnyPath)
 {
   std::string problem;
   if (!vtkMeshFileReader::CheckReadable(meshFile, problem))
@@ -656,6 +674,9 @@ bool vtkShadeKitSceneParser::DescribeMesh(
   }
   vtkShadeKitSceneDescription parsed;
   parsed.FileName = meshFile;
+  // The mesh itself is the user's choice; the files it names must lie beside it.
+  parsed.Files.AddRoot(vtkShadeKitPathPolicy::FolderOf(meshFile), "the mesh's folder");
+  parsed.Files.SetAllowAnyPath(allowAnyPath);
   vtkShadeKitSceneDescription::Object object;
   object.Mesh = meshFile;
   object.Name = meshFile.substr(meshFile.find_last_of('/') + 1);

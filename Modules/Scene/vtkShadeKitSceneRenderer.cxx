@@ -1,5 +1,7 @@
 #include "vtkShadeKitSceneRenderer.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkHeadlessEGLRenderWindow.h"
@@ -16,6 +18,10 @@
 #include "vtkShadeKitScene.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkShadeKitSceneRenderer);
 
@@ -66,6 +72,19 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
         "no OpenGL context: EGL failed on every platform:\n" + egl->GetContextAttempts();
       return false;
     }
+    // The driver's own limit, before it is asked to allocate (VTK would only fail later, vaguely).
+    GLint maximum[2] = { 0, 0 };
+    egl->MakeCurrent();
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maximum[0]);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maximum[1]);
+    const int* size = window->GetSize();
+    const int limit = std::min(maximum[0], maximum[1]);
+    if (limit > 0 && (size[0] > limit || size[1] > limit))
+    {
+      this->ErrorMessage = "the OpenGL driver renders images of at most " + std::to_string(limit) + "x" +
+        std::to_string(limit) + " pixels, not " + std::to_string(size[0]) + "x" + std::to_string(size[1]);
+      return false;
+    }
   }
   this->FloatTarget = nullptr;
   if (image.MultiSamples == 0)
@@ -78,7 +97,70 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
   }
   this->Window = window;
   this->Renderer = renderer;
-  return this->RenderAgain();
+  if (!this->RenderAgain() || !this->CheckFinite(scene))
+  {
+    this->Image = nullptr;
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+long long vtkShadeKitSceneRenderer::CountNonFinite(vtkImageData* image)
+{
+  auto* samples = image ? vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars()) : nullptr;
+  if (!samples)
+  {
+    return 0;
+  }
+  const float* p = samples->GetPointer(0);
+  const vtkIdType count = samples->GetNumberOfValues();
+  long long bad = 0;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    bad += std::isfinite(p[i]) ? 0 : 1;
+  }
+  return bad;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneRenderer::CheckFinite(vtkShadeKitScene* scene)
+{
+  const long long bad = CountNonFinite(this->Image);
+  if (bad == 0)
+  {
+    return true;
+  }
+  // Which object: render each alone (the others hidden) until one shows NaN or Inf.
+  const auto& description = scene->GetDescription();
+  std::vector<vtkActor*> actors;
+  vtkActorCollection* collection = this->Renderer->GetActors();
+  collection->InitTraversal();
+  while (vtkActor* actor = collection->GetNextActor())
+  {
+    actors.push_back(actor);
+  }
+  std::string culprit;
+  for (size_t i = 0; i < actors.size() && culprit.empty(); ++i)
+  {
+    for (size_t j = 0; j < actors.size(); ++j)
+    {
+      actors[j]->SetVisibility(i == j);
+    }
+    if (this->RenderAgain() && CountNonFinite(this->Image) > 0)
+    {
+      culprit = "objects[" + std::to_string(i) + "]" +
+        (i < description.Objects.size() ? " (" + description.Objects[i].Name + ")" : std::string());
+    }
+  }
+  for (vtkActor* actor : actors)
+  {
+    actor->SetVisibility(true);
+  }
+  this->ErrorMessage = description.FileName + ": " + (culprit.empty() ? std::string("the scene") : culprit) +
+    " renders " + std::to_string(bad) + " NaN or infinite colour samples: a number of the scene overflows " +
+    "a float in the lighting arithmetic (make its colours, intensities or index of refraction smaller)";
+  return false;
 }
 
 //------------------------------------------------------------------------------

@@ -11,6 +11,11 @@
  * and read from there, so values above 1, NaN and Inf reach the image as the shaders wrote them;
  * the window's own 8-bit buffer gets the same frame, clamped. With multisampling (which that
  * pass does not do) the image is the window's resolved 8-bit buffer. IsFloatImage() says which.
+ *
+ * Render() refuses an image with a NaN or an infinite sample: finite scene numbers can still
+ * overflow a float in the lighting arithmetic (a colour of 1e38 times another), and such an image
+ * is an error, not a result. The message names the object that produced them, found by rendering
+ * each object alone.
  */
 #ifndef vtkShadeKitSceneRenderer_h
 #define vtkShadeKitSceneRenderer_h
@@ -39,7 +44,8 @@ public:
 
   /**
    * Build the scene into a fresh renderer and window and render one frame. Returns false with
-   * GetErrorMessage() set when a mesh is unreadable or no OpenGL context could be made.
+   * GetErrorMessage() set when a mesh is unreadable, no OpenGL context could be made, the driver
+   * cannot make an image of this size, or the image has NaN or infinite samples.
    */
   bool Render(vtkShadeKitScene* scene);
 
@@ -63,6 +69,8 @@ private:
   void operator=(const vtkShadeKitSceneRenderer&) = delete;
 
   bool ReadBack();
+  static long long CountNonFinite(vtkImageData* image);
+  bool CheckFinite(vtkShadeKitScene* scene);
 
   int Size[2] = { 0, 0 };
   vtkSmartPointer<vtkRenderWindow> Window;

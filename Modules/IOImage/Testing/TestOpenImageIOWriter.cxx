@@ -8,7 +8,10 @@
 
 #include <cmath>
 #include <dirent.h>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <unistd.h>
 
 namespace
 {
@@ -107,25 +110,56 @@ TEST(OpenImageIOWriter, JpegIsRgbAndKeepsFlatRegions)
   std::remove(path.c_str());
 }
 
-TEST(OpenImageIOWriter, ExrKeepsNanAndInfinity)
+TEST(OpenImageIOWriter, RefusesNanAndInfinityButKeepsHDR)
 {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  auto image = MakeImage(2, 1, [&](int x, int) {
-    return x == 0 ? std::array<float, 4>{ { nan, inf, -inf, 1 } } : std::array<float, 4>{ { 2, 0.5f, 0, 1 } };
-  });
-  const std::string path = TempPath("special.exr");
-  ASSERT_TRUE(Write(image, path));
+  for (const float bad : { nan, inf, -inf })
+  {
+    auto image = MakeImage(2, 1, [&](int x, int) {
+      return x == 0 ? std::array<float, 4>{ { bad, 0.5f, 0, 1 } } : std::array<float, 4>{ { 2, 0.5f, 0, 1 } };
+    });
+    const std::string path = TempPath("special.exr");
+    std::string error;
+    EXPECT_FALSE(Write(image, path, &error));
+    EXPECT_NE(error.find(path + ": the image has 1 NaN or infinite samples; it is not written"), std::string::npos)
+      << error;
+    EXPECT_FALSE(FileExists(path));
+  }
+  auto hdr = MakeImage(2, 1, [&](int, int) { return std::array<float, 4>{ { 2, 0.5f, 0, 1 } }; });
+  const std::string path = TempPath("hdr.exr");
+  ASSERT_TRUE(Write(hdr, path));
   OIIO::ImageBuf file(path);
   ASSERT_TRUE(file.read(0, 0, true, OIIO::TypeDesc::FLOAT));
   float pixel[4];
-  file.getpixel(0, 0, pixel, 4);
-  EXPECT_TRUE(std::isnan(pixel[0]));
-  EXPECT_EQ(pixel[1], inf);
-  EXPECT_EQ(pixel[2], -inf);
   file.getpixel(1, 0, pixel, 4);
-  EXPECT_EQ(pixel[0], 2.0f); // HDR values above 1 are kept too
+  EXPECT_EQ(pixel[0], 2.0f); // HDR values above 1 are kept
   std::remove(path.c_str());
+}
+
+TEST(OpenImageIOWriter, EveryFormatWritesThroughAnExclusiveTemporaryFile)
+{
+  // A link planted where a temporary name used to be predictable, and at the target itself:
+  // neither is written through.
+  auto image = MakeImage(4, 4, TestPattern);
+  for (const char* extension : { "png", "exr", "tif", "jpg" })
+  {
+    const std::string victim = TempPath(std::string("victim-") + extension);
+    std::ofstream(victim) << "precious";
+    const std::string path = TempPath(std::string("linked.") + extension);
+    std::remove(path.c_str());
+    ASSERT_EQ(symlink(victim.c_str(), path.c_str()), 0);
+    std::string error;
+    ASSERT_TRUE(Write(image, path, &error)) << error;
+    std::ifstream in(victim);
+    std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(contents, "precious") << extension;
+    OIIO::ImageBuf file(path);
+    EXPECT_TRUE(file.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << extension << ": " << file.geterror();
+    EXPECT_EQ(file.spec().width, 4);
+    std::remove(path.c_str());
+    std::remove(victim.c_str());
+  }
 }
 
 TEST(OpenImageIOWriter, RejectsUnknownExtensionAndWritesNothing)

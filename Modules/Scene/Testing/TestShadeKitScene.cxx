@@ -25,11 +25,11 @@ namespace
 {
 const std::string Scenes = std::string(SHADEKIT_DATA_DIR) + "/Scenes";
 
-bool Load(vtkShadeKitScene* scene, const std::string& text)
+bool Load(vtkShadeKitScene* scene, const std::string& text, bool allowAnyPath = false)
 {
   vtkShadeKitSceneDescription description;
   std::string error;
-  if (!vtkShadeKitSceneParser::ParseText(text, "test.json", Scenes, description, error))
+  if (!vtkShadeKitSceneParser::ParseText(text, "test.json", Scenes, description, error, allowAnyPath))
   {
     ADD_FAILURE() << error;
     return false;
@@ -103,7 +103,7 @@ TEST(ShadeKitScene, WithoutLightsHasOneHeadlight)
 TEST(ShadeKitScene, MtlMaterialFillsWhatTheSceneLeavesOut)
 {
   vtkNew<vtkShadeKitScene> scene;
-  ASSERT_TRUE(Load(scene, R"({"objects": [{"mesh": "../Meshes/icosphere.obj",
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"mesh": "@meshes/icosphere.obj",
                                            "material": {"diffuse": [0, 0, 1]}}]})"));
   vtkNew<vtkRenderer> renderer;
   ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
@@ -120,7 +120,7 @@ TEST(ShadeKitScene, UnreadableMeshAddsNothing)
     std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-broken.off";
   std::ofstream(path) << "OFF\n3 1 0\n0 0 0\n";
   vtkNew<vtkShadeKitScene> scene;
-  ASSERT_TRUE(Load(scene, R"({"objects": [{"source": {"type": "cube"}}, {"mesh": ")" + path + R"("}]})"));
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"source": {"type": "cube"}}, {"mesh": ")" + path + R"("}]})", true));
   vtkNew<vtkRenderer> renderer;
   EXPECT_FALSE(scene->Populate(renderer));
   EXPECT_NE(scene->GetErrorMessage().find(path), std::string::npos) << scene->GetErrorMessage();

@@ -182,9 +182,61 @@ TEST(SceneParser, MeshPathsAreRelativeToTheSceneFile)
 {
   vtkShadeKitSceneDescription scene;
   std::string error;
-  ASSERT_TRUE(Parse(R"({"objects": [{"mesh": "../Meshes/cube.off"}]})", scene, error)) << error;
+  // ../Meshes leaves the scene's folder: allowed only with allowAnyPath.
+  ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(
+    R"({"objects": [{"mesh": "../Meshes/cube.off"}]})", "test.json", Scenes, scene, error, true))
+    << error;
   EXPECT_EQ(scene.Objects.at(0).Mesh, Scenes + "/../Meshes/cube.off");
   EXPECT_EQ(scene.Objects.at(0).Name, "cube.off");
+}
+
+TEST(SceneParser, ConfinesMeshesToTheScenesFolderAndItsDataRoots)
+{
+  const std::string outside = ErrorOf(R"({"objects": [{"mesh": "../Meshes/cube.off"}]})");
+  EXPECT_NE(outside.find("test.json: objects[0].mesh: " + Scenes + "/../Meshes/cube.off: refused: it resolves to "),
+    std::string::npos) << outside;
+  EXPECT_NE(outside.find("which is outside the scene's folder (--allow-any-path allows it)"), std::string::npos)
+    << outside;
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "/etc/passwd.obj"}]})").find("/etc/passwd.obj"), std::string::npos);
+  // A data root the scene names is a folder it may read, but only below it.
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [{"mesh": "@meshes/cube.off"}]})", scene, error)) << error;
+  EXPECT_EQ(scene.Objects.at(0).Name, "cube.off");
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@meshes/../../CMakeLists.txt"}]})").find("refused"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@meshes"}]})").find("expected @root/file"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@../x.off"}]})").find("expected @root/file"), std::string::npos);
+}
+
+TEST(SceneParser, EveryNumberFitsAFloat)
+{
+  // 3.5e38 is a double but an infinite float: refused wherever it appears.
+  for (const char* text : { R"({"image": {"background": 3.5e38}, "objects": [{"source": {"type": "sphere"}}]})",
+         R"({"lights": [{"type": "point", "position": [0, 0, 1e300]}], "objects": [{"source": {"type": "sphere"}}]})",
+         R"({"objects": [{"source": {"type": "sphere"}, "material": {"index_of_refraction": 1e300}}]})",
+         R"({"objects": [{"source": {"type": "sphere", "radius": 1e39}}]})" })
+  {
+    EXPECT_NE(ErrorOf(text).find("must be within the range of a float"), std::string::npos) << text;
+  }
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  EXPECT_TRUE(Parse(R"({"image": {"background": 3.0e38}, "objects": [{"source": {"type": "sphere"}}]})", scene, error))
+    << error;
+}
+
+TEST(SceneParser, ImagesHaveARealSizeLimit)
+{
+  EXPECT_NE(ErrorOf(R"({"image": {"width": 12000, "height": 12000}, "objects": [{"source": {"type": "sphere"}}]})")
+              .find("image: 12000x12000 is 144000000 pixels, more than the 67108864 (8192x8192)"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"image": {"width": 16385}, "objects": [{"source": {"type": "sphere"}}]})")
+              .find("image.width: must be a whole number from 1 to 16384"),
+    std::string::npos);
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  EXPECT_TRUE(Parse(R"({"image": {"width": 16384, "height": 4096}, "objects": [{"source": {"type": "sphere"}}]})",
+    scene, error)) << error;
 }
 
 TEST(SceneParser, MissingMeshNamesTheFile)
@@ -203,7 +255,7 @@ TEST(SceneParser, MissingSceneFileIsNamed)
   vtkShadeKitSceneDescription scene;
   std::string error;
   EXPECT_FALSE(vtkShadeKitSceneParser::ParseFile("/no/such/scene.json", scene, error));
-  EXPECT_EQ(error, "/no/such/scene.json: cannot open the scene file");
+  EXPECT_EQ(error, "/no/such/scene.json: cannot read the scene file: No such file or directory");
 }
 
 TEST(SceneParser, FailureLeavesTheDescriptionUntouched)

@@ -29,7 +29,7 @@ Counts Render(const std::string& text, vtkSmartPointer<vtkImageData>* keep = nul
   Counts counts;
   vtkShadeKitSceneDescription description;
   std::string error;
-  if (!vtkShadeKitSceneParser::ParseText(text, "extreme.json", SHADEKIT_DATA_DIR, description, error))
+  if (!vtkShadeKitSceneParser::ParseText(text, "extreme.json", SHADEKIT_TEST_TEMP_DIR, description, error))
   {
     ADD_FAILURE() << error;
     return counts;
@@ -222,7 +222,7 @@ TEST(ShadingExtremes, DegenerateMeshWithComputedNormals)
                    "normals": {"method": "newell", "weighting": "area", "feature_angle": 60}}]})";
     vtkShadeKitSceneDescription description;
     std::string error;
-    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text, "degenerate.json", SHADEKIT_DATA_DIR, description, error)) << error;
+    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text, "degenerate.json", SHADEKIT_TEST_TEMP_DIR, description, error)) << error;
     vtkNew<vtkShadeKitScene> scene;
     scene->SetDescription(description);
     vtkNew<vtkShadeKitSceneRenderer> renderer;
