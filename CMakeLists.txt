@@ -13,6 +13,18 @@ include(CTest)
 
 option(BUILD_SHARED_LIBS "Build ShadeKit modules as shared libraries" ON)
 option(SHADEKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# `make fuzz` and the fuzzing stage of `make test`: only the modules that read files (no
+# rendering), built with clang for libFuzzer, ASan and UBSan, and the fuzz targets of Testing/Fuzz.
+option(SHADEKIT_FUZZ "Build the readers and their libFuzzer targets only (clang)" OFF)
+if (SHADEKIT_FUZZ)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHADEKIT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif ()
+  set(BUILD_SHARED_LIBS OFF)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 # Outputs land where the README says: build/bin/shadekit, build/lib/...
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -23,7 +35,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms CommonComputationalGeometry
-  FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+  FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersTexture
   IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
   RenderingCore RenderingOpenGL2 RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
   RenderingUI RenderingFreeType RenderingAnnotation
@@ -97,10 +109,15 @@ endif ()
 # --- VTK modules ------------------------------------------------------------------------------
 set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
 vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
+if (SHADEKIT_FUZZ)
+  set(shadekit_requested ShadeKit::IOCore ShadeKit::IOGeometry ShadeKit::SceneFormat)
+else ()
+  set(shadekit_requested ShadeKit::IOCore ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL
+    ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::Geometry ShadeKit::SceneFormat ShadeKit::Scene)
+endif ()
 vtk_module_scan(
   MODULE_FILES      ${shadekit_module_files}
-  REQUEST_MODULES   ShadeKit::IOCore ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL ShadeKit::IOImage ShadeKit::IOGeometry
-                    ShadeKit::Geometry ShadeKit::Scene
+  REQUEST_MODULES   ${shadekit_requested}
   PROVIDES_MODULES  shadekit_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 vtk_module_build(
@@ -133,9 +150,17 @@ install(FILES
   DESTINATION "${shadekit_cmake_destination}")
 
 # --- The application, tests and benchmarks ------------------------------------------------------
+if (SHADEKIT_FUZZ)
+  add_subdirectory(Testing/Fuzz)
+  return()
+endif ()
 add_subdirectory(Plugins/VTKAutoload)
 add_subdirectory(Apps/shadekit)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+  add_subdirectory(Testing/Fuzz)
 endif ()
-add_subdirectory(Benchmarks)
+option(SHADEKIT_BENCHMARKS "Build the benchmarks (not needed by the sanitizer stage)" ON)
+if (SHADEKIT_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()

@@ -15,12 +15,12 @@
 #ifndef vtkShadeKitSceneParser_h
 #define vtkShadeKitSceneParser_h
 
-#include "ShadeKitSceneModule.h" // for the export macro
+#include "ShadeKitSceneFormatModule.h" // for the export macro
 #include "vtkShadeKitSceneDescription.h"
 
 #include <string>
 
-class SHADEKITSCENE_EXPORT vtkShadeKitSceneParser
+class SHADEKITSCENEFORMAT_EXPORT vtkShadeKitSceneParser
 {
 public:
   /** Parse a scene file. Mesh paths are resolved against the file's folder. */

@@ -1,0 +1,3 @@
+shadekit_add_gtest(ShadeKitSceneFormatTests
+  SOURCES TestShadeKitSceneParser.cxx
+  LIBRARIES ShadeKit::SceneFormat)
