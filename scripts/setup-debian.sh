@@ -12,13 +12,16 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglew-dev
   # image files (PNG, EXR, TIFF, JPEG) and image comparison
   libopenimageio-dev
-  # scene files; glTF meshes (tinygltf validates what VTK's glTF loader trusted)
-  nlohmann-json3-dev libtinygltf-dev
+  # scene files; glTF meshes (tinygltf validates what VTK's glTF loader trusted); .vtp: expat for
+  # the XML, zlib, LZ4 and LZMA for VTK's three compressors
+  nlohmann-json3-dev libtinygltf-dev libexpat1-dev zlib1g-dev liblz4-dev liblzma-dev
   # CGAL 5.5 (header-only: exact predicates, OFF and INR reading, subdivision, remeshing), and the
   # real meshes and images of libcgal-demo's data.tar.gz, extracted into the build tree by CMake
   libcgal-dev libcgal-demo
   # tests: GoogleTest, the JSON Schema check of every scene, and Xvfb for the X-window comparison bench
   libgtest-dev python3 python3-jsonschema
+  # fuzzing (make test's fuzzing stage, make fuzz): clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-dev
   # unmodified VTK scripts run through the VTK_AUTOLOAD_PATH plugin
   python3-vtk9
   # benchmarks (EGL window vs the stock X window under Xvfb)

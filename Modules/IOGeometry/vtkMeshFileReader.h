@@ -2,12 +2,12 @@
  * @class vtkMeshFileReader
  * @brief ShadeKit's one entry point for mesh files: any format, chosen by extension, validated.
  *
- * .stl, .ply, .obj (with the material its .mtl gives: Ka Kd Ks Ke Ns d), .off, .gltf and .glb
- * are read by ShadeKit's own readers (vtkShadeKitSTLReader, vtkShadeKitPLYReader,
- * vtkShadeKitOBJReader, vtkShadeKitOFFReader, vtkShadeKitGLTFReader), which check every count,
- * index and number as they go. .vtp and legacy .vtk go to VTK's readers, from memory: a legacy
- * file's declared counts are checked against its size first, and non-polygonal data sets are
- * reduced to their surface. Whatever the format, the result is then validated as a whole before
+ * Every format is read by ShadeKit's own reader, which checks every count, index and number as it
+ * goes: .stl (vtkShadeKitSTLReader), .ply (vtkShadeKitPLYReader), .obj with the material its
+ * .mtl gives, Ka Kd Ks Ke Ns d (vtkShadeKitOBJReader), .off (vtkShadeKitOFFReader), .gltf and
+ * .glb (vtkShadeKitGLTFReader), legacy .vtk (vtkShadeKitLegacyVTKReader) and .vtp
+ * (vtkShadeKitVTPReader): VTK's own readers crash, leak or trust sizes on hostile files. Whatever
+ * the format, the result is then validated as a whole before
  * anything downstream sees it (Validate()): every cell's ids within the points, finite
  * coordinates within a float's range, attribute arrays as long as what they describe, finite
  * normals, faces with at least three corners. Normals in the file are kept.
@@ -66,12 +66,6 @@ public:
    * file name) naming the first cell, point or array that is wrong.
    */
   static bool Validate(vtkPolyData* mesh, std::string& problem);
-
-  /**
-   * A legacy .vtk file's declared counts against its size: each count of values needs at least
-   * a byte each, so a header declaring billions is refused before VTK allocates for it.
-   */
-  static bool CheckLegacyCounts(const char* data, size_t size, std::string& problem);
 
 protected:
   vtkMeshFileReader() = default;

@@ -1,3 +1,3 @@
 shadekit_add_gtest(ShadeKitIOGeometryTests
   SOURCES TestMeshFileReader.cxx
-  LIBRARIES ShadeKit::IOGeometry ShadeKit::IOCore VTK::CommonDataModel VTK::IOXML VTK::FiltersSources)
+  LIBRARIES ShadeKit::IOGeometry ShadeKit::IOCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::FiltersSources VTK::FiltersTexture)

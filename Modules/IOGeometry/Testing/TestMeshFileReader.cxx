@@ -7,10 +7,16 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataWriter.h"
+#include "vtkSphereSource.h"
+#include "vtkTextureMapToSphere.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -232,4 +238,153 @@ TEST(OFFReader, ReadsNormalsOfNOFF)
   EXPECT_TRUE(reader->GetErrorMessage().empty()) << reader->GetErrorMessage();
   ASSERT_NE(reader->GetOutput()->GetPointData()->GetNormals(), nullptr);
   EXPECT_DOUBLE_EQ(reader->GetOutput()->GetPointData()->GetNormals()->GetComponent(2, 2), 1.0);
+}
+
+// --- VTK's own writers, every mode they have, read back by ShadeKit's readers ------------------
+namespace
+{
+// A small closed mesh with normals and texture coordinates, as VTK's sources make it.
+vtkSmartPointer<vtkPolyData> SourceMesh()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(9);
+  sphere->SetPhiResolution(7);
+  vtkNew<vtkTextureMapToSphere> map;
+  map->SetInputConnection(sphere->GetOutputPort());
+  map->Update();
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(map->GetOutput());
+  return mesh;
+}
+
+void ExpectSameMesh(vtkPolyData* read, vtkPolyData* written, const std::string& what)
+{
+  ASSERT_NE(read, nullptr) << what;
+  ASSERT_EQ(read->GetNumberOfPoints(), written->GetNumberOfPoints()) << what;
+  ASSERT_EQ(read->GetNumberOfPolys(), written->GetNumberOfPolys()) << what;
+  for (vtkIdType i = 0; i < written->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    read->GetPoint(i, a);
+    written->GetPoint(i, b);
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_NEAR(a[k], b[k], 1e-6) << what << " point " << i; // ASCII files round to 6 digits
+    }
+  }
+  vtkIdType na = 0, nb = 0;
+  const vtkIdType *ia = nullptr, *ib = nullptr;
+  read->GetPolys()->InitTraversal();
+  written->GetPolys()->InitTraversal();
+  while (written->GetPolys()->GetNextCell(nb, ib))
+  {
+    ASSERT_TRUE(read->GetPolys()->GetNextCell(na, ia)) << what;
+    ASSERT_EQ(na, nb) << what;
+    for (vtkIdType k = 0; k < na; ++k)
+    {
+      ASSERT_EQ(ia[k], ib[k]) << what;
+    }
+  }
+  ASSERT_NE(read->GetPointData()->GetNormals(), nullptr) << what;
+  EXPECT_NEAR(read->GetPointData()->GetNormals()->GetComponent(5, 1),
+    written->GetPointData()->GetNormals()->GetComponent(5, 1), 1e-6)
+    << what;
+  ASSERT_NE(read->GetPointData()->GetTCoords(), nullptr) << what;
+  EXPECT_NEAR(read->GetPointData()->GetTCoords()->GetComponent(7, 0),
+    written->GetPointData()->GetTCoords()->GetComponent(7, 0), 1e-6)
+    << what;
+}
+} // namespace
+
+TEST(VTPReader, ReadsEveryEncodingVTKWrites)
+{
+  auto mesh = SourceMesh();
+  int cases = 0;
+  for (int mode : { vtkXMLWriter::Ascii, vtkXMLWriter::Binary, vtkXMLWriter::Appended })
+  {
+    for (int compressor : { vtkXMLWriter::NONE, vtkXMLWriter::ZLIB, vtkXMLWriter::LZ4, vtkXMLWriter::LZMA })
+    {
+      for (int header : { vtkXMLWriter::UInt32, vtkXMLWriter::UInt64 })
+      {
+        for (int base64 : { 0, 1 })
+        {
+          for (int bigEndian : { 0, 1 })
+          {
+            if ((mode != vtkXMLWriter::Appended && base64) || (mode == vtkXMLWriter::Ascii && compressor != 0))
+            {
+              continue;
+            }
+            const std::string what = "mode " + std::to_string(mode) + " compressor " + std::to_string(compressor) +
+              " header " + std::to_string(header) + " base64 " + std::to_string(base64) + " big " + std::to_string(bigEndian);
+            const std::string path = Temp("modes.vtp");
+            vtkNew<vtkXMLPolyDataWriter> writer;
+            writer->SetInputData(mesh);
+            writer->SetFileName(path.c_str());
+            writer->SetDataMode(mode);
+            writer->SetCompressorType(compressor);
+            writer->SetHeaderType(header);
+            writer->SetEncodeAppendedData(base64);
+            writer->SetByteOrder(bigEndian ? vtkXMLWriter::BigEndian : vtkXMLWriter::LittleEndian);
+            writer->SetBlockSize(96); // several compressed blocks per array
+            ASSERT_EQ(writer->Write(), 1) << what;
+            vtkNew<vtkMeshFileReader> reader;
+            reader->SetFileName(path);
+            ASSERT_TRUE(reader->Read()) << what << ": " << reader->GetErrorMessage();
+            ExpectSameMesh(reader->GetOutput(), mesh, what);
+            ++cases;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 4 + 16 + 32); // ascii; binary x 4 compressors; appended x 4 x raw or base64
+}
+
+TEST(LegacyVTKReader, ReadsWhatVTKWrites)
+{
+  auto mesh = SourceMesh();
+  for (int binary : { 0, 1 })
+  {
+    const std::string path = Temp("legacy.vtk");
+    vtkNew<vtkPolyDataWriter> writer;
+    writer->SetInputData(mesh);
+    writer->SetFileName(path.c_str());
+    writer->SetFileType(binary ? VTK_BINARY : VTK_ASCII);
+    ASSERT_EQ(writer->Write(), 1);
+    vtkNew<vtkMeshFileReader> reader;
+    reader->SetFileName(path);
+    ASSERT_TRUE(reader->Read()) << (binary ? "binary: " : "ascii: ") << reader->GetErrorMessage();
+    ExpectSameMesh(reader->GetOutput(), mesh, binary ? "binary" : "ascii");
+  }
+}
+
+TEST(LegacyVTKReader, ReducesAnUnstructuredGridToItsSurface)
+{
+  // Two tetrahedra sharing a face: a surface of 6 triangles.
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  for (const auto& p : { std::array<double, 3>{ 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 1 } })
+  {
+    points->InsertNextPoint(p.data());
+  }
+  grid->SetPoints(points);
+  const vtkIdType a[4] = { 0, 1, 2, 3 }, b[4] = { 1, 2, 3, 4 };
+  grid->InsertNextCell(VTK_TETRA, 4, a);
+  grid->InsertNextCell(VTK_TETRA, 4, b);
+  for (int binary : { 0, 1 })
+  {
+    const std::string path = Temp("grid.vtk");
+    vtkNew<vtkUnstructuredGridWriter> writer;
+    writer->SetInputData(grid);
+    writer->SetFileName(path.c_str());
+    writer->SetFileType(binary ? VTK_BINARY : VTK_ASCII);
+    ASSERT_EQ(writer->Write(), 1);
+    vtkNew<vtkMeshFileReader> reader;
+    reader->SetFileName(path);
+    ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 6);
+  }
+  // A tetrahedron with three points is refused before VTK's surface filter sees it.
+  ExpectError(WriteText("badtet.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                                      "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"),
+    "cell 0 of type 10 has 3 points (expected 4)");
 }
