@@ -1,11 +1,16 @@
 # ShadeKit: the two commands. `make demo` and `make test` install what is missing (Debian
 # packages, as root), configure and build in build/, then run the gallery or the test suite.
 BUILD_DIR ?= build
+# The readers alone, built with clang for libFuzzer with ASan and UBSan (make test's fuzzing stage).
+FUZZ_DIR ?= build-fuzz
+# Everything built with ASan and UBSan (make test-sanitize; CI runs it after make test).
+SANITIZE_DIR ?= build-sanitize
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+FUZZ_SECONDS ?= 300
 SETUP := scripts/setup-debian.sh
 
-.PHONY: all setup configure build demo test bench clean
+.PHONY: all setup configure build demo test test-sanitize fuzz fuzz-build bench clean
 
 all: build
 
@@ -26,13 +31,34 @@ demo: build
 	env -u DISPLAY $(BUILD_DIR)/bin/shadekit bench --quick --out out/bench | tail -4
 	python3 scripts/summarize-study.py out/bench/results.csv
 
-# The whole suite, headless (DISPLAY unset: the EGL window).
-test: build
+# The whole suite, headless (DISPLAY unset: the EGL window); then the fuzzing stage: the unit
+# tests of the readers under ASan and UBSan, every fuzz target over its corpus and for 20 s.
+test: build fuzz-build
 	cd $(BUILD_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
+	cd $(FUZZ_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
+
+$(FUZZ_DIR)/build.ninja:
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEKIT_FUZZ=ON
+
+fuzz-build: setup $(FUZZ_DIR)/build.ninja
+	cmake --build $(FUZZ_DIR) -j $(JOBS)
+
+# Each fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=3600), with a table of what ran.
+fuzz: fuzz-build
+	bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
+# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+$(SANITIZE_DIR)/build.ninja:
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEKIT_SANITIZE=ON \
+	  -DSHADEKIT_BENCHMARKS=OFF $(CMAKE_FLAGS)
+
+test-sanitize: setup $(SANITIZE_DIR)/build.ninja
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks are not tests: EGL window against VTK's X window under Xvfb.
 bench: build
 	bash scripts/bench.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) out
+	rm -rf $(BUILD_DIR) $(FUZZ_DIR) $(SANITIZE_DIR) out

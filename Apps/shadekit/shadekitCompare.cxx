@@ -12,7 +12,8 @@ const char* const Help = R"(usage: shadekit compare A B [--threshold T] [--toler
 
 Compares two images (any format OpenImageIO reads) over their common channels, as floats in
 [0, 1], and prints RMSE, PSNR, the mean and maximum absolute error and the number of pixels that
-differ by more than E in some channel.
+differ by more than E in some channel. A NaN or infinite sample in either image is a difference:
+it is counted, the errors are infinite, and the exit status is 1 whatever the threshold.
 
 options:
   --threshold T   exit with status 1 when the RMSE exceeds T (default: never)
@@ -70,6 +71,11 @@ int shadekitCompare(const std::vector<std::string>& args)
             << ") channel " << r.MaxChannel << "\n";
   std::cout << "pixels_over_tolerance " << r.PixelsOverTolerance << " of " << r.Pixels
             << " (tolerance " << tolerance << ")\n";
+  if (r.NonFiniteSamples > 0)
+  {
+    std::cout << "nonfinite_samples " << r.NonFiniteSamples << " (NaN or infinite: the images differ)\n";
+    return OverThreshold;
+  }
   if (threshold >= 0 && r.RMSE > threshold)
   {
     std::cout << "over threshold: rmse " << r.RMSE << " > " << threshold << "\n";
