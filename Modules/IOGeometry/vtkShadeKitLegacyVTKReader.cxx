@@ -85,8 +85,7 @@ class Cursor
 {
 public:
   Cursor(const char* begin, const char* end)
-    : Begin(begin)
-    , P(begin)
+    : P(begin)
     , End(end)
   {
   }
@@ -229,7 +228,6 @@ private:
     }
   }
 
-  const char* Begin;
   const char* P;
   const char* End;
   size_t LineNumber = 1;

@@ -756,9 +756,12 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     everyHasNormals = everyHasNormals && pieceNormals;
     everyHasTextures = everyHasTextures && pieceTextures;
     // Polys and Strips: offsets (the end of each cell) and connectivity.
-    for (const auto& [section, cells, into] :
+    for (const auto& [sectionName, cells, builder] :
       { std::make_tuple(std::string("Polys"), polyCount, &polys), std::make_tuple(std::string("Strips"), stripCount, &strips) })
     {
+      // (Structured bindings cannot be captured by a lambda in C++17.)
+      const std::string section = sectionName;
+      vtkShadeKitPolygonBuilder* into = builder;
       if (cells == 0)
       {
         continue;
