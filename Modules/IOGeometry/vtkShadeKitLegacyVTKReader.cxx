@@ -343,7 +343,7 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       }
       offsets.reserve(static_cast<size_t>(n));
       if (!in.Values(*offsetType, n, [&](double v) {
-            offsets.push_back(v < 0 ? ~std::uint64_t(0) : static_cast<std::uint64_t>(v));
+            offsets.push_back(v < 0 || v > 1e18 ? ~std::uint64_t(0) : static_cast<std::uint64_t>(v));
             return true;
           }, problem))
       {
@@ -414,7 +414,7 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
         if (ids[i] < 0 || ids[i] >= static_cast<double>(pointCount))
         {
           return fail(line, keyword + ": cell " + std::to_string(c) + " refers to point " +
-            std::to_string(static_cast<long long>(ids[i])) + ", outside 0.." + std::to_string(static_cast<long long>(pointCount) - 1));
+            vtkShadeKitTextScanner::FormatNumber(ids[i]) + ", outside 0.." + std::to_string(static_cast<long long>(pointCount) - 1));
         }
         if (into)
         {
@@ -528,14 +528,14 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       }
       cellTypes.clear();
       if (!in.Values(*FindType("int"), n, [&](double v) {
-            const int typeId = static_cast<int>(v);
+            const int typeId = v >= 0 && v <= 255 ? static_cast<int>(v) : -1;
             const size_t c = cellTypes.size();
             const std::uint64_t points = cellOffsets[c + 1] - cellOffsets[c];
             const auto* entry = std::find_if(std::begin(CellSizes), std::end(CellSizes),
               [typeId](const CellSize& s) { return s.Type == typeId; });
             if (v < 0 || v > 255 || entry == std::end(CellSizes))
             {
-              problem = "cell " + std::to_string(c) + " has type " + std::to_string(static_cast<long long>(v)) +
+              problem = "cell " + std::to_string(c) + " has type " + vtkShadeKitTextScanner::FormatNumber(v) +
                 ", which ShadeKit does not read";
               return false;
             }

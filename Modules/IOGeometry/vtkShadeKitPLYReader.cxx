@@ -495,7 +495,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
             if (value < 0 || value >= static_cast<double>(vertexCount))
             {
               return this->Fail("face " + std::to_string(e) + " refers to vertex " +
-                std::to_string(static_cast<long long>(value)) + " (" + position() + "), outside 0.." +
+                vtkShadeKitTextScanner::FormatNumber(value) + " (" + position() + "), outside 0.." +
                 std::to_string(static_cast<long long>(vertexCount) - 1));
             }
             corners.push_back(static_cast<vtkIdType>(value));

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
 
 namespace
@@ -187,6 +188,18 @@ vtkShadeKitTextScanner::NumberStatus vtkShadeKitTextScanner::ParseInteger(std::s
   }
   value = parsed;
   return NumberStatus::Ok;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitTextScanner::FormatNumber(double value)
+{
+  if (std::isfinite(value) && std::fabs(value) < 1e15 && value == std::floor(value))
+  {
+    return std::to_string(static_cast<long long>(value));
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
 }
 
 //------------------------------------------------------------------------------

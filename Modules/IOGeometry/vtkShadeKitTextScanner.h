@@ -61,6 +61,9 @@ public:
   static NumberStatus ParseDouble(std::string_view word, double& value);
   /** Parses `word` as a whole integer (no sign allowed when `unsignedOnly`). */
   static NumberStatus ParseInteger(std::string_view word, long long& value);
+  /** A value read from a file, for a message: "12" for whole numbers, "3.3e+118" otherwise
+   *  (converting such a double to an integer type would be undefined). */
+  static std::string FormatNumber(double value);
   /** Words of a problem: "'abc' is not a number", "'1e400' is out of range"... */
   static std::string Describe(NumberStatus status, std::string_view word);
 

@@ -798,7 +798,7 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
       if (!readArray(*idArray, total, 1, [&](std::uint64_t i, double v) {
             if (v < 0 || v >= static_cast<double>(points) || v != std::floor(v))
             {
-              problem = "id " + std::to_string(i) + " is " + std::to_string(static_cast<long long>(v)) +
+              problem = "id " + std::to_string(i) + " is " + vtkShadeKitTextScanner::FormatNumber(v) +
                 ", outside the piece's " + std::to_string(points) + " points";
               return false;
             }
