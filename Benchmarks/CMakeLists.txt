@@ -24,3 +24,9 @@ target_link_libraries(shadekit-normals-bench PRIVATE
 target_compile_options(shadekit-normals-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
 target_compile_definitions(shadekit-normals-bench PRIVATE
   SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")
+
+# Peak memory of `shadekit render` on large meshes (child processes of the shadekit beside it).
+add_executable(shadekit-memory-bench MemoryBenchmark.cxx)
+target_link_libraries(shadekit-memory-bench PRIVATE benchmark::benchmark)
+target_compile_options(shadekit-memory-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
+add_dependencies(shadekit-memory-bench shadekit)

@@ -4,6 +4,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
@@ -54,33 +55,642 @@ bool Collinear(const std::vector<vec3>& p)
   return true;
 }
 
-// Union-find over the corners of faces, for grouping the corners of a vertex into smooth fans.
-struct Groups
-{
-  std::vector<vtkIdType> Parent;
-  explicit Groups(size_t n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  vtkIdType Find(vtkIdType i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Join(vtkIdType a, vtkIdType b) { this->Parent[this->Find(a)] = this->Find(b); }
-};
-
 void AddCount(vtkFieldData* field, const char* name, vtkIdType value)
 {
   vtkNew<vtkIdTypeArray> a;
   a->SetName(name);
   a->InsertNextValue(value);
   field->AddArray(a);
+}
+
+// What one run counts, and how it is asked to run.
+struct Settings
+{
+  vtkShadeKitNormals::FaceMethod Method;
+  vtkShadeKitNormals::Weighting Weights;
+  double FeatureAngle;
+  bool Consistency;
+  bool CellNormals;
+};
+
+struct Counts
+{
+  vtkIdType DegenerateFaces = 0, NonFiniteFaces = 0, NonFinitePoints = 0, RepeatedVertices = 0;
+  vtkIdType NonManifoldEdges = 0, FlippedFaces = 0, VerticesWithoutNormal = 0, SplitVertices = 0;
+};
+
+// The points in double precision, read where they are (no copy of a large mesh's points).
+class PointReader
+{
+public:
+  explicit PointReader(vtkDataArray* data)
+    : Data(data)
+    , Floats(vtkFloatArray::SafeDownCast(data) ? vtkFloatArray::SafeDownCast(data)->GetPointer(0) : nullptr)
+    , Doubles(vtkDoubleArray::SafeDownCast(data) ? vtkDoubleArray::SafeDownCast(data)->GetPointer(0) : nullptr)
+  {
+  }
+  vec3 operator()(vtkIdType i) const
+  {
+    if (this->Floats)
+    {
+      const float* p = this->Floats + 3 * i;
+      return vec3(p[0], p[1], p[2]);
+    }
+    if (this->Doubles)
+    {
+      const double* p = this->Doubles + 3 * i;
+      return vec3(p[0], p[1], p[2]);
+    }
+    double p[3];
+    this->Data->GetTuple(i, p);
+    return vec3(p[0], p[1], p[2]);
+  }
+
+private:
+  vtkDataArray* Data;
+  const float* Floats;
+  const double* Doubles;
+};
+
+// The filter, on cells stored with ids of type Index (VTK's 32- or 64-bit storage), so that every
+// array it needs is as narrow as the mesh's own. Memory, for a triangle mesh of F faces and about
+// F / 2 points: the face flags (3 bytes a face), an incidence list of corners by vertex (one Index
+// a corner) and the output's normals; the output shares the input's points and cells when
+// nothing is split or re-oriented.
+template <typename Index>
+class LeanNormals
+{
+public:
+  LeanNormals(vtkPolyData* input, const Settings& settings, Counts& counts)
+    : Input(input)
+    , Set(settings)
+    , Count(counts)
+    , Points(input->GetPoints()->GetData())
+  {
+  }
+
+  void Run(vtkPolyData* output);
+
+private:
+  using OffsetArray = vtkAOSDataArrayTemplate<Index>;
+
+  // Face f's distinct vertices ("corners"): [CornerBegin(f), CornerEnd(f)) into Vertex().
+  Index CornerBegin(Index f) const { return this->CornerOffsets[f]; }
+  Index CornerEnd(Index f) const { return this->CornerOffsets[f + 1]; }
+  Index Vertex(Index c) const { return this->CornerVertex[c]; }
+  Index FaceOf(Index c) const
+  {
+    if (this->AllTriangles)
+    {
+      return c / 3;
+    }
+    return static_cast<Index>(std::upper_bound(this->CornerOffsets, this->CornerOffsets + this->Faces + 1, c) -
+      this->CornerOffsets - 1);
+  }
+  Index Next(Index c) const
+  {
+    const Index f = this->FaceOf(c);
+    return c + 1 == this->CornerEnd(f) ? this->CornerBegin(f) : c + 1;
+  }
+  Index Previous(Index c) const
+  {
+    const Index f = this->FaceOf(c);
+    return c == this->CornerBegin(f) ? this->CornerEnd(f) - 1 : c - 1;
+  }
+
+  // The face's normal by the method, recomputed where needed (not stored: 24 bytes a face).
+  vec3 FaceNormal(Index f) const
+  {
+    vec3 p[64];
+    std::vector<vec3> many;
+    const Index begin = this->CornerBegin(f), n = this->CornerEnd(f) - begin;
+    vec3* at = p;
+    if (n > 64)
+    {
+      many.resize(static_cast<size_t>(n));
+      at = many.data();
+    }
+    for (Index c = 0; c < n; ++c)
+    {
+      at[c] = this->Points(this->Vertex(begin + c));
+    }
+    const vec3 normal = vtkShadeKitNormals::PolygonNormal(at, static_cast<size_t>(n), this->Set.Method);
+    return this->Flip.empty() || !this->Flip[f] ? normal : -normal;
+  }
+
+  // The faces that share corner c's edge (c to Next(c)): appended to `faces` with each one's
+  // corner at the edge's first vertex and whether it runs the edge the same way.
+  struct EdgeUse
+  {
+    Index Face, Corner;
+    bool Same;
+  };
+  void EdgeUses(Index c, std::vector<EdgeUse>& uses) const
+  {
+    uses.clear();
+    const Index a = this->Vertex(c), b = this->Vertex(this->Next(c));
+    for (Index k = this->IncidenceOffsets[a]; k < this->IncidenceOffsets[a + 1]; ++k)
+    {
+      const Index d = this->Incidence[k];
+      if (this->Vertex(this->Next(d)) == b)
+      {
+        uses.push_back({ this->FaceOf(d), d, true });
+      }
+      else if (this->Vertex(this->Previous(d)) == b)
+      {
+        uses.push_back({ this->FaceOf(d), d, false });
+      }
+    }
+  }
+
+  vtkPolyData* Input;
+  const Settings& Set;
+  Counts& Count;
+  PointReader Points;
+  Index Faces = 0, PointCount = 0;
+  bool AllTriangles = true;
+  // Corners: views of the input's cells, or (a face repeats a vertex) owned copies.
+  const Index* CornerOffsets = nullptr;
+  const Index* CornerVertex = nullptr;
+  std::vector<Index> OwnedCornerOffsets, OwnedCornerVertex, CornerOfId;
+  std::vector<char> Valid, Flip;
+  // The corners of valid faces at each vertex, in corner order.
+  std::vector<Index> IncidenceOffsets, Incidence;
+};
+
+template <typename Index>
+void LeanNormals<Index>::Run(vtkPolyData* output)
+{
+  vtkCellArray* polys = this->Input->GetPolys();
+  auto* offsetArray = static_cast<OffsetArray*>(polys->GetOffsetsArray());
+  auto* idArray = static_cast<OffsetArray*>(polys->GetConnectivityArray());
+  const Index* offsets = offsetArray->GetPointer(0);
+  const Index* ids = idArray->GetPointer(0);
+  this->Faces = static_cast<Index>(polys->GetNumberOfCells());
+  this->PointCount = static_cast<Index>(this->Input->GetNumberOfPoints());
+  const Index idCount = offsets[this->Faces];
+
+  // Finite points.
+  std::vector<char> finite(static_cast<size_t>(this->PointCount));
+  for (Index i = 0; i < this->PointCount; ++i)
+  {
+    finite[i] = Finite(this->Points(i));
+    this->Count.NonFinitePoints += finite[i] ? 0 : 1;
+  }
+
+  // Corners: a vertex already in its face (a b a c, or a a b c) is dropped.
+  bool repeats = false;
+  for (Index f = 0; f < this->Faces && !repeats; ++f)
+  {
+    for (Index k = offsets[f]; k < offsets[f + 1] && !repeats; ++k)
+    {
+      for (Index j = offsets[f]; j < k; ++j)
+      {
+        repeats = repeats || ids[j] == ids[k];
+      }
+    }
+  }
+  if (!repeats)
+  {
+    this->CornerOffsets = offsets;
+    this->CornerVertex = ids;
+  }
+  else
+  {
+    this->OwnedCornerOffsets.reserve(static_cast<size_t>(this->Faces) + 1);
+    this->OwnedCornerOffsets.push_back(0);
+    this->OwnedCornerVertex.reserve(static_cast<size_t>(idCount));
+    this->CornerOfId.reserve(static_cast<size_t>(idCount));
+    for (Index f = 0; f < this->Faces; ++f)
+    {
+      const Index first = static_cast<Index>(this->OwnedCornerVertex.size());
+      for (Index k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        Index corner = -1;
+        for (Index c = first; c < static_cast<Index>(this->OwnedCornerVertex.size()); ++c)
+        {
+          corner = this->OwnedCornerVertex[c] == ids[k] ? c : corner;
+        }
+        if (corner < 0)
+        {
+          corner = static_cast<Index>(this->OwnedCornerVertex.size());
+          this->OwnedCornerVertex.push_back(ids[k]);
+        }
+        else
+        {
+          ++this->Count.RepeatedVertices;
+        }
+        this->CornerOfId.push_back(corner);
+      }
+      this->OwnedCornerOffsets.push_back(static_cast<Index>(this->OwnedCornerVertex.size()));
+    }
+    this->CornerOffsets = this->OwnedCornerOffsets.data();
+    this->CornerVertex = this->OwnedCornerVertex.data();
+  }
+  const Index corners = this->CornerOffsets[this->Faces];
+  for (Index f = 0; f < this->Faces && this->AllTriangles; ++f)
+  {
+    this->AllTriangles = this->CornerEnd(f) - this->CornerBegin(f) == 3 && this->CornerBegin(f) == 3 * f;
+  }
+
+  // Valid faces: finite, at least three distinct corners, not collinear (exactly).
+  this->Valid.assign(static_cast<size_t>(this->Faces), 0);
+  {
+    std::vector<vec3> p;
+    for (Index f = 0; f < this->Faces; ++f)
+    {
+      bool allFinite = true;
+      for (Index k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        allFinite = allFinite && finite[ids[k]];
+      }
+      if (!allFinite)
+      {
+        ++this->Count.NonFiniteFaces;
+        continue;
+      }
+      p.clear();
+      for (Index c = this->CornerBegin(f); c < this->CornerEnd(f); ++c)
+      {
+        p.push_back(this->Points(this->Vertex(c)));
+      }
+      const vec3 n = p.size() >= 3 ? vtkShadeKitNormals::PolygonNormal(p.data(), p.size(), this->Set.Method) : vec3(0.0);
+      const double length = vtkShadeKitGLSL::length(n);
+      if (p.size() < 3 || Collinear(p) || !(length > 0.0) || !std::isfinite(length))
+      {
+        ++this->Count.DegenerateFaces;
+        continue;
+      }
+      this->Valid[f] = 1;
+    }
+  }
+  std::vector<char>().swap(finite);
+
+  // Incidence: the corners of valid faces at each vertex, in corner order (a counting sort).
+  this->IncidenceOffsets.assign(static_cast<size_t>(this->PointCount) + 1, 0);
+  for (Index f = 0; f < this->Faces; ++f)
+  {
+    for (Index c = this->CornerBegin(f); this->Valid[f] && c < this->CornerEnd(f); ++c)
+    {
+      ++this->IncidenceOffsets[this->Vertex(c) + 1];
+    }
+  }
+  std::partial_sum(this->IncidenceOffsets.begin(), this->IncidenceOffsets.end(), this->IncidenceOffsets.begin());
+  this->Incidence.resize(static_cast<size_t>(this->IncidenceOffsets.back()));
+  {
+    std::vector<Index> cursor(this->IncidenceOffsets.begin(), this->IncidenceOffsets.end() - 1);
+    for (Index f = 0; f < this->Faces; ++f)
+    {
+      for (Index c = this->CornerBegin(f); this->Valid[f] && c < this->CornerEnd(f); ++c)
+      {
+        this->Incidence[cursor[this->Vertex(c)]++] = c;
+      }
+    }
+  }
+
+  // Non-manifold edges (more than two faces), each counted once: at its lowest corner.
+  std::vector<EdgeUse> uses;
+  for (Index c = 0; c < corners; ++c)
+  {
+    if (!this->Valid[this->FaceOf(c)])
+    {
+      continue;
+    }
+    this->EdgeUses(c, uses);
+    // Each face's half-edge of it starts at its corner at a (same direction) or at the corner
+    // before (the other direction): the edge is counted at the lowest of those corners.
+    Index lowest = c;
+    const Index total = static_cast<Index>(uses.size());
+    for (const EdgeUse& u : uses)
+    {
+      lowest = std::min(lowest, u.Same ? u.Corner : this->Previous(u.Corner));
+    }
+    if (lowest == c && total > 2)
+    {
+      ++this->Count.NonManifoldEdges;
+    }
+  }
+
+  // Consistent orientation: across each manifold edge (exactly two faces) the faces must run it
+  // in opposite directions. Breadth-first from each unvisited valid face; then a closed component
+  // (every edge manifold) whose signed volume is negative is turned outwards.
+  this->Flip.assign(static_cast<size_t>(this->Faces), 0);
+  if (this->Set.Consistency)
+  {
+    std::vector<char> visited(static_cast<size_t>(this->Faces), 0);
+    std::vector<Index> component;
+    for (Index start = 0; start < this->Faces; ++start)
+    {
+      if (!this->Valid[start] || visited[start])
+      {
+        continue;
+      }
+      component.assign(1, start);
+      visited[start] = 1;
+      bool closed = true;
+      for (size_t k = 0; k < component.size(); ++k)
+      {
+        const Index f = component[k];
+        for (Index c = this->CornerBegin(f); c < this->CornerEnd(f); ++c)
+        {
+          this->EdgeUses(c, uses);
+          if (uses.size() != 2)
+          {
+            closed = false;
+            continue;
+          }
+          const EdgeUse& other = uses[0].Face == f && uses[0].Corner == c ? uses[1] : uses[0];
+          const bool sameDirection = other.Same; // this face runs it a -> b
+          const Index g = other.Face;
+          if (!visited[g])
+          {
+            visited[g] = 1;
+            this->Flip[g] = static_cast<char>(this->Flip[f] ^ (sameDirection ? 1 : 0));
+            component.push_back(g);
+          }
+        }
+      }
+      if (closed)
+      {
+        double volume = 0; // six times the signed volume
+        for (Index f : component)
+        {
+          volume += vtkShadeKitGLSL::dot(this->Points(this->Vertex(this->CornerBegin(f))), this->FaceNormal(f));
+        }
+        if (volume < 0)
+        {
+          for (Index f : component)
+          {
+            this->Flip[f] = static_cast<char>(!this->Flip[f]);
+          }
+        }
+      }
+    }
+    for (Index f = 0; f < this->Faces; ++f)
+    {
+      this->Count.FlippedFaces += this->Flip[f] ? 1 : 0;
+    }
+  }
+  const bool anyFlip = this->Count.FlippedFaces > 0;
+
+  // Around each vertex, its corners fall into groups that share a normal: all of them, or, with
+  // a feature angle, those joined through edges where the faces turn by at most that angle. The
+  // group of the vertex's first corner keeps the vertex's id; the others become copies, numbered
+  // in the order of their first corners (below). Each group's normal is the weighted sum of its
+  // faces' unit normals, in corner order.
+  const Index copyMark = Index(1) << (sizeof(Index) * 8 - 2);
+  std::vector<Index> pointOfCorner; // corner -> output point, or copyMark | the group's first corner
+  std::vector<std::pair<Index, vec3>> copies; // first corner of a copy group, its normal
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(this->PointCount);
+  std::vector<Index> local, parent;
+  std::vector<vec3> sums;
+  for (Index v = 0; v < this->PointCount; ++v)
+  {
+    const Index begin = this->IncidenceOffsets[v], end = this->IncidenceOffsets[v + 1];
+    const Index n = end - begin;
+    parent.resize(static_cast<size_t>(n));
+    std::iota(parent.begin(), parent.end(), Index(0));
+    const auto find = [&](Index i) {
+      while (parent[i] != i)
+      {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+      }
+      return i;
+    };
+    if (this->Set.FeatureAngle < 0)
+    {
+      for (Index i = 1; i < n; ++i)
+      {
+        parent[i] = 0;
+      }
+    }
+    else
+    {
+      // Join this corner with the other face's corner at v across each of its two edges at v.
+      const auto localOf = [&](Index corner) {
+        return static_cast<Index>(std::lower_bound(this->Incidence.begin() + begin, this->Incidence.begin() + end, corner) -
+          (this->Incidence.begin() + begin));
+      };
+      for (Index i = 0; i < n; ++i)
+      {
+        const Index c = this->Incidence[begin + i];
+        for (const Index edge : { c, this->Previous(c) }) // v -> next, previous -> v
+        {
+          this->EdgeUses(edge, uses);
+          if (uses.size() != 2)
+          {
+            continue;
+          }
+          const Index f = this->FaceOf(c);
+          const EdgeUse& other = uses[0].Face == f ? uses[1] : uses[0];
+          if (other.Face == f)
+          {
+            continue;
+          }
+          const vec3 u = normalize(this->FaceNormal(f)), w = normalize(this->FaceNormal(other.Face));
+          if (vtkShadeKitNormals::AngleBetween(u, w) <= this->Set.FeatureAngle)
+          {
+            // The other face's corner at v: its corner at the edge's first vertex, or the next.
+            const Index at = this->Vertex(other.Corner) == v ? other.Corner
+              : this->Vertex(this->Next(other.Corner)) == v     ? this->Next(other.Corner)
+                                                                : this->Previous(other.Corner);
+            parent[find(i)] = find(localOf(at));
+          }
+        }
+      }
+    }
+    // The groups, in the order of their first corners; their normals.
+    local.assign(static_cast<size_t>(n), Index(-1)); // local root -> group number
+    sums.clear();
+    for (Index i = 0; i < n; ++i)
+    {
+      const Index root = find(i);
+      if (local[root] < 0)
+      {
+        local[root] = static_cast<Index>(sums.size());
+        sums.push_back(vec3(0.0));
+      }
+      const Index c = this->Incidence[begin + i];
+      const Index f = this->FaceOf(c);
+      const vec3 faceNormal = this->FaceNormal(f);
+      const double angle = this->Set.Weights == vtkShadeKitNormals::Weighting::Angle
+        ? vtkShadeKitNormals::CornerAngle(this->Points(this->Vertex(this->Previous(c))), this->Points(v),
+            this->Points(this->Vertex(this->Next(c))))
+        : 0.0;
+      sums[local[root]] += normalize(faceNormal) * vtkShadeKitNormals::FaceWeight(this->Set.Weights, faceNormal, angle);
+    }
+    const auto unit = [&](vec3 sum) {
+      const double length = vtkShadeKitGLSL::length(sum);
+      if (length > 0.0 && std::isfinite(length))
+      {
+        return sum * (1.0 / length);
+      }
+      ++this->Count.VerticesWithoutNormal;
+      return vec3(0.0, 0.0, 1.0);
+    };
+    const vec3 first = unit(sums.empty() ? vec3(0.0) : sums[0]);
+    normals->SetTuple3(v, first.x, first.y, first.z);
+    if (sums.size() > 1)
+    {
+      if (pointOfCorner.empty())
+      {
+        pointOfCorner.resize(static_cast<size_t>(corners));
+        for (Index c = 0; c < corners; ++c)
+        {
+          pointOfCorner[c] = this->Vertex(c);
+        }
+      }
+      std::vector<Index> firstCornerOfGroup(sums.size(), Index(-1));
+      for (Index i = 0; i < n; ++i)
+      {
+        const Index group = local[find(i)];
+        const Index c = this->Incidence[begin + i];
+        if (firstCornerOfGroup[group] < 0)
+        {
+          firstCornerOfGroup[group] = c;
+          if (group > 0)
+          {
+            copies.emplace_back(c, unit(sums[group]));
+          }
+        }
+        pointOfCorner[c] = group == 0 ? v : (copyMark | firstCornerOfGroup[group]);
+      }
+    }
+  }
+  std::vector<Index>().swap(this->Incidence);
+  std::vector<Index>().swap(this->IncidenceOffsets);
+
+  // Copies are numbered in the order of their first corners (the order faces list them).
+  std::vector<Index> copiedFrom;
+  if (!copies.empty())
+  {
+    std::sort(copies.begin(), copies.end(),
+      [](const std::pair<Index, vec3>& a, const std::pair<Index, vec3>& b) { return a.first < b.first; });
+    Index next = this->PointCount;
+    size_t nextCopy = 0;
+    for (Index c = 0; c < corners; ++c)
+    {
+      Index& point = pointOfCorner[c];
+      if (point & copyMark)
+      {
+        const Index firstCorner = point & ~copyMark;
+        if (firstCorner == c)
+        {
+          point = next++;
+          copiedFrom.push_back(this->Vertex(c));
+          const vec3& n = copies[nextCopy++].second;
+          normals->InsertNextTuple3(n.x, n.y, n.z);
+        }
+        else
+        {
+          point = pointOfCorner[firstCorner]; // numbered already: firstCorner < c
+        }
+      }
+    }
+    this->Count.SplitVertices = next - this->PointCount;
+  }
+
+  // The faces: shared with the input when nothing changed, else re-indexed and re-oriented (a
+  // flipped face keeps its first vertex, as VTK reverses); a skipped face keeps its vertices.
+  vtkSmartPointer<vtkCellArray> outPolys = polys;
+  if (!pointOfCorner.empty() || anyFlip)
+  {
+    vtkNew<OffsetArray> outIds;
+    outIds->SetNumberOfValues(idCount);
+    Index* out = outIds->GetPointer(0);
+    for (Index f = 0; f < this->Faces; ++f)
+    {
+      for (Index k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        const Index corner = repeats ? this->CornerOfId[k] : k;
+        out[k] = this->Valid[f] && !pointOfCorner.empty() ? pointOfCorner[corner] : ids[k];
+      }
+      if (this->Flip[f])
+      {
+        std::reverse(out + offsets[f] + 1, out + offsets[f + 1]);
+      }
+    }
+    outPolys = vtkSmartPointer<vtkCellArray>::New();
+    outPolys->SetData(offsetArray, outIds);
+  }
+
+  // Cell normals: a valid face's own, a skipped face's the mean of its points' normals.
+  vtkNew<vtkFloatArray> cellNormals;
+  if (this->Set.CellNormals)
+  {
+    cellNormals->SetName("Normals");
+    cellNormals->SetNumberOfComponents(3);
+    cellNormals->SetNumberOfTuples(this->Faces);
+    for (Index f = 0; f < this->Faces; ++f)
+    {
+      vec3 n(0.0);
+      if (this->Valid[f])
+      {
+        n = this->FaceNormal(f);
+      }
+      else
+      {
+        vtkIdType size = 0;
+        const vtkIdType* points = nullptr;
+        outPolys->GetCellAtId(f, size, points);
+        for (vtkIdType k = 0; k < size; ++k)
+        {
+          double m[3];
+          normals->GetTuple(points[k], m);
+          n += vec3(m[0], m[1], m[2]);
+        }
+      }
+      const double length = vtkShadeKitGLSL::length(n);
+      n = length > 0.0 && std::isfinite(length) ? n * (1.0 / length) : vec3(0.0, 0.0, 1.0);
+      cellNormals->SetTuple3(f, n.x, n.y, n.z);
+    }
+  }
+
+  // Points and point data: the input's, plus the copies of split vertices.
+  vtkPointData* inPD = this->Input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  if (copiedFrom.empty())
+  {
+    output->SetPoints(this->Input->GetPoints());
+    outPD->PassData(inPD);
+  }
+  else
+  {
+    const vtkIdType total = this->PointCount + static_cast<vtkIdType>(copiedFrom.size());
+    vtkNew<vtkPoints> outPoints;
+    outPoints->SetDataType(this->Input->GetPoints()->GetDataType());
+    outPoints->SetNumberOfPoints(total);
+    outPD->CopyAllocate(inPD, total);
+    for (Index i = 0; i < this->PointCount; ++i)
+    {
+      outPoints->SetPoint(i, this->Input->GetPoint(i));
+      outPD->CopyData(inPD, i, i);
+    }
+    for (size_t k = 0; k < copiedFrom.size(); ++k)
+    {
+      const vtkIdType to = this->PointCount + static_cast<vtkIdType>(k);
+      outPoints->SetPoint(to, this->Input->GetPoint(copiedFrom[k]));
+      outPD->CopyData(inPD, copiedFrom[k], to);
+    }
+    output->SetPoints(outPoints);
+  }
+  outPD->SetNormals(normals);
+  output->SetVerts(this->Input->GetVerts());
+  output->SetLines(this->Input->GetLines());
+  output->SetPolys(outPolys);
+  output->SetStrips(this->Input->GetStrips());
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyNormalsOff();
+  outCD->PassData(this->Input->GetCellData());
+  if (this->Set.CellNormals && this->Input->GetNumberOfCells() == this->Faces)
+  {
+    outCD->SetNormals(cellNormals);
+  }
 }
 } // namespace
 
@@ -100,398 +710,38 @@ int vtkShadeKitPolyDataNormals::RequestData(
     output->ShallowCopy(input);
     return 1;
   }
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  std::vector<vec3> points(numberOfPoints);
-  std::vector<char> finite(numberOfPoints);
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  const Settings settings{ static_cast<vtkShadeKitNormals::FaceMethod>(this->FaceMethod),
+    static_cast<vtkShadeKitNormals::Weighting>(this->Weighting), this->FeatureAngle, this->Consistency,
+    this->ComputeCellNormals };
+  Counts counts;
+  // 32-bit cells with more than 2^30 corners would collide with the copy mark: run them wide.
+  vtkSmartPointer<vtkPolyData> wide;
+  if (!input->GetPolys()->IsStorage64Bit() && input->GetPolys()->GetNumberOfConnectivityIds() >= (1 << 30))
   {
-    double p[3];
-    input->GetPoint(i, p);
-    points[i] = vec3(p[0], p[1], p[2]);
-    finite[i] = Finite(points[i]);
-    this->NonFinitePoints += finite[i] ? 0 : 1;
+    wide = vtkSmartPointer<vtkPolyData>::New();
+    wide->ShallowCopy(input);
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(input->GetPolys());
+    polys->ConvertTo64BitStorage();
+    wide->SetPolys(polys);
+    input = wide;
   }
-
-  // Each face's vertices as given (Offsets/Ids), and the distinct ones its normal is made of
-  // (Corner*: one corner per distinct vertex, in order).
-  vtkCellArray* polys = input->GetPolys();
-  const vtkIdType numberOfFaces = polys->GetNumberOfCells();
-  std::vector<vtkIdType> offsets{ 0 }, ids, cornerOffsets{ 0 }, cornerVertex;
-  std::vector<vtkIdType> cornerOfId; // for each given vertex of a face, its corner (-1: none)
-  const vtkIdType connectivity = polys->GetNumberOfConnectivityIds();
-  offsets.reserve(numberOfFaces + 1);
-  cornerOffsets.reserve(numberOfFaces + 1);
-  ids.reserve(connectivity);
-  cornerOfId.reserve(connectivity);
-  cornerVertex.reserve(connectivity);
-  std::vector<vec3> faceNormal(numberOfFaces, vec3(0.0));
-  std::vector<char> valid(numberOfFaces, 0);
-  const auto method = static_cast<vtkShadeKitNormals::FaceMethod>(this->FaceMethod);
+  if (input->GetPolys()->IsStorage64Bit())
   {
-    const vtkIdType* cell = nullptr;
-    vtkIdType size = 0;
-    std::vector<vec3> p;
-    polys->InitTraversal();
-    for (vtkIdType f = 0; polys->GetNextCell(size, cell); ++f)
-    {
-      const vtkIdType firstCorner = static_cast<vtkIdType>(cornerVertex.size());
-      bool allFinite = true;
-      for (vtkIdType k = 0; k < size; ++k)
-      {
-        ids.push_back(cell[k]);
-        allFinite = allFinite && finite[cell[k]];
-        // A vertex already in this face (a b a c, or a a b c) is ignored.
-        vtkIdType corner = -1;
-        for (vtkIdType c = firstCorner; c < static_cast<vtkIdType>(cornerVertex.size()); ++c)
-        {
-          corner = cornerVertex[c] == cell[k] ? c : corner;
-        }
-        if (corner < 0)
-        {
-          corner = static_cast<vtkIdType>(cornerVertex.size());
-          cornerVertex.push_back(cell[k]);
-        }
-        else
-        {
-          ++this->RepeatedVertices;
-        }
-        cornerOfId.push_back(corner);
-      }
-      offsets.push_back(static_cast<vtkIdType>(ids.size()));
-      cornerOffsets.push_back(static_cast<vtkIdType>(cornerVertex.size()));
-      const size_t corners = cornerVertex.size() - firstCorner;
-      if (!allFinite)
-      {
-        ++this->NonFiniteFaces;
-        continue;
-      }
-      p.clear();
-      for (size_t c = 0; c < corners; ++c)
-      {
-        p.push_back(points[cornerVertex[firstCorner + c]]);
-      }
-      const vec3 n = corners >= 3 ? vtkShadeKitNormals::PolygonNormal(p.data(), corners, method) : vec3(0.0);
-      const double length = vtkShadeKitGLSL::length(n);
-      if (corners < 3 || Collinear(p) || !(length > 0.0) || !std::isfinite(length))
-      {
-        ++this->DegenerateFaces;
-        continue;
-      }
-      faceNormal[f] = n;
-      valid[f] = 1;
-    }
-  }
-
-  // Edges of valid faces, bucketed by their lower vertex (then sorted within each small
-  // bucket), to find the faces that share each edge.
-  struct HalfEdge
-  {
-    vtkIdType High, Face;
-    bool Forward; // the face runs it from the lower vertex to the higher
-    bool operator<(const HalfEdge& o) const { return this->High < o.High || (this->High == o.High && this->Face < o.Face); }
-  };
-  std::vector<vtkIdType> bucket(numberOfPoints + 1, 0);
-  const auto forEachEdge = [&](auto&& visit) {
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
-    {
-      if (!valid[f])
-      {
-        continue;
-      }
-      const vtkIdType begin = cornerOffsets[f], n = cornerOffsets[f + 1] - begin;
-      for (vtkIdType c = 0; c < n; ++c)
-      {
-        visit(f, cornerVertex[begin + c], cornerVertex[begin + (c + 1) % n]);
-      }
-    }
-  };
-  forEachEdge([&](vtkIdType, vtkIdType a, vtkIdType b) { ++bucket[std::min(a, b) + 1]; });
-  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
-  std::vector<HalfEdge> halfEdges(bucket.back());
-  {
-    std::vector<vtkIdType> cursor(bucket.begin(), bucket.end() - 1);
-    forEachEdge([&](vtkIdType f, vtkIdType a, vtkIdType b) {
-      halfEdges[cursor[std::min(a, b)]++] = { std::max(a, b), f, a < b };
-    });
-  }
-  // The manifold edges: exactly two faces.
-  struct Shared
-  {
-    vtkIdType A, B, F, G;
-    bool SameDirection;
-  };
-  std::vector<Shared> shared;
-  shared.reserve(halfEdges.size() / 2);
-  std::vector<char> closedFace(numberOfFaces, 1); // every edge of the face has two faces
-  for (vtkIdType low = 0; low < numberOfPoints; ++low)
-  {
-    const auto begin = halfEdges.begin() + bucket[low], last = halfEdges.begin() + bucket[low + 1];
-    std::sort(begin, last);
-    for (auto i = begin; i != last;)
-    {
-      auto j = i;
-      while (j != last && j->High == i->High)
-      {
-        ++j;
-      }
-      if (j - i == 2)
-      {
-        shared.push_back({ low, i->High, i->Face, (i + 1)->Face, i->Forward == (i + 1)->Forward });
-      }
-      else
-      {
-        this->NonManifoldEdges += j - i > 2 ? 1 : 0;
-        for (auto k = i; k != j; ++k)
-        {
-          closedFace[k->Face] = 0;
-        }
-      }
-      i = j;
-    }
-  }
-
-  // Consistent orientation: across each manifold edge the two faces must run it in opposite
-  // directions. Breadth-first from each unvisited face; then a closed component whose signed
-  // volume is negative is turned outwards.
-  std::vector<char> flip(numberOfFaces, 0);
-  if (this->Consistency)
-  {
-    // Each face's neighbours across manifold edges, in one array (first[f] .. first[f + 1]).
-    std::vector<vtkIdType> first(numberOfFaces + 1, 0);
-    for (const Shared& e : shared)
-    {
-      ++first[e.F + 1];
-      ++first[e.G + 1];
-    }
-    std::partial_sum(first.begin(), first.end(), first.begin());
-    std::vector<std::pair<vtkIdType, bool>> across(first.back());
-    {
-      std::vector<vtkIdType> cursor(first.begin(), first.end() - 1);
-      for (const Shared& e : shared)
-      {
-        across[cursor[e.F]++] = { e.G, e.SameDirection };
-        across[cursor[e.G]++] = { e.F, e.SameDirection };
-      }
-    }
-    std::vector<char> visited(numberOfFaces, 0);
-    std::vector<vtkIdType> component;
-    for (vtkIdType start = 0; start < numberOfFaces; ++start)
-    {
-      if (!valid[start] || visited[start])
-      {
-        continue;
-      }
-      component.assign(1, start);
-      visited[start] = 1;
-      bool closed = true;
-      for (size_t k = 0; k < component.size(); ++k)
-      {
-        const vtkIdType f = component[k];
-        closed = closed && closedFace[f];
-        for (vtkIdType a = first[f]; a < first[f + 1]; ++a)
-        {
-          const auto [g, sameDirection] = across[a];
-          if (!visited[g])
-          {
-            visited[g] = 1;
-            flip[g] = static_cast<char>(flip[f] ^ (sameDirection ? 1 : 0));
-            component.push_back(g);
-          }
-        }
-      }
-      if (closed)
-      {
-        double volume = 0; // six times the signed volume
-        for (vtkIdType f : component)
-        {
-          const vec3& p0 = points[cornerVertex[cornerOffsets[f]]];
-          volume += (flip[f] ? -1.0 : 1.0) * vtkShadeKitGLSL::dot(p0, faceNormal[f]);
-        }
-        if (volume < 0)
-        {
-          for (vtkIdType f : component)
-          {
-            flip[f] = static_cast<char>(!flip[f]);
-          }
-        }
-      }
-    }
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
-    {
-      if (flip[f])
-      {
-        faceNormal[f] = -faceNormal[f];
-        ++this->FlippedFaces;
-      }
-    }
-  }
-
-  // The corners of each vertex fall into groups that share a normal: all of them, or, with a
-  // feature angle, those joined through edges where the faces turn by at most that angle.
-  const vtkIdType numberOfCorners = static_cast<vtkIdType>(cornerVertex.size());
-  Groups groups(numberOfCorners);
-  const auto cornerOf = [&](vtkIdType f, vtkIdType vertex) {
-    for (vtkIdType c = cornerOffsets[f]; c < cornerOffsets[f + 1]; ++c)
-    {
-      if (cornerVertex[c] == vertex)
-      {
-        return c;
-      }
-    }
-    return vtkIdType(-1);
-  };
-  if (this->FeatureAngle < 0)
-  {
-    std::vector<vtkIdType> firstCorner(numberOfPoints, -1);
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
-    {
-      for (vtkIdType c = cornerOffsets[f]; valid[f] && c < cornerOffsets[f + 1]; ++c)
-      {
-        vtkIdType& first = firstCorner[cornerVertex[c]];
-        first < 0 ? (void)(first = c) : groups.Join(c, first);
-      }
-    }
+    LeanNormals<vtkTypeInt64>(input, settings, counts).Run(output);
   }
   else
   {
-    for (const Shared& s : shared)
-    {
-      const vec3 u = normalize(faceNormal[s.F]), v = normalize(faceNormal[s.G]);
-      if (vtkShadeKitNormals::AngleBetween(u, v) <= this->FeatureAngle)
-      {
-        groups.Join(cornerOf(s.F, s.A), cornerOf(s.G, s.A));
-        groups.Join(cornerOf(s.F, s.B), cornerOf(s.G, s.B));
-      }
-    }
+    LeanNormals<vtkTypeInt32>(input, settings, counts).Run(output);
   }
-
-  // Each group becomes an output point: the vertex's first group keeps its id, others are copies.
-  std::vector<vtkIdType> pointOfGroup(numberOfCorners, -1), copiedFrom;
-  std::vector<char> vertexUsed(numberOfPoints, 0);
-  vtkIdType nextPoint = numberOfPoints;
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
-  {
-    for (vtkIdType c = cornerOffsets[f]; valid[f] && c < cornerOffsets[f + 1]; ++c)
-    {
-      const vtkIdType root = groups.Find(c);
-      if (pointOfGroup[root] < 0)
-      {
-        const vtkIdType vertex = cornerVertex[c];
-        if (!vertexUsed[vertex])
-        {
-          vertexUsed[vertex] = 1;
-          pointOfGroup[root] = vertex;
-        }
-        else
-        {
-          pointOfGroup[root] = nextPoint++;
-          copiedFrom.push_back(vertex);
-        }
-      }
-    }
-  }
-  this->SplitVertices = nextPoint - numberOfPoints;
-
-  // Vertex normals: the weighted sum of the unit normals of each group's faces.
-  const auto weighting = static_cast<vtkShadeKitNormals::Weighting>(this->Weighting);
-  std::vector<vec3> pointNormal(nextPoint, vec3(0.0));
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
-  {
-    if (!valid[f])
-    {
-      continue;
-    }
-    const vec3 unit = normalize(faceNormal[f]);
-    const vtkIdType begin = cornerOffsets[f], n = cornerOffsets[f + 1] - begin;
-    for (vtkIdType c = 0; c < n; ++c)
-    {
-      const double angle = weighting == vtkShadeKitNormals::Weighting::Angle
-        ? vtkShadeKitNormals::CornerAngle(points[cornerVertex[begin + (c + n - 1) % n]],
-            points[cornerVertex[begin + c]], points[cornerVertex[begin + (c + 1) % n]])
-        : 0.0;
-      pointNormal[pointOfGroup[groups.Find(begin + c)]] +=
-        unit * vtkShadeKitNormals::FaceWeight(weighting, faceNormal[f], angle);
-    }
-  }
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(nextPoint);
-  for (vtkIdType i = 0; i < nextPoint; ++i)
-  {
-    const double length = vtkShadeKitGLSL::length(pointNormal[i]);
-    if (length > 0.0 && std::isfinite(length))
-    {
-      pointNormal[i] = pointNormal[i] * (1.0 / length);
-    }
-    else
-    {
-      pointNormal[i] = vec3(0.0, 0.0, 1.0);
-      ++this->VerticesWithoutNormal;
-    }
-    normals->SetTuple3(i, pointNormal[i].x, pointNormal[i].y, pointNormal[i].z);
-  }
-
-  // The faces, re-oriented and re-indexed; a skipped face keeps its vertices' first points.
-  vtkNew<vtkCellArray> outPolys;
-  outPolys->AllocateExact(numberOfFaces, static_cast<vtkIdType>(ids.size()));
-  vtkNew<vtkFloatArray> cellNormals;
-  cellNormals->SetName("Normals");
-  cellNormals->SetNumberOfComponents(3);
-  cellNormals->SetNumberOfTuples(numberOfFaces);
-  std::vector<vtkIdType> cell;
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
-  {
-    cell.clear();
-    vec3 mean(0.0);
-    for (vtkIdType k = offsets[f]; k < offsets[f + 1]; ++k)
-    {
-      const vtkIdType point = valid[f] ? pointOfGroup[groups.Find(cornerOfId[k])] : ids[k];
-      cell.push_back(point);
-      mean += pointNormal[point];
-    }
-    if (flip[f])
-    {
-      std::reverse(cell.begin() + 1, cell.end()); // keeps the first vertex, as VTK reverses
-    }
-    outPolys->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
-    vec3 n = valid[f] ? faceNormal[f] : mean;
-    const double length = vtkShadeKitGLSL::length(n);
-    n = length > 0.0 && std::isfinite(length) ? n * (1.0 / length) : vec3(0.0, 0.0, 1.0);
-    cellNormals->SetTuple3(f, n.x, n.y, n.z);
-  }
-
-  // Points and point data, with the copies of split vertices.
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataType(input->GetPoints()->GetDataType());
-  outPoints->SetNumberOfPoints(nextPoint);
-  vtkPointData* inPD = input->GetPointData();
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyNormalsOff();
-  outPD->CopyAllocate(inPD, nextPoint);
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
-  {
-    outPoints->SetPoint(i, input->GetPoint(i));
-    outPD->CopyData(inPD, i, i);
-  }
-  for (vtkIdType k = 0; k < static_cast<vtkIdType>(copiedFrom.size()); ++k)
-  {
-    outPoints->SetPoint(numberOfPoints + k, input->GetPoint(copiedFrom[k]));
-    outPD->CopyData(inPD, copiedFrom[k], numberOfPoints + k);
-  }
-  output->SetPoints(outPoints);
-  outPD->SetNormals(normals);
-  output->SetVerts(input->GetVerts());
-  output->SetLines(input->GetLines());
-  output->SetPolys(outPolys);
-  output->SetStrips(input->GetStrips());
-  vtkCellData* outCD = output->GetCellData();
-  outCD->CopyNormalsOff();
-  outCD->PassData(input->GetCellData());
-  if (this->ComputeCellNormals && input->GetNumberOfCells() == numberOfFaces)
-  {
-    outCD->SetNormals(cellNormals);
-  }
+  this->DegenerateFaces = counts.DegenerateFaces;
+  this->NonFiniteFaces = counts.NonFiniteFaces;
+  this->NonFinitePoints = counts.NonFinitePoints;
+  this->RepeatedVertices = counts.RepeatedVertices;
+  this->NonManifoldEdges = counts.NonManifoldEdges;
+  this->FlippedFaces = counts.FlippedFaces;
+  this->VerticesWithoutNormal = counts.VerticesWithoutNormal;
+  this->SplitVertices = counts.SplitVertices;
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkFieldData* field = output->GetFieldData();
   AddCount(field, "DegenerateFaces", this->DegenerateFaces);

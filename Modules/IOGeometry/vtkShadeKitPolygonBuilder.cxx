@@ -5,7 +5,9 @@
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <tuple>
 #include <new>
 
 //------------------------------------------------------------------------------
@@ -51,6 +53,10 @@ void vtkShadeKitPolygonBuilder::Reserve(size_t faces, size_t corners)
 //------------------------------------------------------------------------------
 void vtkShadeKitPolygonBuilder::AddCorner(vtkIdType id)
 {
+  if (this->Narrow && this->Corners >= 0x7fffffff)
+  {
+    this->Widen(); // offsets count corners: more than 2^31 needs 64 bits
+  }
   const size_t width = this->Narrow ? 4 : 8;
   if (this->Corners == this->ConnectivityCapacity)
   {
@@ -64,6 +70,28 @@ void vtkShadeKitPolygonBuilder::AddCorner(vtkIdType id)
   {
     static_cast<vtkTypeInt64*>(this->Connectivity)[this->Corners++] = static_cast<vtkTypeInt64>(id);
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitPolygonBuilder::Widen()
+{
+  for (auto [buffer, capacity, count] : { std::make_tuple(&this->Offsets, &this->OffsetCapacity, this->Faces + 1),
+         std::make_tuple(&this->Connectivity, &this->ConnectivityCapacity, this->Corners) })
+  {
+    auto* wide = static_cast<vtkTypeInt64*>(std::malloc(std::max<size_t>(*capacity, 1) * 8));
+    if (!wide)
+    {
+      throw std::bad_alloc();
+    }
+    const auto* narrow = static_cast<const vtkTypeInt32*>(*buffer);
+    for (size_t i = 0; i < count && i < *capacity; ++i)
+    {
+      wide[i] = narrow[i];
+    }
+    std::free(*buffer);
+    *buffer = wide;
+  }
+  this->Narrow = false;
 }
 
 //------------------------------------------------------------------------------

@@ -5,7 +5,8 @@
  * A mesh reader adds faces one at a time; the builder stores their offsets and connectivity in
  * growing malloc() buffers (realloc() moves large blocks without copying them) and hands them to
  * VTK arrays at the end. Ids are stored in 32 bits whenever the mesh can have fewer than 2^31
- * points, which halves the memory of large meshes against VTK's default 64-bit ids.
+ * points (and widened if its corners pass 2^31), which halves the memory of large meshes
+ * against VTK's default 64-bit ids.
  */
 #ifndef vtkShadeKitPolygonBuilder_h
 #define vtkShadeKitPolygonBuilder_h
@@ -48,6 +49,7 @@ public:
 
 private:
   bool Grow(void*& buffer, size_t& capacity, size_t needed, size_t elementSize);
+  void Widen();
 
   bool Narrow;
   void* Offsets = nullptr;
