@@ -226,6 +226,9 @@ shadekit_add_cli_test(Render.NoEGL 3
   ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
   STDERR "no OpenGL context: EGL failed on every platform" NO_FILE "${never}")
 
+# Hostile input: the corpus of Testing/Data/Bad and the cases that need a FIFO, a link or a device.
+add_subdirectory(Bad)
+
 # compare, on the committed baselines (each scene's image is a different size or content)
 set(b1 "${SHADEKIT_BASELINE_DIR}/sphere_directional.png")
 set(b2 "${SHADEKIT_BASELINE_DIR}/point_and_spot.png")

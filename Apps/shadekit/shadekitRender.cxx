@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <climits>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -63,6 +64,14 @@ bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
 // rendering, so that a typo costs nothing.
 bool CheckOutputPath(const std::string& output, const char* what, std::string& problem)
 {
+  const size_t slashAt = output.find_last_of('/');
+  const size_t nameLength = output.size() - (slashAt == std::string::npos ? 0 : slashAt + 1);
+  if (nameLength > NAME_MAX || output.size() >= PATH_MAX)
+  {
+    problem = output + ": cannot write the " + what + ": the name is too long (" +
+      std::to_string(nameLength) + " characters; at most " + std::to_string(NAME_MAX) + ")";
+    return false;
+  }
   struct stat info;
   if (stat(output.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
   {

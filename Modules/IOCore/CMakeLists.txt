@@ -3,4 +3,5 @@ vtk_module_add_module(ShadeKit::IOCore
     vtkShadeKitInputFile
     vtkShadeKitPathPolicy
     vtkShadeKitOutputFile
-    vtkShadeKitOutputWindow)
+    vtkShadeKitOutputWindow
+    vtkShadeKitStderrCapture)

@@ -96,7 +96,12 @@ void vtkShadeKitOutputWindow::DisplayText(const char* text)
   {
     return;
   }
-  const std::string message = std::string("vtk ") + kind + line;
+  this->Keep(std::string("vtk ") + kind + line);
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitOutputWindow::Keep(const std::string& message)
+{
   if (this->Echo)
   {
     std::fprintf(stderr, "%s\n", message.c_str());

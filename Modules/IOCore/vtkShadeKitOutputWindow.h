@@ -29,6 +29,9 @@ public:
 
   void DisplayText(const char* text) override;
 
+  /** Keeps one line that did not come through VTK (a library's own stderr), as DisplayText does. */
+  void Keep(const std::string& line);
+
   /** Print each message to stderr as well as keeping it. */
   void SetEcho(bool echo) { this->Echo = echo; }
   bool GetEcho() const { return this->Echo; }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <cerrno>
+#include <vector>
 
 //------------------------------------------------------------------------------
 std::string vtkShadeKitPathPolicy::FolderOf(const std::string& fileName)
@@ -26,6 +27,55 @@ std::string vtkShadeKitPathPolicy::Canonical(const std::string& path)
 }
 
 //------------------------------------------------------------------------------
+// Where `path` would be if it existed: its longest existing prefix resolved (links and all), and
+// the rest of it applied lexically ("..": up one). So that a path that leaves the roots is refused
+// as such whether or not it exists, and telling the two apart reveals nothing outside.
+std::string vtkShadeKitPathPolicy::Intended(const std::string& path)
+{
+  std::vector<std::string> rest;
+  std::string prefix = path;
+  std::string resolved;
+  while (true)
+  {
+    resolved = Canonical(prefix.empty() ? "." : prefix);
+    if (!resolved.empty())
+    {
+      break;
+    }
+    const size_t slash = prefix.find_last_of('/');
+    if (slash == std::string::npos)
+    {
+      rest.push_back(prefix);
+      prefix.clear();
+    }
+    else
+    {
+      rest.push_back(prefix.substr(slash + 1));
+      prefix = slash == 0 ? "/" : prefix.substr(0, slash);
+      if (prefix == "/" && Canonical(prefix).empty())
+      {
+        return std::string();
+      }
+    }
+  }
+  for (auto part = rest.rbegin(); part != rest.rend(); ++part)
+  {
+    if (part->empty() || *part == ".")
+    {
+      continue;
+    }
+    if (*part == "..")
+    {
+      const size_t slash = resolved.find_last_of('/');
+      resolved = slash == 0 || slash == std::string::npos ? "/" : resolved.substr(0, slash);
+      continue;
+    }
+    resolved += (resolved == "/" ? "" : "/") + *part;
+  }
+  return resolved;
+}
+
+//------------------------------------------------------------------------------
 void vtkShadeKitPathPolicy::AddRoot(const std::string& folder, const std::string& name)
 {
   const std::string canonical = Canonical(folder);
@@ -42,7 +92,7 @@ bool vtkShadeKitPathPolicy::Allows(const std::string& path, std::string& problem
   {
     return true;
   }
-  const std::string target = Canonical(path);
+  const std::string target = Intended(path);
   if (target.empty())
   {
     problem = path + ": " + std::strerror(errno);
@@ -84,10 +134,15 @@ bool vtkShadeKitPathPolicy::Resolve(const std::string& reference, const std::str
     return false;
   }
   path = reference[0] == '/' ? reference : (baseFolder == "/" ? "/" : baseFolder + "/") + reference;
+  // Confinement first: a path outside the roots is refused whether or not it exists.
+  if (!this->Allows(path, problem))
+  {
+    return false;
+  }
   if (Canonical(path).empty())
   {
     problem = path + ": cannot read the file: " + std::strerror(errno);
     return false;
   }
-  return this->Allows(path, problem);
+  return true;
 }

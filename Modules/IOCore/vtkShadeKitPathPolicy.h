@@ -36,13 +36,15 @@ public:
   bool Resolve(const std::string& reference, const std::string& baseFolder, std::string& path,
     std::string& problem) const;
 
-  /** True when `path` (which must exist) lies under a root, or confinement is off. */
+  /** True when `path` (existing or not) lies under a root, or confinement is off. */
   bool Allows(const std::string& path, std::string& problem) const;
 
   /** The folder part of a file name: "a/b.json" -> "a", "b.json" -> ".", "/b" -> "/". */
   static std::string FolderOf(const std::string& fileName);
   /** realpath(), or an empty string when the path does not resolve. */
   static std::string Canonical(const std::string& path);
+  /** Where `path` leads once its existing part is resolved and the rest applied lexically. */
+  static std::string Intended(const std::string& path);
 
 private:
   struct Root

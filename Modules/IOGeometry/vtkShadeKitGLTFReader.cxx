@@ -344,6 +344,7 @@ bool KeepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*,
   return true;
 }
 
+// tinygltf's first message line, with any long data URI it quotes cut short.
 std::string FirstLine(const std::string& text)
 {
   std::string line = text.substr(0, text.find('\n'));
@@ -351,13 +352,102 @@ std::string FirstLine(const std::string& text)
   {
     line.pop_back();
   }
+  for (size_t at = line.find("data:"); at != std::string::npos; at = line.find("data:", at + 5))
+  {
+    size_t end = at;
+    while (end < line.size() && line[end] != ' ' && line[end] != '\'')
+    {
+      ++end;
+    }
+    if (end - at > 40)
+    {
+      line.replace(at, end - at, line.substr(at, 32) + "... (" + std::to_string(end - at) + " characters)");
+    }
+  }
   return line;
+}
+
+// The size of the data a base64 data URI holds, or -1 when it is not valid base64.
+long long DataURIBytes(const std::string& uri)
+{
+  const size_t comma = uri.find(',');
+  if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos)
+  {
+    return -1;
+  }
+  size_t characters = 0, padding = 0;
+  for (size_t i = comma + 1; i < uri.size(); ++i)
+  {
+    const char c = uri[i];
+    const bool digit = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+    if (c == '=')
+    {
+      ++padding;
+    }
+    else if (!digit || padding > 0)
+    {
+      return -1;
+    }
+    ++characters;
+  }
+  if (characters % 4 != 0 || padding > 2)
+  {
+    return -1;
+  }
+  return static_cast<long long>(characters / 4 * 3 - padding);
+}
+
+// Before tinygltf: each buffer's data URI against its byteLength, so that the message says which
+// is wrong (tinygltf says only that the URI failed to decode, and quotes all of it).
+bool CheckDataURIs(const char* text, size_t size, std::string& problem)
+{
+  const nlohmann::json root = nlohmann::json::parse(text, text + size, nullptr, false);
+  if (root.is_discarded() || !root.is_object())
+  {
+    return true; // tinygltf reports the syntax
+  }
+  const auto buffers = root.find("buffers");
+  if (buffers == root.end() || !buffers->is_array())
+  {
+    return true;
+  }
+  for (size_t i = 0; i < buffers->size(); ++i)
+  {
+    const nlohmann::json& buffer = (*buffers)[i];
+    if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string())
+    {
+      continue;
+    }
+    const std::string& uri = buffer["uri"].get_ref<const std::string&>();
+    if (uri.compare(0, 5, "data:") != 0)
+    {
+      continue;
+    }
+    const long long bytes = DataURIBytes(uri);
+    if (bytes < 0)
+    {
+      problem = "buffer " + std::to_string(i) + ": its data URI is not valid base64 (only base64 data URIs are read)";
+      return false;
+    }
+    if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
+      buffer["byteLength"].get<unsigned long long>() > static_cast<unsigned long long>(bytes))
+    {
+      problem = "buffer " + std::to_string(i) + " declares byteLength " +
+        std::to_string(buffer["byteLength"].get<unsigned long long>()) + ", but its data URI holds " +
+        std::to_string(bytes) + " bytes";
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitGLTFReader::BufferExists(const std::string& path) const
+bool vtkShadeKitGLTFReader::BufferExists(const std::string& written) const
 {
+  // tinygltf tries the URI as written, then prefixed with "./": the same file, also when the
+  // URI is absolute ("./" + "/etc/passwd").
+  const std::string path = written.compare(0, 2, "./") == 0 ? written.substr(2) : written;
   std::string resolved, problem;
   if (!this->ResolveNamedFile(path, resolved, problem))
   {
@@ -368,8 +458,9 @@ bool vtkShadeKitGLTFReader::BufferExists(const std::string& path) const
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitGLTFReader::ReadBuffer(const std::string& path, std::string& contents, std::string& problem) const
+bool vtkShadeKitGLTFReader::ReadBuffer(const std::string& written, std::string& contents, std::string& problem) const
 {
+  const std::string path = written.compare(0, 2, "./") == 0 ? written.substr(2) : written;
   std::string resolved;
   if (!this->ResolveNamedFile(path, resolved, problem) ||
     !vtkShadeKitInputFile::Read(resolved, "glTF buffer", vtkShadeKitInputFile::MeshLimit, contents, problem))
@@ -392,6 +483,39 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     return this->Fail("glTF files of 4 GiB or more are not supported");
   }
   this->BufferProblem.clear();
+  const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
+  const std::string extension = this->FileName.size() >= 4 ? this->FileName.substr(this->FileName.size() - 4) : "";
+  if (!binary && (extension == ".glb" || extension == ".GLB"))
+  {
+    return this->Fail("not a GLB file: it does not start with 'glTF'");
+  }
+  const char* jsonText = data;
+  size_t jsonSize = size;
+  if (binary)
+  {
+    std::uint32_t header[5] = { 0, 0, 0, 0, 0 };
+    if (size < 20)
+    {
+      return this->Fail("a GLB file of " + std::to_string(size) + " bytes is too short for its 20-byte header");
+    }
+    std::memcpy(header, data, 20);
+    if (header[1] != 2)
+    {
+      return this->Fail("GLB version " + std::to_string(header[1]) + " (ShadeKit reads glTF 2.0, GLB version 2)");
+    }
+    if (header[2] > size || header[3] > size - 20 || header[4] != 0x4E4F534Au)
+    {
+      return this->Fail("its GLB header declares " + std::to_string(header[2]) + " bytes and a JSON chunk of " +
+        std::to_string(header[3]) + " for a file of " + std::to_string(size));
+    }
+    jsonText = data + 20;
+    jsonSize = header[3];
+  }
+  std::string problem;
+  if (!CheckDataURIs(jsonText, jsonSize, problem))
+  {
+    return this->Fail(problem);
+  }
   tinygltf::TinyGLTF loader;
   tinygltf::FsCallbacks callbacks{ &::BufferExists, &SamePath, &::ReadBuffer, &NeverWrite, this };
   loader.SetFsCallbacks(callbacks);
@@ -401,7 +525,6 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
   bool loaded = false;
   try
   {
-    const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
     // Base folder "": tinygltf hands URIs to the callbacks as written, which resolve them
     // against this file's folder.
     loaded = binary
@@ -428,11 +551,11 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     const std::string& uri = model.images[i].uri;
     if (!uri.empty() && uri.compare(0, 5, "data:") != 0)
     {
-      std::string resolved, problem;
+      std::string resolved, refusal;
       const std::string decoded = tinygltf::dlib::urldecode(uri);
-      if (!this->ResolveNamedFile(decoded, resolved, problem) && problem.find("refused") != std::string::npos)
+      if (!this->ResolveNamedFile(decoded, resolved, refusal) && refusal.find("refused") != std::string::npos)
       {
-        return this->Fail("image " + std::to_string(i) + " '" + uri + "': " + problem);
+        return this->Fail("image " + std::to_string(i) + " '" + uri + "': " + refusal);
       }
     }
   }
@@ -512,6 +635,7 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
   }
 
   // --- Walk the nodes, gathering each mesh's triangles in world coordinates ----------------
+  problem.clear();
   vtkNew<vtkFloatArray> points, normals, textures;
   points->SetNumberOfComponents(3);
   normals->SetNumberOfComponents(3);
@@ -527,7 +651,6 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
   }
   std::vector<float> position, normal, texture;
   std::vector<std::uint32_t> indices;
-  std::string problem;
   while (!stack.empty())
   {
     const auto [nodeIndex, parentMatrix] = stack.back();

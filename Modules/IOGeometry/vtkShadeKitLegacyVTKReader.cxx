@@ -308,7 +308,9 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
   std::uint64_t attributeCount = 0;
 
   // A cell section: classic ("n size" and "k id id ...") or 5.1 (OFFSETS and CONNECTIVITY).
-  auto readCells = [&](const std::string& keyword, int minimum, vtkShadeKitPolygonBuilder* into) {
+  auto readCells = [&](const std::string section, int minimum, vtkShadeKitPolygonBuilder* into) {
+    // (`section` is a copy: reading counts overwrites `word`, which the callers pass.)
+    const std::string& keyword = section;
     const size_t line = in.Line();
     std::uint64_t n = 0, total = 0;
     if (!count(keyword.c_str(), n) || !count(keyword.c_str(), total))

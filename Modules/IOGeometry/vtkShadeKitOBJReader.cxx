@@ -148,6 +148,7 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
     long long* const fields[] = { &corner.Position, &corner.Texture, &corner.Normal };
     const size_t counts[] = { positions.size() / 3, textures.size() / 2, normals.size() / 3 };
     const char* const names[] = { "vertex", "texture coordinate", "normal" };
+    const char* const plurals[] = { "vertices", "texture coordinates", "normals" };
     size_t start = 0;
     for (int f = 0; f < 3; ++f)
     {
@@ -172,8 +173,8 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
         if (resolved < 0 || resolved >= defined)
         {
           return this->FailAt(line, std::string("face corner '") + std::string(token.substr(0, 32)) + "' refers to " +
-            names[f] + " " + std::to_string(index) + ", but " + std::to_string(defined) + " " + names[f] +
-            (defined == 1 ? " is" : "s are") + " defined before this line");
+            names[f] + " " + std::to_string(index) + ", but " + std::to_string(defined) + " " +
+            (defined == 1 ? std::string(names[f]) + " is" : std::string(plurals[f]) + " are") + " defined before this line");
         }
         *fields[f] = resolved;
       }
@@ -335,8 +336,9 @@ bool vtkShadeKitOBJReader::ParseMaterialLibrary(
                                              : vtkShadeKitTextScanner::NumberStatus::Missing;
         if (status != vtkShadeKitTextScanner::NumberStatus::Ok || !FitsFloat(out[i]))
         {
-          this->ErrorMessage = path + ":" + std::to_string(line) + ": '" + std::string(key) + "' expects " +
-            std::to_string(count) + " finite number" + (count > 1 ? "s" : "");
+          this->ErrorMessage = this->FileName + ":" + std::to_string(libraryLine) + ": its material library " + path +
+            ":" + std::to_string(line) + ": '" + std::string(key) + "' expects " + std::to_string(count) +
+            " finite number" + (count > 1 ? "s" : "");
           return false;
         }
       }

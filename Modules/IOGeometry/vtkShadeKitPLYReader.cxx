@@ -226,7 +226,8 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     else
     {
-      return this->FailAt(line, "unknown header line '" + std::string(word.substr(0, 32)) + "'");
+      return this->FailAt(line, "unknown header line '" + std::string(word.substr(0, 32)) +
+        "' (the header must end with an 'end_header' line)");
     }
   }
   if (!ended)

@@ -1,6 +1,7 @@
 #include "vtkImageErrorMetrics.h"
 
 #include "vtkShadeKitInputFile.h"
+#include "vtkShadeKitStderrCapture.h"
 
 #include <OpenImageIO/imagebuf.h>
 
@@ -18,6 +19,8 @@ bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error
   {
     return false;
   }
+  // libpng and others print their own errors before OpenImageIO returns them: kept, not printed.
+  vtkShadeKitStderrCapture quiet;
   // The stored colours as they are: OpenImageIO would otherwise multiply them by alpha.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);

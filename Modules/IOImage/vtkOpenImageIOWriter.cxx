@@ -6,6 +6,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkShadeKitOutputFile.h"
+#include "vtkShadeKitStderrCapture.h"
 
 #include "vtksys/SystemTools.hxx"
 
@@ -136,6 +137,7 @@ bool vtkOpenImageIOWriter::Write()
   {
     out->set_ioproxy(&proxy);
   }
+  vtkShadeKitStderrCapture quiet; // the format libraries' own messages
   bool ok = out->open(file.GetTemporaryPath(), spec) &&
     out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
   std::string why = ok ? "" : out->geterror();

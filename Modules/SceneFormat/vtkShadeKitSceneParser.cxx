@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <dirent.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -445,6 +447,27 @@ void ParseTransform(const json& value, const std::string& path,
   r.Finish();
 }
 
+// The data roots: the folders of the external data directory ("cgal", "meshes").
+std::vector<std::string> DataRoots()
+{
+  std::vector<std::string> names;
+  if (DIR* dir = opendir(vtkShadeKitSceneParser::ExternalDataDirectory().c_str()))
+  {
+    while (dirent* entry = readdir(dir))
+    {
+      const std::string name = entry->d_name;
+      if (name != "." && name != ".." &&
+        !vtkShadeKitPathPolicy::Canonical(vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + name).empty())
+      {
+        names.push_back(name);
+      }
+    }
+    closedir(dir);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::string& path,
   const std::string& baseDirectory, vtkShadeKitPathPolicy& files)
 {
@@ -471,6 +494,16 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
       Require(!root.empty() && slash != std::string::npos && root != "." && root != "..", r.Child("mesh"),
         "'" + reference + "': expected @root/file");
       const std::string folder = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + root;
+      if (vtkShadeKitPathPolicy::Canonical(folder).empty())
+      {
+        std::string known;
+        for (const std::string& name : DataRoots())
+        {
+          known += (known.empty() ? "@" : ", @") + name;
+        }
+        throw SceneError{ r.Child("mesh"), "'" + reference + "': unknown data root @" + root + " (the data roots are " +
+            (known.empty() ? std::string("none: ") + vtkShadeKitSceneParser::ExternalDataDirectory() + " is empty" : known) + ")" };
+      }
       files.AddRoot(folder, "@" + root);
       reference = folder + reference.substr(slash);
     }

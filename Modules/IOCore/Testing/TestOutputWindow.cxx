@@ -1,5 +1,6 @@
 // vtkShadeKitOutputWindow: VTK's errors and warnings are kept, one line each, not printed.
 #include "vtkShadeKitOutputWindow.h"
+#include "vtkShadeKitStderrCapture.h"
 
 #include "vtkNew.h"
 #include "vtkObject.h"
@@ -61,4 +62,20 @@ TEST(OutputWindow, KeepsTheFirstThousandOfAFlood)
   }
   EXPECT_EQ(window->GetLines().size(), vtkShadeKitOutputWindow::MaximumLines);
   EXPECT_NE(window->GetText().find("(4000 more messages)"), std::string::npos);
+}
+
+TEST(StderrCapture, KeepsWhatALibraryPrintsItself)
+{
+  vtkShadeKitOutputWindow* window = vtkShadeKitOutputWindow::Install();
+  window->Clear();
+  testing::internal::CaptureStderr();
+  {
+    vtkShadeKitStderrCapture capture;
+    std::fprintf(stderr, "libpng error: IHDR: CRC error\n");
+    EXPECT_EQ(capture.Stop(), "libpng error: IHDR: CRC error\n");
+  }
+  std::fprintf(stderr, "after\n");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "after\n");
+  ASSERT_EQ(window->GetLines().size(), 1u);
+  EXPECT_EQ(window->GetLines()[0], "libpng error: IHDR: CRC error");
 }

@@ -78,6 +78,22 @@ TEST(PathPolicy, JudgesASymbolicLinkByWhereItPoints)
   EXPECT_TRUE(policy.Resolve(tree.Outside + "/link_in.obj", tree.Scene, path, problem)) << problem;
 }
 
+TEST(PathPolicy, RefusesAPathOutsideWhetherOrNotItExists)
+{
+  Tree tree;
+  const auto policy = tree.Policy();
+  std::string path, problem;
+  EXPECT_FALSE(policy.Resolve("../outside/missing.obj", tree.Scene, path, problem));
+  EXPECT_NE(problem.find("refused"), std::string::npos) << problem;
+  EXPECT_FALSE(policy.Resolve("../../../../../../no/such/dir/x.obj", tree.Scene, path, problem));
+  EXPECT_NE(problem.find("refused"), std::string::npos) << problem;
+  // Inside but missing: the file does not exist.
+  EXPECT_FALSE(policy.Resolve("meshes/../missing.obj", tree.Scene, path, problem));
+  EXPECT_NE(problem.find("No such file"), std::string::npos) << problem;
+  EXPECT_EQ(vtkShadeKitPathPolicy::Intended(tree.Scene + "/a/../b/./c.obj"),
+    vtkShadeKitPathPolicy::Canonical(tree.Scene) + "/b/c.obj");
+}
+
 TEST(PathPolicy, AllowAnyPathLiftsIt)
 {
   Tree tree;
