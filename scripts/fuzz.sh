@@ -22,6 +22,8 @@ while [ $# -gt 0 ]; do
 done
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$build" && pwd)
+# Leaks of VTK's own, not ShadeKit's (explained in the file).
+export LSAN_OPTIONS="suppressions=$root/Testing/Support/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 targets=$(cd "$build/bin" && ls shadekit-fuzz-* | sed 's/^shadekit-fuzz-//')
 jobs=$(nproc)
 mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"
