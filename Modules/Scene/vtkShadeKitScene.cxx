@@ -278,6 +278,9 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
           : normal.Weighting == "area"                    ? vtkShadeKitPolyDataNormals::AREA
                                                           : vtkShadeKitPolyDataNormals::ANGLE);
       normals->SetFeatureAngle(normal.Given ? normal.FeatureAngle : 30.0);
+      // ShadeKit's mapper makes face normals itself (flat: in its geometry shader); per-cell normals
+      // would only cost 12 bytes a face, and a texture buffer on the GPU.
+      normals->ComputeCellNormalsOff();
       normals->Update();
       geometry = normals->GetOutput();
       std::string report;
