@@ -27,6 +27,6 @@ target_compile_definitions(shadekit-normals-bench PRIVATE
 
 # Peak memory of `shadekit render` on large meshes (child processes of the shadekit beside it).
 add_executable(shadekit-memory-bench MemoryBenchmark.cxx)
-target_link_libraries(shadekit-memory-bench PRIVATE benchmark::benchmark)
+target_link_libraries(shadekit-memory-bench PRIVATE ShadeKit::Scene VTK::RenderingCore benchmark::benchmark)
 target_compile_options(shadekit-memory-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
 add_dependencies(shadekit-memory-bench shadekit)

@@ -10,7 +10,13 @@
 // What the mesh needs: its points and normals as floats (24 bytes a point) and its triangles as
 // 32-bit ids with their offsets (16 bytes a triangle): what a VTK pipeline must hold to draw it.
 // Reported: peak_MiB, mesh_MiB, ratio = (peak - the same render of a 2-triangle mesh) / mesh,
-// and the render's wall time. The goal of the hostile-input work: ratio <= 2.
+// and the render's wall time. The goal of the hostile-input work: ratio <= 2. With prepare=1 the
+// child only reads the mesh and computes its normals (no OpenGL): ShadeKit's own share, without
+// the driver's copies of the buffers and its work during the draw (llvmpipe keeps them in RAM).
+#include "vtkNew.h"
+#include "vtkRenderer.h"
+#include "vtkShadeKitScene.h"
+
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
@@ -141,6 +147,28 @@ Run Render(const std::string& mesh)
   return run;
 }
 
+// ShadeKit's own part, without OpenGL: the mesh read and given its normals (what `shadekit
+// render` does before it draws), in a forked child.
+Run Prepare(const std::string& mesh)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    vtkNew<vtkShadeKitScene> scene;
+    vtkNew<vtkRenderer> renderer;
+    _exit(scene->LoadMesh(mesh) && scene->Populate(renderer) ? 0 : 2);
+  }
+  int status = 0;
+  struct rusage usage;
+  wait4(child, &status, 0, &usage);
+  Run run;
+  run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.PeakMiB = usage.ru_maxrss / 1024.0;
+  run.Status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
 void RenderLargePLY(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
@@ -148,11 +176,12 @@ void RenderLargePLY(benchmark::State& state)
   const std::string big = WriteHeightField(n, normals), tiny = WriteHeightField(2, normals);
   const double points = static_cast<double>(n) * n, triangles = 2.0 * (n - 1) * (n - 1);
   const double meshMiB = (points * 24 + triangles * 16) / (1024.0 * 1024.0);
+  const bool prepareOnly = state.range(2) != 0;
   Run run, baseline;
   for (auto _ : state)
   {
-    baseline = Render(tiny);
-    run = Render(big);
+    baseline = prepareOnly ? Prepare(tiny) : Render(tiny);
+    run = prepareOnly ? Prepare(big) : Render(big);
     state.SetIterationTime(run.Seconds);
     if (run.Status != 0 || baseline.Status != 0)
     {
@@ -171,9 +200,10 @@ void RenderLargePLY(benchmark::State& state)
 
 // 2 (N-1)^2 triangles: 2e5, 2e6 and 2e7 (the last is the hostile-input issue's 20-million case);
 // without normals in the file (ShadeKit computes them) and with them (reading and drawing only).
+// prepare=1: reading and normals only (ShadeKit's part, without the OpenGL driver's copies).
 BENCHMARK(RenderLargePLY)
-  ->ArgsProduct({ { 317, 1001, 3163 }, { 0, 1 } })
-  ->ArgNames({ "n", "file_normals" })
+  ->ArgsProduct({ { 317, 1001, 3163 }, { 0, 1 }, { 0, 1 } })
+  ->ArgNames({ "n", "file_normals", "prepare" })
   ->Iterations(1)
   ->UseManualTime()
   ->Unit(benchmark::kSecond);
