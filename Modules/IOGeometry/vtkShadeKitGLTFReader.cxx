@@ -818,17 +818,7 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
   {
     return this->Fail("the scene has no triangle meshes");
   }
-  vtkNew<vtkPoints> pointSet;
-  pointSet->SetData(points);
-  output->SetPoints(pointSet);
-  output->SetPolys(faces.Finish());
-  if (everyHasNormals)
-  {
-    output->GetPointData()->SetNormals(normals);
-  }
-  if (everyHasTextures)
-  {
-    output->GetPointData()->SetTCoords(textures);
-  }
+  Assemble(output, points, faces, nullptr, everyHasNormals ? normals.Get() : nullptr,
+    everyHasTextures ? textures.Get() : nullptr);
   return true;
 }

@@ -778,19 +778,7 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
     output->ShallowCopy(surface->GetOutput());
     return true;
   }
-  output->SetPoints(points);
-  output->SetPolys(polys.Finish());
-  if (strips.GetNumberOfFaces() > 0)
-  {
-    output->SetStrips(strips.Finish());
-  }
-  if (haveNormals)
-  {
-    output->GetPointData()->SetNormals(normals);
-  }
-  if (haveTextures)
-  {
-    output->GetPointData()->SetTCoords(textures);
-  }
+  Assemble(output, coordinates, polys, &strips, haveNormals ? normals.Get() : nullptr,
+    haveTextures ? textures.Get() : nullptr);
   return true;
 }

@@ -1,8 +1,13 @@
 #include "vtkShadeKitMeshReader.h"
 
+#include "vtkCellArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkShadeKitPolygonBuilder.h"
 #include "vtkShadeKitInputFile.h"
 
 #include <cfloat>
@@ -53,6 +58,28 @@ bool vtkShadeKitMeshReader::FailAt(size_t line, const std::string& problem)
 {
   this->ErrorMessage = this->FileName + ":" + std::to_string(line) + ": " + problem;
   return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitMeshReader::Assemble(vtkPolyData* output, vtkDataArray* coordinates, vtkShadeKitPolygonBuilder& faces,
+  vtkShadeKitPolygonBuilder* strips, vtkDataArray* normals, vtkDataArray* textures)
+{
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  output->SetPoints(points);
+  output->SetPolys(faces.Finish());
+  if (strips && strips->GetNumberOfFaces() > 0)
+  {
+    output->SetStrips(strips->Finish());
+  }
+  if (normals && coordinates->GetNumberOfTuples() > 0)
+  {
+    output->GetPointData()->SetNormals(normals);
+  }
+  if (textures && coordinates->GetNumberOfTuples() > 0)
+  {
+    output->GetPointData()->SetTCoords(textures);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -22,6 +22,9 @@
 #include <cstdint> // for uint64_t
 #include <string>  // for names
 
+class vtkDataArray;
+class vtkShadeKitPolygonBuilder;
+
 class SHADEKITIOGEOMETRY_EXPORT vtkShadeKitMeshReader : public vtkPolyDataAlgorithm
 {
 public:
@@ -67,6 +70,13 @@ protected:
   bool ReadNamedFile(const std::string& reference, const char* what, std::uint64_t limit,
     std::string& path, std::string& contents);
   bool ResolveNamedFile(const std::string& reference, std::string& path, std::string& problem) const;
+
+  /**
+   * What every reader ends with: `output` gets the points, the faces (and strips, when given
+   * and not empty), and the normals and texture coordinates given (nullptr: none).
+   */
+  static void Assemble(vtkPolyData* output, vtkDataArray* coordinates, vtkShadeKitPolygonBuilder& faces,
+    vtkShadeKitPolygonBuilder* strips, vtkDataArray* normals, vtkDataArray* textures);
 
   /** True when |value| fits a float: coordinates end up as floats on the GPU. */
   static bool FitsFloat(double value);

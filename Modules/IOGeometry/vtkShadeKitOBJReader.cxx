@@ -271,18 +271,8 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
   {
     return this->Fail("no vertices ('v' lines): not an OBJ mesh");
   }
-  vtkNew<vtkPoints> pointSet;
-  pointSet->SetData(points);
-  output->SetPoints(pointSet);
-  output->SetPolys(faces.Finish());
-  if (everyPointHasNormal && points->GetNumberOfTuples() > 0)
-  {
-    output->GetPointData()->SetNormals(pointNormals);
-  }
-  if (everyPointHasTexture && points->GetNumberOfTuples() > 0)
-  {
-    output->GetPointData()->SetTCoords(pointTextures);
-  }
+  Assemble(output, points, faces, nullptr, everyPointHasNormal ? pointNormals.Get() : nullptr,
+    everyPointHasTexture ? pointTextures.Get() : nullptr);
   return library.empty() || !this->ReadMaterial || this->ParseMaterialLibrary(library, used, libraryLine);
 }
 

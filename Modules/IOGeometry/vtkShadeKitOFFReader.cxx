@@ -167,13 +167,6 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
     text.RestOfLine(); // a face's colour may follow its corners
 
   }
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  output->SetPoints(points);
-  output->SetPolys(faces.Finish());
-  if (hasNormals)
-  {
-    output->GetPointData()->SetNormals(normals);
-  }
+  Assemble(output, coordinates, faces, nullptr, hasNormals ? normals.Get() : nullptr, nullptr);
   return true;
 }

@@ -517,13 +517,6 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
       }
     }
   }
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  output->SetPoints(points);
-  output->SetPolys(faces.Finish());
-  if (hasNormals)
-  {
-    output->GetPointData()->SetNormals(normals);
-  }
+  Assemble(output, coordinates, faces, nullptr, hasNormals ? normals.Get() : nullptr, nullptr);
   return true;
 }

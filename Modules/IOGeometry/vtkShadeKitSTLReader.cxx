@@ -86,13 +86,6 @@ bool StartsWithSolid(const char* data, size_t size)
   return size - i >= 5 && std::strncmp(data + i, "solid", 5) == 0;
 }
 
-void Finish(vtkFloatArray* coordinates, vtkShadeKitPolygonBuilder& faces, vtkPolyData* output)
-{
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  output->SetPoints(points);
-  output->SetPolys(faces.Finish());
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -170,7 +163,7 @@ bool vtkShadeKitSTLReader::ParseBinary(const char* data, size_t size, vtkPolyDat
     }
     AddTriangle(merger, faces, corners);
   }
-  Finish(coordinates, faces, output);
+  Assemble(output, coordinates, faces, nullptr, nullptr, nullptr);
   return true;
 }
 
@@ -272,6 +265,6 @@ bool vtkShadeKitSTLReader::ParseText(const char* data, size_t size, vtkPolyData*
   {
     return this->Fail("the STL holds no facets");
   }
-  Finish(coordinates, faces, output);
+  Assemble(output, coordinates, faces, nullptr, nullptr, nullptr);
   return true;
 }

@@ -841,21 +841,7 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
   {
     return this->Fail("<PolyData> has no <Piece>");
   }
-  vtkNew<vtkPoints> pointSet;
-  pointSet->SetData(coordinates);
-  output->SetPoints(pointSet);
-  output->SetPolys(polys.Finish());
-  if (strips.GetNumberOfFaces() > 0)
-  {
-    output->SetStrips(strips.Finish());
-  }
-  if (everyHasNormals && coordinates->GetNumberOfTuples() > 0)
-  {
-    output->GetPointData()->SetNormals(normals);
-  }
-  if (everyHasTextures && coordinates->GetNumberOfTuples() > 0)
-  {
-    output->GetPointData()->SetTCoords(textures);
-  }
+  Assemble(output, coordinates, polys, &strips, everyHasNormals ? normals.Get() : nullptr,
+    everyHasTextures ? textures.Get() : nullptr);
   return true;
 }
