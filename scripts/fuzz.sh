@@ -5,6 +5,7 @@
 #   --merge   afterwards, minimise what it found into Testing/Fuzz/corpus/<target> (the
 #             committed corpus): new coverage only, one file per feature set
 #   --runs N  stop each target after N executions instead of after SECONDS
+#   --targets "a b"  only these targets (default: every shadekit-fuzz-* of the build)
 # Two targets run at a time (the machine's cores); crashes are kept in BUILD_DIR/fuzz-artifacts.
 set -euo pipefail
 build=${1:?usage: scripts/fuzz.sh BUILD_DIR [SECONDS] [--merge] [--runs N]}
@@ -12,10 +13,12 @@ shift
 seconds=300
 merge=0
 runs=""
+only=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --merge) merge=1 ;;
     --runs) runs="$2"; shift ;;
+    --targets) only="$2"; shift ;;
     *) seconds="$1" ;;
   esac
   shift
@@ -24,7 +27,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$build" && pwd)
 # Leaks of VTK's own, not ShadeKit's (explained in the file).
 export LSAN_OPTIONS="suppressions=$root/Testing/Support/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-targets=$(cd "$build/bin" && ls shadekit-fuzz-* | sed 's/^shadekit-fuzz-//')
+targets=${only:-$(cd "$build/bin" && ls shadekit-fuzz-* | sed 's/^shadekit-fuzz-//')}
 jobs=$(nproc)
 mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"
 
