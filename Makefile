@@ -37,7 +37,7 @@ demo: build
 # tests of the readers under ASan and UBSan, every fuzz target over its corpus and for 20 s.
 test: build fuzz-build
 	cd $(BUILD_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
-	cd $(FUZZ_DIR) && env -u DISPLAY LSAN_OPTIONS=suppressions=$(LSAN_SUPPRESSIONS) ctest --output-on-failure -j $(JOBS)
+	cd $(FUZZ_DIR) && env -u DISPLAY LSAN_OPTIONS=suppressions=$(LSAN_SUPPRESSIONS):print_suppressions=0 ctest --output-on-failure -j $(JOBS)
 
 $(FUZZ_DIR)/build.ninja:
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEKIT_FUZZ=ON
@@ -56,7 +56,7 @@ $(SANITIZE_DIR)/build.ninja:
 
 test-sanitize: setup $(SANITIZE_DIR)/build.ninja
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	cd $(SANITIZE_DIR) && env -u DISPLAY LSAN_OPTIONS=suppressions=$(LSAN_SUPPRESSIONS) ctest --output-on-failure -j $(JOBS)
+	cd $(SANITIZE_DIR) && env -u DISPLAY LSAN_OPTIONS=suppressions=$(LSAN_SUPPRESSIONS):print_suppressions=0 ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks are not tests: EGL window against VTK's X window under Xvfb.
 bench: build

@@ -26,7 +26,7 @@ done
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$build" && pwd)
 # Leaks of VTK's own, not ShadeKit's (explained in the file).
-export LSAN_OPTIONS="suppressions=$root/Testing/Support/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$root/Testing/Support/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 targets=${only:-$(cd "$build/bin" && ls shadekit-fuzz-* | sed 's/^shadekit-fuzz-//')}
 jobs=$(nproc)
 mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"

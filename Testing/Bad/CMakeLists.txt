@@ -105,6 +105,12 @@ while (NOT manifest STREQUAL "")
     bad_add_test("${case}.compare_second" ${status} TIMEOUT ${timeout}
       COMMAND ${bad_sk} compare "${bad_reference_image}" "${file}"
       DEFINES -DTOOL=compare "-DNAMES=${case}" "-DWORK_DIR=${bad_out}/${id}_compare_second" ${expect})
+    if (SHADEKIT_SANITIZE)
+      # OpenImageIO's own leak on a broken PNG is suppressed by its frame (Testing/Support/lsan.supp),
+      # which LeakSanitizer sees only with the slow unwinder.
+      set_tests_properties("Bad.${case}.compare" "Bad.${case}.compare_second" PROPERTIES
+        ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+    endif ()
     continue()
   endif ()
 
