@@ -30,7 +30,10 @@ endif ()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+# The build tree has the install tree's layout (bin/, lib/), so it takes the install RUNPATH:
+# CMake's computed build RUNPATH here held empty entries, which the loader reads as the current
+# directory (a libz.so.1 planted where shadekit runs would have been loaded).
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS

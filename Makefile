@@ -9,8 +9,6 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 FUZZ_SECONDS ?= 300
 SETUP := scripts/setup-debian.sh
-# Leaks of libraries, not of ShadeKit, that LeakSanitizer would otherwise report (each explained there).
-LSAN_SUPPRESSIONS := $(CURDIR)/Testing/Support/lsan.supp
 
 .PHONY: all setup configure build demo test test-sanitize fuzz fuzz-build bench clean
 
@@ -37,7 +35,7 @@ demo: build
 # tests of the readers under ASan and UBSan, every fuzz target over its corpus and for 20 s.
 test: build fuzz-build
 	cd $(BUILD_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
-	cd $(FUZZ_DIR) && env -u DISPLAY LSAN_OPTIONS=suppressions=$(LSAN_SUPPRESSIONS):print_suppressions=0 ctest --output-on-failure -j $(JOBS)
+	cd $(FUZZ_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
 
 $(FUZZ_DIR)/build.ninja:
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEKIT_FUZZ=ON
@@ -50,13 +48,17 @@ fuzz: fuzz-build
 	bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# -O1 -g1 (line tables, enough for the sanitizers' stack traces) halves the time to build CGAL's
+# templates against -O2 -g.
+SANITIZE_FLAGS := -O1 -g1 -DNDEBUG
 $(SANITIZE_DIR)/build.ninja:
 	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEKIT_SANITIZE=ON \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$(SANITIZE_FLAGS)" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$(SANITIZE_FLAGS)" \
 	  -DSHADEKIT_BENCHMARKS=OFF $(CMAKE_FLAGS)
 
 test-sanitize: setup $(SANITIZE_DIR)/build.ninja
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	cd $(SANITIZE_DIR) && env -u DISPLAY LSAN_OPTIONS=suppressions=$(LSAN_SUPPRESSIONS):print_suppressions=0 ctest --output-on-failure -j $(JOBS)
+	cd $(SANITIZE_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks are not tests: EGL window against VTK's X window under Xvfb.
 bench: build

@@ -14,22 +14,36 @@ file(MAKE_DIRECTORY "${SHADEKIT_UNIT_TEMP_DIR}")
 # that must run cleanly fail on any of it.
 set(SHADEKIT_VTK_DIAGNOSTICS "ERR\\||WARN\\||ERROR: In |Warning: In |Generic Warning|Generic Error|Traceback")
 
+# The sanitizer runtime's options in the sanitizer and fuzz builds, for every test: ctest sets
+# them in its own environment when it loads the tests (an option already in the environment is
+# kept), and a test that needs more appends to these.
+# intercept_tls_get_addr=0: up to GCC 13 and LLVM 16 the runtime's __tls_get_addr interceptor takes
+# a dynamic-TLS block that happens to start 0x10 bytes past a page boundary for glibc 2.18's header
+# and reads a bogus range from it; LeakSanitizer's tracer then dies on it ("Tracer caught signal
+# 11"), at random, in any multithreaded test. Dynamic TLS is malloc'd, so leaks are still found.
+# The suppressions are leaks of libraries, not of ShadeKit (each explained in the file).
+set(SHADEKIT_ASAN_OPTIONS "intercept_tls_get_addr=0")
+set(SHADEKIT_LSAN_OPTIONS "suppressions=${PROJECT_SOURCE_DIR}/Testing/Support/lsan.supp:print_suppressions=0")
+if (SHADEKIT_SANITIZE OR SHADEKIT_FUZZ)
+  file(CONFIGURE OUTPUT "${PROJECT_BINARY_DIR}/ShadeKitSanitizerEnvironment.cmake" CONTENT [[
+if (NOT DEFINED ENV{ASAN_OPTIONS})
+  set(ENV{ASAN_OPTIONS} "@SHADEKIT_ASAN_OPTIONS@")
+endif ()
+if (NOT DEFINED ENV{LSAN_OPTIONS})
+  set(ENV{LSAN_OPTIONS} "@SHADEKIT_LSAN_OPTIONS@")
+endif ()
+]] @ONLY)
+  set_property(DIRECTORY "${PROJECT_SOURCE_DIR}" APPEND PROPERTY TEST_INCLUDE_FILES
+    "${PROJECT_BINARY_DIR}/ShadeKitSanitizerEnvironment.cmake")
+endif ()
+
 # shadekit_add_gtest(<name> SOURCES ... LIBRARIES ... [AUTOINIT modules...] [ENV_ONLY suites...]
-#                    [LSAN_WITHOUT_TLS] [PROPERTIES name value ...]):
-# one executable, one ctest per TEST(), each with the given test PROPERTIES (one variable at most
-# in an ENVIRONMENT there, and none with LSAN_WITHOUT_TLS, which sets its own). ENV_ONLY suites need an environment that only their own
-# add_test() sets up (see shadekit_add_env_test), so discovery leaves them out.
-# LSAN_WITHOUT_TLS, in the sanitizer build: LeakSanitizer does not scan thread-local storage
-# for this executable. GCC 12's LeakSanitizer crashes ("Tracer caught signal 11") on a dynamic-
-# TLS range it reads as 0xfa5-0x18000020a7 in the fixed-function test (which makes a
-# compatibility-profile EGL context of its own beside VTK's), when ctest runs it; leaks are
-# still reported, less one of glibc's own (Testing/Support/lsan.supp).
+#                    [PROPERTIES name value ...]):
+# one executable, one ctest per TEST(), each with the given test PROPERTIES. ENV_ONLY suites need
+# an environment that only their own add_test() sets up (see shadekit_add_env_test), so discovery
+# leaves them out.
 function (shadekit_add_gtest name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "LSAN_WITHOUT_TLS" "" "SOURCES;LIBRARIES;AUTOINIT;ENV_ONLY;PROPERTIES")
-  set(environment "")
-  if (arg_LSAN_WITHOUT_TLS AND SHADEKIT_SANITIZE)
-    set(environment ENVIRONMENT "LSAN_OPTIONS=use_tls=0:print_suppressions=0:suppressions=${PROJECT_SOURCE_DIR}/Testing/Support/lsan.supp")
-  endif ()
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES;AUTOINIT;ENV_ONLY;PROPERTIES")
   set(filter "*")
   if (arg_ENV_ONLY)
     list(TRANSFORM arg_ENV_ONLY APPEND ".*")
@@ -48,7 +62,7 @@ function (shadekit_add_gtest name)
   gtest_discover_tests("${name}"
     TEST_PREFIX "${name}."
     TEST_FILTER "${filter}"
-    PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS unit ${environment} ${arg_PROPERTIES}
+    PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS unit ${arg_PROPERTIES}
     DISCOVERY_TIMEOUT 60)
 endfunction ()
 

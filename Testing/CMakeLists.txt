@@ -59,13 +59,14 @@ set(invalid "${CMAKE_CURRENT_SOURCE_DIR}/Data/Invalid")
 set(scenes "${SHADEKIT_DATA_DIR}/Scenes")
 
 # shadekit_add_cli_test(<name> <exit status> COMMAND ... [STDOUT re] [STDERR re] [FILE path]
-#                       [NO_FILE path] [THEN ... [THEN_STDOUT re]] [ENVIRONMENT ...])
+#                       [NO_FILE path] [THEN ... [THEN_STDOUT re]] [ENVIRONMENT ...]
+#                       [STDERR_NOT re])
 function (shadekit_add_cli_test name status)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "STDOUT;STDERR;FILE;NO_FILE;THEN_STDOUT;FILE_MATCHES;FILE_DOES_NOT_MATCH"
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "STDOUT;STDERR;STDERR_NOT;FILE;NO_FILE;THEN_STDOUT;FILE_MATCHES;FILE_DOES_NOT_MATCH"
     "COMMAND;THEN;ENVIRONMENT")
   list(JOIN arg_COMMAND "|" command)
   set(defines "-DCOMMAND=${command}" "-DEXPECT_STATUS=${status}")
-  foreach (key STDOUT STDERR)
+  foreach (key STDOUT STDERR STDERR_NOT)
     if (DEFINED arg_${key})
       list(APPEND defines "-DEXPECT_${key}=${arg_${key}}")
     endif ()
@@ -105,6 +106,11 @@ shadekit_add_cli_test(UnknownCommand 2 COMMAND ${sk} paint STDERR "unknown comma
 shadekit_add_cli_test(RenderHelp 0 COMMAND ${sk} render --help STDOUT "usage: shadekit render")
 shadekit_add_cli_test(CompareHelp 0 COMMAND ${sk} compare --help STDOUT "usage: shadekit compare")
 shadekit_add_cli_test(InfoHelp 0 COMMAND ${sk} info --help STDOUT "usage: shadekit info")
+# The loader looks for shadekit's libraries, and the plugin's, only along absolute paths: an empty
+# or relative RUNPATH entry would load a library planted in the folder shadekit runs from.
+shadekit_add_cli_test(LibrariesNotSearchedInTheCurrentFolder 0 COMMAND ${sk} info
+  ENVIRONMENT "LD_DEBUG=libs" "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}"
+  STDERR "calling init: /[^ ]*libShadeKitAutoload" STDERR_NOT "trying file=[^/]")
 
 # info
 shadekit_add_cli_test(Info 0 COMMAND ${sk} info

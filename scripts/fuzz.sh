@@ -25,8 +25,10 @@ while [ $# -gt 0 ]; do
 done
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$build" && pwd)
-# Leaks of VTK's own, not ShadeKit's (explained in the file).
+# Leaks of VTK's own, not ShadeKit's (explained in the file); the sanitizer runtime's TLS
+# interceptor off, as for every test (CMake/ShadeKitTesting.cmake says why).
 export LSAN_OPTIONS="suppressions=$root/Testing/Support/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export ASAN_OPTIONS="intercept_tls_get_addr=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 targets=${only:-$(cd "$build/bin" && ls shadekit-fuzz-* | sed 's/^shadekit-fuzz-//')}
 jobs=$(nproc)
 mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"

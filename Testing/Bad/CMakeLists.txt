@@ -109,7 +109,7 @@ while (NOT manifest STREQUAL "")
       # OpenImageIO's own leak on a broken PNG is suppressed by its frame (Testing/Support/lsan.supp),
       # which LeakSanitizer sees only with the slow unwinder.
       set_tests_properties("Bad.${case}.compare" "Bad.${case}.compare_second" PROPERTIES
-        ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+        ENVIRONMENT "ASAN_OPTIONS=${SHADEKIT_ASAN_OPTIONS}:fast_unwind_on_malloc=0")
     endif ()
     continue()
   endif ()
@@ -117,9 +117,11 @@ while (NOT manifest STREQUAL "")
   # A scene or a mesh for shadekit render. Success: a finite .exr (it keeps NaN and Inf).
   # Failure: never.png must not appear, nor anything else in the test's folder.
   set(runs direct)
-  if (NOT extension STREQUAL ".json")
-    # The mesh as the only object of a scene beside it (in the corpus's copy); the scene's name
-    # does not contain the mesh's, so the message must name the mesh itself.
+  # The mesh as the only object of a scene beside it (in the corpus's copy); the scene's name
+  # does not contain the mesh's, so the message must name the mesh itself. Not in the sanitizer
+  # build: there the mesh is read once, directly, by the same reader (the scene's own code is in
+  # the corpus's scene cases and its fuzz target), which keeps CI's sanitizer stage short.
+  if (NOT extension STREQUAL ".json" AND NOT SHADEKIT_SANITIZE)
     string(REPLACE "\\" "\\\\" json_path "${case}")
     string(REPLACE "\"" "\\\"" json_path "${json_path}")
     bad_write_if_changed("${bad_scenes}/scene-of-${id}.json" "{\"objects\": [{\"mesh\": \"${json_path}\"}]}\n")

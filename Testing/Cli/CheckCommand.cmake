@@ -1,5 +1,5 @@
 # Runs one command and checks what a user would see. Used by Testing/CMakeLists.txt:
-#   cmake -DCOMMAND=<;-list> -DEXPECT_STATUS=<n> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
+#   cmake -DCOMMAND=<;-list> -DEXPECT_STATUS=<n> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>] [-DEXPECT_STDERR_NOT=<regex>]
 #         [-DEXPECT_NO_FILE=<path>] [-DEXPECT_FILE=<path>] [-DREMOVE_FIRST=<path>]
 #         [-DTHEN=<;-list> [-DTHEN_STDOUT=<regex>]] -P CheckCommand.cmake
 # Lists are passed with | in place of ; so that they survive add_test().
@@ -19,6 +19,9 @@ if (DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
 endif ()
 if (DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   string(APPEND problems "stderr does not match '${EXPECT_STDERR}'\n")
+endif ()
+if (DEFINED EXPECT_STDERR_NOT AND err MATCHES "${EXPECT_STDERR_NOT}")
+  string(APPEND problems "stderr matches '${EXPECT_STDERR_NOT}': '${CMAKE_MATCH_0}'\n")
 endif ()
 if (DEFINED EXPECT_EMPTY_STDERR AND NOT err STREQUAL "")
   string(APPEND problems "stderr is not empty\n")

@@ -46,12 +46,6 @@ function (shadekit_add_fuzz_target name source)
   endif ()
   set_tests_properties("Fuzz.${name}.Corpus" PROPERTIES LABELS fuzz TIMEOUT 300
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
-  # VTK's own leaks (Testing/Support/lsan.supp) are not the targets' findings.
-  set(suppressions "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/Testing/Support/lsan.supp:print_suppressions=0")
-  set_tests_properties("Fuzz.${name}.Corpus" PROPERTIES ENVIRONMENT "${suppressions}")
-  if (SHADEKIT_FUZZ)
-    set_tests_properties("Fuzz.${name}.Run" PROPERTIES ENVIRONMENT "${suppressions}")
-  endif ()
 endfunction ()
 
 set(data "${PROJECT_SOURCE_DIR}/Data")

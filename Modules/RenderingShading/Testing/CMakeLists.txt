@@ -18,7 +18,7 @@ shadekit_add_gtest(ShadeKitShadingMapperTests
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
 
 # The OpenGL fixed-function pipeline itself (Mesa, compatibility profile) as the reference.
-shadekit_add_gtest(ShadeKitFixedFunctionTests LSAN_WITHOUT_TLS
+shadekit_add_gtest(ShadeKitFixedFunctionTests
   SOURCES TestFixedFunctionEquivalence.cxx
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore OpenGL::OpenGL OpenGL::EGL GLEW::GLEW
