@@ -110,7 +110,7 @@ TEST(CGALGeometry, OFFErrorsNameTheFile)
 
 TEST(CGALGeometry, ReadsINRImagesWithTheirSpacing)
 {
-  // REFERENCES.md section 6: the skull is 64^3 float at 3.94 x 3.94 x 3.65; the liver a 438 x
+  // docs/lighting.md, section 6: the skull is 64^3 float at 3.94 x 3.94 x 3.65; the liver a 438 x
   // 353 x 165 label map of bytes at 0.617 x 0.617 x 1.333 mm (gzip-compressed).
   const struct
   {

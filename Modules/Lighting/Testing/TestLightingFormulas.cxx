@@ -1,5 +1,5 @@
-// The shared formulas (glsl/shadekit_lighting.glsl as C++): the numbers of REFERENCES.md
-// section 5, and every formula defined on its whole domain.
+// The shared formulas (glsl/shadekit_lighting.glsl as C++): the numbers of docs/lighting.md
+// section 6, and every formula defined on its whole domain.
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
 #include "ShadeKitTestText.h"
@@ -85,7 +85,7 @@ TEST(LightingFormulas, SpotConeBoundaryBelongsToTheCone)
 
 TEST(LightingFormulas, BlinnNeedsAboutFourTimesPhongsExponent)
 {
-  // REFERENCES.md section 5: n = 10 -> 40.7, 50 -> 200.7, 100 -> 400.7.
+  // docs/lighting.md, section 6: n = 10 -> 40.7, 50 -> 200.7, 100 -> 400.7.
   EXPECT_NEAR(vtkShadeKitLightingEquation::BlinnExponentForPhong(10), 40.7, 0.05);
   EXPECT_NEAR(vtkShadeKitLightingEquation::BlinnExponentForPhong(50), 200.7, 0.05);
   EXPECT_NEAR(vtkShadeKitLightingEquation::BlinnExponentForPhong(100), 400.7, 0.05);
@@ -122,7 +122,7 @@ TEST(LightingFormulas, TotalInternalReflectionInsideGlass)
 {
   const double eta = 1.0 / 1.5; // from glass into air
   const double critical = std::asin(eta) * 180.0 / SK_PI;
-  EXPECT_NEAR(critical, 41.8, 0.05); // REFERENCES.md gives it to 0.1 degree
+  EXPECT_NEAR(critical, 41.8, 0.05); // docs/lighting.md gives it to 0.1 degree
   for (double degrees : { critical + 0.01, 50.0, 70.0, 89.9 })
   {
     EXPECT_EQ(sk_fresnel_exact(std::cos(Radians(degrees)), eta), 1.0) << degrees;

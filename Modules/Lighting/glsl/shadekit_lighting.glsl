@@ -9,7 +9,7 @@
 // Conventions: every vector is unit length unless its name says otherwise; L points from the
 // surface to the light, V from the surface to the viewer, N is the normal. Every function is
 // defined on its whole domain: no pow(0, 0), no pow of a negative number, no normalize(0), no
-// 0/0 (REFERENCES.md section 7).
+// 0/0 (docs/lighting.md, section 7).
 
 const real SK_PI = 3.14159265358979323846;
 // Attenuation at distance 0 with c0 = 0 is infinite: cap it, so that 0 * attenuation stays 0.
