@@ -9,6 +9,7 @@
 #include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitTriangleRasterizer.h"
+#include "vtkShadeKitVTKAdapter.h"
 #include "vtkShadingPolyDataMapper.h"
 #include "vtkOpenImageIOWriter.h"
 #include "vtkShadeKitOutputFile.h"
@@ -246,6 +247,19 @@ void SetMaterial(vtkProperty* p, double shininess)
   p->SetSpecularPower(std::min(shininess, 128.0)); // vtkProperty's clamp; ShadeKit's mapper is told
 }
 
+// What of the material vtkProperty does not hold: the reflection model and Cook-Torrance's
+// parameters (Schlick's Fresnel for glass, roughness 0.3), for the renders and the reference alike.
+vtkShadeKitMaterial PhysicalMaterial(const SceneSpec& spec)
+{
+  vtkShadeKitMaterial m;
+  m.Model = spec.Model;
+  m.FresnelModel = vtkShadeKitMaterial::Fresnel::Schlick;
+  m.IndexOfRefraction = 1.5;
+  m.Roughness = 0.3;
+  m.Metallic = 0.0;
+  return m;
+}
+
 // Renders `spec` with `method` and measures it; `reference` is the exact image (RGB per pixel,
 // negative where the exact surface does not cover the pixel).
 Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh, double budget,
@@ -267,8 +281,9 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
   {
     auto shading = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
     shading->SetShininess(spec.Shininess);
-    shading->SetReflection(spec.Model);
-    shading->SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel::Schlick, 1.5, 0.3, 0.0);
+    const vtkShadeKitMaterial physical = PhysicalMaterial(spec);
+    shading->SetReflection(physical.Model);
+    shading->SetPhysicalMaterial(physical.FresnelModel, physical.IndexOfRefraction, physical.Roughness, physical.Metallic);
     vtkShadeKitLightingModel model; // OpenGL's, one-sided
     shading->SetLightingModel(model);
     if (method == "auto")
@@ -373,14 +388,10 @@ std::vector<vec3> Reference(const SceneSpec& spec)
   camera->SetPosition(0, 0, Eye);
   camera->SetFocalPoint(0, 0, 0);
   camera->SetViewUp(0, 1, 0);
-  vtkNew<vtkShadingPolyDataMapper> mapper; // for the lights in eye coordinates and the material
-  mapper->SetShininess(spec.Shininess);
-  mapper->SetReflection(spec.Model);
-  mapper->SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel::Schlick, 1.5, 0.3, 0.0);
-  vtkNew<vtkActor> actor;
-  SetMaterial(actor->GetProperty(), spec.Shininess);
-  const auto lights = mapper->LightsOf(renderer);
-  const auto material = mapper->MaterialOf(actor);
+  vtkNew<vtkProperty> property;
+  SetMaterial(property, spec.Shininess);
+  const auto lights = vtkShadeKitVTKAdapter::LightsOf(renderer); // in eye coordinates
+  const auto material = vtkShadeKitVTKAdapter::MaterialOf(property, PhysicalMaterial(spec), spec.Shininess);
   const vtkShadeKitLightingModel model;
   vtkShadeKitLightingEquation::Viewer viewer;
   viewer.Position = vec3(0.0);

@@ -55,8 +55,7 @@ vtkShadeKitLightingEquation::Terms vtkShadeKitLightingEquation::Evaluate(
     }
     if (light.Kind == vtkShadeKitLight::Type::Spot)
     {
-      const real cosCutoff = light.SpotCutoff >= 180.0 ? -1.0 : std::cos(light.SpotCutoff * SK_PI / 180.0);
-      scale *= sk_spot(L, sk_normalize_or(light.Direction, -L), cosCutoff, light.SpotExponent);
+      scale *= sk_spot(L, sk_normalize_or(light.Direction, -L), CosCutoff(light), light.SpotExponent);
     }
 
     vec3 diffuse = m->Diffuse * light.Diffuse * sk_lambert(N, L);
@@ -127,4 +126,10 @@ double vtkShadeKitLightingEquation::BlinnExponentForPhong(double n)
   // is then a/2 away from N, and Blinn's exponent m makes cos(a/2)^m = 1/2.
   const double halfAngle = std::acos(std::pow(0.5, 1.0 / n));
   return std::log(0.5) / std::log(std::cos(0.5 * halfAngle));
+}
+
+//------------------------------------------------------------------------------
+double vtkShadeKitLightingEquation::CosCutoff(const vtkShadeKitLight& light)
+{
+  return light.SpotCutoff >= 180.0 ? -1.0 : std::cos(light.SpotCutoff * SK_PI / 180.0);
 }

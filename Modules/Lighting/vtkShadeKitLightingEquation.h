@@ -65,6 +65,12 @@ public:
    * exponent n (the half vector turns half as fast as the reflected one): about 4n + 0.7.
    */
   static double BlinnExponentForPhong(double n);
+
+  /**
+   * The cosine of a light's spot cutoff, as the spot factor takes it: -1 for a cutoff of 180
+   * degrees (no cone), which every direction passes.
+   */
+  static double CosCutoff(const vtkShadeKitLight& light);
 };
 
 #endif

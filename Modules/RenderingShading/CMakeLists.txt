@@ -16,6 +16,7 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitShaderFeatures
     vtkShadeKitShaderBuilder
     vtkShadeKitShadingPredictor
+    vtkShadeKitVTKAdapter
     vtkShadingPolyDataMapper
     vtkShadingObjectFactory
   HEADERS

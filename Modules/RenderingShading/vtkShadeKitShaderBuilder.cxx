@@ -1,5 +1,6 @@
 #include "vtkShadeKitShaderBuilder.h"
 
+#include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitShaderChunks.h"
 
@@ -327,7 +328,7 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
     group.Ambient.push_back(light.Ambient);
     group.Attenuation.push_back(light.Attenuation);
     group.Axis.push_back(vtkShadeKitGLSL::sk_normalize_or(light.Direction, vec3(0.0, 0.0, -1.0)));
-    group.CosCutoff.push_back(std::cos(light.SpotCutoff * vtkShadeKitGLSL::SK_PI / 180.0));
+    group.CosCutoff.push_back(vtkShadeKitLightingEquation::CosCutoff(light));
     group.Exponent.push_back(light.SpotExponent);
   }
   const char* const prefixes[] = { "skDirectional", "skPoint", "skSpot" };

@@ -1,9 +1,14 @@
 #include "vtkShadeKitShadingPredictor.h"
 
+#include "vtkActor.h"
+#include "vtkBoundingBox.h"
+#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,12 +19,6 @@ double MaxChannel(const vtkShadeKitGLSL::vec3& v)
 {
   return std::max({ v.x, v.y, v.z });
 }
-
-double Angle(const double a[3], const double b[3])
-{
-  const double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
-  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -29,7 +28,7 @@ double vtkShadeKitShadingPredictor::SilhouetteError(double delta, double r, doub
   {
     return 0.0;
   }
-  const double pi = 3.14159265358979323846;
+  const double pi = vtkMath::Pi();
   const double sagitta = r * (1 - std::cos(delta / 2));
   const double wrong = 4 * pi / 3 * r * sagitta;
   return std::max(edgeColour, 0.1) * std::sqrt(wrong / (pi * r * r + wrong));
@@ -111,11 +110,26 @@ double vtkShadeKitShadingPredictor::MeanNormalDeviation(vtkPolyData* mesh)
         double na[3], nb[3];
         normals->GetTuple(ids[a], na);
         normals->GetTuple(ids[b], nb);
-        worst = std::max(worst, Angle(na, nb));
+        worst = std::max(worst, vtkMath::AngleBetweenVectors(na, nb));
       }
     }
     sum += worst;
     ++count;
   }
   return count > 0 ? sum / count : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkShadeKitShadingPredictor::ScreenRadius(vtkActor* actor, vtkRenderer* renderer)
+{
+  const vtkBoundingBox box(actor->GetBounds());
+  const double radius = 0.5 * box.GetDiagonalLength() / std::sqrt(3.0); // a sphere's inscribed in its box
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double worldHeight = 2 * camera->GetParallelScale();
+  if (!camera->GetParallelProjection())
+  {
+    const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(actor->GetCenter(), camera->GetPosition()));
+    worldHeight = 2 * distance * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2));
+  }
+  return worldHeight > 0 ? radius * renderer->GetSize()[1] / worldHeight : 0.0;
 }

@@ -38,7 +38,9 @@
 #include <array>
 #include <vector>
 
+class vtkActor;
 class vtkPolyData;
+class vtkRenderer;
 
 class SHADEKITRENDERINGSHADING_EXPORT vtkShadeKitShadingPredictor
 {
@@ -62,6 +64,12 @@ public:
 
   /** delta above: the mean over triangles of the largest angle between their vertex normals. */
   static double MeanNormalDeviation(vtkPolyData* mesh);
+
+  /**
+   * r above: the radius, in pixels, of the sphere inscribed in `actor`'s bounding box as
+   * `renderer`'s camera shows it (0 when the renderer has no size yet).
+   */
+  static double ScreenRadius(vtkActor* actor, vtkRenderer* renderer);
 };
 
 #endif

@@ -17,6 +17,7 @@
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 #include "vtkShadeKitShadingPredictor.h"
+#include "vtkShadeKitVTKAdapter.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
 
@@ -32,18 +33,6 @@ using vtkShadeKitGLSL::vec3;
 
 namespace
 {
-vec3 Times(const double* colour, double coefficient)
-{
-  return vec3(colour[0], colour[1], colour[2]) * coefficient;
-}
-
-vec3 TransformPoint(vtkMatrix4x4* m, const double* p)
-{
-  double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
-  m->MultiplyPoint(in, out);
-  return vec3(out[0] / out[3], out[1] / out[3], out[2] / out[3]);
-}
-
 // Whether vtkShadowMapPass draws this actor: it declares factor<i> (a vec2, .r the light's
 // share) for the renderer's i-th light in the fragment shader.
 bool ShadowMapped(vtkActor* act)
@@ -253,68 +242,19 @@ void vtkShadingPolyDataMapper::SetPhysicalMaterial(
 //------------------------------------------------------------------------------
 vtkShadeKitMaterial vtkShadingPolyDataMapper::MaterialOf(vtkActor* actor) const
 {
-  vtkShadeKitMaterial m = this->Extras;
-  vtkProperty* p = actor->GetProperty();
-  m.Ambient = Times(p->GetAmbientColor(), p->GetAmbient());
-  m.Diffuse = Times(p->GetDiffuseColor(), p->GetDiffuse());
-  m.Specular = Times(p->GetSpecularColor(), p->GetSpecular());
-  m.Shininess = this->Shininess >= 0.0 ? this->Shininess : p->GetSpecularPower();
-  m.Opacity = p->GetOpacity();
-  return m;
+  return vtkShadeKitVTKAdapter::MaterialOf(actor->GetProperty(), this->Extras, this->Shininess);
 }
 
 //------------------------------------------------------------------------------
 vtkShadeKitLightingModel vtkShadingPolyDataMapper::LightingModelOf(vtkRenderer* renderer) const
 {
-  if (this->ModelGiven)
-  {
-    return this->Model;
-  }
-  vtkShadeKitLightingModel model;
-  const double* ambient = renderer->GetAmbient();
-  model.GlobalAmbient = vec3(ambient[0], ambient[1], ambient[2]);
-  model.TwoSided = renderer->GetTwoSidedLighting() != 0;
-  return model;
+  return this->ModelGiven ? this->Model : vtkShadeKitVTKAdapter::LightingModelOf(renderer);
 }
 
 //------------------------------------------------------------------------------
 std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* renderer) const
 {
-  std::vector<vtkShadeKitLight> lights;
-  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
-  vtkLightCollection* collection = renderer->GetLights();
-  vtkCollectionSimpleIterator it;
-  collection->InitTraversal(it);
-  while (vtkLight* light = collection->GetNextLight(it))
-  {
-    if (!light->GetSwitch())
-    {
-      continue;
-    }
-    vtkShadeKitLight l;
-    const double intensity = light->GetIntensity();
-    l.Ambient = Times(light->GetAmbientColor(), intensity);
-    l.Diffuse = Times(light->GetDiffuseColor(), intensity);
-    l.Specular = Times(light->GetSpecularColor(), intensity);
-    const vec3 position = TransformPoint(view, light->GetTransformedPosition());
-    const vec3 focal = TransformPoint(view, light->GetTransformedFocalPoint());
-    l.Direction = focal - position;
-    if (!light->GetPositional())
-    {
-      l.Kind = vtkShadeKitLight::Type::Directional;
-    }
-    else
-    {
-      l.Position = position;
-      const double* k = light->GetAttenuationValues();
-      l.Attenuation = vec3(k[0], k[1], k[2]);
-      l.SpotCutoff = light->GetConeAngle();
-      l.SpotExponent = light->GetExponent();
-      l.Kind = l.SpotCutoff < 180.0 ? vtkShadeKitLight::Type::Spot : vtkShadeKitLight::Type::Point;
-    }
-    lights.push_back(l);
-  }
-  return lights;
+  return vtkShadeKitVTKAdapter::LightsOf(renderer);
 }
 
 //------------------------------------------------------------------------------
@@ -330,25 +270,9 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
       this->DeviationTime = this->CurrentInput->GetMTime();
     }
     // The object's radius on screen, for the silhouette's share of the error.
-    double radiusPixels = 0;
-    if (this->CurrentInput && ren->GetRenderWindow())
-    {
-      double bounds[6];
-      act->GetBounds(bounds);
-      const double radius = 0.5 * std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-        std::pow(bounds[5] - bounds[4], 2)) / std::sqrt(3.0); // a sphere's inscribed in its box
-      vtkCamera* camera = ren->GetActiveCamera();
-      const double height = ren->GetSize()[1];
-      double worldHeight = 2 * camera->GetParallelScale();
-      if (!camera->GetParallelProjection())
-      {
-        const double* c = act->GetCenter();
-        const double* eye = camera->GetPosition();
-        const double distance = std::sqrt(std::pow(c[0] - eye[0], 2) + std::pow(c[1] - eye[1], 2) + std::pow(c[2] - eye[2], 2));
-        worldHeight = 2 * distance * std::tan(camera->GetViewAngle() * 3.14159265358979 / 360);
-      }
-      radiusPixels = worldHeight > 0 ? radius * height / worldHeight : 0;
-    }
+    const double radiusPixels = this->CurrentInput && ren->GetRenderWindow()
+      ? vtkShadeKitShadingPredictor::ScreenRadius(act, ren)
+      : 0.0;
     const double ambient = std::max({ d.Material.Ambient.x * d.Model.GlobalAmbient.x, d.Material.Ambient.y * d.Model.GlobalAmbient.y,
       d.Material.Ambient.z * d.Model.GlobalAmbient.z });
     this->PredictedErrors = vtkShadeKitShadingPredictor::PredictErrors(
@@ -592,9 +516,7 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
         continue;
       }
       vtkShadeKitLight l;
-      l.Kind = !light->GetPositional() ? vtkShadeKitLight::Type::Directional
-        : light->GetConeAngle() < 180.0 ? vtkShadeKitLight::Type::Spot
-                                        : vtkShadeKitLight::Type::Point;
+      l.Kind = vtkShadeKitVTKAdapter::KindOf(light);
       l.SpotCutoff = light->GetConeAngle();
       const int group = !l.IsPositional() ? 0 : (features.DrawsAsSpot(l) ? 2 : 1);
       shadowFactors += std::string("  ") + prefixes[group] + "Shadow[" + std::to_string(counts[group]++) +
