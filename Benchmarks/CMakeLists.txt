@@ -20,7 +20,7 @@ vtk_module_autoinit(TARGETS shadekit-shading-bench MODULES ShadeKit::RenderingEG
 
 add_executable(shadekit-normals-bench NormalsBenchmark.cxx)
 target_link_libraries(shadekit-normals-bench PRIVATE
-  ShadeKit::Geometry VTK::FiltersCore VTK::FiltersSources benchmark::benchmark)
+  ShadeKit::Geometry ShadeKit::IOGeometry VTK::FiltersCore VTK::FiltersSources benchmark::benchmark)
 target_compile_options(shadekit-normals-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
 target_compile_definitions(shadekit-normals-bench PRIVATE
   SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")

@@ -1,7 +1,6 @@
 vtk_module_add_module(ShadeKit::Geometry
   CLASSES
     vtkShadeKitPolyDataNormals
-    vtkShadeKitCGALOFFReader
     vtkShadeKitINRReader
     vtkShadeKitLoopSubdivision
     vtkShadeKitIsotropicRemeshing

@@ -4,10 +4,10 @@ shadekit_add_gtest(ShadeKitGeometryTests
   SOURCES TestPolyDataNormals.cxx
   LIBRARIES ShadeKit::Geometry ShadeKit::Lighting VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
-# CGAL: OFF and INR reading (the real data extracted from libcgal-demo), Loop subdivision and
-# isotropic remeshing, and their fallbacks when CGAL rejects a mesh.
+# CGAL: INR reading and the real OFF meshes (the data extracted from libcgal-demo), Loop
+# subdivision and isotropic remeshing, and their fallbacks when CGAL rejects a mesh.
 shadekit_add_gtest(ShadeKitGeometryCGALTests
   SOURCES TestCGALGeometry.cxx
-  LIBRARIES ShadeKit::Geometry VTK::FiltersSources VTK::FiltersCore VTK::CommonDataModel)
+  LIBRARIES ShadeKit::Geometry ShadeKit::IOGeometry VTK::FiltersSources VTK::FiltersCore VTK::CommonDataModel)
 target_compile_definitions(ShadeKitGeometryCGALTests PRIVATE
   SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")

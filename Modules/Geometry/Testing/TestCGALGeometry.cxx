@@ -1,7 +1,7 @@
-// CGAL in ShadeKit::Geometry: reading OFF meshes and INR images, Loop subdivision and isotropic
-// remeshing, on the real data that libcgal-demo ships (extracted by the build), and meshes CGAL
-// rejects.
-#include "vtkShadeKitCGALOFFReader.h"
+// CGAL in ShadeKit::Geometry: reading INR images, Loop subdivision and isotropic remeshing, on
+// the real data that libcgal-demo ships (extracted by the build; its OFF meshes read by
+// ShadeKit's own reader), and meshes CGAL rejects.
+#include "vtkMeshFileReader.h"
 #include "vtkShadeKitINRReader.h"
 #include "vtkShadeKitIsotropicRemeshing.h"
 #include "vtkShadeKitLoopSubdivision.h"
@@ -28,10 +28,9 @@ const std::string Cgal = std::string(SHADEKIT_EXTERNAL_DATA_DIR) + "/cgal/";
 
 vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& file)
 {
-  vtkNew<vtkShadeKitCGALOFFReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  EXPECT_EQ(reader->GetErrorMessage(), "");
+  vtkNew<vtkMeshFileReader> reader;
+  reader->SetFileName(file);
+  EXPECT_TRUE(reader->Read()) << reader->GetErrorMessage();
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->ShallowCopy(reader->GetOutput());
   return mesh;
@@ -92,19 +91,6 @@ TEST(CGALGeometry, ReadsTheRealOFFMeshes)
     auto mesh = ReadOFF(Cgal + m.File);
     EXPECT_EQ(mesh->GetNumberOfPoints(), m.Points) << m.File;
     EXPECT_EQ(mesh->GetNumberOfPolys(), m.Faces) << m.File;
-  }
-}
-
-TEST(CGALGeometry, OFFErrorsNameTheFile)
-{
-  const std::string truncated = std::string(SHADEKIT_DATA_DIR) + "/../Testing/Data/Invalid/truncated.off";
-  for (const std::string& file : { std::string("/no/such/mesh.off"), truncated })
-  {
-    vtkNew<vtkShadeKitCGALOFFReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    EXPECT_EQ(reader->GetErrorMessage().rfind(file + ": ", 0), 0u) << reader->GetErrorMessage();
-    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   }
 }
 
