@@ -43,10 +43,9 @@
 #include "vtkTable.h"
 #include "vtkWindowToImageFilter.h"
 
-#include <sys/stat.h>
 
 #include <algorithm>
-#include <cerrno>
+#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -456,16 +455,12 @@ std::vector<vec3> Reference(const SceneSpec& spec)
 
 bool MakeFolder(const std::string& folder, std::string& error)
 {
-  std::string path;
-  std::istringstream parts(folder);
-  for (std::string part; std::getline(parts, part, '/');)
+  std::error_code code;
+  std::filesystem::create_directories(folder, code);
+  if (code)
   {
-    path += (path.empty() && folder[0] == '/' ? "/" : path.empty() ? "" : "/") + part;
-    if (!part.empty() && mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
-    {
-      error = path + ": cannot create the folder: " + std::strerror(errno);
-      return false;
-    }
+    error = folder + ": cannot create the folder: " + code.message();
+    return false;
   }
   return true;
 }

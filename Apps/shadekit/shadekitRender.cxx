@@ -21,6 +21,7 @@
 #include <climits>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 
 namespace
@@ -118,9 +119,11 @@ bool CheckOutputFolder(const std::string& folder, std::string& problem)
 bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene,
   const std::string& folder, std::string& error)
 {
-  if (mkdir(folder.c_str(), 0755) != 0 && errno != EEXIST)
+  std::error_code code;
+  std::filesystem::create_directory(folder, code);
+  if (code)
   {
-    error = folder + ": cannot create the folder: " + std::strerror(errno);
+    error = folder + ": cannot create the folder: " + code.message();
     return false;
   }
   vtkActorCollection* actors = renderer->GetActors();
