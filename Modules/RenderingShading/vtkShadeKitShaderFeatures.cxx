@@ -1,5 +1,7 @@
 #include "vtkShadeKitShaderFeatures.h"
 
+#include <algorithm>
+#include <iterator>
 #include <sstream>
 
 namespace
@@ -9,6 +11,15 @@ bool NonZero(const vtkShadeKitGLSL::vec3& v)
   return v.x != 0.0 || v.y != 0.0 || v.z != 0.0;
 }
 } // namespace
+
+static_assert(vtkShadeKitShaderFeatures::ShadingBits + vtkShadeKitShaderFeatures::ReflectionBits +
+      vtkShadeKitShaderFeatures::FresnelBits + 3 * vtkShadeKitShaderFeatures::LightCountBits +
+      std::size(vtkShadeKitShaderFeatureFlags) <= 64,
+  "the feature key has outgrown 64 bits");
+static_assert(static_cast<int>(vtkShadeKitShaderFeatures::Shading::Phong) < (1 << vtkShadeKitShaderFeatures::ShadingBits) &&
+    static_cast<int>(vtkShadeKitMaterial::Reflection::CookTorrance) < (1 << vtkShadeKitShaderFeatures::ReflectionBits) &&
+    static_cast<int>(vtkShadeKitMaterial::Fresnel::Schlick) < (1 << vtkShadeKitShaderFeatures::FresnelBits),
+  "an enumeration has outgrown its field of the feature key");
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitShaderFeatures::IsSpot(const vtkShadeKitLight& light)
@@ -85,20 +96,24 @@ vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKit
 //------------------------------------------------------------------------------
 std::uint64_t vtkShadeKitShaderFeatures::Key() const
 {
-  // 2 bits shading, 2 reflection, 1 Fresnel, 8 per light count, 14 flags.
-  std::uint64_t key = static_cast<std::uint64_t>(this->ShadingModel);
-  key |= static_cast<std::uint64_t>(this->Reflection) << 2;
-  key |= static_cast<std::uint64_t>(this->Fresnel) << 4;
-  key |= static_cast<std::uint64_t>(this->DirectionalLights & 0xff) << 5;
-  key |= static_cast<std::uint64_t>(this->PointLights & 0xff) << 13;
-  key |= static_cast<std::uint64_t>(this->SpotLights & 0xff) << 21;
-  const bool flags[] = { this->Attenuation, this->Emission, this->Specular, this->LightAmbient,
-    this->GlobalAmbient, this->LocalViewer, this->LectureAttenuation, this->TwoSided,
-    this->ExternalColours, this->LitPerFragment, this->ProvokingVertex,
-    this->ScreenSpaceInterpolation, this->AllFeatures, this->Shadows };
-  for (int i = 0; i < 14; ++i)
+  std::uint64_t key = 0;
+  int at = 0;
+  const auto pack = [&](std::uint64_t value, int bits) {
+    key |= value << at;
+    at += bits;
+  };
+  pack(static_cast<std::uint64_t>(this->ShadingModel), ShadingBits);
+  pack(static_cast<std::uint64_t>(this->Reflection), ReflectionBits);
+  pack(static_cast<std::uint64_t>(this->Fresnel), FresnelBits);
+  for (int count : { this->DirectionalLights, this->PointLights, this->SpotLights })
   {
-    key |= static_cast<std::uint64_t>(flags[i]) << (29 + i);
+    // Past the field's range a draw would exceed every driver's uniform limits (a light takes
+    // up to 21 floats): the shader then fails to compile whatever the key, and says so.
+    pack(static_cast<std::uint64_t>(std::min(std::max(count, 0), MaxLightsPerType)), LightCountBits);
+  }
+  for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
+  {
+    pack(this->*flag.Member ? 1 : 0, 1);
   }
   return key;
 }
@@ -121,19 +136,11 @@ std::string vtkShadeKitShaderFeatures::Describe() const
   }
   out << " directional=" << this->DirectionalLights << " point=" << this->PointLights
       << " spot=" << this->SpotLights;
-  const std::pair<bool, const char*> flags[] = { { this->Attenuation, "attenuation" },
-    { this->Emission, "emission" }, { this->Specular, "specular" },
-    { this->LightAmbient, "light-ambient" }, { this->GlobalAmbient, "global-ambient" },
-    { this->LocalViewer, "local-viewer" }, { this->LectureAttenuation, "lecture" },
-    { this->TwoSided, "two-sided" }, { this->ExternalColours, "vtk-colours" },
-    { this->LitPerFragment, "per-fragment" }, { this->ProvokingVertex, "provoking-vertex" },
-    { this->ScreenSpaceInterpolation, "noperspective" }, { this->AllFeatures, "all-features" },
-    { this->Shadows, "shadows" } };
-  for (const auto& [on, name] : flags)
+  for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
   {
-    if (on)
+    if (this->*flag.Member)
     {
-      out << " " << name;
+      out << " " << flag.Name;
     }
   }
   return out.str();

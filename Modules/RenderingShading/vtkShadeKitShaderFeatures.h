@@ -80,10 +80,49 @@ public:
   /** The light types a spot with this cutoff is drawn as. */
   static bool IsSpot(const vtkShadeKitLight& light);
 
+  /**
+   * The features packed into 64 bits, from the fields and the Flags table below: equal keys,
+   * equal shaders.
+   */
   std::uint64_t Key() const;
-  /** A readable form of the key, e.g. "phong blinn dir=1 point=2 att spec". */
+  /** A readable form of the key, e.g. "phong blinn directional=1 point=2 attenuation specular". */
   std::string Describe() const;
+
+  /** An on/off feature: its name in Describe() and its member (vtkShadeKitShaderFeatureFlags). */
+  struct Flag
+  {
+    const char* Name;
+    bool vtkShadeKitShaderFeatures::*Member;
+  };
+
+  // The key's fields, in bits.
+  static constexpr int ShadingBits = 2;    // Shading's 4 values
+  static constexpr int ReflectionBits = 2; // vtkShadeKitMaterial::Reflection's 4
+  static constexpr int FresnelBits = 1;    // vtkShadeKitMaterial::Fresnel's 2
+  static constexpr int LightCountBits = 12;
+  static constexpr int MaxLightsPerType = (1 << LightCountBits) - 1;
   bool operator==(const vtkShadeKitShaderFeatures& other) const { return this->Key() == other.Key(); }
+};
+
+/**
+ * Every on/off feature of the key. Key() and Describe() are made from this table, one bit each,
+ * in its order; a new feature is a member above and a row here.
+ */
+inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[] = {
+  { "attenuation", &vtkShadeKitShaderFeatures::Attenuation },
+  { "emission", &vtkShadeKitShaderFeatures::Emission },
+  { "specular", &vtkShadeKitShaderFeatures::Specular },
+  { "light-ambient", &vtkShadeKitShaderFeatures::LightAmbient },
+  { "global-ambient", &vtkShadeKitShaderFeatures::GlobalAmbient },
+  { "local-viewer", &vtkShadeKitShaderFeatures::LocalViewer },
+  { "lecture", &vtkShadeKitShaderFeatures::LectureAttenuation },
+  { "two-sided", &vtkShadeKitShaderFeatures::TwoSided },
+  { "vtk-colours", &vtkShadeKitShaderFeatures::ExternalColours },
+  { "per-fragment", &vtkShadeKitShaderFeatures::LitPerFragment },
+  { "provoking-vertex", &vtkShadeKitShaderFeatures::ProvokingVertex },
+  { "noperspective", &vtkShadeKitShaderFeatures::ScreenSpaceInterpolation },
+  { "all-features", &vtkShadeKitShaderFeatures::AllFeatures },
+  { "shadows", &vtkShadeKitShaderFeatures::Shadows },
 };
 
 #endif

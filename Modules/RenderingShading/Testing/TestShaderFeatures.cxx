@@ -77,3 +77,36 @@ TEST(ShaderFeatures, ConstantShadingNeedsNoLights)
   EXPECT_FALSE(f.Specular);
   EXPECT_EQ(f.Describe(), "constant");
 }
+
+TEST(ShaderFeatures, EveryFlagOfTheTableHasItsOwnBitAndName)
+{
+  std::set<std::uint64_t> keys;
+  const vtkShadeKitShaderFeatures none;
+  keys.insert(none.Key());
+  for (const auto& flag : vtkShadeKitShaderFeatureFlags)
+  {
+    vtkShadeKitShaderFeatures f;
+    f.*flag.Member = true;
+    EXPECT_TRUE(keys.insert(f.Key()).second) << flag.Name << " shares a key";
+    EXPECT_NE(f.Describe().find(std::string(" ") + flag.Name), std::string::npos) << f.Describe();
+    EXPECT_EQ(none.Describe().find(std::string(" ") + flag.Name), std::string::npos) << flag.Name;
+  }
+}
+
+TEST(ShaderFeatures, LightCountsBeyondAByteStayApart)
+{
+  // A count was once packed in 8 bits: 256 lights took the key of none.
+  std::set<std::uint64_t> keys;
+  for (int count : { 0, 1, 255, 256, 257, 1000 })
+  {
+    vtkShadeKitShaderFeatures f;
+    f.SpotLights = count;
+    EXPECT_TRUE(keys.insert(f.Key()).second) << count;
+    f.SpotLights = 0;
+    f.PointLights = count;
+    if (count > 0)
+    {
+      EXPECT_TRUE(keys.insert(f.Key()).second) << count;
+    }
+  }
+}
