@@ -9,6 +9,7 @@ vtk_module_add_module(ShadeKit::Geometry
     vtkShadeKitTriangleRasterizer
   HEADERS
     vtkShadeKitNormalFormulas.h
+    vtkShadeKitVector3.h
   PRIVATE_HEADERS
     vtkShadeKitCGALMesh.h
   SOURCES

@@ -141,7 +141,7 @@ int vtkShadeKitImplicitNormals::RequestData(vtkInformation*, vtkInformationVecto
     {
       g = FieldGradient(this->Field, p);
     }
-    const double length = vtkShadeKitGLSL::length(g);
+    const double length = vtkShadeKitGeometry::length(g);
     vec3 n;
     if (length > 0.0 && std::isfinite(length))
     {

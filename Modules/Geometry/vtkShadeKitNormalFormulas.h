@@ -12,14 +12,14 @@
 #ifndef vtkShadeKitNormalFormulas_h
 #define vtkShadeKitNormalFormulas_h
 
-#include "vtkShadeKitGLSLMath.h"
+#include "vtkShadeKitVector3.h"
 
 #include <cmath>
 #include <cstddef>
 
 namespace vtkShadeKitNormals
 {
-using vec3 = vtkShadeKitGLSL::vec3;
+using vec3 = vtkShadeKitGeometry::vec3;
 
 enum class FaceMethod
 {
@@ -38,7 +38,7 @@ enum class Weighting
 /** The triangle formula: (B - A) x (C - A). */
 inline vec3 TriangleNormal(const vec3& a, const vec3& b, const vec3& c)
 {
-  return vtkShadeKitGLSL::cross(b - a, c - a);
+  return vtkShadeKitGeometry::cross(b - a, c - a);
 }
 
 /** The normal of the polygon p[0..n-1] (n >= 3) by `method`, not normalised. */
@@ -72,7 +72,7 @@ inline double CornerAngle(const vec3& previous, const vec3& at, const vec3& next
 {
   const vec3 u = previous - at, v = next - at;
   // atan2 of |u x v| and u.v: accurate for small and for nearly straight angles, unlike acos.
-  return std::atan2(vtkShadeKitGLSL::length(vtkShadeKitGLSL::cross(u, v)), vtkShadeKitGLSL::dot(u, v));
+  return std::atan2(vtkShadeKitGeometry::length(vtkShadeKitGeometry::cross(u, v)), vtkShadeKitGeometry::dot(u, v));
 }
 
 /** The weight of a face in a vertex normal: `normal` is the face's (length twice its area). */
@@ -81,7 +81,7 @@ inline double FaceWeight(Weighting weighting, const vec3& normal, double cornerA
   switch (weighting)
   {
     case Weighting::Area:
-      return 0.5 * vtkShadeKitGLSL::length(normal);
+      return 0.5 * vtkShadeKitGeometry::length(normal);
     case Weighting::Angle:
       return cornerAngle;
     case Weighting::Uniform:
@@ -93,7 +93,7 @@ inline double FaceWeight(Weighting weighting, const vec3& normal, double cornerA
 /** The angle (degrees) between two unit vectors, accurate near 0 and 180. */
 inline double AngleBetween(const vec3& a, const vec3& b)
 {
-  return std::atan2(vtkShadeKitGLSL::length(vtkShadeKitGLSL::cross(a, b)), vtkShadeKitGLSL::dot(a, b)) *
+  return std::atan2(vtkShadeKitGeometry::length(vtkShadeKitGeometry::cross(a, b)), vtkShadeKitGeometry::dot(a, b)) *
     (180.0 / 3.14159265358979323846);
 }
 } // namespace vtkShadeKitNormals

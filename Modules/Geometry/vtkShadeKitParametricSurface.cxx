@@ -66,7 +66,7 @@ int vtkShadeKitParametricSurface::RequestData(vtkInformation*, vtkInformationVec
       du = (position(ub, v) - position(ua, v)) * (1.0 / (ub - ua));
       dv = (position(u, vb) - position(u, va)) * (1.0 / (vb - va));
     }
-    return vtkShadeKitGLSL::cross(du, dv);
+    return vtkShadeKitGeometry::cross(du, dv);
   };
   const int nu = this->UResolution, nv = this->VResolution;
   vtkNew<vtkPoints> points;
@@ -82,8 +82,8 @@ int vtkShadeKitParametricSurface::RequestData(vtkInformation*, vtkInformationVec
       const double u = u0 + (u1 - u0) * i / (nu - 1);
       const vec3 p = position(u, v);
       vec3 n = cross(u, v);
-      const double length = vtkShadeKitGLSL::length(n);
-      if (!(length > 1e-12 * (1.0 + vtkShadeKitGLSL::dot(p, p))) || !std::isfinite(length))
+      const double length = vtkShadeKitGeometry::length(n);
+      if (!(length > 1e-12 * (1.0 + vtkShadeKitGeometry::dot(p, p))) || !std::isfinite(length))
       {
         // A degenerate point: the limit of the normal from nearby, inside the domain.
         ++this->DegeneratePoints;
@@ -95,13 +95,13 @@ int vtkShadeKitParametricSurface::RequestData(vtkInformation*, vtkInformationVec
           if (uu >= u0 && uu <= u1 && vv >= v0 && vv <= v1)
           {
             const vec3 c = cross(uu, vv);
-            const double l = vtkShadeKitGLSL::length(c);
+            const double l = vtkShadeKitGeometry::length(c);
             sum += l > 0.0 && std::isfinite(l) ? c * (1.0 / l) : vec3(0.0);
           }
         }
         n = sum;
       }
-      const double l = vtkShadeKitGLSL::length(n);
+      const double l = vtkShadeKitGeometry::length(n);
       n = l > 0.0 && std::isfinite(l) ? n * (1.0 / l) : vec3(0.0, 0.0, 1.0);
       points->InsertNextPoint(p.x, p.y, p.z);
       normals->InsertNextTuple3(n.x, n.y, n.z);

@@ -315,7 +315,7 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
         p.push_back(this->Points(this->Vertex(c)));
       }
       const vec3 n = p.size() >= 3 ? vtkShadeKitNormals::PolygonNormal(p.data(), p.size(), this->Set.Method) : vec3(0.0);
-      const double length = vtkShadeKitGLSL::length(n);
+      const double length = vtkShadeKitGeometry::length(n);
       if (p.size() < 3 || Collinear(p) || !(length > 0.0) || !std::isfinite(length))
       {
         ++this->Count.DegenerateFaces;
@@ -415,7 +415,7 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
         double volume = 0; // six times the signed volume
         for (Index f : component)
         {
-          volume += vtkShadeKitGLSL::dot(this->Points(this->Vertex(this->CornerBegin(f))), this->FaceNormal(f));
+          volume += vtkShadeKitGeometry::dot(this->Points(this->Vertex(this->CornerBegin(f))), this->FaceNormal(f));
         }
         if (volume < 0)
         {
@@ -524,7 +524,7 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
       sums[local[root]] += normalize(faceNormal) * vtkShadeKitNormals::FaceWeight(this->Set.Weights, faceNormal, angle);
     }
     const auto unit = [&](vec3 sum) {
-      const double length = vtkShadeKitGLSL::length(sum);
+      const double length = vtkShadeKitGeometry::length(sum);
       if (length > 0.0 && std::isfinite(length))
       {
         return sum * (1.0 / length);
@@ -644,7 +644,7 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
           n += vec3(m[0], m[1], m[2]);
         }
       }
-      const double length = vtkShadeKitGLSL::length(n);
+      const double length = vtkShadeKitGeometry::length(n);
       n = length > 0.0 && std::isfinite(length) ? n * (1.0 / length) : vec3(0.0, 0.0, 1.0);
       cellNormals->SetTuple3(f, n.x, n.y, n.z);
     }

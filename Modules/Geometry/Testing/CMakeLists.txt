@@ -2,7 +2,7 @@
 # three-vertex formula against Newell's, feature-angle splitting, orientation, degenerate meshes.
 shadekit_add_gtest(ShadeKitGeometryTests
   SOURCES TestPolyDataNormals.cxx
-  LIBRARIES ShadeKit::Geometry ShadeKit::Lighting VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
+  LIBRARIES ShadeKit::Geometry VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
 # CGAL: INR reading and the real OFF meshes (the data extracted from libcgal-demo), Loop
 # subdivision and isotropic remeshing, and their fallbacks when CGAL rejects a mesh.

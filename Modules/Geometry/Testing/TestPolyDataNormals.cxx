@@ -414,9 +414,9 @@ TEST(ParametricSurface, CrossProductOfTheDerivativesWithPolesHandled)
       out->GetPointData()->GetNormals()->GetTuple(i, n);
       ASSERT_TRUE(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2])) << i;
       const vec3 radial = normalize(vec3(p[0], p[1], p[2])), normal(n[0], n[1], n[2]);
-      side = side == 0 ? vtkShadeKitGLSL::dot(radial, normal) : side;
+      side = side == 0 ? vtkShadeKitGeometry::dot(radial, normal) : side;
       // Every normal on the same side as the first: one orientation over the whole surface.
-      EXPECT_GT(vtkShadeKitGLSL::dot(radial, normal) * side, 0) << i;
+      EXPECT_GT(vtkShadeKitGeometry::dot(radial, normal) * side, 0) << i;
       worst = std::max(worst, vtkShadeKitNormals::AngleBetween(side > 0 ? normal : -normal, radial));
     }
     std::cout << (differences ? "central differences" : "analytic derivatives") << ": worst " << worst << " degrees\n";
