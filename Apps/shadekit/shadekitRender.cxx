@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace
 {
@@ -49,16 +50,17 @@ options:
 Images are at most 16384 pixels a side and 8192x8192 pixels in all.
 )";
 
-bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
+// "a, b or c": the scene format's names of an enumeration, for a message.
+template <typename Enum>
+std::string Alternatives()
 {
-  for (const char* a : allowed)
+  const std::vector<std::string> names = vtkShadeKitSceneNameList<Enum>();
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i)
   {
-    if (value == a)
-    {
-      return true;
-    }
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   }
-  return false;
+  return out;
 }
 
 // The image's folder exists and is writable, and `output` is not a folder: checked before
@@ -170,7 +172,10 @@ int shadekitRender(const std::vector<std::string>& args)
     std::cout << Help;
     return Success;
   }
-  std::string input, output, shading, reflection, dumpFolder;
+  std::string input, output, dumpFolder;
+  // --shading and --reflection, by the scene format's own names.
+  std::optional<vtkShadeKitSceneDescription::Shading> shading;
+  std::optional<vtkShadeKitMaterial::Reflection> reflection;
   int width = 0, height = 0;
   bool allowAnyPath = false;
   for (size_t i = 0; i < args.size(); ++i)
@@ -198,19 +203,21 @@ int shadekitRender(const std::vector<std::string>& args)
       }
       else if (a == "--shading")
       {
-        if (!OneOf(value, { "constant", "flat", "gouraud", "phong", "auto" }))
+        vtkShadeKitSceneDescription::Shading model;
+        if (!vtkShadeKitSceneValue(value, model))
         {
-          return Fail("render", "--shading '" + value + "': expected constant, flat, gouraud, phong or auto");
+          return Fail("render", "--shading '" + value + "': expected " + Alternatives<vtkShadeKitSceneDescription::Shading>());
         }
-        shading = value;
+        shading = model;
       }
       else if (a == "--reflection")
       {
-        if (!OneOf(value, { "phong", "blinn", "lambert", "cook-torrance" }))
+        vtkShadeKitMaterial::Reflection model;
+        if (!vtkShadeKitSceneValue(value, model))
         {
-          return Fail("render", "--reflection '" + value + "': expected phong, blinn, lambert or cook-torrance");
+          return Fail("render", "--reflection '" + value + "': expected " + Alternatives<vtkShadeKitMaterial::Reflection>());
         }
-        reflection = value;
+        reflection = model;
       }
       else if (a == "--dump-shaders")
       {
@@ -271,13 +278,13 @@ int shadekitRender(const std::vector<std::string>& args)
   {
     return Fail("render", scene->GetErrorMessage());
   }
-  if (!shading.empty() || !reflection.empty())
+  if (shading || reflection)
   {
     vtkShadeKitSceneDescription description = scene->GetDescription();
     for (auto& object : description.Objects)
     {
-      object.Shading = shading.empty() ? object.Shading : shading;
-      object.Reflection = reflection.empty() ? object.Reflection : reflection;
+      object.Shading = shading.value_or(object.Shading);
+      object.Reflection = reflection.value_or(object.Reflection);
     }
     scene->SetDescription(description);
   }

@@ -142,6 +142,34 @@ void MergeFileMaterial(const vtkMeshFileReader::FileMaterial& file,
   }
 }
 
+using Shading = vtkShadeKitSceneDescription::Shading;
+
+int FaceMethodOf(vtkShadeKitSceneDescription::NormalMethod method)
+{
+  switch (method)
+  {
+    case vtkShadeKitSceneDescription::NormalMethod::Triangle:
+      return vtkShadeKitPolyDataNormals::TRIANGLE;
+    case vtkShadeKitSceneDescription::NormalMethod::ThreeVertex:
+      return vtkShadeKitPolyDataNormals::THREE_VERTEX;
+    default: // Newell's, also for the file's own normals where a mesh lacks them
+      return vtkShadeKitPolyDataNormals::NEWELL;
+  }
+}
+
+int WeightingOf(vtkShadeKitSceneDescription::NormalWeighting weighting)
+{
+  switch (weighting)
+  {
+    case vtkShadeKitSceneDescription::NormalWeighting::Uniform:
+      return vtkShadeKitPolyDataNormals::UNIFORM;
+    case vtkShadeKitSceneDescription::NormalWeighting::Area:
+      return vtkShadeKitPolyDataNormals::AREA;
+    default:
+      return vtkShadeKitPolyDataNormals::ANGLE;
+  }
+}
+
 vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
 {
   auto light = vtkSmartPointer<vtkLight>::New();
@@ -149,13 +177,13 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
   light->SetDiffuseColor(l.Diffuse.data());
   light->SetSpecularColor(l.Specular.data());
   light->SetIntensity(1.0);
-  if (l.Type == "headlight")
+  if (l.Type == vtkShadeKitSceneDescription::LightType::Headlight)
   {
     light->SetLightTypeToHeadlight();
     return light;
   }
   light->SetLightTypeToSceneLight();
-  if (l.Type == "directional")
+  if (l.Type == vtkShadeKitSceneDescription::LightType::Directional)
   {
     // VTK aims a directional light from Position towards FocalPoint.
     light->PositionalOff();
@@ -166,7 +194,7 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
   light->PositionalOn();
   light->SetPosition(l.Position.data());
   light->SetAttenuationValues(l.Attenuation.data());
-  if (l.Type == "spot")
+  if (l.Type == vtkShadeKitSceneDescription::LightType::Spot)
   {
     light->SetFocalPoint(l.Position[0] + l.Direction[0], l.Position[1] + l.Direction[1],
       l.Position[2] + l.Direction[2]);
@@ -223,9 +251,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   const auto& ambient = scene.Model.GlobalAmbient;
   lightingModel.GlobalAmbient = vtkShadeKitGLSL::vec3(ambient[0], ambient[1], ambient[2]);
   lightingModel.LocalViewer = scene.Model.LocalViewer;
-  lightingModel.AttenuationConvention = scene.Model.Attenuation == "lecture"
-    ? vtkShadeKitLightingModel::Attenuation::Lecture
-    : vtkShadeKitLightingModel::Attenuation::OpenGL;
+  lightingModel.AttenuationConvention = scene.Model.Attenuation;
   lightingModel.TwoSided = false; // OpenGL's default (GL_LIGHT_MODEL_TWO_SIDE)
 
   // Read every mesh first: a scene with one bad mesh adds nothing.
@@ -255,7 +281,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
       geometry = MakeSource(object);
     }
     const auto& normal = object.Normal;
-    if (normal.Given && normal.Method == "file")
+    if (normal.Given && normal.Method == vtkShadeKitSceneDescription::NormalMethod::File)
     {
       if (!geometry->GetPointData()->GetNormals())
       {
@@ -265,18 +291,14 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
       }
     }
     else if (normal.Given ||
-      (!geometry->GetPointData()->GetNormals() && object.Shading != "flat" && object.Shading != "constant"))
+      (!geometry->GetPointData()->GetNormals() && object.Shading != Shading::Flat && object.Shading != Shading::Constant))
     {
       // As the scene says; or, where smooth shading needs vertex normals the file lacks,
       // Newell's, angle-weighted, split at 30 degrees (VTK's default feature angle).
       vtkNew<vtkShadeKitPolyDataNormals> normals;
       normals->SetInputData(geometry);
-      normals->SetFaceMethod(normal.Method == "triangle" ? vtkShadeKitPolyDataNormals::TRIANGLE
-          : normal.Method == "three_vertex"             ? vtkShadeKitPolyDataNormals::THREE_VERTEX
-                                                         : vtkShadeKitPolyDataNormals::NEWELL);
-      normals->SetWeighting(normal.Weighting == "uniform" ? vtkShadeKitPolyDataNormals::UNIFORM
-          : normal.Weighting == "area"                    ? vtkShadeKitPolyDataNormals::AREA
-                                                          : vtkShadeKitPolyDataNormals::ANGLE);
+      normals->SetFaceMethod(FaceMethodOf(normal.Method));
+      normals->SetWeighting(WeightingOf(normal.Weighting));
       normals->SetFeatureAngle(normal.Given ? normal.FeatureAngle : 30.0);
       // ShadeKit's mapper makes face normals itself (flat: in its geometry shader); per-cell normals
       // would only cost 12 bytes a face, and a texture buffer on the GPU.
@@ -308,13 +330,8 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     vtkNew<vtkShadingPolyDataMapper> mapper;
     mapper->SetInputData(geometry);
     mapper->ScalarVisibilityOff();
-    mapper->SetReflection(object.Reflection == "phong" ? vtkShadeKitMaterial::Reflection::Phong
-        : object.Reflection == "lambert"                 ? vtkShadeKitMaterial::Reflection::Lambert
-        : object.Reflection == "cook-torrance"           ? vtkShadeKitMaterial::Reflection::CookTorrance
-                                                         : vtkShadeKitMaterial::Reflection::Blinn);
-    mapper->SetPhysicalMaterial(material.Fresnel == "schlick" ? vtkShadeKitMaterial::Fresnel::Schlick
-                                                              : vtkShadeKitMaterial::Fresnel::Exact,
-      material.IndexOfRefraction, material.Roughness, material.Metallic);
+    mapper->SetReflection(object.Reflection);
+    mapper->SetPhysicalMaterial(material.Fresnel, material.IndexOfRefraction, material.Roughness, material.Metallic);
     mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
     mapper->SetShininess(material.Shininess);
     mapper->SetLightingModel(lightingModel);
@@ -322,36 +339,35 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     actor->SetMapper(mapper);
     vtkProperty* property = actor->GetProperty();
     ApplyMaterial(material, property);
-    if (object.Shading == "constant")
+    switch (object.Shading)
     {
-      mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
+      case Shading::Constant:
+        mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
+        break;
+      case Shading::Auto:
+        property->SetInterpolationToPhong();
+        mapper->SetShadingModelToAuto();
+        mapper->SetErrorBudget(object.ErrorBudget);
+        break;
+      case Shading::Flat:
+        property->SetInterpolationToFlat();
+        mapper->SetShadingModelToFlat();
+        break;
+      case Shading::Gouraud:
+        property->SetInterpolationToGouraud();
+        mapper->SetShadingModelToGouraud();
+        break;
+      case Shading::Phong:
+        property->SetInterpolationToPhong();
+        mapper->SetShadingModelToPhong();
+        break;
     }
-    else if (object.Shading == "auto")
-    {
-      property->SetInterpolationToPhong();
-      mapper->SetShadingModelToAuto();
-      mapper->SetErrorBudget(object.ErrorBudget);
-    }
-    else if (object.Shading == "flat")
-    {
-      property->SetInterpolationToFlat();
-      mapper->SetShadingModelToFlat();
-    }
-    else if (object.Shading == "gouraud")
-    {
-      property->SetInterpolationToGouraud();
-      mapper->SetShadingModelToGouraud();
-    }
-    else
-    {
-      property->SetInterpolationToPhong();
-      mapper->SetShadingModelToPhong();
-    }
-    if (object.FlatRule == "provoking-vertex")
+    if (object.FlatRule == vtkShadeKitSceneDescription::FlatRule::ProvokingVertex)
     {
       mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
     }
-    mapper->SetPerspectiveCorrectInterpolation(object.Interpolation == "perspective");
+    mapper->SetPerspectiveCorrectInterpolation(
+      object.Interpolation == vtkShadeKitSceneDescription::Interpolation::Perspective);
     const auto& placement = object.Placement;
     vtkNew<vtkTransform> transform;
     transform->PostMultiply(); // scale, then rotate, then translate
@@ -374,7 +390,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   if (!scene.LightsGiven)
   {
     vtkShadeKitSceneDescription::Light headlight;
-    headlight.Type = "headlight";
+    headlight.Type = vtkShadeKitSceneDescription::LightType::Headlight;
     renderer->AddLight(MakeLight(headlight));
   }
   for (const auto& light : scene.Lights)

@@ -9,9 +9,13 @@
 #ifndef vtkShadeKitSceneDescription_h
 #define vtkShadeKitSceneDescription_h
 
-#include "vtkShadeKitPathPolicy.h" // for the folders a scene may read
+#include "vtkShadeKitLightingModel.h" // the core's enumerations the scene chooses from
+#include "vtkShadeKitMaterial.h"
+#include "vtkShadeKitPathPolicy.h"    // for the folders a scene may read
 
 #include <array>
+#include <cstddef>
+#include <utility>
 #include <map>
 #include <set>
 #include <string>
@@ -22,6 +26,47 @@ using vtkShadeKitVector = std::array<double, 3>;
 
 struct vtkShadeKitSceneDescription
 {
+  // The choices a scene makes; the core's own enumerations where it has one (reflection,
+  // Fresnel, attenuation convention). Their names in the file are in vtkShadeKitSceneNames below.
+  enum class LightType
+  {
+    Directional,
+    Point,
+    Spot,
+    Headlight // follows the camera (VTK's headlight)
+  };
+  enum class Shading
+  {
+    Constant,
+    Flat,
+    Gouraud,
+    Phong,
+    Auto // the cheapest model within the object's error budget
+  };
+  enum class FlatRule
+  {
+    Centroid,       // the face lit once at its centroid with its geometric normal
+    ProvokingVertex // OpenGL's GL_FLAT: the last vertex lit with its own normal
+  };
+  enum class Interpolation
+  {
+    Perspective,
+    ScreenSpace // the lecture's anomaly
+  };
+  enum class NormalMethod
+  {
+    File, // the mesh's own normals
+    Triangle,
+    Newell,
+    ThreeVertex
+  };
+  enum class NormalWeighting
+  {
+    Uniform,
+    Area,
+    Angle
+  };
+
   struct Image
   {
     int Width = 512;
@@ -47,12 +92,12 @@ struct vtkShadeKitSceneDescription
   {
     vtkShadeKitColor GlobalAmbient{ { 0.2, 0.2, 0.2 } }; // GL_LIGHT_MODEL_AMBIENT
     bool LocalViewer = false;                            // GL_LIGHT_MODEL_LOCAL_VIEWER
-    std::string Attenuation = "opengl";                  // "opengl" | "lecture"
+    vtkShadeKitLightingModel::Attenuation Attenuation = vtkShadeKitLightingModel::Attenuation::OpenGL;
   };
 
   struct Light
   {
-    std::string Type = "directional"; // "directional" | "point" | "spot" | "headlight"
+    LightType Type = LightType::Directional;
     vtkShadeKitVector Position{ { 0.0, 0.0, 1.0 } };
     vtkShadeKitVector Direction{ { 0.0, 0.0, -1.0 } }; // the direction the light travels
     vtkShadeKitColor Ambient{ { 0.0, 0.0, 0.0 } };
@@ -72,7 +117,7 @@ struct vtkShadeKitSceneDescription
     double Shininess = 0.0;
     double Opacity = 1.0;
     // Cook-Torrance only
-    std::string Fresnel = "exact"; // "exact" | "schlick"
+    vtkShadeKitMaterial::Fresnel Fresnel = vtkShadeKitMaterial::Fresnel::Exact;
     double IndexOfRefraction = 1.5;
     double Roughness = 0.5;
     double Metallic = 0.0;
@@ -92,8 +137,8 @@ struct vtkShadeKitSceneDescription
   struct Normals
   {
     bool Given = false;
-    std::string Method = "newell";   // "file" | "triangle" | "newell" | "three_vertex"
-    std::string Weighting = "angle"; // "uniform" | "area" | "angle"
+    NormalMethod Method = NormalMethod::Newell;
+    NormalWeighting Weighting = NormalWeighting::Angle;
     double FeatureAngle = -1.0;      // degrees; < 0: no splitting
   };
 
@@ -104,11 +149,12 @@ struct vtkShadeKitSceneDescription
     std::string SourceType;  // "sphere" | "plane" | "cube" | "cylinder" | "torus"
     std::map<std::string, std::vector<double>> SourceParameters; // filled with defaults
     Material Surface;
-    std::string Shading = "gouraud"; // "constant" | "flat" | "gouraud" | "phong" | "auto"
+    vtkShadeKitSceneDescription::Shading Shading = vtkShadeKitSceneDescription::Shading::Gouraud;
     double ErrorBudget = 0.01;       // "auto": the RMSE the choice must stay within
-    std::string Reflection = "blinn"; // "phong" | "blinn" | "lambert" | "cook-torrance"
-    std::string FlatRule = "centroid"; // "centroid" | "provoking-vertex"
-    std::string Interpolation = "perspective"; // "perspective" | "screen-space"
+    vtkShadeKitMaterial::Reflection Reflection = vtkShadeKitMaterial::Reflection::Blinn;
+    vtkShadeKitSceneDescription::FlatRule FlatRule = vtkShadeKitSceneDescription::FlatRule::Centroid;
+    vtkShadeKitSceneDescription::Interpolation Interpolation =
+      vtkShadeKitSceneDescription::Interpolation::Perspective;
     Normals Normal;
     Transform Placement;
   };
@@ -124,5 +170,100 @@ struct vtkShadeKitSceneDescription
   std::vector<Light> Lights;
   std::vector<Object> Objects;
 };
+
+/**
+ * The name of each choice in a scene file, one table per enumeration, in the order messages list
+ * them: the parser reads the file with them and names the allowed values from them, and the CLI
+ * takes its overrides (--shading, --reflection) the same way.
+ */
+template <typename Enum>
+struct vtkShadeKitSceneNames;
+
+#define VTK_SHADEKIT_SCENE_NAMES(Enum, ...)                                                         \
+  template <>                                                                                      \
+  struct vtkShadeKitSceneNames<Enum>                                                               \
+  {                                                                                                \
+    static constexpr std::pair<Enum, const char*> Table[] = { __VA_ARGS__ };                       \
+  }
+
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::LightType,
+  { vtkShadeKitSceneDescription::LightType::Directional, "directional" },
+  { vtkShadeKitSceneDescription::LightType::Point, "point" },
+  { vtkShadeKitSceneDescription::LightType::Spot, "spot" },
+  { vtkShadeKitSceneDescription::LightType::Headlight, "headlight" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Shading,
+  { vtkShadeKitSceneDescription::Shading::Constant, "constant" },
+  { vtkShadeKitSceneDescription::Shading::Flat, "flat" },
+  { vtkShadeKitSceneDescription::Shading::Gouraud, "gouraud" },
+  { vtkShadeKitSceneDescription::Shading::Phong, "phong" },
+  { vtkShadeKitSceneDescription::Shading::Auto, "auto" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Reflection,
+  { vtkShadeKitMaterial::Reflection::Phong, "phong" },
+  { vtkShadeKitMaterial::Reflection::Blinn, "blinn" },
+  { vtkShadeKitMaterial::Reflection::Lambert, "lambert" },
+  { vtkShadeKitMaterial::Reflection::CookTorrance, "cook-torrance" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Fresnel,
+  { vtkShadeKitMaterial::Fresnel::Exact, "exact" },
+  { vtkShadeKitMaterial::Fresnel::Schlick, "schlick" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitLightingModel::Attenuation,
+  { vtkShadeKitLightingModel::Attenuation::OpenGL, "opengl" },
+  { vtkShadeKitLightingModel::Attenuation::Lecture, "lecture" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::FlatRule,
+  { vtkShadeKitSceneDescription::FlatRule::Centroid, "centroid" },
+  { vtkShadeKitSceneDescription::FlatRule::ProvokingVertex, "provoking-vertex" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Interpolation,
+  { vtkShadeKitSceneDescription::Interpolation::Perspective, "perspective" },
+  { vtkShadeKitSceneDescription::Interpolation::ScreenSpace, "screen-space" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalMethod,
+  { vtkShadeKitSceneDescription::NormalMethod::File, "file" },
+  { vtkShadeKitSceneDescription::NormalMethod::Triangle, "triangle" },
+  { vtkShadeKitSceneDescription::NormalMethod::Newell, "newell" },
+  { vtkShadeKitSceneDescription::NormalMethod::ThreeVertex, "three_vertex" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalWeighting,
+  { vtkShadeKitSceneDescription::NormalWeighting::Uniform, "uniform" },
+  { vtkShadeKitSceneDescription::NormalWeighting::Area, "area" },
+  { vtkShadeKitSceneDescription::NormalWeighting::Angle, "angle" });
+#undef VTK_SHADEKIT_SCENE_NAMES
+
+/** The file's name of `value`. */
+template <typename Enum>
+const char* vtkShadeKitSceneName(Enum value)
+{
+  for (const auto& [v, name] : vtkShadeKitSceneNames<Enum>::Table)
+  {
+    if (v == value)
+    {
+      return name;
+    }
+  }
+  return "";
+}
+
+/** The value whose name is `name`; false if none. */
+template <typename Enum>
+bool vtkShadeKitSceneValue(const std::string& name, Enum& value)
+{
+  for (const auto& [v, n] : vtkShadeKitSceneNames<Enum>::Table)
+  {
+    if (name == n)
+    {
+      value = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+/** Every name, in the table's order. */
+template <typename Enum>
+std::vector<std::string> vtkShadeKitSceneNameList()
+{
+  std::vector<std::string> names;
+  for (const auto& entry : vtkShadeKitSceneNames<Enum>::Table)
+  {
+    names.emplace_back(entry.second);
+  }
+  return names;
+}
 
 #endif

@@ -118,6 +118,15 @@ public:
     return s;
   }
 
+  // One of an enumeration's names in the file (vtkShadeKitSceneNames), as its value.
+  template <typename Enum>
+  Enum Choice(const std::string& key, Enum fallback)
+  {
+    Enum value = fallback;
+    vtkShadeKitSceneValue(this->Choice(key, vtkShadeKitSceneName(fallback), vtkShadeKitSceneNameList<Enum>()), value);
+    return value;
+  }
+
   // An [x, y, z] triple; `greyAllowed` also takes one number for (v, v, v), as colours do.
   std::array<double, 3> Triple(
     const std::string& key, const std::array<double, 3>& fallback, bool greyAllowed)
@@ -257,7 +266,7 @@ void ParseLighting(const json& value, vtkShadeKitSceneDescription::Lighting& lig
   lighting.GlobalAmbient = r.Triple("global_ambient", lighting.GlobalAmbient, true);
   RequireColor(lighting.GlobalAmbient, r.Child("global_ambient"));
   lighting.LocalViewer = r.Boolean("local_viewer", lighting.LocalViewer);
-  lighting.Attenuation = r.Choice("attenuation", lighting.Attenuation, { "opengl", "lecture" });
+  lighting.Attenuation = r.Choice("attenuation", lighting.Attenuation);
   r.Finish();
 }
 
@@ -266,18 +275,19 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
   ObjectReader r(value, path);
   vtkShadeKitSceneDescription::Light light;
   Require(r.Find("type") != nullptr, r.Child("type"), "missing (directional, point, spot or headlight)");
-  light.Type = r.Choice("type", light.Type, { "directional", "point", "spot", "headlight" });
-  const bool positional = light.Type == "point" || light.Type == "spot";
-  const bool directed = light.Type == "directional" || light.Type == "spot";
+  light.Type = r.Choice("type", light.Type);
+  using Type = vtkShadeKitSceneDescription::LightType;
+  const bool positional = light.Type == Type::Point || light.Type == Type::Spot;
+  const bool directed = light.Type == Type::Directional || light.Type == Type::Spot;
   if (positional)
   {
-    Require(r.Find("position") != nullptr, r.Child("position"), "missing (a " + light.Type + " light needs one)");
+    Require(r.Find("position") != nullptr, r.Child("position"), std::string("missing (a ") + vtkShadeKitSceneName(light.Type) + " light needs one)");
     light.Position = r.Triple("position", light.Position, false);
   }
   if (directed)
   {
     Require(r.Find("direction") != nullptr, r.Child("direction"),
-      "missing (a " + light.Type + " light needs one)");
+      std::string("missing (a ") + vtkShadeKitSceneName(light.Type) + " light needs one)");
     light.Direction = r.Triple("direction", light.Direction, false);
     Require(Length(light.Direction) > 0, r.Child("direction"), "must not be the zero vector");
   }
@@ -294,7 +304,7 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
         light.Attenuation[0] + light.Attenuation[1] + light.Attenuation[2] > 0,
       r.Child("attenuation"), "[c0, c1, c2] must be >= 0 and not all 0");
   }
-  if (light.Type == "spot")
+  if (light.Type == Type::Spot)
   {
     light.SpotCutoff = r.Number("spot_cutoff", 45.0);
     Require((light.SpotCutoff >= 0 && light.SpotCutoff <= 90) || light.SpotCutoff == 180,
@@ -322,7 +332,7 @@ void ParseMaterial(const json& value, const std::string& path,
   Require(material.Shininess >= 0, r.Child("shininess"), "must be >= 0");
   material.Opacity = r.Number("opacity", material.Opacity);
   Require(material.Opacity >= 0 && material.Opacity <= 1, r.Child("opacity"), "must be from 0 to 1");
-  material.Fresnel = r.Choice("fresnel", material.Fresnel, { "exact", "schlick" });
+  material.Fresnel = r.Choice("fresnel", material.Fresnel);
   material.IndexOfRefraction = r.Number("index_of_refraction", material.IndexOfRefraction);
   Require(material.IndexOfRefraction > 0, r.Child("index_of_refraction"), "must be > 0");
   material.Roughness = r.Number("roughness", material.Roughness);
@@ -528,25 +538,24 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   {
     ParseMaterial(*material, r.Child("material"), object.Surface);
   }
-  object.Shading = r.Choice("shading", object.Shading, { "constant", "flat", "gouraud", "phong", "auto" });
+  object.Shading = r.Choice("shading", object.Shading);
   object.ErrorBudget = r.Number("error_budget", object.ErrorBudget);
   Require(object.ErrorBudget > 0 && object.ErrorBudget <= 1, r.Child("error_budget"), "must be in (0, 1]");
-  object.Reflection =
-    r.Choice("reflection", object.Reflection, { "phong", "blinn", "lambert", "cook-torrance" });
-  object.FlatRule = r.Choice("flat_rule", object.FlatRule, { "centroid", "provoking-vertex" });
+  object.Reflection = r.Choice("reflection", object.Reflection);
+  object.FlatRule = r.Choice("flat_rule", object.FlatRule);
   if (const json* normals = r.Find("normals"))
   {
     ObjectReader n(*normals, r.Child("normals"));
     auto& normal = object.Normal;
     normal.Given = true;
-    normal.Method = n.Choice("method", normal.Method, { "file", "triangle", "newell", "three_vertex" });
-    normal.Weighting = n.Choice("weighting", normal.Weighting, { "uniform", "area", "angle" });
+    normal.Method = n.Choice("method", normal.Method);
+    normal.Weighting = n.Choice("weighting", normal.Weighting);
     normal.FeatureAngle = n.Number("feature_angle", normal.FeatureAngle);
     Require(n.Find("feature_angle") == nullptr || (normal.FeatureAngle >= 0 && normal.FeatureAngle <= 180),
       n.Child("feature_angle"), "must be from 0 to 180 degrees");
     n.Finish();
   }
-  object.Interpolation = r.Choice("interpolation", object.Interpolation, { "perspective", "screen-space" });
+  object.Interpolation = r.Choice("interpolation", object.Interpolation);
   if (const json* transform = r.Find("transform"))
   {
     ParseTransform(*transform, r.Child("transform"), object.Placement);

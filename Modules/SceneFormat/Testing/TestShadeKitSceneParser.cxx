@@ -60,7 +60,7 @@ TEST(SceneParser, FillsOpenGLDefaults)
   EXPECT_FALSE(scene.LightsGiven);
   EXPECT_EQ(scene.Model.GlobalAmbient[0], 0.2);
   EXPECT_FALSE(scene.Model.LocalViewer);
-  EXPECT_EQ(scene.Model.Attenuation, "opengl");
+  EXPECT_STREQ(vtkShadeKitSceneName(scene.Model.Attenuation), "opengl");
   const auto& object = scene.Objects.at(0);
   EXPECT_EQ(object.Surface.Ambient[1], 0.2);
   EXPECT_EQ(object.Surface.Diffuse[2], 0.8);
@@ -68,8 +68,8 @@ TEST(SceneParser, FillsOpenGLDefaults)
   EXPECT_EQ(object.Surface.Emission[0], 0.0);
   EXPECT_EQ(object.Surface.Shininess, 0.0);
   EXPECT_EQ(object.Surface.Opacity, 1.0);
-  EXPECT_EQ(object.Shading, "gouraud");
-  EXPECT_EQ(object.Reflection, "blinn");
+  EXPECT_STREQ(vtkShadeKitSceneName(object.Shading), "gouraud");
+  EXPECT_STREQ(vtkShadeKitSceneName(object.Reflection), "blinn");
   EXPECT_EQ(object.SourceParameters.at("theta_resolution").at(0), 24);
 }
 
@@ -97,8 +97,8 @@ TEST(SceneParser, ReadsThePhysicalMaterial)
     "material": {"fresnel": "schlick", "index_of_refraction": 1.33, "roughness": 0.2, "metallic": 1}}]})",
     scene, error)) << error;
   const auto& m = scene.Objects.at(0).Surface;
-  EXPECT_EQ(scene.Objects.at(0).Reflection, "cook-torrance");
-  EXPECT_EQ(m.Fresnel, "schlick");
+  EXPECT_STREQ(vtkShadeKitSceneName(scene.Objects.at(0).Reflection), "cook-torrance");
+  EXPECT_STREQ(vtkShadeKitSceneName(m.Fresnel), "schlick");
   EXPECT_EQ(m.IndexOfRefraction, 1.33);
   EXPECT_EQ(m.Roughness, 0.2);
   EXPECT_EQ(m.Metallic, 1.0);
@@ -300,8 +300,8 @@ TEST(SceneParser, ReadsTheNormalsKey)
     "normals": {"method": "three_vertex", "weighting": "area", "feature_angle": 45}}]})", scene, error)) << error;
   const auto& n = scene.Objects.at(0).Normal;
   EXPECT_TRUE(n.Given);
-  EXPECT_EQ(n.Method, "three_vertex");
-  EXPECT_EQ(n.Weighting, "area");
+  EXPECT_STREQ(vtkShadeKitSceneName(n.Method), "three_vertex");
+  EXPECT_STREQ(vtkShadeKitSceneName(n.Weighting), "area");
   EXPECT_EQ(n.FeatureAngle, 45);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"feature_angle": 200}}]})")
               .find("objects[0].normals.feature_angle: must be from 0 to 180 degrees"),
@@ -313,4 +313,41 @@ TEST(SceneParser, ReadsTheNormalsKey)
               .find("objects[0].normals.smooth: unknown key"),
     std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@cgal/no_such_mesh.off"}]})").find("no_such_mesh.off"), std::string::npos);
+}
+
+TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
+{
+  // The tables the parser reads with: each name is one value, and each value has its name.
+  const auto roundTrip = [](auto value) {
+    using Enum = decltype(value);
+    const std::string name = vtkShadeKitSceneName(value);
+    Enum back{};
+    return !name.empty() && vtkShadeKitSceneValue(name, back) && back == value;
+  };
+  using D = vtkShadeKitSceneDescription;
+  for (auto v : { D::Shading::Constant, D::Shading::Flat, D::Shading::Gouraud, D::Shading::Phong, D::Shading::Auto })
+  {
+    EXPECT_TRUE(roundTrip(v));
+  }
+  for (auto v : { vtkShadeKitMaterial::Reflection::Lambert, vtkShadeKitMaterial::Reflection::Phong,
+         vtkShadeKitMaterial::Reflection::Blinn, vtkShadeKitMaterial::Reflection::CookTorrance })
+  {
+    EXPECT_TRUE(roundTrip(v));
+  }
+  for (auto v : { D::LightType::Directional, D::LightType::Point, D::LightType::Spot, D::LightType::Headlight })
+  {
+    EXPECT_TRUE(roundTrip(v));
+  }
+  for (auto v : { D::NormalMethod::File, D::NormalMethod::Triangle, D::NormalMethod::Newell, D::NormalMethod::ThreeVertex })
+  {
+    EXPECT_TRUE(roundTrip(v));
+  }
+  EXPECT_TRUE(roundTrip(D::Interpolation::ScreenSpace));
+  EXPECT_TRUE(roundTrip(D::FlatRule::ProvokingVertex));
+  EXPECT_TRUE(roundTrip(vtkShadeKitMaterial::Fresnel::Schlick));
+  EXPECT_TRUE(roundTrip(vtkShadeKitLightingModel::Attenuation::Lecture));
+  EXPECT_TRUE(roundTrip(D::NormalWeighting::Uniform));
+  D::Shading unknown = D::Shading::Phong;
+  EXPECT_FALSE(vtkShadeKitSceneValue("Phong", unknown)) << "names are case-sensitive, as the file format says";
+  EXPECT_EQ(unknown, D::Shading::Phong);
 }
