@@ -208,6 +208,64 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
   }
   return light;
 }
+
+// The actor of one object: ShadeKit's mapper with the object's shading, reflection and material,
+// and its placement.
+vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& object, vtkPolyData* geometry,
+  const vtkShadeKitSceneDescription::Material& material, const vtkShadeKitLightingModel& lightingModel)
+{
+  // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
+  // emission, shininess without VTK's clamp at 128, and OpenGL's light model.
+  vtkNew<vtkShadingPolyDataMapper> mapper;
+  mapper->SetInputData(geometry);
+  mapper->ScalarVisibilityOff();
+  mapper->SetReflection(object.Reflection);
+  mapper->SetPhysicalMaterial(material.Fresnel, material.IndexOfRefraction, material.Roughness, material.Metallic);
+  mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
+  mapper->SetShininess(material.Shininess);
+  mapper->SetLightingModel(lightingModel);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  ApplyMaterial(material, property);
+  switch (object.Shading)
+  {
+    case Shading::Constant:
+      mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
+      break;
+    case Shading::Auto:
+      property->SetInterpolationToPhong();
+      mapper->SetShadingModelToAuto();
+      mapper->SetErrorBudget(object.ErrorBudget);
+      break;
+    case Shading::Flat:
+      property->SetInterpolationToFlat();
+      mapper->SetShadingModelToFlat();
+      break;
+    case Shading::Gouraud:
+      property->SetInterpolationToGouraud();
+      mapper->SetShadingModelToGouraud();
+      break;
+    case Shading::Phong:
+      property->SetInterpolationToPhong();
+      mapper->SetShadingModelToPhong();
+      break;
+  }
+  if (object.FlatRule == vtkShadeKitSceneDescription::FlatRule::ProvokingVertex)
+  {
+    mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
+  }
+  mapper->SetPerspectiveCorrectInterpolation(
+    object.Interpolation == vtkShadeKitSceneDescription::Interpolation::Perspective);
+  const auto& placement = object.Placement;
+  vtkNew<vtkTransform> transform;
+  transform->PostMultiply(); // scale, then rotate, then translate
+  transform->Scale(placement.Scale.data());
+  transform->RotateWXYZ(placement.RotateAngle, placement.RotateAxis.data());
+  transform->Translate(placement.Translate.data());
+  actor->SetUserTransform(transform);
+  return actor;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -261,121 +319,11 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     const auto& object = scene.Objects[index];
     vtkSmartPointer<vtkPolyData> geometry;
     vtkShadeKitSceneDescription::Material material = object.Surface;
-    if (!object.Mesh.empty())
+    if (!this->ReadGeometry(index, geometry, material) || !this->GiveNormals(index, geometry))
     {
-      vtkNew<vtkMeshFileReader> reader;
-      reader->SetFileName(object.Mesh);
-      reader->SetPathPolicy(scene.Files);
-      if (!reader->Read())
-      {
-        this->ErrorMessage = scene.FileName == object.Mesh
-          ? reader->GetErrorMessage()
-          : scene.FileName + ": objects[" + std::to_string(index) + "]: " + reader->GetErrorMessage();
-        return false;
-      }
-      geometry = reader->GetOutput();
-      MergeFileMaterial(reader->GetMaterial(), material);
+      return false;
     }
-    else
-    {
-      geometry = MakeSource(object);
-    }
-    const auto& normal = object.Normal;
-    if (normal.Given && normal.Method == vtkShadeKitSceneDescription::NormalMethod::File)
-    {
-      if (!geometry->GetPointData()->GetNormals())
-      {
-        this->ErrorMessage = scene.FileName + ": objects[" + std::to_string(index) +
-          "].normals.method: 'file', but " + (object.Mesh.empty() ? "the source" : object.Mesh) + " has no normals";
-        return false;
-      }
-    }
-    else if (normal.Given ||
-      (!geometry->GetPointData()->GetNormals() && object.Shading != Shading::Flat && object.Shading != Shading::Constant))
-    {
-      // As the scene says; or, where smooth shading needs vertex normals the file lacks,
-      // Newell's, angle-weighted, split at 30 degrees (VTK's default feature angle).
-      vtkNew<vtkShadeKitPolyDataNormals> normals;
-      normals->SetInputData(geometry);
-      normals->SetFaceMethod(FaceMethodOf(normal.Method));
-      normals->SetWeighting(WeightingOf(normal.Weighting));
-      normals->SetFeatureAngle(normal.Given ? normal.FeatureAngle : 30.0);
-      // ShadeKit's mapper makes face normals itself (flat: in its geometry shader); per-cell normals
-      // would only cost 12 bytes a face, and a texture buffer on the GPU.
-      normals->ComputeCellNormalsOff();
-      normals->Update();
-      geometry = normals->GetOutput();
-      std::string report;
-      const std::pair<vtkIdType, const char*> counts[] = {
-        { normals->GetDegenerateFaces(), "zero-area faces skipped" },
-        { normals->GetRepeatedVertices(), "repeated vertices ignored" },
-        { normals->GetNonManifoldEdges(), "non-manifold edges" },
-        { normals->GetFlippedFaces(), "faces re-oriented" },
-        { normals->GetVerticesWithoutNormal(), "vertices with no valid face, given (0, 0, 1)" } };
-      for (const auto& [count, what] : counts)
-      {
-        if (count > 0)
-        {
-          report += (report.empty() ? "" : ", ") + std::to_string(count) + " " + what;
-        }
-      }
-      if (!report.empty())
-      {
-        this->Warnings.push_back(scene.FileName + ": objects[" + std::to_string(index) + "] (" + object.Name +
-          "): normals: " + report);
-      }
-    }
-    // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
-    // emission, shininess without VTK's clamp at 128, and OpenGL's light model.
-    vtkNew<vtkShadingPolyDataMapper> mapper;
-    mapper->SetInputData(geometry);
-    mapper->ScalarVisibilityOff();
-    mapper->SetReflection(object.Reflection);
-    mapper->SetPhysicalMaterial(material.Fresnel, material.IndexOfRefraction, material.Roughness, material.Metallic);
-    mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
-    mapper->SetShininess(material.Shininess);
-    mapper->SetLightingModel(lightingModel);
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    vtkProperty* property = actor->GetProperty();
-    ApplyMaterial(material, property);
-    switch (object.Shading)
-    {
-      case Shading::Constant:
-        mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
-        break;
-      case Shading::Auto:
-        property->SetInterpolationToPhong();
-        mapper->SetShadingModelToAuto();
-        mapper->SetErrorBudget(object.ErrorBudget);
-        break;
-      case Shading::Flat:
-        property->SetInterpolationToFlat();
-        mapper->SetShadingModelToFlat();
-        break;
-      case Shading::Gouraud:
-        property->SetInterpolationToGouraud();
-        mapper->SetShadingModelToGouraud();
-        break;
-      case Shading::Phong:
-        property->SetInterpolationToPhong();
-        mapper->SetShadingModelToPhong();
-        break;
-    }
-    if (object.FlatRule == vtkShadeKitSceneDescription::FlatRule::ProvokingVertex)
-    {
-      mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
-    }
-    mapper->SetPerspectiveCorrectInterpolation(
-      object.Interpolation == vtkShadeKitSceneDescription::Interpolation::Perspective);
-    const auto& placement = object.Placement;
-    vtkNew<vtkTransform> transform;
-    transform->PostMultiply(); // scale, then rotate, then translate
-    transform->Scale(placement.Scale.data());
-    transform->RotateWXYZ(placement.RotateAngle, placement.RotateAxis.data());
-    transform->Translate(placement.Translate.data());
-    actor->SetUserTransform(transform);
-    actors.push_back(actor);
+    actors.push_back(MakeActor(object, geometry, material, lightingModel));
   }
 
   renderer->SetBackground(scene.Output.Background.data());
@@ -385,19 +333,113 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   {
     renderer->AddActor(actor);
   }
+  this->AddLights(renderer);
+  this->PlaceCamera(renderer);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::ReadGeometry(
+  size_t index, vtkSmartPointer<vtkPolyData>& geometry, vtkShadeKitSceneDescription::Material& material)
+{
+  const vtkShadeKitSceneDescription& scene = this->Description;
+  const auto& object = scene.Objects[index];
+  if (object.Mesh.empty())
+  {
+    geometry = MakeSource(object);
+    return true;
+  }
+  vtkNew<vtkMeshFileReader> reader;
+  reader->SetFileName(object.Mesh);
+  reader->SetPathPolicy(scene.Files);
+  if (!reader->Read())
+  {
+    this->ErrorMessage = scene.FileName == object.Mesh
+      ? reader->GetErrorMessage()
+      : scene.FileName + ": objects[" + std::to_string(index) + "]: " + reader->GetErrorMessage();
+    return false;
+  }
+  geometry = reader->GetOutput();
+  MergeFileMaterial(reader->GetMaterial(), material);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& geometry)
+{
+  const vtkShadeKitSceneDescription& scene = this->Description;
+  const auto& object = scene.Objects[index];
+  const auto& normal = object.Normal;
+  if (normal.Given && normal.Method == vtkShadeKitSceneDescription::NormalMethod::File)
+  {
+    if (!geometry->GetPointData()->GetNormals())
+    {
+      this->ErrorMessage = scene.FileName + ": objects[" + std::to_string(index) +
+        "].normals.method: 'file', but " + (object.Mesh.empty() ? "the source" : object.Mesh) + " has no normals";
+      return false;
+    }
+    return true;
+  }
+  if (!normal.Given &&
+    (geometry->GetPointData()->GetNormals() || object.Shading == Shading::Flat || object.Shading == Shading::Constant))
+  {
+    return true; // the file's or the source's normals, or none needed
+  }
+  // As the scene says; or, where smooth shading needs vertex normals the file lacks,
+  // Newell's, angle-weighted, split at 30 degrees (VTK's default feature angle).
+  vtkNew<vtkShadeKitPolyDataNormals> normals;
+  normals->SetInputData(geometry);
+  normals->SetFaceMethod(FaceMethodOf(normal.Method));
+  normals->SetWeighting(WeightingOf(normal.Weighting));
+  normals->SetFeatureAngle(normal.Given ? normal.FeatureAngle : 30.0);
+  // ShadeKit's mapper makes face normals itself (flat: in its geometry shader); per-cell normals
+  // would only cost 12 bytes a face, and a texture buffer on the GPU.
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  geometry = normals->GetOutput();
+  std::string report;
+  const std::pair<vtkIdType, const char*> counts[] = {
+    { normals->GetDegenerateFaces(), "zero-area faces skipped" },
+    { normals->GetRepeatedVertices(), "repeated vertices ignored" },
+    { normals->GetNonManifoldEdges(), "non-manifold edges" },
+    { normals->GetFlippedFaces(), "faces re-oriented" },
+    { normals->GetVerticesWithoutNormal(), "vertices with no valid face, given (0, 0, 1)" } };
+  for (const auto& [count, what] : counts)
+  {
+    if (count > 0)
+    {
+      report += (report.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+    }
+  }
+  if (!report.empty())
+  {
+    this->Warnings.push_back(scene.FileName + ": objects[" + std::to_string(index) + "] (" + object.Name +
+      "): normals: " + report);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitScene::AddLights(vtkRenderer* renderer) const
+{
   renderer->AutomaticLightCreationOff();
   renderer->RemoveAllLights();
-  if (!scene.LightsGiven)
+  if (!this->Description.LightsGiven)
   {
     vtkShadeKitSceneDescription::Light headlight;
     headlight.Type = vtkShadeKitSceneDescription::LightType::Headlight;
     renderer->AddLight(MakeLight(headlight));
   }
-  for (const auto& light : scene.Lights)
+  for (const auto& light : this->Description.Lights)
   {
     renderer->AddLight(MakeLight(light));
   }
+}
 
+//------------------------------------------------------------------------------
+void vtkShadeKitScene::PlaceCamera(vtkRenderer* renderer) const
+{
+  const vtkShadeKitSceneDescription& scene = this->Description;
   vtkCamera* camera = renderer->GetActiveCamera();
   if (scene.View.Given)
   {
@@ -426,7 +468,6 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     camera->OrthogonalizeViewUp();
     renderer->ResetCamera();
   }
-  return true;
 }
 
 //------------------------------------------------------------------------------

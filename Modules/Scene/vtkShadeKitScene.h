@@ -2,10 +2,11 @@
  * @class vtkShadeKitScene
  * @brief Builds the VTK objects a scene describes: actors with their properties, lights, camera.
  *
- * Load a file with LoadFile() (or one mesh with LoadMesh()), then Populate() a vtkRenderer.
- * In this version objects render with VTK's stock vtkPolyDataMapper; keys that stock VTK has no
- * field for (emission, reflection model, local viewer, attenuation convention, the lights'
- * ambient colours) are validated and kept in the description for ShadeKit's own mapper.
+ * Load a file with LoadFile() (or one mesh with LoadMesh()), then Populate() a vtkRenderer:
+ * each object read (ShadeKit's validating readers, confined to the scene's files) or made from
+ * its source, given normals as its "normals" key says, and drawn by vtkShadingPolyDataMapper
+ * with its shading, reflection model and material (emission, shininess without VTK's clamp,
+ * Cook-Torrance's parameters) and the scene's light model; then the lights and the camera.
  */
 #ifndef vtkShadeKitScene_h
 #define vtkShadeKitScene_h
@@ -13,10 +14,12 @@
 #include "ShadeKitSceneModule.h" // for the export macro
 #include "vtkObject.h"
 #include "vtkShadeKitSceneDescription.h" // for the description
+#include "vtkSmartPointer.h"             // for the phases' meshes
 
 #include <string>
 #include <vector>
 
+class vtkPolyData;
 class vtkRenderer;
 
 class SHADEKITSCENE_EXPORT vtkShadeKitScene : public vtkObject
@@ -63,6 +66,13 @@ protected:
 private:
   vtkShadeKitScene(const vtkShadeKitScene&) = delete;
   void operator=(const vtkShadeKitScene&) = delete;
+
+  // Populate()'s phases, for object `index` of the description; false with ErrorMessage set.
+  bool ReadGeometry(size_t index, vtkSmartPointer<vtkPolyData>& geometry,
+    vtkShadeKitSceneDescription::Material& material); // the mesh and its file's material, or the source
+  bool GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& geometry); // the "normals" key's, or defaults
+  void AddLights(vtkRenderer* renderer) const; // the scene's, or OpenGL's default headlight
+  void PlaceCamera(vtkRenderer* renderer) const; // the scene's camera, or VTK's framing
 
   vtkShadeKitSceneDescription Description;
   bool AllowAnyPath = false;
