@@ -25,8 +25,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -44,7 +44,8 @@ std::string Shadekit()
 
 std::string TempFolder()
 {
-  static const std::string folder = [] {
+  static const std::string folder = []
+  {
     std::string pattern = "/tmp/shadekit-memory-XXXXXX";
     if (!mkdtemp(&pattern[0]))
     {
@@ -69,9 +70,9 @@ std::string WriteHeightField(int n, bool normals = false)
   const long long vertices = static_cast<long long>(n) * n;
   const long long triangles = 2ll * (n - 1) * (n - 1);
   std::fprintf(out,
-    "ply\nformat binary_little_endian 1.0\nelement vertex %lld\nproperty float x\nproperty float y\n"
-    "property float z\n%selement face %lld\nproperty list uchar int vertex_indices\nend_header\n",
-    vertices, normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "", triangles);
+               "ply\nformat binary_little_endian 1.0\nelement vertex %lld\nproperty float x\nproperty float y\n"
+               "property float z\n%selement face %lld\nproperty list uchar int vertex_indices\nend_header\n",
+               vertices, normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "", triangles);
   const size_t stride = normals ? 6 : 3;
   std::vector<float> row(static_cast<size_t>(n) * stride);
   for (int j = 0; j < n; ++j)
@@ -134,7 +135,7 @@ Run Render(const std::string& mesh)
     unsetenv("DISPLAY");
     const std::string program = Shadekit();
     execl(program.c_str(), program.c_str(), "render", mesh.c_str(), "-o", output.c_str(), "--size", "64x64",
-      static_cast<char*>(nullptr));
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;

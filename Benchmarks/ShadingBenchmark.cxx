@@ -21,8 +21,9 @@
 namespace
 {
 const vtkShadingPolyDataMapper::Shading Models[] = { vtkShadingPolyDataMapper::Shading::Constant,
-  vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-  vtkShadingPolyDataMapper::Shading::Phong };
+                                                     vtkShadingPolyDataMapper::Shading::Flat,
+                                                     vtkShadingPolyDataMapper::Shading::Gouraud,
+                                                     vtkShadingPolyDataMapper::Shading::Phong };
 
 vtkSmartPointer<vtkLight> Light(bool positional)
 {
@@ -37,7 +38,7 @@ vtkSmartPointer<vtkLight> Light(bool positional)
 // Renders a sphere of resolution r (2 r (r - 1) triangles) drawn by `mapper` in a size x size
 // window, one frame per iteration.
 void Measure(benchmark::State& state, vtkOpenGLPolyDataMapper* mapper, int interpolation,
-  const std::vector<vtkSmartPointer<vtkLight>>& lights, int size, int resolution)
+             const std::vector<vtkSmartPointer<vtkLight>>& lights, int size, int resolution)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(resolution);
@@ -92,7 +93,7 @@ void ShadingModel(benchmark::State& state)
     mapper = shading;
   }
   Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG), { Light(false) },
-    static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+          static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
 }
 
 void Matrix(benchmark::internal::Benchmark* b)
@@ -119,8 +120,8 @@ void Specialisation(benchmark::State& state)
   const int model = static_cast<int>(state.range(0));
   mapper->SetShadingModel(Models[model - 1]);
   mapper->SetShaderSpecialization(state.range(1) != 0);
-  Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG),
-    { Light(false), Light(true) }, static_cast<int>(state.range(2)), static_cast<int>(state.range(3)));
+  Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG), { Light(false), Light(true) },
+          static_cast<int>(state.range(2)), static_cast<int>(state.range(3)));
 }
 
 void SpecialisationMatrix(benchmark::internal::Benchmark* b)

@@ -67,8 +67,7 @@ void RenderAndReadBack(benchmark::State& state)
     window->GetPixelData(0, 0, size - 1, size - 1, 1, pixels, 0);
     benchmark::DoNotOptimize(pixels->GetPointer(0));
   }
-  state.counters["fps"] = benchmark::Counter(
-    static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["triangles"] = 2.0 * (resolution - 1) * resolution;
 }
 

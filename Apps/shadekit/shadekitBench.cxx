@@ -4,36 +4,34 @@
 #include "shadekitArguments.h"
 
 #include "vtkMeshFileReader.h"
+#include "vtkOpenImageIOWriter.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLoopSubdivision.h"
+#include "vtkShadeKitOutputFile.h"
 #include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitTriangleRasterizer.h"
 #include "vtkShadeKitVTKAdapter.h"
 #include "vtkShadingPolyDataMapper.h"
-#include "vtkOpenImageIOWriter.h"
-#include "vtkShadeKitOutputFile.h"
 
 #include "vtkActor.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
 #include "vtkChartLegend.h"
 #include "vtkChartXY.h"
-#include "vtkContextScene.h"
 #include "vtkContextActor.h"
+#include "vtkContextScene.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
-#include "vtkMatrix4x4.h"
-#include "vtkPointData.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 #include "vtkLight.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
 #include "vtkPen.h"
 #include "vtkPlot.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -41,14 +39,15 @@
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTable.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 #include "vtkWindowToImageFilter.h"
 
-
 #include <algorithm>
-#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -95,10 +94,11 @@ struct SceneSpec
     static const char* const reflections[] = { "lambert", "phong", "blinn", "cook-torrance" };
     std::ostringstream out;
     out << this->Shape << this->Resolution << "_n" << this->Shininess << "_l" << this->Lights << "_"
-        << reflections[static_cast<int>(this->Model)] << "_" << this->Size << (this->Samples ? "_msaa" + std::to_string(this->Samples) : "");
+        << reflections[static_cast<int>(this->Model)] << "_" << this->Size
+        << (this->Samples ? "_msaa" + std::to_string(this->Samples) : "");
     return out.str();
   }
-  double Scale() const { return this->Shape == "torus" ? 1.5 : 1.1; } // half the view's height
+  double Scale() const { return this->Shape == "torus" ? 1.5 : 1.1; }               // half the view's height
   bool IsMesh() const { return this->Shape != "sphere" && this->Shape != "torus"; } // Resolution: Loop levels
 };
 
@@ -133,8 +133,9 @@ vtkSmartPointer<vtkPolyData> RealMesh(const std::string& name, int levels)
   }
   double bounds[6];
   reader->GetOutput()->GetBounds(bounds);
-  const double radius = 0.5 * std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-    std::pow(bounds[5] - bounds[4], 2));
+  const double radius = 0.5 *
+    std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+              std::pow(bounds[5] - bounds[4], 2));
   vtkNew<vtkTransform> fit;
   fit->RotateX(-60);
   fit->RotateY(30);
@@ -266,7 +267,7 @@ vtkShadeKitMaterial PhysicalMaterial(const SceneSpec& spec)
 // Renders `spec` with `method` and measures it; `reference` is the exact image (RGB per pixel,
 // negative where the exact surface does not cover the pixel).
 Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh, double budget,
-  const std::vector<vec3>& reference, int frames)
+            const std::vector<vec3>& reference, int frames)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0, 0, 0);
@@ -286,7 +287,8 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
     shading->SetShininess(spec.Shininess);
     const vtkShadeKitMaterial physical = PhysicalMaterial(spec);
     shading->SetReflection(physical.Model);
-    shading->SetPhysicalMaterial(physical.FresnelModel, physical.IndexOfRefraction, physical.Roughness, physical.Metallic);
+    shading->SetPhysicalMaterial(physical.FresnelModel, physical.IndexOfRefraction, physical.Roughness,
+                                 physical.Metallic);
     vtkShadeKitLightingModel model; // OpenGL's, one-sided
     shading->SetLightingModel(model);
     if (method == "auto")
@@ -296,10 +298,10 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
     }
     else
     {
-      shading->SetShadingModel(method == "constant" ? Shading::Constant
-          : method == "flat"                         ? Shading::Flat
-          : method == "gouraud"                      ? Shading::Gouraud
-                                                     : Shading::Phong);
+      shading->SetShadingModel(method == "constant"    ? Shading::Constant
+                                 : method == "flat"    ? Shading::Flat
+                                 : method == "gouraud" ? Shading::Gouraud
+                                                       : Shading::Phong);
     }
     mapper = shading;
   }
@@ -319,7 +321,8 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
   window->AddRenderer(renderer);
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);
-  const auto frame = [&]() {
+  const auto frame = [&]()
+  {
     const auto start = std::chrono::steady_clock::now();
     window->Render();
     window->GetRGBAPixelData(0, 0, spec.Size - 1, spec.Size - 1, 0, pixels); // waits for the GPU
@@ -375,7 +378,8 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
     if (exactCovers && want.x + want.y + want.z > brightest)
     {
       brightest = want.x + want.y + want.z;
-      row.HighlightError = std::max({ std::fabs(got.x - want.x), std::fabs(got.y - want.y), std::fabs(got.z - want.z) });
+      row.HighlightError =
+        std::max({ std::fabs(got.x - want.x), std::fabs(got.y - want.y), std::fabs(got.z - want.z) });
     }
   }
   row.Rmse = count > 0 ? std::sqrt(sum / (3.0 * count)) : 0.0;
@@ -432,8 +436,8 @@ std::vector<vec3> Reference(const SceneSpec& spec)
         point = point + vec3(p[0], p[1], p[2]) * hit.Perspective[v];
         normal = normal + vec3(n[0], n[1], n[2]) * hit.Perspective[v];
       }
-      image[k] = vtkShadeKitLightingEquation::Clamp(vtkShadeKitLightingEquation::Colour(
-        model, lights, material, point - vec3(0, 0, Eye), normal, viewer));
+      image[k] = vtkShadeKitLightingEquation::Clamp(
+        vtkShadeKitLightingEquation::Colour(model, lights, material, point - vec3(0, 0, Eye), normal, viewer));
     }
     return image;
   }
@@ -489,8 +493,8 @@ bool Plot(const std::vector<Row>& rows, const std::string& file)
   // A log scale shows Gouraud against Phong next to constant's errors ten times larger.
   const bool positive = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.Rmse > 0; });
   chart->GetAxis(vtkAxis::LEFT)->SetLogScale(positive);
-  const unsigned char colours[][3] = { { 228, 26, 28 }, { 55, 126, 184 }, { 77, 175, 74 }, { 152, 78, 163 },
-    { 255, 127, 0 }, { 120, 120, 120 } };
+  const unsigned char colours[][3] = { { 228, 26, 28 },  { 55, 126, 184 }, { 77, 175, 74 },
+                                       { 152, 78, 163 }, { 255, 127, 0 },  { 120, 120, 120 } };
   int colour = 0;
   std::vector<const Row*> sorted;
   for (const Row& r : rows)
@@ -593,10 +597,12 @@ int shadekitBench(const std::vector<std::string>& args)
   std::vector<SceneSpec> scenes;
   const std::vector<std::string> shapes = { "sphere", "torus" };
   const std::vector<int> resolutions = quick ? std::vector<int>{ 16, 64 } : std::vector<int>{ 12, 48, 192 };
-  const std::vector<double> shininess = quick ? std::vector<double>{ 10, 200 } : std::vector<double>{ 1, 10, 100, 1000 };
+  const std::vector<double> shininess =
+    quick ? std::vector<double>{ 10, 200 } : std::vector<double>{ 1, 10, 100, 1000 };
   const std::vector<int> lightCounts = quick ? std::vector<int>{ 1, 4 } : std::vector<int>{ 1, 4, 16 };
-  const std::vector<Reflection> reflections = quick ? std::vector<Reflection>{ Reflection::Blinn }
-                                                    : std::vector<Reflection>{ Reflection::Blinn, Reflection::Phong, Reflection::CookTorrance };
+  const std::vector<Reflection> reflections = quick
+    ? std::vector<Reflection>{ Reflection::Blinn }
+    : std::vector<Reflection>{ Reflection::Blinn, Reflection::Phong, Reflection::CookTorrance };
   const std::vector<int> sizes = { quick ? 256 : 512 };
   for (const auto& shape : shapes)
     for (int r : resolutions)
@@ -627,8 +633,8 @@ int shadekitBench(const std::vector<std::string>& args)
   if (!only.empty())
   {
     scenes.erase(std::remove_if(scenes.begin(), scenes.end(),
-                   [&](const SceneSpec& spec) { return spec.Name().find(only) == std::string::npos; }),
-      scenes.end());
+                                [&](const SceneSpec& spec) { return spec.Name().find(only) == std::string::npos; }),
+                 scenes.end());
     if (scenes.empty())
     {
       return Fail("bench", "--scenes '" + only + "': no scene's name contains it");
@@ -647,9 +653,12 @@ int shadekitBench(const std::vector<std::string>& args)
          "highlight_error,baseline\n";
   std::ostringstream md;
   md << "# shadekit bench" << (quick ? " --quick" : "") << "\n\nFrame times in ms (median of " << frames
-     << " warm frames), errors against the lighting core on the exact surface (colours in [0, 1]); baseline: VTK's stock "
+     << " warm frames), errors against the lighting core on the exact surface (colours in [0, 1]); baseline: VTK's "
+        "stock "
         "mapper on the same scene. Automatic choice within an RMSE of "
-     << budget << ".\n\n| scene | method | triangles | ms | x stock | build ms | RMSE | max | highlight |\n|---|---|---|---|---|---|---|---|---|\n";
+     << budget
+     << ".\n\n| scene | method | triangles | ms | x stock | build ms | RMSE | max | highlight "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   int met = 0, judged = 0;
   std::vector<double> ratios;
   for (const SceneSpec& spec : scenes)
@@ -664,12 +673,13 @@ int shadekitBench(const std::vector<std::string>& args)
     for (Row& r : rows)
     {
       r.Baseline = rows.front().Median;
-      csv << r.Scene << "," << r.Method << "," << r.Chose << "," << r.Triangles << "," << r.Width << "," << r.Height << ","
-          << r.Samples << "," << r.Median << "," << r.Min << "," << r.Max << "," << r.Build << "," << r.GpuBytes << "," << r.Rmse
-          << "," << r.MaxError << "," << r.HighlightError << "," << r.Baseline << "\n";
-      md << "| " << r.Scene << " | " << r.Method << (r.Chose.empty() ? "" : " (" + r.Chose + ")") << " | " << r.Triangles
-         << " | " << std::fixed << std::setprecision(2) << r.Median << " | " << r.Median / r.Baseline << " | " << r.Build
-         << " | " << std::setprecision(4) << r.Rmse << " | " << r.MaxError << " | " << r.HighlightError << " |\n"
+      csv << r.Scene << "," << r.Method << "," << r.Chose << "," << r.Triangles << "," << r.Width << "," << r.Height
+          << "," << r.Samples << "," << r.Median << "," << r.Min << "," << r.Max << "," << r.Build << "," << r.GpuBytes
+          << "," << r.Rmse << "," << r.MaxError << "," << r.HighlightError << "," << r.Baseline << "\n";
+      md << "| " << r.Scene << " | " << r.Method << (r.Chose.empty() ? "" : " (" + r.Chose + ")") << " | "
+         << r.Triangles << " | " << std::fixed << std::setprecision(2) << r.Median << " | " << r.Median / r.Baseline
+         << " | " << r.Build << " | " << std::setprecision(4) << r.Rmse << " | " << r.MaxError << " | "
+         << r.HighlightError << " |\n"
          << std::defaultfloat;
     }
     if (!Plot(rows, out + "/plots/" + spec.Name() + ".png"))
@@ -705,7 +715,7 @@ int shadekitBench(const std::vector<std::string>& args)
   std::sort(ratios.begin(), ratios.end());
   const double ratio = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
   if (!vtkShadeKitOutputFile::WriteWhole(out + "/results.csv", csv.str(), error) ||
-    !vtkShadeKitOutputFile::WriteWhole(out + "/results.md", md.str(), error))
+      !vtkShadeKitOutputFile::WriteWhole(out + "/results.md", md.str(), error))
   {
     return Fail("bench", error);
   }
@@ -715,6 +725,7 @@ int shadekitBench(const std::vector<std::string>& args)
             << " (in the others the tessellation's silhouette alone exceeds it); the figures below are over those\n";
   std::cout << std::fixed << "auto: budget met on " << std::setprecision(1) << (judged ? 100.0 * met / judged : 0.0)
             << "% of scenes\n";
-  std::cout << "auto: cost ratio " << std::setprecision(2) << ratio << " (median, against the cheapest method within budget)\n";
+  std::cout << "auto: cost ratio " << std::setprecision(2) << ratio
+            << " (median, against the cheapest method within budget)\n";
   return Success;
 }

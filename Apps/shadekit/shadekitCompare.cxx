@@ -67,10 +67,10 @@ int shadekitCompare(const std::vector<std::string>& args)
   std::cout << "rmse " << r.RMSE << "\n";
   std::cout << "psnr " << r.PSNR << " dB\n";
   std::cout << "mean_abs_error " << r.MeanError << "\n";
-  std::cout << "max_abs_error " << r.MaxError << " at (" << r.MaxX << ", " << r.MaxY
-            << ") channel " << r.MaxChannel << "\n";
-  std::cout << "pixels_over_tolerance " << r.PixelsOverTolerance << " of " << r.Pixels
-            << " (tolerance " << tolerance << ")\n";
+  std::cout << "max_abs_error " << r.MaxError << " at (" << r.MaxX << ", " << r.MaxY << ") channel " << r.MaxChannel
+            << "\n";
+  std::cout << "pixels_over_tolerance " << r.PixelsOverTolerance << " of " << r.Pixels << " (tolerance " << tolerance
+            << ")\n";
   if (r.NonFiniteSamples > 0)
   {
     std::cout << "nonfinite_samples " << r.NonFiniteSamples << " (NaN or infinite: the images differ)\n";

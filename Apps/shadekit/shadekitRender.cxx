@@ -6,9 +6,9 @@
 #include "vtkMeshFileReader.h"
 #include "vtkNew.h"
 #include "vtkOpenImageIOWriter.h"
-#include "vtkShadeKitScene.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitOutputFile.h"
+#include "vtkShadeKitScene.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitSceneRenderer.h"
 #include "vtkShadingPolyDataMapper.h"
@@ -18,8 +18,8 @@
 #include <unistd.h>
 
 #include <cctype>
-#include <climits>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -71,8 +71,8 @@ bool CheckOutputPath(const std::string& output, const char* what, std::string& p
   const size_t nameLength = output.size() - (slashAt == std::string::npos ? 0 : slashAt + 1);
   if (nameLength > NAME_MAX || output.size() >= PATH_MAX)
   {
-    problem = output + ": cannot write the " + what + ": the name is too long (" +
-      std::to_string(nameLength) + " characters; at most " + std::to_string(NAME_MAX) + ")";
+    problem = output + ": cannot write the " + what + ": the name is too long (" + std::to_string(nameLength) +
+      " characters; at most " + std::to_string(NAME_MAX) + ")";
     return false;
   }
   struct stat info;
@@ -118,8 +118,8 @@ bool CheckOutputFolder(const std::string& folder, std::string& problem)
 }
 
 // Writes the shaders of every object; false (with `error`) if a file cannot be written.
-bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene,
-  const std::string& folder, std::string& error)
+bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene, const std::string& folder,
+                 std::string& error)
 {
   std::error_code code;
   std::filesystem::create_directory(folder, code);
@@ -144,10 +144,10 @@ bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene
       c = std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
     }
     const std::string base = folder + "/" + std::to_string(index) + "_" + name;
-    const std::pair<const char*, std::string> files[] = {
-      { ".vert", mapper->GetLastVertexShader() }, { ".geom", mapper->GetLastGeometryShader() },
-      { ".frag", mapper->GetLastFragmentShader() },
-      { ".key", mapper->GetLastFeatures().Describe() + "\n" } };
+    const std::pair<const char*, std::string> files[] = { { ".vert", mapper->GetLastVertexShader() },
+                                                          { ".geom", mapper->GetLastGeometryShader() },
+                                                          { ".frag", mapper->GetLastFragmentShader() },
+                                                          { ".key", mapper->GetLastFeatures().Describe() + "\n" } };
     for (const auto& [extension, text] : files)
     {
       if (text.empty())
@@ -182,7 +182,7 @@ int shadekitRender(const std::vector<std::string>& args)
   {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output" || a == "--size" || a == "--shading" || a == "--reflection" ||
-      a == "--dump-shaders")
+        a == "--dump-shaders")
     {
       if (i + 1 >= args.size())
       {
@@ -206,7 +206,8 @@ int shadekitRender(const std::vector<std::string>& args)
         vtkShadeKitSceneDescription::Shading model;
         if (!vtkShadeKitSceneValue(value, model))
         {
-          return Fail("render", "--shading '" + value + "': expected " + Alternatives<vtkShadeKitSceneDescription::Shading>());
+          return Fail("render",
+                      "--shading '" + value + "': expected " + Alternatives<vtkShadeKitSceneDescription::Shading>());
         }
         shading = model;
       }
@@ -215,7 +216,8 @@ int shadekitRender(const std::vector<std::string>& args)
         vtkShadeKitMaterial::Reflection model;
         if (!vtkShadeKitSceneValue(value, model))
         {
-          return Fail("render", "--reflection '" + value + "': expected " + Alternatives<vtkShadeKitMaterial::Reflection>());
+          return Fail("render",
+                      "--reflection '" + value + "': expected " + Alternatives<vtkShadeKitMaterial::Reflection>());
         }
         reflection = model;
       }
@@ -267,8 +269,9 @@ int shadekitRender(const std::vector<std::string>& args)
   const std::string extension = vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(input));
   if (!isMesh && extension != ".json")
   {
-    return Fail("render", input + ": not a scene (.json) nor a mesh file ShadeKit reads (" +
-      "'" + extension + "'; meshes: .vtp .vtk .stl .ply .obj .off .gltf .glb)");
+    return Fail("render",
+                input + ": not a scene (.json) nor a mesh file ShadeKit reads (" + "'" + extension +
+                  "'; meshes: .vtp .vtk .stl .ply .obj .off .gltf .glb)");
   }
 
   vtkNew<vtkShadeKitScene> scene;

@@ -49,8 +49,9 @@ bool ToSoup(vtkPolyData* input, Soup& soup, std::string& why)
     for (vtkIdType k = 0; k + 2 < size; ++k)
     {
       // Every other triangle of a strip runs the other way.
-      soup.Polygons.push_back(k % 2 == 0 ? std::vector<std::size_t>{ std::size_t(ids[k]), std::size_t(ids[k + 1]), std::size_t(ids[k + 2]) }
-                                         : std::vector<std::size_t>{ std::size_t(ids[k + 1]), std::size_t(ids[k]), std::size_t(ids[k + 2]) });
+      soup.Polygons.push_back(
+        k % 2 == 0 ? std::vector<std::size_t>{ std::size_t(ids[k]), std::size_t(ids[k + 1]), std::size_t(ids[k + 2]) }
+                   : std::vector<std::size_t>{ std::size_t(ids[k + 1]), std::size_t(ids[k]), std::size_t(ids[k + 2]) });
     }
   }
   return true;
@@ -155,7 +156,8 @@ vtkSmartPointer<vtkPolyData> MidpointSubdivision(const Soup& soup, int passes)
   for (int pass = 0; pass < passes; ++pass)
   {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoints;
-    const auto midpoint = [&](std::size_t a, std::size_t b) {
+    const auto midpoint = [&](std::size_t a, std::size_t b)
+    {
       const auto key = std::minmax(a, b);
       auto it = midpoints.find(key);
       if (it == midpoints.end())

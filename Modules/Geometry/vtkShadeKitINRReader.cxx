@@ -55,12 +55,13 @@ vtkShadeKitINRReader::vtkShadeKitINRReader()
 
 vtkShadeKitINRReader::~vtkShadeKitINRReader() = default;
 
-int vtkShadeKitINRReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkShadeKitINRReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                             vtkInformationVector* outputVector)
 {
   this->ErrorMessage.clear();
   this->Read.reset();
-  const auto fail = [&](const std::string& problem) {
+  const auto fail = [&](const std::string& problem)
+  {
     this->ErrorMessage = this->FileName + ": " + problem;
     vtkErrorMacro(<< this->ErrorMessage);
     this->Read.reset();
@@ -82,7 +83,8 @@ int vtkShadeKitINRReader::RequestInformation(
   {
     if (!(spacing[k] > 0.0) || !std::isfinite(spacing[k]))
     {
-      return fail("voxel size " + std::to_string(spacing[k]) + " along axis " + std::to_string(k) + " is not a positive number");
+      return fail("voxel size " + std::to_string(spacing[k]) + " along axis " + std::to_string(k) +
+                  " is not a positive number");
     }
   }
   const std::size_t dims[3] = { header->xdim, header->ydim, header->zdim };
@@ -117,7 +119,8 @@ int vtkShadeKitINRReader::RequestData(vtkInformation*, vtkInformationVector**, v
   output->SetSpacing(header->vx, header->vy, header->vz);
   output->SetOrigin(header->tx, header->ty, header->tz);
   output->AllocateScalars(this->Read->ScalarType, static_cast<int>(header->vdim));
-  std::memcpy(output->GetScalarPointer(), header->data, header->xdim * header->ydim * header->zdim * header->vdim * header->wdim);
+  std::memcpy(output->GetScalarPointer(), header->data,
+              header->xdim * header->ydim * header->zdim * header->vdim * header->wdim);
   output->GetPointData()->GetScalars()->SetName("ImageScalars");
   return 1;
 }

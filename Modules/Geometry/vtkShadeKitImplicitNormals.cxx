@@ -25,9 +25,8 @@ namespace
 // spacing of each axis, one-sided at the grid's faces.
 vec3 NodeGradient(vtkDataArray* f, const int dims[3], const double spacing[3], int i, int j, int k)
 {
-  const auto value = [&](int x, int y, int z) {
-    return f->GetComponent((static_cast<vtkIdType>(z) * dims[1] + y) * dims[0] + x, 0);
-  };
+  const auto value = [&](int x, int y, int z)
+  { return f->GetComponent((static_cast<vtkIdType>(z) * dims[1] + y) * dims[0] + x, 0); };
   const int at[3] = { i, j, k };
   double g[3];
   for (int axis = 0; axis < 3; ++axis)
@@ -100,7 +99,8 @@ vtkMTimeType vtkShadeKitImplicitNormals::GetMTime()
   return this->Field ? std::max(t, this->Field->GetMTime()) : t;
 }
 
-int vtkShadeKitImplicitNormals::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkShadeKitImplicitNormals::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                            vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -115,7 +115,8 @@ int vtkShadeKitImplicitNormals::RequestData(vtkInformation*, vtkInformationVecto
     const double* s = this->Field->GetSpacing();
     if (!(s[0] > 0 && s[1] > 0 && s[2] > 0))
     {
-      vtkErrorMacro(<< "the field's spacing must be positive on every axis, not " << s[0] << " " << s[1] << " " << s[2]);
+      vtkErrorMacro(<< "the field's spacing must be positive on every axis, not " << s[0] << " " << s[1] << " "
+                    << s[2]);
       return 0;
     }
   }

@@ -3,8 +3,8 @@
 #include "vtkShadeKitCGALMesh.h"
 
 #include "vtkCellArray.h"
-#include "vtkMath.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
@@ -39,8 +39,8 @@ double MeanEdgeLength(vtkPolyData* triangles)
 }
 } // namespace
 
-int vtkShadeKitIsotropicRemeshing::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkShadeKitIsotropicRemeshing::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                               vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -58,7 +58,8 @@ int vtkShadeKitIsotropicRemeshing::RequestData(
     namespace PMP = CGAL::Polygon_mesh_processing;
     auto constrained = mesh.add_property_map<vtkShadeKitCGAL::Mesh::Edge_index, bool>("e:constrained", false).first;
     PMP::detect_sharp_edges(mesh, this->FeatureAngle, constrained);
-    PMP::isotropic_remeshing(faces(mesh), this->TargetEdgeLength, mesh,
+    PMP::isotropic_remeshing(
+      faces(mesh), this->TargetEdgeLength, mesh,
       CGAL::parameters::number_of_iterations(this->NumberOfIterations)
         .edge_is_constrained_map(constrained)
         .protect_constraints(false)); // constrained edges may be split, never moved off the crease
@@ -66,7 +67,8 @@ int vtkShadeKitIsotropicRemeshing::RequestData(
     output->ShallowCopy(vtkShadeKitCGAL::ToPolyData(mesh));
     return 1;
   }
-  this->FallbackReason = why + "; midpoint subdivision to the target length was used instead (it refines, never coarsens)";
+  this->FallbackReason =
+    why + "; midpoint subdivision to the target length was used instead (it refines, never coarsens)";
   vtkWarningMacro(<< this->FallbackReason);
   if (soup.Points.empty() && !vtkShadeKitCGAL::ToSoup(input, soup, why))
   {

@@ -10,8 +10,8 @@
 
 vtkStandardNewMacro(vtkShadeKitLoopSubdivision);
 
-int vtkShadeKitLoopSubdivision::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkShadeKitLoopSubdivision::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                            vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -23,8 +23,8 @@ int vtkShadeKitLoopSubdivision::RequestData(
   {
     if (this->NumberOfSubdivisions > 0)
     {
-      CGAL::Subdivision_method_3::Loop_subdivision(
-        mesh, CGAL::parameters::number_of_iterations(this->NumberOfSubdivisions));
+      CGAL::Subdivision_method_3::Loop_subdivision(mesh,
+                                                   CGAL::parameters::number_of_iterations(this->NumberOfSubdivisions));
     }
     output->ShallowCopy(vtkShadeKitCGAL::ToPolyData(mesh));
     return 1;

@@ -35,7 +35,8 @@ vtkMTimeType vtkShadeKitParametricSurface::GetMTime()
   return this->Function ? std::max(own, this->Function->GetMTime()) : own;
 }
 
-int vtkShadeKitParametricSurface::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkShadeKitParametricSurface::RequestData(vtkInformation*, vtkInformationVector**,
+                                              vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->DegeneratePoints = 0;
@@ -48,13 +49,15 @@ int vtkShadeKitParametricSurface::RequestData(vtkInformation*, vtkInformationVec
   const double u0 = f->GetMinimumU(), u1 = f->GetMaximumU(), v0 = f->GetMinimumV(), v1 = f->GetMaximumV();
   const bool analytic = f->GetDerivativesAvailable() && !this->FiniteDifferences;
   const double hu = (u1 - u0) * 1e-5, hv = (v1 - v0) * 1e-5;
-  const auto position = [&](double u, double v) {
+  const auto position = [&](double u, double v)
+  {
     double uvw[3] = { u, v, 0 }, p[3], d[9];
     f->Evaluate(uvw, p, d);
     return vec3(p[0], p[1], p[2]);
   };
   // dP/du x dP/dv at (u, v), not normalised.
-  const auto cross = [&](double u, double v) {
+  const auto cross = [&](double u, double v)
+  {
     double uvw[3] = { u, v, 0 }, p[3], d[9];
     f->Evaluate(uvw, p, d);
     vec3 du(d[0], d[1], d[2]), dv(d[3], d[4], d[5]);

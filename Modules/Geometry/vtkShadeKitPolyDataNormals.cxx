@@ -145,7 +145,7 @@ private:
       return c / 3;
     }
     return static_cast<Index>(std::upper_bound(this->CornerOffsets, this->CornerOffsets + this->Faces + 1, c) -
-      this->CornerOffsets - 1);
+                              this->CornerOffsets - 1);
   }
   Index Next(Index c) const
   {
@@ -314,7 +314,8 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
       {
         p.push_back(this->Points(this->Vertex(c)));
       }
-      const vec3 n = p.size() >= 3 ? vtkShadeKitNormals::PolygonNormal(p.data(), p.size(), this->Set.Method) : vec3(0.0);
+      const vec3 n =
+        p.size() >= 3 ? vtkShadeKitNormals::PolygonNormal(p.data(), p.size(), this->Set.Method) : vec3(0.0);
       const double length = vtkShadeKitGeometry::length(n);
       if (p.size() < 3 || Collinear(p) || !(length > 0.0) || !std::isfinite(length))
       {
@@ -439,7 +440,7 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
   // in the order of their first corners (below). Each group's normal is the weighted sum of its
   // faces' unit normals, in corner order.
   const Index copyMark = Index(1) << (sizeof(Index) * 8 - 2);
-  std::vector<Index> pointOfCorner; // corner -> output point, or copyMark | the group's first corner
+  std::vector<Index> pointOfCorner;           // corner -> output point, or copyMark | the group's first corner
   std::vector<std::pair<Index, vec3>> copies; // first corner of a copy group, its normal
   vtkNew<vtkFloatArray> normals;
   normals->SetName("Normals");
@@ -453,7 +454,8 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
     const Index n = end - begin;
     parent.resize(static_cast<size_t>(n));
     std::iota(parent.begin(), parent.end(), Index(0));
-    const auto find = [&](Index i) {
+    const auto find = [&](Index i)
+    {
       while (parent[i] != i)
       {
         parent[i] = parent[parent[i]];
@@ -471,8 +473,10 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
     else
     {
       // Join this corner with the other face's corner at v across each of its two edges at v.
-      const auto localOf = [&](Index corner) {
-        return static_cast<Index>(std::lower_bound(this->Incidence.begin() + begin, this->Incidence.begin() + end, corner) -
+      const auto localOf = [&](Index corner)
+      {
+        return static_cast<Index>(
+          std::lower_bound(this->Incidence.begin() + begin, this->Incidence.begin() + end, corner) -
           (this->Incidence.begin() + begin));
       };
       for (Index i = 0; i < n; ++i)
@@ -496,8 +500,8 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
           {
             // The other face's corner at v: its corner at the edge's first vertex, or the next.
             const Index at = this->Vertex(other.Corner) == v ? other.Corner
-              : this->Vertex(this->Next(other.Corner)) == v     ? this->Next(other.Corner)
-                                                                : this->Previous(other.Corner);
+              : this->Vertex(this->Next(other.Corner)) == v  ? this->Next(other.Corner)
+                                                             : this->Previous(other.Corner);
             parent[find(i)] = find(localOf(at));
           }
         }
@@ -519,11 +523,12 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
       const vec3 faceNormal = this->FaceNormal(f);
       const double angle = this->Set.Weights == vtkShadeKitNormals::Weighting::Angle
         ? vtkShadeKitNormals::CornerAngle(this->Points(this->Vertex(this->Previous(c))), this->Points(v),
-            this->Points(this->Vertex(this->Next(c))))
+                                          this->Points(this->Vertex(this->Next(c))))
         : 0.0;
       sums[local[root]] += normalize(faceNormal) * vtkShadeKitNormals::FaceWeight(this->Set.Weights, faceNormal, angle);
     }
-    const auto unit = [&](vec3 sum) {
+    const auto unit = [&](vec3 sum)
+    {
       const double length = vtkShadeKitGeometry::length(sum);
       if (length > 0.0 && std::isfinite(length))
       {
@@ -569,7 +574,7 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
   if (!copies.empty())
   {
     std::sort(copies.begin(), copies.end(),
-      [](const std::pair<Index, vec3>& a, const std::pair<Index, vec3>& b) { return a.first < b.first; });
+              [](const std::pair<Index, vec3>& a, const std::pair<Index, vec3>& b) { return a.first < b.first; });
     Index next = this->PointCount;
     size_t nextCopy = 0;
     for (Index c = 0; c < corners; ++c)
@@ -698,8 +703,8 @@ void LeanNormals<Index>::Run(vtkPolyData* output)
 vtkShadeKitPolyDataNormals::vtkShadeKitPolyDataNormals() = default;
 
 //------------------------------------------------------------------------------
-int vtkShadeKitPolyDataNormals::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkShadeKitPolyDataNormals::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                            vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -711,8 +716,8 @@ int vtkShadeKitPolyDataNormals::RequestData(
     return 1;
   }
   const Settings settings{ static_cast<vtkShadeKitNormals::FaceMethod>(this->FaceMethod),
-    static_cast<vtkShadeKitNormals::Weighting>(this->Weighting), this->FeatureAngle, this->Consistency,
-    this->ComputeCellNormals };
+                           static_cast<vtkShadeKitNormals::Weighting>(this->Weighting), this->FeatureAngle,
+                           this->Consistency, this->ComputeCellNormals };
   Counts counts;
   // 32-bit cells with more than 2^30 corners would collide with the copy mark: run them wide.
   vtkSmartPointer<vtkPolyData> wide;
@@ -764,6 +769,5 @@ void vtkShadeKitPolyDataNormals::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "FeatureAngle: " << this->FeatureAngle << "\n"
      << indent << "Consistency: " << this->Consistency << "\n"
      << indent << "DegenerateFaces: " << this->DegenerateFaces << ", NonFiniteFaces: " << this->NonFiniteFaces
-     << ", RepeatedVertices: " << this->RepeatedVertices << ", NonManifoldEdges: " << this->NonManifoldEdges
-     << "\n";
+     << ", RepeatedVertices: " << this->RepeatedVertices << ", NonManifoldEdges: " << this->NonManifoldEdges << "\n";
 }

@@ -83,14 +83,14 @@ public:
 
   ///@{
   /** What the last update found and skipped. */
-  vtkGetMacro(DegenerateFaces, vtkIdType);     // zero area: no normal of their own
-  vtkGetMacro(NonFiniteFaces, vtkIdType);      // touching a NaN or infinite point
+  vtkGetMacro(DegenerateFaces, vtkIdType); // zero area: no normal of their own
+  vtkGetMacro(NonFiniteFaces, vtkIdType);  // touching a NaN or infinite point
   vtkGetMacro(NonFinitePoints, vtkIdType);
-  vtkGetMacro(RepeatedVertices, vtkIdType);    // dropped from their face
-  vtkGetMacro(NonManifoldEdges, vtkIdType);    // shared by more than two faces
-  vtkGetMacro(FlippedFaces, vtkIdType);        // re-oriented
+  vtkGetMacro(RepeatedVertices, vtkIdType);      // dropped from their face
+  vtkGetMacro(NonManifoldEdges, vtkIdType);      // shared by more than two faces
+  vtkGetMacro(FlippedFaces, vtkIdType);          // re-oriented
   vtkGetMacro(VerticesWithoutNormal, vtkIdType); // no valid face: (0, 0, 1)
-  vtkGetMacro(SplitVertices, vtkIdType);       // copies added at feature edges
+  vtkGetMacro(SplitVertices, vtkIdType);         // copies added at feature edges
   ///@}
 
 protected:
@@ -98,7 +98,7 @@ protected:
   ~vtkShadeKitPolyDataNormals() override = default;
 
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                  vtkInformationVector* outputVector) override;
 
   int FaceMethod = NEWELL;
   int Weighting = ANGLE;

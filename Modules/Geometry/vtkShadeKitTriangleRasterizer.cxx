@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-std::vector<vtkShadeKitTriangleRasterizer::Hit> vtkShadeKitTriangleRasterizer::Rasterize(
-  vtkPolyData* mesh, vtkMatrix4x4* m, int width, int height)
+std::vector<vtkShadeKitTriangleRasterizer::Hit> vtkShadeKitTriangleRasterizer::Rasterize(vtkPolyData* mesh,
+                                                                                         vtkMatrix4x4* m, int width,
+                                                                                         int height)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   std::vector<std::array<double, 4>> window(n); // pixel x, y, NDC depth, clip w

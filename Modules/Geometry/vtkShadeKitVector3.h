@@ -33,20 +33,47 @@ struct vec3
   double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
-inline vec3 operator+(vec3 a, vec3 b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
-inline vec3 operator-(vec3 a, vec3 b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }
-inline vec3 operator*(vec3 a, double s) { return { a.x * s, a.y * s, a.z * s }; }
-inline vec3 operator*(double s, vec3 a) { return a * s; }
-inline vec3 operator-(vec3 a) { return { -a.x, -a.y, -a.z }; }
-inline vec3& operator+=(vec3& a, vec3 b) { return a = a + b; }
+inline vec3 operator+(vec3 a, vec3 b)
+{
+  return { a.x + b.x, a.y + b.y, a.z + b.z };
+}
+inline vec3 operator-(vec3 a, vec3 b)
+{
+  return { a.x - b.x, a.y - b.y, a.z - b.z };
+}
+inline vec3 operator*(vec3 a, double s)
+{
+  return { a.x * s, a.y * s, a.z * s };
+}
+inline vec3 operator*(double s, vec3 a)
+{
+  return a * s;
+}
+inline vec3 operator-(vec3 a)
+{
+  return { -a.x, -a.y, -a.z };
+}
+inline vec3& operator+=(vec3& a, vec3 b)
+{
+  return a = a + b;
+}
 
-inline double dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double dot(vec3 a, vec3 b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline vec3 cross(vec3 a, vec3 b)
 {
   return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
 }
-inline double length(vec3 a) { return std::sqrt(dot(a, a)); }
-inline vec3 normalize(vec3 a) { return a * (1.0 / length(a)); }
+inline double length(vec3 a)
+{
+  return std::sqrt(dot(a, a));
+}
+inline vec3 normalize(vec3 a)
+{
+  return a * (1.0 / length(a));
+}
 } // namespace vtkShadeKitGeometry
 
 #endif

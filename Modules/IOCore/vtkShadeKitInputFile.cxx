@@ -37,7 +37,7 @@ const char* KindOfFile(mode_t mode)
 
 // Opens `path` for reading and checks it; the descriptor (>= 0) on success, -1 with `problem`.
 int OpenChecked(const std::string& path, const char* what, std::uint64_t limit, std::uint64_t& size,
-  std::string& problem)
+                std::string& problem)
 {
   // O_NONBLOCK: opening a FIFO that has no writer returns at once instead of waiting for one.
   const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
@@ -77,8 +77,7 @@ int OpenChecked(const std::string& path, const char* what, std::uint64_t limit, 
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitInputFile::Check(
-  const std::string& path, const char* what, std::uint64_t limit, std::string& problem)
+bool vtkShadeKitInputFile::Check(const std::string& path, const char* what, std::uint64_t limit, std::string& problem)
 {
   std::uint64_t size = 0;
   const int fd = OpenChecked(path, what, limit, size, problem);
@@ -91,8 +90,8 @@ bool vtkShadeKitInputFile::Check(
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitInputFile::Read(const std::string& path, const char* what, std::uint64_t limit,
-  std::string& contents, std::string& problem)
+bool vtkShadeKitInputFile::Read(const std::string& path, const char* what, std::uint64_t limit, std::string& contents,
+                                std::string& problem)
 {
   contents.clear();
   std::uint64_t size = 0;

@@ -21,25 +21,24 @@ class SHADEKITIOCORE_EXPORT vtkShadeKitInputFile
 {
 public:
   /** Size limits by kind of file (bytes). A scene is text a person writes; meshes can be large. */
-  static constexpr std::uint64_t SceneLimit = 16ull << 20;     // 16 MiB
-  static constexpr std::uint64_t MaterialLimit = 16ull << 20;  // an OBJ's .mtl
-  static constexpr std::uint64_t MeshLimit = 8ull << 30;       // 8 GiB
-  static constexpr std::uint64_t ImageLimit = 4ull << 30;      // an image to compare
+  static constexpr std::uint64_t SceneLimit = 16ull << 20;    // 16 MiB
+  static constexpr std::uint64_t MaterialLimit = 16ull << 20; // an OBJ's .mtl
+  static constexpr std::uint64_t MeshLimit = 8ull << 30;      // 8 GiB
+  static constexpr std::uint64_t ImageLimit = 4ull << 30;     // an image to compare
 
   /**
    * Reads all of `path` into `contents`. `what` names the kind of file in messages ("scene
    * file", "mesh file"). False, with `problem` naming the file and what is wrong, when it cannot
    * be opened, is not a regular file, is larger than `limit`, or a read fails.
    */
-  static bool Read(const std::string& path, const char* what, std::uint64_t limit,
-    std::string& contents, std::string& problem);
+  static bool Read(const std::string& path, const char* what, std::uint64_t limit, std::string& contents,
+                   std::string& problem);
 
   /**
    * The same checks without reading: the file can be opened, is regular and within `limit`.
    * For readers that must open the file themselves (OpenImageIO).
    */
-  static bool Check(const std::string& path, const char* what, std::uint64_t limit,
-    std::string& problem);
+  static bool Check(const std::string& path, const char* what, std::uint64_t limit, std::string& problem);
 
   /** "1.5 GiB", "12 KiB", "300 bytes": sizes in messages. */
   static std::string DescribeSize(std::uint64_t bytes);

@@ -14,8 +14,8 @@
 
 #include "ShadeKitIOCoreModule.h" // for the export macro
 
-#include <cstdio>  // for FILE
-#include <string>  // for paths
+#include <cstdio> // for FILE
+#include <string> // for paths
 
 class SHADEKITIOCORE_EXPORT vtkShadeKitOutputFile
 {

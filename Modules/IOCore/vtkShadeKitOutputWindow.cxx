@@ -16,7 +16,7 @@ std::string OneLine(const std::string& text)
 {
   std::string body = text;
   if (body.rfind("ERROR: In ", 0) == 0 || body.rfind("Warning: In ", 0) == 0 ||
-    body.rfind("Generic Warning: In ", 0) == 0 || body.rfind("Debug: In ", 0) == 0)
+      body.rfind("Generic Warning: In ", 0) == 0 || body.rfind("Debug: In ", 0) == 0)
   {
     const size_t newline = body.find('\n');
     body = newline == std::string::npos ? std::string() : body.substr(newline + 1);

@@ -39,7 +39,11 @@ public:
   /** The messages kept so far, one line each, oldest first (at most MaximumLines). */
   const std::vector<std::string>& GetLines() const { return this->Lines; }
   std::string GetText() const;
-  void Clear() { this->Lines.clear(); this->Dropped = 0; }
+  void Clear()
+  {
+    this->Lines.clear();
+    this->Dropped = 0;
+  }
 
   /** A hostile file can make a reader warn millions of times: keep the first ones only. */
   static constexpr size_t MaximumLines = 1000;

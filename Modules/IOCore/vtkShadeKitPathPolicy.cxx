@@ -1,9 +1,9 @@
 #include "vtkShadeKitPathPolicy.h"
 
+#include <cerrno>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
-#include <cerrno>
 #include <vector>
 
 //------------------------------------------------------------------------------
@@ -102,7 +102,7 @@ bool vtkShadeKitPathPolicy::Allows(const std::string& path, std::string& problem
   {
     const bool inside = root.Folder == "/" ||
       (target.size() > root.Folder.size() && target.compare(0, root.Folder.size(), root.Folder) == 0 &&
-        target[root.Folder.size()] == '/');
+       target[root.Folder.size()] == '/');
     if (inside)
     {
       return true;
@@ -113,15 +113,15 @@ bool vtkShadeKitPathPolicy::Allows(const std::string& path, std::string& problem
   {
     names += (i == 0 ? "" : i + 1 == this->Roots.size() ? " or " : ", ") + this->Roots[i].Name;
   }
-  problem = path + ": refused: " + (target != path ? "it resolves to " + target + ", which is " : std::string("it is ")) +
-    "outside " + (names.empty() ? std::string("every allowed folder") : names) +
-    " (--allow-any-path allows it)";
+  problem = path +
+    ": refused: " + (target != path ? "it resolves to " + target + ", which is " : std::string("it is ")) + "outside " +
+    (names.empty() ? std::string("every allowed folder") : names) + " (--allow-any-path allows it)";
   return false;
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitPathPolicy::Resolve(const std::string& reference, const std::string& baseFolder,
-  std::string& path, std::string& problem) const
+bool vtkShadeKitPathPolicy::Resolve(const std::string& reference, const std::string& baseFolder, std::string& path,
+                                    std::string& problem) const
 {
   if (reference.empty())
   {

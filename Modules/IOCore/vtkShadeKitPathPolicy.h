@@ -34,7 +34,7 @@ public:
    * outside every root.
    */
   bool Resolve(const std::string& reference, const std::string& baseFolder, std::string& path,
-    std::string& problem) const;
+               std::string& problem) const;
 
   /** True when `path` (existing or not) lies under a root, or confinement is off. */
   bool Allows(const std::string& path, std::string& problem) const;

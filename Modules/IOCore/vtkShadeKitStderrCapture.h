@@ -13,8 +13,8 @@
 
 #include "ShadeKitIOCoreModule.h" // for the export macro
 
-#include <cstdio>  // for FILE
-#include <string>  // for the captured text
+#include <cstdio> // for FILE
+#include <string> // for the captured text
 
 class SHADEKITIOCORE_EXPORT vtkShadeKitStderrCapture
 {

@@ -49,21 +49,23 @@ struct ErrorCatcher
   ErrorCatcher()
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
-      auto* catcher = static_cast<ErrorCatcher*>(self);
-      if (catcher->First.empty() && message && event == vtkCommand::ErrorEvent)
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long event, void* self, void* message)
       {
-        std::string text = static_cast<const char*>(message);
-        // VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the text.
-        const size_t cut = text.find("): ");
-        catcher->First = cut == std::string::npos ? text : text.substr(cut + 3);
-        std::replace(catcher->First.begin(), catcher->First.end(), '\n', ' ');
-        while (!catcher->First.empty() && std::isspace(static_cast<unsigned char>(catcher->First.back())))
+        auto* catcher = static_cast<ErrorCatcher*>(self);
+        if (catcher->First.empty() && message && event == vtkCommand::ErrorEvent)
         {
-          catcher->First.pop_back();
+          std::string text = static_cast<const char*>(message);
+          // VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the text.
+          const size_t cut = text.find("): ");
+          catcher->First = cut == std::string::npos ? text : text.substr(cut + 3);
+          std::replace(catcher->First.begin(), catcher->First.end(), '\n', ' ');
+          while (!catcher->First.empty() && std::isspace(static_cast<unsigned char>(catcher->First.back())))
+          {
+            catcher->First.pop_back();
+          }
         }
-      }
-    });
+      });
   }
 
   void Watch(vtkAlgorithm* algorithm)
@@ -77,7 +79,7 @@ struct ErrorCatcher
 // Offsets start at 0, never decrease, end at the connectivity's size; ids lie in [0, points).
 template <typename Id>
 bool CheckCells(const Id* offsets, vtkIdType offsetCount, const Id* ids, vtkIdType idCount, vtkIdType points,
-  vtkIdType minimum, const char* what, std::string& problem)
+                vtkIdType minimum, const char* what, std::string& problem)
 {
   if (offsetCount < 1 || offsets[0] != 0 || offsets[offsetCount - 1] != idCount)
   {
@@ -120,12 +122,12 @@ bool CheckCellArray(vtkCellArray* cells, vtkIdType points, vtkIdType minimum, co
   if (cells->IsStorage64Bit())
   {
     return CheckCells(cells->GetOffsetsArray64()->GetPointer(0), cells->GetOffsetsArray64()->GetNumberOfValues(),
-      cells->GetConnectivityArray64()->GetPointer(0), cells->GetConnectivityArray64()->GetNumberOfValues(), points,
-      minimum, what, problem);
+                      cells->GetConnectivityArray64()->GetPointer(0),
+                      cells->GetConnectivityArray64()->GetNumberOfValues(), points, minimum, what, problem);
   }
   return CheckCells(cells->GetOffsetsArray32()->GetPointer(0), cells->GetOffsetsArray32()->GetNumberOfValues(),
-    cells->GetConnectivityArray32()->GetPointer(0), cells->GetConnectivityArray32()->GetNumberOfValues(), points,
-    minimum, what, problem);
+                    cells->GetConnectivityArray32()->GetPointer(0),
+                    cells->GetConnectivityArray32()->GetNumberOfValues(), points, minimum, what, problem);
 }
 
 bool CheckPoints(vtkPoints* points, std::string& problem)
@@ -204,7 +206,7 @@ bool vtkMeshFileReader::IsMeshFileName(const std::string& fileName)
 {
   const std::string ext = LowerExtension(fileName);
   return std::any_of(std::begin(KnownExtensions), std::end(KnownExtensions),
-    [&ext](const char* known) { return ext == known; });
+                     [&ext](const char* known) { return ext == known; });
 }
 
 //------------------------------------------------------------------------------
@@ -237,7 +239,8 @@ bool vtkMeshFileReader::Read()
     return CheckReadable(this->FileName, this->ErrorMessage);
   }
   std::string contents;
-  if (!vtkShadeKitInputFile::Read(this->FileName, "mesh file", vtkShadeKitInputFile::MeshLimit, contents, this->ErrorMessage))
+  if (!vtkShadeKitInputFile::Read(this->FileName, "mesh file", vtkShadeKitInputFile::MeshLimit, contents,
+                                  this->ErrorMessage))
   {
     return false;
   }
@@ -284,18 +287,24 @@ bool vtkMeshFileReader::Parse(const char* data, size_t size)
   {
     vtkSmartPointer<vtkShadeKitMeshReader> reader;
     vtkShadeKitOBJReader* obj = nullptr;
-    if (ext == "stl") reader = vtkSmartPointer<vtkShadeKitSTLReader>::New();
-    else if (ext == "vtk") reader = vtkSmartPointer<vtkShadeKitLegacyVTKReader>::New();
-    else if (ext == "vtp") reader = vtkSmartPointer<vtkShadeKitVTPReader>::New();
-    else if (ext == "ply") reader = vtkSmartPointer<vtkShadeKitPLYReader>::New();
-    else if (ext == "off") reader = vtkSmartPointer<vtkShadeKitOFFReader>::New();
+    if (ext == "stl")
+      reader = vtkSmartPointer<vtkShadeKitSTLReader>::New();
+    else if (ext == "vtk")
+      reader = vtkSmartPointer<vtkShadeKitLegacyVTKReader>::New();
+    else if (ext == "vtp")
+      reader = vtkSmartPointer<vtkShadeKitVTPReader>::New();
+    else if (ext == "ply")
+      reader = vtkSmartPointer<vtkShadeKitPLYReader>::New();
+    else if (ext == "off")
+      reader = vtkSmartPointer<vtkShadeKitOFFReader>::New();
     else if (ext == "obj")
     {
       auto objReader = vtkSmartPointer<vtkShadeKitOBJReader>::New();
       obj = objReader;
       reader = objReader;
     }
-    else reader = vtkSmartPointer<vtkShadeKitGLTFReader>::New();
+    else
+      reader = vtkSmartPointer<vtkShadeKitGLTFReader>::New();
     reader->SetFileName(this->FileName);
     reader->SetInputBuffer(data, size);
     if (this->HasPolicy)
@@ -320,8 +329,8 @@ bool vtkMeshFileReader::Parse(const char* data, size_t size)
   std::string problem;
   if (!mesh)
   {
-    this->ErrorMessage = this->FileName + ": holds no surface data (" +
-      (result ? result->GetClassName() : std::string("nothing")) + ")";
+    this->ErrorMessage =
+      this->FileName + ": holds no surface data (" + (result ? result->GetClassName() : std::string("nothing")) + ")";
     return false;
   }
   if (mesh->GetNumberOfPoints() == 0)
@@ -352,9 +361,9 @@ bool vtkMeshFileReader::Validate(vtkPolyData* mesh, std::string& problem)
   }
   const vtkIdType points = mesh->GetNumberOfPoints();
   if (!CheckCellArray(mesh->GetVerts(), points, 1, "vertex cell", problem) ||
-    !CheckCellArray(mesh->GetLines(), points, 2, "line", problem) ||
-    !CheckCellArray(mesh->GetPolys(), points, 3, "face", problem) ||
-    !CheckCellArray(mesh->GetStrips(), points, 3, "triangle strip", problem))
+      !CheckCellArray(mesh->GetLines(), points, 2, "line", problem) ||
+      !CheckCellArray(mesh->GetPolys(), points, 3, "face", problem) ||
+      !CheckCellArray(mesh->GetStrips(), points, 3, "triangle strip", problem))
   {
     return false;
   }

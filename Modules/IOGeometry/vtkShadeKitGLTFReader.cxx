@@ -57,7 +57,8 @@ Matrix Multiply(const Matrix& a, const Matrix& b)
 // The node's local matrix: `matrix`, or translation * rotation * scale.
 bool LocalMatrix(const tinygltf::Node& node, Matrix& m, std::string& problem)
 {
-  auto finite = [](const std::vector<double>& v) {
+  auto finite = [](const std::vector<double>& v)
+  {
     for (double x : v)
     {
       if (!std::isfinite(x))
@@ -83,7 +84,7 @@ bool LocalMatrix(const tinygltf::Node& node, Matrix& m, std::string& problem)
     return true;
   }
   if ((!node.translation.empty() && node.translation.size() != 3) ||
-    (!node.rotation.empty() && node.rotation.size() != 4) || (!node.scale.empty() && node.scale.size() != 3))
+      (!node.rotation.empty() && node.rotation.size() != 4) || (!node.scale.empty() && node.scale.size() != 3))
   {
     problem = "has a translation, rotation or scale of the wrong length";
     return false;
@@ -101,9 +102,9 @@ bool LocalMatrix(const tinygltf::Node& node, Matrix& m, std::string& problem)
     }
   }
   const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double r[9] = { 1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w), // column 0
-    2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),                   // column 1
-    2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y) };                 // column 2
+  const double r[9] = { 1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),       // column 0
+                        2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),       // column 1
+                        2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y) }; // column 2
   m = Identity;
   for (int c = 0; c < 3; ++c)
   {
@@ -141,11 +142,16 @@ int ComponentCount(int type)
 {
   switch (type)
   {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -196,9 +202,10 @@ bool ViewAccessor(const tinygltf::Model& model, int index, const char* role, Acc
   const size_t bufferSize = buffer.data.size();
   if (bufferView.byteOffset > bufferSize || bufferView.byteLength > bufferSize - bufferView.byteOffset)
   {
-    problem = "buffer view " + std::to_string(accessor.bufferView) + " (bytes " + std::to_string(bufferView.byteOffset) +
-      " + " + std::to_string(bufferView.byteLength) + ") runs past the end of buffer " +
-      std::to_string(bufferView.buffer) + " (" + std::to_string(bufferSize) + " bytes)";
+    problem = "buffer view " + std::to_string(accessor.bufferView) + " (bytes " +
+      std::to_string(bufferView.byteOffset) + " + " + std::to_string(bufferView.byteLength) +
+      ") runs past the end of buffer " + std::to_string(bufferView.buffer) + " (" + std::to_string(bufferSize) +
+      " bytes)";
     return false;
   }
   const size_t element = componentSize * static_cast<size_t>(components);
@@ -217,7 +224,7 @@ bool ViewAccessor(const tinygltf::Model& model, int index, const char* role, Acc
   // byteOffset + stride * (count - 1) + element <= byteLength, without overflow.
   const size_t room = bufferView.byteLength;
   if (accessor.byteOffset > room || element > room - accessor.byteOffset ||
-    (accessor.count - 1) > (room - accessor.byteOffset - element) / stride)
+      (accessor.count - 1) > (room - accessor.byteOffset - element) / stride)
   {
     problem = name + " (" + std::to_string(accessor.count) + " elements of " + std::to_string(element) +
       " bytes, stride " + std::to_string(stride) + ", from byte " + std::to_string(accessor.byteOffset) +
@@ -233,8 +240,8 @@ bool ViewAccessor(const tinygltf::Model& model, int index, const char* role, Acc
 }
 
 // Floats of a FLOAT accessor with `components` components: POSITION, NORMAL, TEXCOORD_0.
-bool ReadFloats(const tinygltf::Model& model, int index, const char* role, int components,
-  std::vector<float>& values, std::string& problem)
+bool ReadFloats(const tinygltf::Model& model, int index, const char* role, int components, std::vector<float>& values,
+                std::string& problem)
 {
   AccessorView view;
   if (!ViewAccessor(model, index, role, view, problem))
@@ -251,13 +258,13 @@ bool ReadFloats(const tinygltf::Model& model, int index, const char* role, int c
   for (size_t i = 0; i < view.Count; ++i)
   {
     std::memcpy(&values[i * static_cast<size_t>(components)], view.First + i * view.Stride,
-      sizeof(float) * static_cast<size_t>(components));
+                sizeof(float) * static_cast<size_t>(components));
   }
   return true;
 }
 
 bool ReadIndices(const tinygltf::Model& model, int index, size_t vertices, std::vector<std::uint32_t>& values,
-  std::string& problem)
+                 std::string& problem)
 {
   AccessorView view;
   if (!ViewAccessor(model, index, "indices", view, problem))
@@ -265,9 +272,9 @@ bool ReadIndices(const tinygltf::Model& model, int index, size_t vertices, std::
     return false;
   }
   if (view.Components != 1 ||
-    (view.ComponentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-      view.ComponentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-      view.ComponentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+      (view.ComponentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+       view.ComponentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+       view.ComponentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
   {
     problem = "indices accessor " + std::to_string(index) + " must hold unsigned byte, short or int scalars";
     return false;
@@ -338,8 +345,8 @@ bool NeverWrite(std::string* err, const std::string&, const std::vector<unsigned
 }
 
 // Images are not decoded here (nor read from files): textures come through OpenImageIO.
-bool KeepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-  const unsigned char*, int, void*)
+bool KeepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                        void*)
 {
   return true;
 }
@@ -379,7 +386,8 @@ long long DataURIBytes(const std::string& uri)
   for (size_t i = comma + 1; i < uri.size(); ++i)
   {
     const char c = uri[i];
-    const bool digit = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+    const bool digit =
+      (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
     if (c == '=')
     {
       ++padding;
@@ -430,7 +438,7 @@ bool CheckDataURIs(const char* text, size_t size, std::string& problem)
       return false;
     }
     if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
-      buffer["byteLength"].get<unsigned long long>() > static_cast<unsigned long long>(bytes))
+        buffer["byteLength"].get<unsigned long long>() > static_cast<unsigned long long>(bytes))
     {
       problem = "buffer " + std::to_string(i) + " declares byteLength " +
         std::to_string(buffer["byteLength"].get<unsigned long long>()) + ", but its data URI holds " +
@@ -463,7 +471,7 @@ bool vtkShadeKitGLTFReader::ReadBuffer(const std::string& written, std::string& 
   const std::string path = written.compare(0, 2, "./") == 0 ? written.substr(2) : written;
   std::string resolved;
   if (!this->ResolveNamedFile(path, resolved, problem) ||
-    !vtkShadeKitInputFile::Read(resolved, "glTF buffer", vtkShadeKitInputFile::MeshLimit, contents, problem))
+      !vtkShadeKitInputFile::Read(resolved, "glTF buffer", vtkShadeKitInputFile::MeshLimit, contents, problem))
   {
     this->BufferProblem = "'" + path + "': " + problem;
     return false;
@@ -506,7 +514,7 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     if (header[2] > size || header[3] > size - 20 || header[4] != 0x4E4F534Au)
     {
       return this->Fail("its GLB header declares " + std::to_string(header[2]) + " bytes and a JSON chunk of " +
-        std::to_string(header[3]) + " for a file of " + std::to_string(size));
+                        std::to_string(header[3]) + " for a file of " + std::to_string(size));
     }
     jsonText = data + 20;
     jsonSize = header[3];
@@ -529,7 +537,7 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     // against this file's folder.
     loaded = binary
       ? loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(data),
-          static_cast<unsigned int>(size), "")
+                                    static_cast<unsigned int>(size), "")
       : loader.LoadASCIIFromString(&model, &error, &warning, data, static_cast<unsigned int>(size), "");
   }
   catch (const std::bad_alloc&)
@@ -569,7 +577,8 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     {
       if (child < 0 || static_cast<size_t>(child) >= nodeCount)
       {
-        return this->Fail("node " + std::to_string(n) + " has child " + std::to_string(child) + ", which does not exist");
+        return this->Fail("node " + std::to_string(n) + " has child " + std::to_string(child) +
+                          ", which does not exist");
       }
       if (parent[static_cast<size_t>(child)] >= 0 || static_cast<size_t>(child) == n)
       {
@@ -614,12 +623,13 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     {
       if (r < 0 || static_cast<size_t>(r) >= nodeCount)
       {
-        return this->Fail("scene " + std::to_string(sceneIndex) + " names node " + std::to_string(r) + ", which does not exist");
+        return this->Fail("scene " + std::to_string(sceneIndex) + " names node " + std::to_string(r) +
+                          ", which does not exist");
       }
       if (parent[static_cast<size_t>(r)] >= 0)
       {
         return this->Fail("scene " + std::to_string(sceneIndex) + " names node " + std::to_string(r) +
-          ", which is another node's child");
+                          ", which is another node's child");
       }
     }
   }
@@ -673,14 +683,14 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     if (static_cast<size_t>(node.mesh) >= model.meshes.size())
     {
       return this->Fail("node " + std::to_string(nodeIndex) + " refers to mesh " + std::to_string(node.mesh) +
-        ", which does not exist");
+                        ", which does not exist");
     }
     // Normals transform by the cofactor matrix (the inverse transpose times the determinant);
     // cofactor[c * 3 + r] is the cofactor of row r, column c.
     const double* m = world.data();
     const double cofactor[9] = { m[5] * m[10] - m[6] * m[9], m[6] * m[8] - m[4] * m[10], m[4] * m[9] - m[5] * m[8],
-      m[9] * m[2] - m[10] * m[1], m[10] * m[0] - m[8] * m[2], m[8] * m[1] - m[9] * m[0],
-      m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6], m[0] * m[5] - m[1] * m[4] };
+                                 m[9] * m[2] - m[10] * m[1], m[10] * m[0] - m[8] * m[2], m[8] * m[1] - m[9] * m[0],
+                                 m[1] * m[6] - m[2] * m[5],  m[2] * m[4] - m[0] * m[6],  m[0] * m[5] - m[1] * m[4] };
     const double determinant = m[0] * cofactor[0] + m[4] * cofactor[3] + m[8] * cofactor[6];
     const bool mirrored = determinant < 0;
     const tinygltf::Mesh& mesh = model.meshes[static_cast<size_t>(node.mesh)];
@@ -750,7 +760,8 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
           world3[r] = m[r] * x[0] + m[4 + r] * x[1] + m[8 + r] * x[2] + m[12 + r];
           if (!std::isfinite(world3[r]) || !FitsFloat(world3[r]))
           {
-            return this->Fail(where + "vertex " + std::to_string(v) + " has a NaN, infinite or out-of-range coordinate");
+            return this->Fail(where + "vertex " + std::to_string(v) +
+                              " has a NaN, infinite or out-of-range coordinate");
           }
         }
         points->InsertNextTuple(world3);
@@ -779,7 +790,8 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
         const double t[2] = { hasTextures ? texture[v * 2] : 0.0, hasTextures ? texture[v * 2 + 1] : 0.0 };
         textures->InsertNextTuple(t);
       }
-      auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
+      {
         const vtkIdType ids[3] = { base + a, base + (mirrored ? c : b), base + (mirrored ? b : c) };
         faces.Add(ids, 3);
       };
@@ -819,6 +831,6 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
     return this->Fail("the scene has no triangle meshes");
   }
   Assemble(output, points, faces, nullptr, everyHasNormals ? normals.Get() : nullptr,
-    everyHasTextures ? textures.Get() : nullptr);
+           everyHasTextures ? textures.Get() : nullptr);
   return true;
 }

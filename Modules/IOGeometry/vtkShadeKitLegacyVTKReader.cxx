@@ -36,14 +36,15 @@ struct ValueType
   bool Signed;
 };
 
-const ValueType ValueTypes[] = { { "unsigned_char", 1, false, false }, { "char", 1, false, true },
-  { "unsigned_short", 2, false, false }, { "short", 2, false, true }, { "unsigned_int", 4, false, false },
-  { "int", 4, false, true }, { "unsigned_long", 8, false, false }, { "long", 8, false, true },
-  { "float", 4, true, true }, { "double", 8, true, true }, { "vtkidtype", 8, false, true },
-  { "vtktypeint8", 1, false, true }, { "vtktypeuint8", 1, false, false }, { "vtktypeint16", 2, false, true },
-  { "vtktypeuint16", 2, false, false }, { "vtktypeint32", 4, false, true }, { "vtktypeuint32", 4, false, false },
-  { "vtktypeint64", 8, false, true }, { "vtktypeuint64", 8, false, false }, { "vtktypefloat32", 4, true, true },
-  { "vtktypefloat64", 8, true, true } };
+const ValueType ValueTypes[] = {
+  { "unsigned_char", 1, false, false }, { "char", 1, false, true },           { "unsigned_short", 2, false, false },
+  { "short", 2, false, true },          { "unsigned_int", 4, false, false },  { "int", 4, false, true },
+  { "unsigned_long", 8, false, false }, { "long", 8, false, true },           { "float", 4, true, true },
+  { "double", 8, true, true },          { "vtkidtype", 8, false, true },      { "vtktypeint8", 1, false, true },
+  { "vtktypeuint8", 1, false, false },  { "vtktypeint16", 2, false, true },   { "vtktypeuint16", 2, false, false },
+  { "vtktypeint32", 4, false, true },   { "vtktypeuint32", 4, false, false }, { "vtktypeint64", 8, false, true },
+  { "vtktypeuint64", 8, false, false }, { "vtktypefloat32", 4, true, true },  { "vtktypefloat64", 8, true, true }
+};
 
 std::string Lower(std::string s)
 {
@@ -72,13 +73,29 @@ struct CellSize
   int Points;
   int Minimum;
 };
-const CellSize CellSizes[] = { { VTK_VERTEX, 1, 1 }, { VTK_POLY_VERTEX, 0, 1 }, { VTK_LINE, 2, 2 },
-  { VTK_POLY_LINE, 0, 2 }, { VTK_TRIANGLE, 3, 3 }, { VTK_TRIANGLE_STRIP, 0, 3 }, { VTK_POLYGON, 0, 3 },
-  { VTK_PIXEL, 4, 4 }, { VTK_QUAD, 4, 4 }, { VTK_TETRA, 4, 4 }, { VTK_VOXEL, 8, 8 }, { VTK_HEXAHEDRON, 8, 8 },
-  { VTK_WEDGE, 6, 6 }, { VTK_PYRAMID, 5, 5 }, { VTK_PENTAGONAL_PRISM, 10, 10 }, { VTK_HEXAGONAL_PRISM, 12, 12 },
-  { VTK_QUADRATIC_EDGE, 3, 3 }, { VTK_QUADRATIC_TRIANGLE, 6, 6 }, { VTK_QUADRATIC_QUAD, 8, 8 },
-  { VTK_QUADRATIC_TETRA, 10, 10 }, { VTK_QUADRATIC_HEXAHEDRON, 20, 20 }, { VTK_QUADRATIC_WEDGE, 15, 15 },
-  { VTK_QUADRATIC_PYRAMID, 13, 13 } };
+const CellSize CellSizes[] = { { VTK_VERTEX, 1, 1 },
+                               { VTK_POLY_VERTEX, 0, 1 },
+                               { VTK_LINE, 2, 2 },
+                               { VTK_POLY_LINE, 0, 2 },
+                               { VTK_TRIANGLE, 3, 3 },
+                               { VTK_TRIANGLE_STRIP, 0, 3 },
+                               { VTK_POLYGON, 0, 3 },
+                               { VTK_PIXEL, 4, 4 },
+                               { VTK_QUAD, 4, 4 },
+                               { VTK_TETRA, 4, 4 },
+                               { VTK_VOXEL, 8, 8 },
+                               { VTK_HEXAHEDRON, 8, 8 },
+                               { VTK_WEDGE, 6, 6 },
+                               { VTK_PYRAMID, 5, 5 },
+                               { VTK_PENTAGONAL_PRISM, 10, 10 },
+                               { VTK_HEXAGONAL_PRISM, 12, 12 },
+                               { VTK_QUADRATIC_EDGE, 3, 3 },
+                               { VTK_QUADRATIC_TRIANGLE, 6, 6 },
+                               { VTK_QUADRATIC_QUAD, 8, 8 },
+                               { VTK_QUADRATIC_TETRA, 10, 10 },
+                               { VTK_QUADRATIC_HEXAHEDRON, 20, 20 },
+                               { VTK_QUADRATIC_WEDGE, 15, 15 },
+                               { VTK_QUADRATIC_PYRAMID, 13, 13 } };
 
 // Where the parse is, and how to read words, lines and values of either encoding there.
 class Cursor
@@ -162,8 +179,16 @@ public:
         double value = 0;
         if (type.Float)
         {
-          if (type.Size == 4) { float f; std::memcpy(&f, bytes, 4); value = f; }
-          else { std::memcpy(&value, bytes, 8); }
+          if (type.Size == 4)
+          {
+            float f;
+            std::memcpy(&f, bytes, 4);
+            value = f;
+          }
+          else
+          {
+            std::memcpy(&value, bytes, 8);
+          }
         }
         else
         {
@@ -257,26 +282,29 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
   dataset = Lower(dataset);
   if (dataset != "polydata" && dataset != "unstructured_grid")
   {
-    return this->FailAt(in.Line(), "DATASET " + dataset.substr(0, 40) +
-      ": ShadeKit reads legacy POLYDATA and UNSTRUCTURED_GRID files (meshes)");
+    return this->FailAt(in.Line(),
+                        "DATASET " + dataset.substr(0, 40) +
+                          ": ShadeKit reads legacy POLYDATA and UNSTRUCTURED_GRID files (meshes)");
   }
   const bool grid = dataset == "unstructured_grid";
 
   std::string problem;
   auto fail = [&](size_t line, const std::string& what) { return this->FailAt(line, what); };
   // "KEYWORD n type": a count and a value type, checked.
-  auto count = [&](const char* what, std::uint64_t& n) {
+  auto count = [&](const char* what, std::uint64_t& n)
+  {
     const size_t line = in.Line();
     long long value = -1;
-    if (!in.Word(word) || vtkShadeKitTextScanner::ParseInteger(word, value) != vtkShadeKitTextScanner::NumberStatus::Ok ||
-      value < 0)
+    if (!in.Word(word) ||
+        vtkShadeKitTextScanner::ParseInteger(word, value) != vtkShadeKitTextScanner::NumberStatus::Ok || value < 0)
     {
       return fail(line, std::string(what) + ": expected a count >= 0");
     }
     n = static_cast<std::uint64_t>(value);
     return true;
   };
-  auto type = [&](const char* what, const ValueType*& t) {
+  auto type = [&](const char* what, const ValueType*& t)
+  {
     const size_t line = in.Line();
     if (!in.Word(word) || !(t = FindType(word)))
     {
@@ -284,9 +312,11 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
     }
     return true;
   };
-  auto skip = [&](const ValueType& t, std::uint64_t n, const char* what) {
+  auto skip = [&](const ValueType& t, std::uint64_t n, const char* what)
+  {
     const size_t line = in.Line();
-    if (!in.Values(t, n, [](double) { return true; }, problem))
+    if (!in.Values(
+          t, n, [](double) { return true; }, problem))
     {
       return fail(line, std::string(what) + ": " + problem);
     }
@@ -297,18 +327,19 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
   std::uint64_t pointCount = 0;
   bool havePoints = false;
   vtkShadeKitPolygonBuilder polys(size), strips(size);
-  std::vector<vtkIdType> cellIds;       // a grid's cells, as read
+  std::vector<vtkIdType> cellIds; // a grid's cells, as read
   std::vector<std::uint64_t> cellOffsets{ 0 };
   std::vector<unsigned char> cellTypes; // a grid's CELL_TYPES
   vtkNew<vtkFloatArray> normals, textures;
   normals->SetName("Normals");
   textures->SetName("TCoords");
   bool haveNormals = false, haveTextures = false;
-  std::string attributes;              // "point" or "cell" after POINT_DATA / CELL_DATA
+  std::string attributes; // "point" or "cell" after POINT_DATA / CELL_DATA
   std::uint64_t attributeCount = 0;
 
   // A cell section: classic ("n size" and "k id id ...") or 5.1 (OFFSETS and CONNECTIVITY).
-  auto readCells = [&](const std::string section, int minimum, vtkShadeKitPolygonBuilder* into) {
+  auto readCells = [&](const std::string section, int minimum, vtkShadeKitPolygonBuilder* into)
+  {
     // (`section` is a copy: reading counts overwrites `word`, which the callers pass.)
     const std::string& keyword = section;
     const size_t line = in.Line();
@@ -344,10 +375,14 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
         return fail(line, keyword + " declares more values than the file holds");
       }
       offsets.reserve(static_cast<size_t>(n));
-      if (!in.Values(*offsetType, n, [&](double v) {
-            offsets.push_back(v < 0 || v > 1e18 ? ~std::uint64_t(0) : static_cast<std::uint64_t>(v));
-            return true;
-          }, problem))
+      if (!in.Values(
+            *offsetType, n,
+            [&](double v)
+            {
+              offsets.push_back(v < 0 || v > 1e18 ? ~std::uint64_t(0) : static_cast<std::uint64_t>(v));
+              return true;
+            },
+            problem))
       {
         return fail(line, keyword + " OFFSETS: " + problem);
       }
@@ -357,7 +392,14 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       }
       in.EndLine();
       ids.reserve(static_cast<size_t>(total));
-      if (!in.Values(*idType, total, [&](double v) { ids.push_back(v); return true; }, problem))
+      if (!in.Values(
+            *idType, total,
+            [&](double v)
+            {
+              ids.push_back(v);
+              return true;
+            },
+            problem))
       {
         return fail(line, keyword + " CONNECTIVITY: " + problem);
       }
@@ -371,12 +413,19 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       // Classic: `total` ints, a count then that many ids for each of the n cells.
       if (total > in.Remaining() / (in.Binary ? 4 : 2) + 1 || n > total)
       {
-        return fail(line, keyword + " " + std::to_string(n) + " " + std::to_string(total) +
-          ": more values than the file holds");
+        return fail(
+          line, keyword + " " + std::to_string(n) + " " + std::to_string(total) + ": more values than the file holds");
       }
       std::vector<double> values;
       values.reserve(static_cast<size_t>(total));
-      if (!in.Values(*int32, total, [&](double v) { values.push_back(v); return true; }, problem))
+      if (!in.Values(
+            *int32, total,
+            [&](double v)
+            {
+              values.push_back(v);
+              return true;
+            },
+            problem))
       {
         return fail(line, keyword + ": " + problem);
       }
@@ -389,14 +438,16 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
           return fail(line, keyword + ": cell " + std::to_string(c) + " declares more points than its section holds");
         }
         const size_t k = static_cast<size_t>(values[at]);
-        ids.insert(ids.end(), values.begin() + static_cast<ptrdiff_t>(at + 1), values.begin() + static_cast<ptrdiff_t>(at + 1 + k));
+        ids.insert(ids.end(), values.begin() + static_cast<ptrdiff_t>(at + 1),
+                   values.begin() + static_cast<ptrdiff_t>(at + 1 + k));
         at += 1 + k;
         offsets.push_back(ids.size());
       }
       if (at != values.size())
       {
-        return fail(line, keyword + ": " + std::to_string(n) + " cells take " + std::to_string(at) + " values, not " +
-          std::to_string(total));
+        return fail(line,
+                    keyword + ": " + std::to_string(n) + " cells take " + std::to_string(at) + " values, not " +
+                      std::to_string(total));
       }
     }
     for (size_t c = 0; c + 1 < offsets.size(); ++c)
@@ -408,15 +459,18 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       const std::uint64_t k = offsets[c + 1] - offsets[c];
       if (into && k < static_cast<std::uint64_t>(minimum))
       {
-        return fail(line, keyword + ": cell " + std::to_string(c) + " has " + std::to_string(k) +
-          " points; it needs at least " + std::to_string(minimum));
+        return fail(line,
+                    keyword + ": cell " + std::to_string(c) + " has " + std::to_string(k) +
+                      " points; it needs at least " + std::to_string(minimum));
       }
       for (std::uint64_t i = offsets[c]; i < offsets[c + 1]; ++i)
       {
         if (ids[i] < 0 || ids[i] >= static_cast<double>(pointCount))
         {
-          return fail(line, keyword + ": cell " + std::to_string(c) + " refers to point " +
-            vtkShadeKitTextScanner::FormatNumber(ids[i]) + ", outside 0.." + std::to_string(static_cast<long long>(pointCount) - 1));
+          return fail(line,
+                      keyword + ": cell " + std::to_string(c) + " refers to point " +
+                        vtkShadeKitTextScanner::FormatNumber(ids[i]) + ", outside 0.." +
+                        std::to_string(static_cast<long long>(pointCount) - 1));
         }
         if (into)
         {
@@ -458,8 +512,9 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       in.EndLine();
       if (n > in.Remaining() / (in.Binary ? t->Size * 3 : 6) + 1)
       {
-        return fail(line, "POINTS " + std::to_string(n) + ": more points than the " + std::to_string(in.Remaining()) +
-          " bytes that follow can hold");
+        return fail(line,
+                    "POINTS " + std::to_string(n) + ": more points than the " + std::to_string(in.Remaining()) +
+                      " bytes that follow can hold");
       }
       if (t->Size == 8 && t->Float)
       {
@@ -472,16 +527,20 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       coordinates->SetNumberOfComponents(3);
       coordinates->SetNumberOfTuples(static_cast<vtkIdType>(n));
       std::uint64_t i = 0;
-      if (!in.Values(*t, n * 3, [&](double v) {
-            if (!std::isfinite(v) || !FitsFloat(v))
+      if (!in.Values(
+            *t, n * 3,
+            [&](double v)
             {
-              problem = "vertex " + std::to_string(i / 3) + " has a NaN, infinite or out-of-range coordinate";
-              return false;
-            }
-            coordinates->SetComponent(static_cast<vtkIdType>(i / 3), static_cast<int>(i % 3), v);
-            ++i;
-            return true;
-          }, problem))
+              if (!std::isfinite(v) || !FitsFloat(v))
+              {
+                problem = "vertex " + std::to_string(i / 3) + " has a NaN, infinite or out-of-range coordinate";
+                return false;
+              }
+              coordinates->SetComponent(static_cast<vtkIdType>(i / 3), static_cast<int>(i % 3), v);
+              ++i;
+              return true;
+            },
+            problem))
       {
         return fail(line, "POINTS: " + problem);
       }
@@ -526,32 +585,37 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       in.EndLine();
       if (n != cellOffsets.size() - 1)
       {
-        return fail(line, "CELL_TYPES " + std::to_string(n) + " for " + std::to_string(cellOffsets.size() - 1) + " cells");
+        return fail(line,
+                    "CELL_TYPES " + std::to_string(n) + " for " + std::to_string(cellOffsets.size() - 1) + " cells");
       }
       cellTypes.clear();
-      if (!in.Values(*FindType("int"), n, [&](double v) {
-            const int typeId = v >= 0 && v <= 255 ? static_cast<int>(v) : -1;
-            const size_t c = cellTypes.size();
-            const std::uint64_t points = cellOffsets[c + 1] - cellOffsets[c];
-            const auto* entry = std::find_if(std::begin(CellSizes), std::end(CellSizes),
-              [typeId](const CellSize& s) { return s.Type == typeId; });
-            if (v < 0 || v > 255 || entry == std::end(CellSizes))
+      if (!in.Values(
+            *FindType("int"), n,
+            [&](double v)
             {
-              problem = "cell " + std::to_string(c) + " has type " + vtkShadeKitTextScanner::FormatNumber(v) +
-                ", which ShadeKit does not read";
-              return false;
-            }
-            if ((entry->Points > 0 && points != static_cast<std::uint64_t>(entry->Points)) ||
-              points < static_cast<std::uint64_t>(entry->Minimum))
-            {
-              problem = "cell " + std::to_string(c) + " of type " + std::to_string(typeId) + " has " +
-                std::to_string(points) + " points (expected " +
-                std::to_string(entry->Points > 0 ? entry->Points : entry->Minimum) + ")";
-              return false;
-            }
-            cellTypes.push_back(static_cast<unsigned char>(typeId));
-            return true;
-          }, problem))
+              const int typeId = v >= 0 && v <= 255 ? static_cast<int>(v) : -1;
+              const size_t c = cellTypes.size();
+              const std::uint64_t points = cellOffsets[c + 1] - cellOffsets[c];
+              const auto* entry = std::find_if(std::begin(CellSizes), std::end(CellSizes),
+                                               [typeId](const CellSize& s) { return s.Type == typeId; });
+              if (v < 0 || v > 255 || entry == std::end(CellSizes))
+              {
+                problem = "cell " + std::to_string(c) + " has type " + vtkShadeKitTextScanner::FormatNumber(v) +
+                  ", which ShadeKit does not read";
+                return false;
+              }
+              if ((entry->Points > 0 && points != static_cast<std::uint64_t>(entry->Points)) ||
+                  points < static_cast<std::uint64_t>(entry->Minimum))
+              {
+                problem = "cell " + std::to_string(c) + " of type " + std::to_string(typeId) + " has " +
+                  std::to_string(points) + " points (expected " +
+                  std::to_string(entry->Points > 0 ? entry->Points : entry->Minimum) + ")";
+                return false;
+              }
+              cellTypes.push_back(static_cast<unsigned char>(typeId));
+              return true;
+            },
+            problem))
       {
         return fail(line, "CELL_TYPES: " + problem);
       }
@@ -565,12 +629,13 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       attributes = keyword == "point_data" ? "point" : "cell";
       if (attributes == "point" && havePoints && attributeCount != pointCount)
       {
-        return fail(line, "POINT_DATA " + std::to_string(attributeCount) + " for " + std::to_string(pointCount) + " points");
+        return fail(line,
+                    "POINT_DATA " + std::to_string(attributeCount) + " for " + std::to_string(pointCount) + " points");
       }
     }
     else if (keyword == "normals" || keyword == "vectors" || keyword == "tensors" || keyword == "tensors6" ||
-      keyword == "texture_coordinates" || keyword == "scalars" || keyword == "color_scalars" ||
-      keyword == "lookup_table" || keyword == "field")
+             keyword == "texture_coordinates" || keyword == "scalars" || keyword == "color_scalars" ||
+             keyword == "lookup_table" || keyword == "field")
     {
       std::string name;
       if (!in.Word(name))
@@ -608,7 +673,8 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
           in.EndLine();
           if (components > 0 && tuples > in.Remaining() / components + 1)
           {
-            return fail(in.Line(), "FIELD array " + arrayName.substr(0, 32) + " declares more values than the file holds");
+            return fail(in.Line(),
+                        "FIELD array " + arrayName.substr(0, 32) + " declares more values than the file holds");
           }
           if (!skip(*t, components * tuples, "FIELD array"))
           {
@@ -618,10 +684,12 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
         continue;
       }
       int components = 3;
-      if (keyword == "tensors") components = 9;
-      if (keyword == "tensors6") components = 6;
+      if (keyword == "tensors")
+        components = 9;
+      if (keyword == "tensors6")
+        components = 6;
       if (keyword == "texture_coordinates" || keyword == "scalars" || keyword == "color_scalars" ||
-        keyword == "lookup_table")
+          keyword == "lookup_table")
       {
         std::uint64_t value = 0;
         if (keyword == "scalars")
@@ -634,7 +702,8 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
           Cursor peek = in;
           std::string next;
           long long c = 1;
-          if (peek.Word(next) && vtkShadeKitTextScanner::ParseInteger(next, c) == vtkShadeKitTextScanner::NumberStatus::Ok)
+          if (peek.Word(next) &&
+              vtkShadeKitTextScanner::ParseInteger(next, c) == vtkShadeKitTextScanner::NumberStatus::Ok)
           {
             in.Word(next);
             if (c < 1 || c > 4)
@@ -690,7 +759,8 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
       }
       in.EndLine();
       const bool keepNormals = keyword == "normals" && attributes == "point" && !haveNormals;
-      const bool keepTextures = keyword == "texture_coordinates" && attributes == "point" && components == 2 && !haveTextures;
+      const bool keepTextures =
+        keyword == "texture_coordinates" && attributes == "point" && components == 2 && !haveTextures;
       vtkFloatArray* keep = keepNormals ? normals.Get() : keepTextures ? textures.Get() : nullptr;
       if (keep)
       {
@@ -701,15 +771,19 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
         keep->SetNumberOfComponents(components);
         keep->SetNumberOfTuples(static_cast<vtkIdType>(elements));
         std::uint64_t i = 0;
-        if (!in.Values(*t, elements * static_cast<std::uint64_t>(components), [&](double v) {
-              if (!std::isfinite(v) || !FitsFloat(v))
+        if (!in.Values(
+              *t, elements * static_cast<std::uint64_t>(components),
+              [&](double v)
               {
-                problem = "value " + std::to_string(i) + " is NaN, infinite or beyond a float's range";
-                return false;
-              }
-              keep->SetValue(static_cast<vtkIdType>(i++), static_cast<float>(v));
-              return true;
-            }, problem))
+                if (!std::isfinite(v) || !FitsFloat(v))
+                {
+                  problem = "value " + std::to_string(i) + " is NaN, infinite or beyond a float's range";
+                  return false;
+                }
+                keep->SetValue(static_cast<vtkIdType>(i++), static_cast<float>(v));
+                return true;
+              },
+              problem))
         {
           return fail(line, word + ": " + problem);
         }
@@ -779,6 +853,6 @@ bool vtkShadeKitLegacyVTKReader::Parse(const char* data, size_t size, vtkPolyDat
     return true;
   }
   Assemble(output, coordinates, polys, &strips, haveNormals ? normals.Get() : nullptr,
-    haveTextures ? textures.Get() : nullptr);
+           haveTextures ? textures.Get() : nullptr);
   return true;
 }

@@ -7,8 +7,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkShadeKitPolygonBuilder.h"
 #include "vtkShadeKitInputFile.h"
+#include "vtkShadeKitPolygonBuilder.h"
 
 #include <cfloat>
 #include <cmath>
@@ -62,7 +62,7 @@ bool vtkShadeKitMeshReader::FailAt(size_t line, const std::string& problem)
 
 //------------------------------------------------------------------------------
 void vtkShadeKitMeshReader::Assemble(vtkPolyData* output, vtkDataArray* coordinates, vtkShadeKitPolygonBuilder& faces,
-  vtkShadeKitPolygonBuilder* strips, vtkDataArray* normals, vtkDataArray* textures)
+                                     vtkShadeKitPolygonBuilder* strips, vtkDataArray* normals, vtkDataArray* textures)
 {
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
@@ -89,8 +89,8 @@ bool vtkShadeKitMeshReader::FitsFloat(double value)
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitMeshReader::ResolveNamedFile(
-  const std::string& reference, std::string& path, std::string& problem) const
+bool vtkShadeKitMeshReader::ResolveNamedFile(const std::string& reference, std::string& path,
+                                             std::string& problem) const
 {
   const std::string folder = vtkShadeKitPathPolicy::FolderOf(this->FileName);
   if (this->HasPolicy)
@@ -103,12 +103,12 @@ bool vtkShadeKitMeshReader::ResolveNamedFile(
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitMeshReader::ReadNamedFile(const std::string& reference, const char* what,
-  std::uint64_t limit, std::string& path, std::string& contents)
+bool vtkShadeKitMeshReader::ReadNamedFile(const std::string& reference, const char* what, std::uint64_t limit,
+                                          std::string& path, std::string& contents)
 {
   std::string problem;
   if (!this->ResolveNamedFile(reference, path, problem) ||
-    !vtkShadeKitInputFile::Read(path, what, limit, contents, problem))
+      !vtkShadeKitInputFile::Read(path, what, limit, contents, problem))
   {
     return this->Fail(std::string("its ") + what + " '" + reference + "': " + problem);
   }

@@ -67,8 +67,8 @@ protected:
    * Reads a file the mesh names (`reference` as written in it), resolved against the mesh's
    * folder and allowed by the policy. False after Fail() with the reason.
    */
-  bool ReadNamedFile(const std::string& reference, const char* what, std::uint64_t limit,
-    std::string& path, std::string& contents);
+  bool ReadNamedFile(const std::string& reference, const char* what, std::uint64_t limit, std::string& path,
+                     std::string& contents);
   bool ResolveNamedFile(const std::string& reference, std::string& path, std::string& problem) const;
 
   /**
@@ -76,7 +76,7 @@ protected:
    * and not empty), and the normals and texture coordinates given (nullptr: none).
    */
   static void Assemble(vtkPolyData* output, vtkDataArray* coordinates, vtkShadeKitPolygonBuilder& faces,
-    vtkShadeKitPolygonBuilder* strips, vtkDataArray* normals, vtkDataArray* textures);
+                       vtkShadeKitPolygonBuilder* strips, vtkDataArray* normals, vtkDataArray* textures);
 
   /** True when |value| fits a float: coordinates end up as floats on the GPU. */
   static bool FitsFloat(double value);

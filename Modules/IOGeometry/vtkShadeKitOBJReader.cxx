@@ -108,7 +108,8 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
 
   // Up to `allowed` numbers on the line, at least `minimum`; the first `keep` are stored (padded
   // with zeros: "vt u" has v = 0).
-  auto readNumbers = [&](std::vector<float>& into, int minimum, int keep, int allowed, const char* what) {
+  auto readNumbers = [&](std::vector<float>& into, int minimum, int keep, int allowed, const char* what)
+  {
     const size_t line = text.GetLine();
     int got = 0;
     std::string_view token;
@@ -122,8 +123,8 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
       }
       if (!FitsFloat(value))
       {
-        return this->FailAt(line, std::string(what) + ": '" + std::string(token.substr(0, 32)) +
-          "' is beyond the range of a float");
+        return this->FailAt(
+          line, std::string(what) + ": '" + std::string(token.substr(0, 32)) + "' is beyond the range of a float");
       }
       if (got < keep)
       {
@@ -133,8 +134,8 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     if (got < minimum)
     {
-      return this->FailAt(line, std::string(what) + " needs " + std::to_string(minimum) + " numbers, found " +
-        std::to_string(got));
+      return this->FailAt(
+        line, std::string(what) + " needs " + std::to_string(minimum) + " numbers, found " + std::to_string(got));
     }
     for (; got < keep; ++got)
     {
@@ -143,7 +144,8 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
     return true;
   };
   // "v/t/n" -> corner; false with a message naming the line.
-  auto parseCorner = [&](std::string_view token, Corner& corner) {
+  auto parseCorner = [&](std::string_view token, Corner& corner)
+  {
     const size_t line = text.GetLine();
     long long* const fields[] = { &corner.Position, &corner.Texture, &corner.Normal };
     const size_t counts[] = { positions.size() / 3, textures.size() / 2, normals.size() / 3 };
@@ -153,28 +155,33 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
     for (int f = 0; f < 3; ++f)
     {
       const size_t slash = token.find('/', start);
-      const std::string_view part = token.substr(start, slash == std::string_view::npos ? std::string_view::npos : slash - start);
+      const std::string_view part =
+        token.substr(start, slash == std::string_view::npos ? std::string_view::npos : slash - start);
       if (!part.empty())
       {
         long long index = 0;
         const auto status = vtkShadeKitTextScanner::ParseInteger(part, index);
         if (status != vtkShadeKitTextScanner::NumberStatus::Ok)
         {
-          return this->FailAt(line, "face corner '" + std::string(token.substr(0, 32)) + "': " +
-            vtkShadeKitTextScanner::Describe(status, part));
+          return this->FailAt(line,
+                              "face corner '" + std::string(token.substr(0, 32)) +
+                                "': " + vtkShadeKitTextScanner::Describe(status, part));
         }
         const long long defined = static_cast<long long>(counts[f]);
         if (index == 0)
         {
-          return this->FailAt(line, std::string("face corner '") + std::string(token.substr(0, 32)) + "': " + names[f] +
-            " index 0 (OBJ counts from 1)");
+          return this->FailAt(line,
+                              std::string("face corner '") + std::string(token.substr(0, 32)) + "': " + names[f] +
+                                " index 0 (OBJ counts from 1)");
         }
         const long long resolved = index > 0 ? index - 1 : defined + index;
         if (resolved < 0 || resolved >= defined)
         {
-          return this->FailAt(line, std::string("face corner '") + std::string(token.substr(0, 32)) + "' refers to " +
-            names[f] + " " + std::to_string(index) + ", but " + std::to_string(defined) + " " +
-            (defined == 1 ? std::string(names[f]) + " is" : std::string(plurals[f]) + " are") + " defined before this line");
+          return this->FailAt(line,
+                              std::string("face corner '") + std::string(token.substr(0, 32)) + "' refers to " +
+                                names[f] + " " + std::to_string(index) + ", but " + std::to_string(defined) + " " +
+                                (defined == 1 ? std::string(names[f]) + " is" : std::string(plurals[f]) + " are") +
+                                " defined before this line");
         }
         *fields[f] = resolved;
       }
@@ -240,10 +247,10 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
         {
           const float noNormal[3] = { 0, 0, 0 }, noTexture[2] = { 0, 0 };
           points->InsertNextTypedTuple(&positions[static_cast<size_t>(corner.Position) * 3]);
-          pointNormals->InsertNextTypedTuple(
-            corner.Normal >= 0 ? &normals[static_cast<size_t>(corner.Normal) * 3] : noNormal);
-          pointTextures->InsertNextTypedTuple(
-            corner.Texture >= 0 ? &textures[static_cast<size_t>(corner.Texture) * 2] : noTexture);
+          pointNormals->InsertNextTypedTuple(corner.Normal >= 0 ? &normals[static_cast<size_t>(corner.Normal) * 3]
+                                                                : noNormal);
+          pointTextures->InsertNextTypedTuple(corner.Texture >= 0 ? &textures[static_cast<size_t>(corner.Texture) * 2]
+                                                                  : noTexture);
           everyPointHasNormal = everyPointHasNormal && corner.Normal >= 0;
           everyPointHasTexture = everyPointHasTexture && corner.Texture >= 0;
         }
@@ -272,18 +279,18 @@ bool vtkShadeKitOBJReader::Parse(const char* data, size_t size, vtkPolyData* out
     return this->Fail("no vertices ('v' lines): not an OBJ mesh");
   }
   Assemble(output, points, faces, nullptr, everyPointHasNormal ? pointNormals.Get() : nullptr,
-    everyPointHasTexture ? pointTextures.Get() : nullptr);
+           everyPointHasTexture ? pointTextures.Get() : nullptr);
   return library.empty() || !this->ReadMaterial || this->ParseMaterialLibrary(library, used, libraryLine);
 }
 
 //------------------------------------------------------------------------------
 // The first material the faces use (`usemtl`), or the library's first when none is named.
-bool vtkShadeKitOBJReader::ParseMaterialLibrary(
-  const std::string& reference, const std::string& used, size_t libraryLine)
+bool vtkShadeKitOBJReader::ParseMaterialLibrary(const std::string& reference, const std::string& used,
+                                                size_t libraryLine)
 {
   std::string path, contents, problem;
   if (!this->ResolveNamedFile(reference, path, problem) ||
-    !vtkShadeKitInputFile::Read(path, "material library", vtkShadeKitInputFile::MaterialLimit, contents, problem))
+      !vtkShadeKitInputFile::Read(path, "material library", vtkShadeKitInputFile::MaterialLimit, contents, problem))
   {
     return this->FailAt(libraryLine, "its material library '" + reference + "': " + problem);
   }
@@ -318,7 +325,8 @@ bool vtkShadeKitOBJReader::ParseMaterialLibrary(
     {
       continue;
     }
-    auto readNumbers = [&](double* out, int count) {
+    auto readNumbers = [&](double* out, int count)
+    {
       std::string_view token;
       for (int i = 0; i < count; ++i)
       {
@@ -336,10 +344,26 @@ bool vtkShadeKitOBJReader::ParseMaterialLibrary(
     };
     std::array<double, 3>* colour = nullptr;
     bool* has = nullptr;
-    if (key == "Ka") { colour = &material.Ambient; has = &material.HasAmbient; }
-    else if (key == "Kd") { colour = &material.Diffuse; has = &material.HasDiffuse; }
-    else if (key == "Ks") { colour = &material.Specular; has = &material.HasSpecular; }
-    else if (key == "Ke") { colour = &material.Emission; has = &material.HasEmission; }
+    if (key == "Ka")
+    {
+      colour = &material.Ambient;
+      has = &material.HasAmbient;
+    }
+    else if (key == "Kd")
+    {
+      colour = &material.Diffuse;
+      has = &material.HasDiffuse;
+    }
+    else if (key == "Ks")
+    {
+      colour = &material.Specular;
+      has = &material.HasSpecular;
+    }
+    else if (key == "Ke")
+    {
+      colour = &material.Emission;
+      has = &material.HasEmission;
+    }
     if (colour)
     {
       if (!readNumbers(colour->data(), 3))

@@ -27,7 +27,11 @@ public:
   vtkTypeMacro(vtkShadeKitOBJReader, vtkShadeKitMeshReader);
 
   /** Read the material library the file names (on by default). */
-  void SetReadMaterial(bool read) { this->ReadMaterial = read; this->Modified(); }
+  void SetReadMaterial(bool read)
+  {
+    this->ReadMaterial = read;
+    this->Modified();
+  }
 
   /** The material of the last read (Present is false when the file names none). */
   const vtkShadeKitFileMaterial& GetMaterial() const { return this->Material; }

@@ -34,7 +34,7 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
   }
   const std::string keyword(word.substr(0, 32));
   if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0 ||
-    keyword.find_first_not_of("CNOFF") != std::string::npos)
+      keyword.find_first_not_of("CNOFF") != std::string::npos)
   {
     return this->FailAt(text.GetLine(), "not an OFF file (header '" + keyword + "')");
   }
@@ -63,11 +63,12 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
   // text can hold, "0 0 0\n" a vertex and "3 0 1 2\n" a face.
   const size_t remaining = text.GetRemainingBytes();
   if (static_cast<unsigned long long>(vertexCount) > remaining / 2 ||
-    static_cast<unsigned long long>(faceCount) > remaining / 2)
+      static_cast<unsigned long long>(faceCount) > remaining / 2)
   {
-    return this->FailAt(text.GetLine(), "the header declares " + std::to_string(vertexCount) + " vertices and " +
-      std::to_string(faceCount) + " faces, more than the " + std::to_string(remaining) +
-      " bytes after it can hold");
+    return this->FailAt(text.GetLine(),
+                        "the header declares " + std::to_string(vertexCount) + " vertices and " +
+                          std::to_string(faceCount) + " faces, more than the " + std::to_string(remaining) +
+                          " bytes after it can hold");
   }
 
   vtkNew<vtkDoubleArray> coordinates;
@@ -76,7 +77,8 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
   vtkNew<vtkFloatArray> normals;
   normals->SetName("Normals");
   normals->SetNumberOfComponents(3);
-  auto number = [&](double& value, const std::string& what) {
+  auto number = [&](double& value, const std::string& what)
+  {
     const Status status = text.Token(word) ? vtkShadeKitTextScanner::ParseDouble(word, value) : Status::Missing;
     if (status == Status::Missing)
     {
@@ -88,7 +90,8 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     if (!FitsFloat(value))
     {
-      return this->FailAt(text.GetLine(), what + ": '" + std::string(word.substr(0, 32)) + "' is beyond the range of a float");
+      return this->FailAt(text.GetLine(),
+                          what + ": '" + std::string(word.substr(0, 32)) + "' is beyond the range of a float");
     }
     return true;
   };
@@ -97,8 +100,8 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
   {
     if (!text.Token(word))
     {
-      return this->FailAt(text.GetLastWordLine(), "file ends after " + std::to_string(i) + " of " +
-        std::to_string(vertexCount) + " vertices");
+      return this->FailAt(text.GetLastWordLine(),
+                          "file ends after " + std::to_string(i) + " of " + std::to_string(vertexCount) + " vertices");
     }
     double p[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
     const std::string what = "vertex " + std::to_string(i);
@@ -109,10 +112,12 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     if (!FitsFloat(p[0]))
     {
-      return this->FailAt(text.GetLine(), what + ": '" + std::string(word.substr(0, 32)) + "' is beyond the range of a float");
+      return this->FailAt(text.GetLine(),
+                          what + ": '" + std::string(word.substr(0, 32)) + "' is beyond the range of a float");
     }
     if (!number(p[1], what) || !number(p[2], what) ||
-      (hasNormals && (!number(n[0], what + " normal") || !number(n[1], what + " normal") || !number(n[2], what + " normal"))))
+        (hasNormals &&
+         (!number(n[0], what + " normal") || !number(n[1], what + " normal") || !number(n[2], what + " normal"))))
     {
       return false;
     }
@@ -132,7 +137,8 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
     long long n = 0;
     if (!text.Token(word))
     {
-      return this->FailAt(text.GetLastWordLine(), "file ends after " + std::to_string(f) + " of " + std::to_string(faceCount) + " faces");
+      return this->FailAt(text.GetLastWordLine(),
+                          "file ends after " + std::to_string(f) + " of " + std::to_string(faceCount) + " faces");
     }
     if (vtkShadeKitTextScanner::ParseInteger(word, n) != Status::Ok || n < 0)
     {
@@ -140,13 +146,15 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     if (n < 3)
     {
-      return this->FailAt(text.GetLine(), "face " + std::to_string(f) + " has " + std::to_string(n) +
-        " corners; a face needs at least 3");
+      return this->FailAt(text.GetLine(),
+                          "face " + std::to_string(f) + " has " + std::to_string(n) +
+                            " corners; a face needs at least 3");
     }
     if (static_cast<unsigned long long>(n) > text.GetRemainingBytes() / 2 + 1)
     {
-      return this->FailAt(text.GetLine(), "face " + std::to_string(f) + " declares " + std::to_string(n) +
-        " corners, more than the rest of the file holds");
+      return this->FailAt(text.GetLine(),
+                          "face " + std::to_string(f) + " declares " + std::to_string(n) +
+                            " corners, more than the rest of the file holds");
     }
     ids.resize(static_cast<size_t>(n));
     for (long long k = 0; k < n; ++k)
@@ -154,18 +162,19 @@ bool vtkShadeKitOFFReader::Parse(const char* data, size_t size, vtkPolyData* out
       long long id = -1;
       if (!text.Token(word) || vtkShadeKitTextScanner::ParseInteger(word, id) != Status::Ok)
       {
-        return this->FailAt(text.GetLine(), "face " + std::to_string(f) + " lists fewer than " + std::to_string(n) + " vertices");
+        return this->FailAt(text.GetLine(),
+                            "face " + std::to_string(f) + " lists fewer than " + std::to_string(n) + " vertices");
       }
       if (id < 0 || id >= vertexCount)
       {
-        return this->FailAt(text.GetLine(), "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
-          ", outside 0.." + std::to_string(vertexCount - 1));
+        return this->FailAt(text.GetLine(),
+                            "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) + ", outside 0.." +
+                              std::to_string(vertexCount - 1));
       }
       ids[static_cast<size_t>(k)] = static_cast<vtkIdType>(id);
     }
     faces.Add(ids.data(), ids.size());
     text.RestOfLine(); // a face's colour may follow its corners
-
   }
   Assemble(output, coordinates, faces, nullptr, hasNormals ? normals.Get() : nullptr, nullptr);
   return true;

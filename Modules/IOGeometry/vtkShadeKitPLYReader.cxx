@@ -46,12 +46,14 @@ struct TypeName
   size_t Size;
 };
 
-const TypeName Types[] = { { "char", Kind::Int8, 1 }, { "int8", Kind::Int8, 1 }, { "uchar", Kind::UInt8, 1 },
-  { "uint8", Kind::UInt8, 1 }, { "short", Kind::Int16, 2 }, { "int16", Kind::Int16, 2 },
-  { "ushort", Kind::UInt16, 2 }, { "uint16", Kind::UInt16, 2 }, { "int", Kind::Int32, 4 },
-  { "int32", Kind::Int32, 4 }, { "uint", Kind::UInt32, 4 }, { "uint32", Kind::UInt32, 4 },
-  { "float", Kind::Float32, 4 }, { "float32", Kind::Float32, 4 }, { "double", Kind::Float64, 8 },
-  { "float64", Kind::Float64, 8 } };
+const TypeName Types[] = { { "char", Kind::Int8, 1 },      { "int8", Kind::Int8, 1 },
+                           { "uchar", Kind::UInt8, 1 },    { "uint8", Kind::UInt8, 1 },
+                           { "short", Kind::Int16, 2 },    { "int16", Kind::Int16, 2 },
+                           { "ushort", Kind::UInt16, 2 },  { "uint16", Kind::UInt16, 2 },
+                           { "int", Kind::Int32, 4 },      { "int32", Kind::Int32, 4 },
+                           { "uint", Kind::UInt32, 4 },    { "uint32", Kind::UInt32, 4 },
+                           { "float", Kind::Float32, 4 },  { "float32", Kind::Float32, 4 },
+                           { "double", Kind::Float64, 8 }, { "float64", Kind::Float64, 8 } };
 
 const TypeName* FindType(std::string_view name)
 {
@@ -107,14 +109,58 @@ struct BinaryCursor
     this->Position += type.Size;
     switch (type.Type)
     {
-      case Kind::Int8: { std::int8_t v; std::memcpy(&v, bytes, 1); value = v; break; }
-      case Kind::UInt8: { value = bytes[0]; break; }
-      case Kind::Int16: { std::int16_t v; std::memcpy(&v, bytes, 2); value = v; break; }
-      case Kind::UInt16: { std::uint16_t v; std::memcpy(&v, bytes, 2); value = v; break; }
-      case Kind::Int32: { std::int32_t v; std::memcpy(&v, bytes, 4); value = v; break; }
-      case Kind::UInt32: { std::uint32_t v; std::memcpy(&v, bytes, 4); value = v; break; }
-      case Kind::Float32: { float v; std::memcpy(&v, bytes, 4); value = v; break; }
-      case Kind::Float64: { std::memcpy(&value, bytes, 8); break; }
+      case Kind::Int8:
+      {
+        std::int8_t v;
+        std::memcpy(&v, bytes, 1);
+        value = v;
+        break;
+      }
+      case Kind::UInt8:
+      {
+        value = bytes[0];
+        break;
+      }
+      case Kind::Int16:
+      {
+        std::int16_t v;
+        std::memcpy(&v, bytes, 2);
+        value = v;
+        break;
+      }
+      case Kind::UInt16:
+      {
+        std::uint16_t v;
+        std::memcpy(&v, bytes, 2);
+        value = v;
+        break;
+      }
+      case Kind::Int32:
+      {
+        std::int32_t v;
+        std::memcpy(&v, bytes, 4);
+        value = v;
+        break;
+      }
+      case Kind::UInt32:
+      {
+        std::uint32_t v;
+        std::memcpy(&v, bytes, 4);
+        value = v;
+        break;
+      }
+      case Kind::Float32:
+      {
+        float v;
+        std::memcpy(&v, bytes, 4);
+        value = v;
+        break;
+      }
+      case Kind::Float64:
+      {
+        std::memcpy(&value, bytes, 8);
+        break;
+      }
     }
     return true;
   }
@@ -161,13 +207,18 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
       std::string_view name, version;
       header.Word(name);
       header.Word(version);
-      if (name == "ascii") encoding = Encoding::Ascii;
-      else if (name == "binary_little_endian") encoding = Encoding::Little;
-      else if (name == "binary_big_endian") encoding = Encoding::Big;
-      else return this->FailAt(line, "unknown PLY format '" + std::string(name.substr(0, 32)) + "'");
+      if (name == "ascii")
+        encoding = Encoding::Ascii;
+      else if (name == "binary_little_endian")
+        encoding = Encoding::Little;
+      else if (name == "binary_big_endian")
+        encoding = Encoding::Big;
+      else
+        return this->FailAt(line, "unknown PLY format '" + std::string(name.substr(0, 32)) + "'");
       if (version != "1.0")
       {
-        return this->FailAt(line, "unsupported PLY version '" + std::string(version.substr(0, 32)) + "' (expected 1.0)");
+        return this->FailAt(line,
+                            "unsupported PLY version '" + std::string(version.substr(0, 32)) + "' (expected 1.0)");
       }
       haveFormat = true;
     }
@@ -178,7 +229,8 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
       header.Word(name);
       header.Word(count);
       long long n = -1;
-      if (name.empty() || vtkShadeKitTextScanner::ParseInteger(count, n) != vtkShadeKitTextScanner::NumberStatus::Ok || n < 0)
+      if (name.empty() || vtkShadeKitTextScanner::ParseInteger(count, n) != vtkShadeKitTextScanner::NumberStatus::Ok ||
+          n < 0)
       {
         return this->FailAt(line, "expected 'element NAME COUNT' with a count >= 0");
       }
@@ -226,8 +278,9 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     else
     {
-      return this->FailAt(line, "unknown header line '" + std::string(word.substr(0, 32)) +
-        "' (the header must end with an 'end_header' line)");
+      return this->FailAt(line,
+                          "unknown header line '" + std::string(word.substr(0, 32)) +
+                            "' (the header must end with an 'end_header' line)");
     }
   }
   if (!ended)
@@ -254,15 +307,18 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     if (perEntry > 0 && element.Count > (bodyBytes + 1) / perEntry)
     {
-      return this->FailAt(element.Line, "element '" + element.Name + "' declares " + std::to_string(element.Count) +
-        " entries, which need at least " + std::to_string(perEntry) + " bytes each, but only " +
-        std::to_string(bodyBytes) + " bytes follow the header");
+      return this->FailAt(element.Line,
+                          "element '" + element.Name + "' declares " + std::to_string(element.Count) +
+                            " entries, which need at least " + std::to_string(perEntry) + " bytes each, but only " +
+                            std::to_string(bodyBytes) + " bytes follow the header");
     }
     minimum += perEntry * element.Count;
     if (minimum > bodyBytes + 1)
     {
-      return this->FailAt(element.Line, "the elements declared up to '" + element.Name + "' need at least " +
-        std::to_string(minimum) + " bytes, but only " + std::to_string(bodyBytes) + " follow the header");
+      return this->FailAt(element.Line,
+                          "the elements declared up to '" + element.Name + "' need at least " +
+                            std::to_string(minimum) + " bytes, but only " + std::to_string(bodyBytes) +
+                            " follow the header");
     }
     if (element.Name == "vertex" && !vertexElement)
     {
@@ -354,26 +410,26 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     const size_t indexBytes = encoding == Encoding::Ascii ? 2 : faceElement->Properties[faceList].Type->Size;
     const std::uint64_t cornersRoom = bodyBytes / indexBytes;
     faces.Reserve(static_cast<size_t>(faceElement->Count),
-      static_cast<size_t>(std::min<std::uint64_t>(faceElement->Count * 3, cornersRoom)));
+                  static_cast<size_t>(std::min<std::uint64_t>(faceElement->Count * 3, cornersRoom)));
   }
 
   vtkShadeKitTextScanner text(bodyStart, data + size);
-  BinaryCursor binary{ reinterpret_cast<const unsigned char*>(bodyStart),
-    reinterpret_cast<const unsigned char*>(data), reinterpret_cast<const unsigned char*>(data + size),
-    encoding == Encoding::Big };
+  BinaryCursor binary{ reinterpret_cast<const unsigned char*>(bodyStart), reinterpret_cast<const unsigned char*>(data),
+                       reinterpret_cast<const unsigned char*>(data + size), encoding == Encoding::Big };
   // What is being read, for messages (built only when one is needed).
   const Element* currentElement = nullptr;
   const Property* currentProperty = nullptr;
   std::uint64_t currentEntry = 0;
-  auto where = [&]() {
-    return currentElement->Name + " " + std::to_string(currentEntry) + ", property '" + currentProperty->Name + "'";
-  };
-  auto position = [&]() {
+  auto where = [&]()
+  { return currentElement->Name + " " + std::to_string(currentEntry) + ", property '" + currentProperty->Name + "'"; };
+  auto position = [&]()
+  {
     return encoding == Encoding::Ascii ? "line " + std::to_string(text.GetLine())
                                        : "byte " + std::to_string(binary.Offset());
   };
   // One value of `type`: false with a message if it is missing or malformed.
-  auto readValue = [&](const TypeName& type, double& value) {
+  auto readValue = [&](const TypeName& type, double& value)
+  {
     if (encoding != Encoding::Ascii)
     {
       if (!binary.Read(type, value))
@@ -401,7 +457,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     if (status != vtkShadeKitTextScanner::NumberStatus::Ok)
     {
       return this->Fail(where() + " (" + position() + "): " + vtkShadeKitTextScanner::Describe(status, token) +
-        " (an integer was expected)");
+                        " (an integer was expected)");
     }
     value = static_cast<double>(integer);
     return true;
@@ -440,8 +496,8 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
               {
                 if (!std::isfinite(value) || !FitsFloat(value))
                 {
-                  return this->Fail("vertex " + std::to_string(e) + " has a NaN, infinite or out-of-range coordinate (" +
-                    position() + ")");
+                  return this->Fail("vertex " + std::to_string(e) +
+                                    " has a NaN, infinite or out-of-range coordinate (" + position() + ")");
                 }
                 vertex[a] = value;
               }
@@ -449,7 +505,8 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
               {
                 if (!std::isfinite(value) || !FitsFloat(value))
                 {
-                  return this->Fail("vertex " + std::to_string(e) + " has a NaN or infinite normal (" + position() + ")");
+                  return this->Fail("vertex " + std::to_string(e) + " has a NaN or infinite normal (" + position() +
+                                    ")");
                 }
                 n[a] = value;
               }
@@ -465,21 +522,20 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
         if (count < 0)
         {
           return this->Fail(where() + " (" + position() + "): a list with a negative count (" +
-            std::to_string(static_cast<long long>(count)) + ")");
+                            std::to_string(static_cast<long long>(count)) + ")");
         }
         const bool indices = isFace && static_cast<int>(pi) == faceList;
         if (indices && count < 3)
         {
           return this->Fail("face " + std::to_string(e) + " has " + std::to_string(static_cast<long long>(count)) +
-            " corners (" + position() + "); a face needs at least 3");
+                            " corners (" + position() + "); a face needs at least 3");
         }
         const std::uint64_t items = static_cast<std::uint64_t>(count);
         const std::uint64_t itemBytes = encoding == Encoding::Ascii ? 2 : p.Type->Size;
-        if (encoding != Encoding::Ascii &&
-          items > static_cast<std::uint64_t>(binary.End - binary.Position) / itemBytes)
+        if (encoding != Encoding::Ascii && items > static_cast<std::uint64_t>(binary.End - binary.Position) / itemBytes)
         {
           return this->Fail(where() + " (" + position() + "): a list of " + std::to_string(items) +
-            " items runs past the end of the file");
+                            " items runs past the end of the file");
         }
         if (indices)
         {
@@ -496,8 +552,8 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
             if (value < 0 || value >= static_cast<double>(vertexCount))
             {
               return this->Fail("face " + std::to_string(e) + " refers to vertex " +
-                vtkShadeKitTextScanner::FormatNumber(value) + " (" + position() + "), outside 0.." +
-                std::to_string(static_cast<long long>(vertexCount) - 1));
+                                vtkShadeKitTextScanner::FormatNumber(value) + " (" + position() + "), outside 0.." +
+                                std::to_string(static_cast<long long>(vertexCount) - 1));
             }
             corners.push_back(static_cast<vtkIdType>(value));
           }

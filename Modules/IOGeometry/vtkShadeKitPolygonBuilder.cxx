@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <tuple>
 #include <new>
+#include <tuple>
 
 //------------------------------------------------------------------------------
 vtkShadeKitPolygonBuilder::vtkShadeKitPolygonBuilder(std::uint64_t maximumPoints)
@@ -75,7 +75,8 @@ void vtkShadeKitPolygonBuilder::AddCorner(vtkIdType id)
 //------------------------------------------------------------------------------
 void vtkShadeKitPolygonBuilder::Widen()
 {
-  for (auto [buffer, capacity, count] : { std::make_tuple(&this->Offsets, &this->OffsetCapacity, this->Faces + 1),
+  for (auto [buffer, capacity, count] :
+       { std::make_tuple(&this->Offsets, &this->OffsetCapacity, this->Faces + 1),
          std::make_tuple(&this->Connectivity, &this->ConnectivityCapacity, this->Corners) })
   {
     auto* wide = static_cast<vtkTypeInt64*>(std::malloc(std::max<size_t>(*capacity, 1) * 8));
@@ -122,9 +123,8 @@ void vtkShadeKitPolygonBuilder::DropOpenFace()
     this->Corners = 0;
     return;
   }
-  this->Corners = this->Narrow
-    ? static_cast<size_t>(static_cast<vtkTypeInt32*>(this->Offsets)[this->Faces])
-    : static_cast<size_t>(static_cast<vtkTypeInt64*>(this->Offsets)[this->Faces]);
+  this->Corners = this->Narrow ? static_cast<size_t>(static_cast<vtkTypeInt32*>(this->Offsets)[this->Faces])
+                               : static_cast<size_t>(static_cast<vtkTypeInt64*>(this->Offsets)[this->Faces]);
 }
 
 //------------------------------------------------------------------------------

@@ -106,15 +106,15 @@ bool vtkShadeKitSTLReader::Parse(const char* data, size_t size, vtkPolyData* out
     if (!StartsWithSolid(data, size))
     {
       return this->Fail("binary STL header declares " + std::to_string(declared) + " triangles (" +
-        std::to_string(HeaderBytes + TriangleBytes * static_cast<std::uint64_t>(declared)) +
-        " bytes), but the file has " + std::to_string(size) + " bytes (room for " +
-        std::to_string((size - HeaderBytes) / TriangleBytes) + ")");
+                        std::to_string(HeaderBytes + TriangleBytes * static_cast<std::uint64_t>(declared)) +
+                        " bytes), but the file has " + std::to_string(size) + " bytes (room for " +
+                        std::to_string((size - HeaderBytes) / TriangleBytes) + ")");
     }
   }
   if (!StartsWithSolid(data, size))
   {
     return this->Fail("not an STL file: " + std::to_string(size) +
-      " bytes, too short for a binary STL and not starting with 'solid'");
+                      " bytes, too short for a binary STL and not starting with 'solid'");
   }
   if (this->ParseText(data, size, output))
   {
@@ -157,7 +157,7 @@ bool vtkShadeKitSTLReader::ParseBinary(const char* data, size_t size, vtkPolyDat
         if (!std::isfinite(corners[c][i]))
         {
           return this->Fail("triangle " + std::to_string(t) + ", vertex " + std::to_string(c) +
-            " has a NaN or infinite coordinate");
+                            " has a NaN or infinite coordinate");
         }
       }
     }
@@ -177,7 +177,8 @@ bool vtkShadeKitSTLReader::ParseText(const char* data, size_t size, vtkPolyData*
   vtkShadeKitPolygonBuilder faces(size / 10 + 1); // a vertex takes at least "vertex 0 0 0"
   std::string_view word;
   size_t facets = 0;
-  auto expect = [&](const char* keyword) {
+  auto expect = [&](const char* keyword)
+  {
     if (!text.Token(word))
     {
       return this->FailAt(text.GetLine(), std::string("the file ends where '") + keyword + "' was expected");
@@ -185,21 +186,23 @@ bool vtkShadeKitSTLReader::ParseText(const char* data, size_t size, vtkPolyData*
     if (word != keyword)
     {
       return this->FailAt(text.GetLine(),
-        std::string("expected '") + keyword + "', found '" + std::string(word.substr(0, 32)) + "'");
+                          std::string("expected '") + keyword + "', found '" + std::string(word.substr(0, 32)) + "'");
     }
     return true;
   };
-  auto number = [&](double& value, const char* what) {
+  auto number = [&](double& value, const char* what)
+  {
     const bool have = text.Token(word);
-    const auto status = have ? vtkShadeKitTextScanner::ParseDouble(word, value)
-                             : vtkShadeKitTextScanner::NumberStatus::Missing;
+    const auto status =
+      have ? vtkShadeKitTextScanner::ParseDouble(word, value) : vtkShadeKitTextScanner::NumberStatus::Missing;
     if (status != vtkShadeKitTextScanner::NumberStatus::Ok)
     {
       return this->FailAt(text.GetLine(), std::string(what) + ": " + vtkShadeKitTextScanner::Describe(status, word));
     }
     if (!FitsFloat(value))
     {
-      return this->FailAt(text.GetLine(), std::string(what) + ": " + std::string(word) + " is beyond the range of a float");
+      return this->FailAt(text.GetLine(),
+                          std::string(what) + ": " + std::string(word) + " is beyond the range of a float");
     }
     return true;
   };
@@ -224,11 +227,12 @@ bool vtkShadeKitSTLReader::ParseText(const char* data, size_t size, vtkPolyData*
     }
     if (word != "facet")
     {
-      return this->FailAt(text.GetLine(), "expected 'facet' or 'endsolid', found '" + std::string(word.substr(0, 32)) + "'");
+      return this->FailAt(text.GetLine(),
+                          "expected 'facet' or 'endsolid', found '" + std::string(word.substr(0, 32)) + "'");
     }
     double ignored = 0;
     if (!expect("normal") || !number(ignored, "facet normal") || !number(ignored, "facet normal") ||
-      !number(ignored, "facet normal") || !expect("outer") || !expect("loop"))
+        !number(ignored, "facet normal") || !expect("outer") || !expect("loop"))
     {
       return false;
     }

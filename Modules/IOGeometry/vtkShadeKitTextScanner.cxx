@@ -77,7 +77,7 @@ bool vtkShadeKitTextScanner::Word(std::string_view& word)
   this->SkipBlanks();
   const char* start = this->Position;
   while (this->Position < this->End && *this->Position != '\n' && !IsBlank(*this->Position) &&
-    !(this->Comment && *this->Position == this->Comment))
+         !(this->Comment && *this->Position == this->Comment))
   {
     ++this->Position;
   }

@@ -103,10 +103,11 @@ struct ValueType
   bool Float;
   bool Signed;
 };
-const ValueType ValueTypes[] = { { "Int8", 1, false, true }, { "UInt8", 1, false, false },
-  { "Int16", 2, false, true }, { "UInt16", 2, false, false }, { "Int32", 4, false, true },
-  { "UInt32", 4, false, false }, { "Int64", 8, false, true }, { "UInt64", 8, false, false },
-  { "Float32", 4, true, true }, { "Float64", 8, true, true } };
+const ValueType ValueTypes[] = { { "Int8", 1, false, true },   { "UInt8", 1, false, false },
+                                 { "Int16", 2, false, true },  { "UInt16", 2, false, false },
+                                 { "Int32", 4, false, true },  { "UInt32", 4, false, false },
+                                 { "Int64", 8, false, true },  { "UInt64", 8, false, false },
+                                 { "Float32", 4, true, true }, { "Float64", 8, true, true } };
 
 const ValueType* FindType(const std::string& name)
 {
@@ -197,8 +198,8 @@ public:
       if (filled == 4)
       {
         const unsigned bits = static_cast<unsigned>(group[0] << 18 | group[1] << 12 | group[2] << 6 | group[3]);
-        const unsigned char decoded[3] = { static_cast<unsigned char>(bits >> 16), static_cast<unsigned char>(bits >> 8),
-          static_cast<unsigned char>(bits) };
+        const unsigned char decoded[3] = { static_cast<unsigned char>(bits >> 16),
+                                           static_cast<unsigned char>(bits >> 8), static_cast<unsigned char>(bits) };
         out.insert(out.end(), decoded, decoded + 3 - padding);
         filled = 0;
         padding = 0;
@@ -210,11 +211,16 @@ public:
 private:
   static int Value(char c)
   {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+') return 62;
-    if (c == '/') return 63;
+    if (c >= 'A' && c <= 'Z')
+      return c - 'A';
+    if (c >= 'a' && c <= 'z')
+      return c - 'a' + 26;
+    if (c >= '0' && c <= '9')
+      return c - '0' + 52;
+    if (c == '+')
+      return 62;
+    if (c == '/')
+      return 63;
     return -1;
   }
 
@@ -301,7 +307,7 @@ public:
       if (data != expected)
       {
         return this->Fail("a binary array holds " + std::to_string(data) + " bytes where its counts need " +
-          std::to_string(expected));
+                          std::to_string(expected));
       }
       need += data;
     }
@@ -352,7 +358,8 @@ private:
     const std::uint64_t blocks = this->HeaderValue(at);
     if (blocks > (available - 3 * h) / h)
     {
-      return this->Fail("a compressed array declares " + std::to_string(blocks) + " blocks, more than its header holds");
+      return this->Fail("a compressed array declares " + std::to_string(blocks) +
+                        " blocks, more than its header holds");
     }
     header.resize(static_cast<size_t>(3 + blocks));
     for (size_t i = 0; i < header.size(); ++i)
@@ -364,7 +371,7 @@ private:
   }
 
   bool Expand(const std::vector<std::uint64_t>& header, const unsigned char* data, const unsigned char* end,
-    size_t expected, std::vector<unsigned char>& out)
+              size_t expected, std::vector<unsigned char>& out)
   {
     const size_t available = static_cast<size_t>(end - data);
     if (this->Format.Compressor.empty())
@@ -372,7 +379,7 @@ private:
       if (header[0] != expected)
       {
         return this->Fail("a binary array holds " + std::to_string(header[0]) + " bytes where its counts need " +
-          std::to_string(expected));
+                          std::to_string(expected));
       }
       if (expected > available)
       {
@@ -390,7 +397,7 @@ private:
     if (total != expected)
     {
       return this->Fail("a compressed array expands to " + std::to_string(total) + " bytes where its counts need " +
-        std::to_string(expected));
+                        std::to_string(expected));
     }
     out.resize(expected);
     size_t from = 0, to = 0;
@@ -405,7 +412,7 @@ private:
       if (!this->Inflate(data + from, static_cast<size_t>(compressed), out.data() + to, size))
       {
         return this->Fail("compressed block " + std::to_string(b) + " does not decompress to its " +
-          std::to_string(size) + " bytes (" + this->Format.Compressor + ")");
+                          std::to_string(size) + " bytes (" + this->Format.Compressor + ")");
       }
       from += static_cast<size_t>(compressed);
       to += size;
@@ -429,14 +436,15 @@ private:
         return false;
       }
       return LZ4_decompress_safe(reinterpret_cast<const char*>(in), reinterpret_cast<char*>(out),
-               static_cast<int>(length), static_cast<int>(size)) == static_cast<int>(size);
+                                 static_cast<int>(length), static_cast<int>(size)) == static_cast<int>(size);
     }
     if (c == "vtkLZMADataCompressor")
     {
       std::uint64_t memory = 64ull << 20;
       size_t inPosition = 0, outPosition = 0;
       return lzma_stream_buffer_decode(&memory, 0, nullptr, in, &inPosition, length, out, &outPosition, size) ==
-        LZMA_OK && outPosition == size;
+        LZMA_OK &&
+        outPosition == size;
     }
     return false;
   }
@@ -507,8 +515,8 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
   XML_SetUserData(tree.Parser, &tree);
   XML_SetElementHandler(tree.Parser, &Start, &End);
   XML_SetCharacterDataHandler(tree.Parser, &Characters);
-  const bool parsed = XML_Parse(tree.Parser, xml.data(), static_cast<int>(std::min<size_t>(xml.size(), 0x7fffffff)), XML_TRUE) ==
-    XML_STATUS_OK;
+  const bool parsed = XML_Parse(tree.Parser, xml.data(), static_cast<int>(std::min<size_t>(xml.size(), 0x7fffffff)),
+                                XML_TRUE) == XML_STATUS_OK;
   const size_t errorLine = static_cast<size_t>(XML_GetCurrentLineNumber(tree.Parser));
   const std::string errorText = parsed ? "" : XML_ErrorString(XML_GetErrorCode(tree.Parser));
   XML_ParserFree(tree.Parser);
@@ -527,7 +535,8 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
   const Element& root = tree.Elements[0];
   if (Attribute(root, "type") != "PolyData")
   {
-    return this->Fail("<VTKFile type=\"" + Attribute(root, "type").substr(0, 32) + "\">: ShadeKit reads PolyData (.vtp)");
+    return this->Fail("<VTKFile type=\"" + Attribute(root, "type").substr(0, 32) +
+                      "\">: ShadeKit reads PolyData (.vtp)");
   }
   const std::string order = Attribute(root, "byte_order", "LittleEndian");
   if (order != "LittleEndian" && order != "BigEndian")
@@ -543,7 +552,7 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
   encoding.HeaderSize = headerType == "UInt64" ? 8 : 4;
   encoding.Compressor = Attribute(root, "compressor");
   if (!encoding.Compressor.empty() && encoding.Compressor != "vtkZLibDataCompressor" &&
-    encoding.Compressor != "vtkLZ4DataCompressor" && encoding.Compressor != "vtkLZMADataCompressor")
+      encoding.Compressor != "vtkLZ4DataCompressor" && encoding.Compressor != "vtkLZMADataCompressor")
   {
     return this->Fail("unknown compressor '" + encoding.Compressor.substr(0, 40) + "'");
   }
@@ -565,14 +574,16 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
   std::string problem;
   // One DataArray's values, exactly `values` of them, each handed to `take`.
   auto readArray = [&](const Element& array, std::uint64_t values, int components,
-                     const std::function<bool(std::uint64_t, double)>& take) {
+                       const std::function<bool(std::uint64_t, double)>& take)
+  {
     const std::string name = Attribute(array, "Name", "(unnamed)");
     const ValueType* type = FindType(Attribute(array, "type"));
     std::uint64_t declared = 1;
     if (!type)
     {
-      return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "': unknown type '" +
-        Attribute(array, "type").substr(0, 32) + "'");
+      return this->FailAt(array.Line,
+                          "DataArray '" + name.substr(0, 40) + "': unknown type '" +
+                            Attribute(array, "type").substr(0, 32) + "'");
     }
     if (array.Attributes.count("NumberOfComponents") && !Count(array, "NumberOfComponents", declared, problem))
     {
@@ -580,8 +591,9 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     }
     if (components > 0 && declared != static_cast<std::uint64_t>(components))
     {
-      return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "' has " + std::to_string(declared) +
-        " components (expected " + std::to_string(components) + ")");
+      return this->FailAt(array.Line,
+                          "DataArray '" + name.substr(0, 40) + "' has " + std::to_string(declared) +
+                            " components (expected " + std::to_string(components) + ")");
     }
     const std::string format = Attribute(array, "format", "ascii");
     if (format == "ascii")
@@ -590,8 +602,9 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
       std::string_view word;
       if (values > array.Text.size() / 2 + 1)
       {
-        return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "' needs " + std::to_string(values) +
-          " values, more than its text holds");
+        return this->FailAt(array.Line,
+                            "DataArray '" + name.substr(0, 40) + "' needs " + std::to_string(values) +
+                              " values, more than its text holds");
       }
       for (std::uint64_t i = 0; i < values; ++i)
       {
@@ -600,10 +613,12 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
                                              : vtkShadeKitTextScanner::NumberStatus::Missing;
         if (status != vtkShadeKitTextScanner::NumberStatus::Ok)
         {
-          return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "', value " + std::to_string(i) + ": " +
-            (status == vtkShadeKitTextScanner::NumberStatus::Missing
-                ? "the array ends after " + std::to_string(i) + " of " + std::to_string(values) + " values"
-                : vtkShadeKitTextScanner::Describe(status, word)));
+          return this->FailAt(
+            array.Line,
+            "DataArray '" + name.substr(0, 40) + "', value " + std::to_string(i) + ": " +
+              (status == vtkShadeKitTextScanner::NumberStatus::Missing
+                 ? "the array ends after " + std::to_string(i) + " of " + std::to_string(values) + " values"
+                 : vtkShadeKitTextScanner::Describe(status, word)));
         }
         if (!take(i, v))
         {
@@ -612,14 +627,16 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
       }
       if (text.Token(word))
       {
-        return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "' holds more than its " +
-          std::to_string(values) + " values");
+        return this->FailAt(array.Line,
+                            "DataArray '" + name.substr(0, 40) + "' holds more than its " + std::to_string(values) +
+                              " values");
       }
       return true;
     }
     if (values > encoding.InputSize * 256 / type->Size + 1024)
     {
-      return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "' would expand to more than 256 times the file");
+      return this->FailAt(array.Line,
+                          "DataArray '" + name.substr(0, 40) + "' would expand to more than 256 times the file");
     }
     const size_t expected = static_cast<size_t>(values * type->Size);
     std::vector<unsigned char> bytes;
@@ -633,20 +650,23 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     {
       long long offset = -1;
       if (!encoding.Appended ||
-        vtkShadeKitTextScanner::ParseInteger(Attribute(array, "offset"), offset) != vtkShadeKitTextScanner::NumberStatus::Ok ||
-        offset < 0 || offset >= encoding.AppendedEnd - encoding.Appended)
+          vtkShadeKitTextScanner::ParseInteger(Attribute(array, "offset"), offset) !=
+            vtkShadeKitTextScanner::NumberStatus::Ok ||
+          offset < 0 || offset >= encoding.AppendedEnd - encoding.Appended)
       {
-        return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "': its appended offset is missing or beyond the data");
+        return this->FailAt(
+          array.Line, "DataArray '" + name.substr(0, 40) + "': its appended offset is missing or beyond the data");
       }
       const char* at = encoding.Appended + offset;
       ok = encoding.AppendedBase64
         ? block.FromBase64(at, encoding.AppendedEnd, expected, bytes)
         : block.FromRaw(reinterpret_cast<const unsigned char*>(at),
-            reinterpret_cast<const unsigned char*>(encoding.AppendedEnd), expected, bytes);
+                        reinterpret_cast<const unsigned char*>(encoding.AppendedEnd), expected, bytes);
     }
     else
     {
-      return this->FailAt(array.Line, "DataArray '" + name.substr(0, 40) + "': unknown format '" + format.substr(0, 32) + "'");
+      return this->FailAt(array.Line,
+                          "DataArray '" + name.substr(0, 40) + "': unknown format '" + format.substr(0, 32) + "'");
     }
     if (!ok)
     {
@@ -681,7 +701,7 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     ++pieces;
     std::uint64_t points = 0, polyCount = 0, stripCount = 0;
     if (!Count(piece, "NumberOfPoints", points, problem) || !Count(piece, "NumberOfPolys", polyCount, problem) ||
-      !Count(piece, "NumberOfStrips", stripCount, problem))
+        !Count(piece, "NumberOfStrips", stripCount, problem))
     {
       return this->FailAt(piece.Line, problem);
     }
@@ -699,15 +719,18 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     if (pointArray)
     {
       coordinates->SetNumberOfTuples(base + static_cast<vtkIdType>(points));
-      if (!readArray(*pointArray, points * 3, 3, [&](std::uint64_t i, double v) {
-            if (!std::isfinite(v) || !FitsFloat(v))
-            {
-              problem = "vertex " + std::to_string(i / 3) + " has a NaN, infinite or out-of-range coordinate";
-              return false;
-            }
-            coordinates->SetValue(base * 3 + static_cast<vtkIdType>(i), static_cast<float>(v));
-            return true;
-          }))
+      if (!readArray(*pointArray, points * 3, 3,
+                     [&](std::uint64_t i, double v)
+                     {
+                       if (!std::isfinite(v) || !FitsFloat(v))
+                       {
+                         problem =
+                           "vertex " + std::to_string(i / 3) + " has a NaN, infinite or out-of-range coordinate";
+                         return false;
+                       }
+                       coordinates->SetValue(base * 3 + static_cast<vtkIdType>(i), static_cast<float>(v));
+                       return true;
+                     }))
       {
         return false;
       }
@@ -718,8 +741,8 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     if (pointData)
     {
       for (const auto& [attribute, array, components, pieceHas] :
-        { std::make_tuple(std::string("Normals"), normals.Get(), 3, &pieceNormals),
-          std::make_tuple(std::string("TCoords"), textures.Get(), 2, &pieceTextures) })
+           { std::make_tuple(std::string("Normals"), normals.Get(), 3, &pieceNormals),
+             std::make_tuple(std::string("TCoords"), textures.Get(), 2, &pieceTextures) })
       {
         const std::string wanted = Attribute(*pointData, attribute);
         if (wanted.empty())
@@ -736,15 +759,17 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
           vtkFloatArray* into = array;
           into->SetNumberOfTuples(base + static_cast<vtkIdType>(points));
           const int width = components;
-          if (!readArray(candidate, points * static_cast<std::uint64_t>(width), width, [&](std::uint64_t i, double v) {
-                if (!std::isfinite(v) || !FitsFloat(v))
-                {
-                  problem = "value " + std::to_string(i) + " is NaN, infinite or beyond a float's range";
-                  return false;
-                }
-                into->SetValue(base * width + static_cast<vtkIdType>(i), static_cast<float>(v));
-                return true;
-              }))
+          if (!readArray(candidate, points * static_cast<std::uint64_t>(width), width,
+                         [&](std::uint64_t i, double v)
+                         {
+                           if (!std::isfinite(v) || !FitsFloat(v))
+                           {
+                             problem = "value " + std::to_string(i) + " is NaN, infinite or beyond a float's range";
+                             return false;
+                           }
+                           into->SetValue(base * width + static_cast<vtkIdType>(i), static_cast<float>(v));
+                           return true;
+                         }))
           {
             return false;
           }
@@ -756,8 +781,8 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     everyHasNormals = everyHasNormals && pieceNormals;
     everyHasTextures = everyHasTextures && pieceTextures;
     // Polys and Strips: offsets (the end of each cell) and connectivity.
-    for (const auto& [sectionName, cells, builder] :
-      { std::make_tuple(std::string("Polys"), polyCount, &polys), std::make_tuple(std::string("Strips"), stripCount, &strips) })
+    for (const auto& [sectionName, cells, builder] : { std::make_tuple(std::string("Polys"), polyCount, &polys),
+                                                       std::make_tuple(std::string("Strips"), stripCount, &strips) })
     {
       // (Structured bindings cannot be captured by a lambda in C++17.)
       const std::string section = sectionName;
@@ -780,47 +805,52 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
         return this->FailAt(piece.Line, "<" + section + "> lacks its 'offsets' or 'connectivity' array");
       }
       std::vector<std::uint64_t> ends(static_cast<size_t>(cells));
-      if (!readArray(*offsetArray, cells, 1, [&](std::uint64_t i, double v) {
-            if (v < 0 || v != std::floor(v) || v > 1e15 || (i > 0 && v < static_cast<double>(ends[i - 1])))
-            {
-              problem = "offset " + std::to_string(i) + " is negative, not whole or smaller than the one before";
-              return false;
-            }
-            ends[i] = static_cast<std::uint64_t>(v);
-            return true;
-          }))
+      if (!readArray(*offsetArray, cells, 1,
+                     [&](std::uint64_t i, double v)
+                     {
+                       if (v < 0 || v != std::floor(v) || v > 1e15 || (i > 0 && v < static_cast<double>(ends[i - 1])))
+                       {
+                         problem =
+                           "offset " + std::to_string(i) + " is negative, not whole or smaller than the one before";
+                         return false;
+                       }
+                       ends[i] = static_cast<std::uint64_t>(v);
+                       return true;
+                     }))
       {
         return false;
       }
       const std::uint64_t total = ends.back();
       size_t cell = 0;
       std::uint64_t inCell = 0;
-      if (!readArray(*idArray, total, 1, [&](std::uint64_t i, double v) {
-            if (v < 0 || v >= static_cast<double>(points) || v != std::floor(v))
-            {
-              problem = "id " + std::to_string(i) + " is " + vtkShadeKitTextScanner::FormatNumber(v) +
-                ", outside the piece's " + std::to_string(points) + " points";
-              return false;
-            }
-            while (cell < ends.size() && i >= ends[cell])
-            {
-              ++cell; // (empty cells are caught below)
-            }
-            into->AddCorner(base + static_cast<vtkIdType>(v));
-            ++inCell;
-            if (i + 1 == ends[cell])
-            {
-              if (inCell < 3)
-              {
-                problem = section + " cell " + std::to_string(cell) + " has " + std::to_string(inCell) +
-                  " points; it needs at least 3";
-                return false;
-              }
-              into->EndFace();
-              inCell = 0;
-            }
-            return true;
-          }))
+      if (!readArray(*idArray, total, 1,
+                     [&](std::uint64_t i, double v)
+                     {
+                       if (v < 0 || v >= static_cast<double>(points) || v != std::floor(v))
+                       {
+                         problem = "id " + std::to_string(i) + " is " + vtkShadeKitTextScanner::FormatNumber(v) +
+                           ", outside the piece's " + std::to_string(points) + " points";
+                         return false;
+                       }
+                       while (cell < ends.size() && i >= ends[cell])
+                       {
+                         ++cell; // (empty cells are caught below)
+                       }
+                       into->AddCorner(base + static_cast<vtkIdType>(v));
+                       ++inCell;
+                       if (i + 1 == ends[cell])
+                       {
+                         if (inCell < 3)
+                         {
+                           problem = section + " cell " + std::to_string(cell) + " has " + std::to_string(inCell) +
+                             " points; it needs at least 3";
+                           return false;
+                         }
+                         into->EndFace();
+                         inCell = 0;
+                       }
+                       return true;
+                     }))
       {
         return false;
       }
@@ -832,7 +862,8 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
       {
         if (ends[c] - ends[c - 1] < 3)
         {
-          return this->FailAt(cellElement->Line, "<" + section + ">: cell " + std::to_string(c) + " has fewer than 3 points");
+          return this->FailAt(cellElement->Line,
+                              "<" + section + ">: cell " + std::to_string(c) + " has fewer than 3 points");
         }
       }
     }
@@ -842,6 +873,6 @@ bool vtkShadeKitVTPReader::Parse(const char* data, size_t size, vtkPolyData* out
     return this->Fail("<PolyData> has no <Piece>");
   }
   Assemble(output, coordinates, polys, &strips, everyHasNormals ? normals.Get() : nullptr,
-    everyHasTextures ? textures.Get() : nullptr);
+           everyHasTextures ? textures.Get() : nullptr);
   return true;
 }

@@ -56,8 +56,8 @@ bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error
 }
 } // namespace
 
-bool vtkImageErrorMetrics::CompareFiles(const std::string& a, const std::string& b,
-  double tolerance, Result& result, std::string& error)
+bool vtkImageErrorMetrics::CompareFiles(const std::string& a, const std::string& b, double tolerance, Result& result,
+                                        std::string& error)
 {
   OIIO::ImageBuf first, second;
   if (!Load(a, first, error) || !Load(b, second, error))
@@ -68,9 +68,8 @@ bool vtkImageErrorMetrics::CompareFiles(const std::string& a, const std::string&
   const OIIO::ImageSpec& sb = second.spec();
   if (sa.width != sb.width || sa.height != sb.height)
   {
-    error = "images differ in size: " + a + " is " + std::to_string(sa.width) + "x" +
-      std::to_string(sa.height) + ", " + b + " is " + std::to_string(sb.width) + "x" +
-      std::to_string(sb.height);
+    error = "images differ in size: " + a + " is " + std::to_string(sa.width) + "x" + std::to_string(sa.height) + ", " +
+      b + " is " + std::to_string(sb.width) + "x" + std::to_string(sb.height);
     return false;
   }
   const int channels = std::min(sa.nchannels, sb.nchannels);

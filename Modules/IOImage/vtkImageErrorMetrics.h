@@ -39,8 +39,8 @@ public:
   static constexpr double MaximumSamples = 16384.0 * 16384.0 * 4.0;
 
   /** Compare two files. False (with `error` naming the file and the problem) if unreadable or of different sizes. */
-  static bool CompareFiles(const std::string& a, const std::string& b, double tolerance,
-    Result& result, std::string& error);
+  static bool CompareFiles(const std::string& a, const std::string& b, double tolerance, Result& result,
+                           std::string& error);
 };
 
 #endif

@@ -38,8 +38,7 @@ void vtkOpenImageIOWriter::SetInputData(vtkImageData* image)
 bool vtkOpenImageIOWriter::IsSupportedFileName(const std::string& fileName)
 {
   const std::string ext = LowerExtension(fileName);
-  return ext == "png" || ext == "exr" || ext == "tif" || ext == "tiff" || ext == "jpg" ||
-    ext == "jpeg";
+  return ext == "png" || ext == "exr" || ext == "tif" || ext == "tiff" || ext == "jpg" || ext == "jpeg";
 }
 
 //------------------------------------------------------------------------------
@@ -49,8 +48,7 @@ bool vtkOpenImageIOWriter::Write()
   const std::string ext = LowerExtension(this->FileName);
   if (!IsSupportedFileName(this->FileName))
   {
-    this->ErrorMessage = this->FileName + ": unknown image format '." + ext +
-      "' (known: .png .exr .tif .jpg)";
+    this->ErrorMessage = this->FileName + ": unknown image format '." + ext + "' (known: .png .exr .tif .jpg)";
     return false;
   }
   vtkDataArray* scalars = this->Input ? this->Input->GetPointData()->GetScalars() : nullptr;
@@ -91,16 +89,15 @@ bool vtkOpenImageIOWriter::Write()
     }
     if (bad > 0)
     {
-      this->ErrorMessage = this->FileName + ": the image has " + std::to_string(bad) +
-        " NaN or infinite samples; it is not written";
+      this->ErrorMessage =
+        this->FileName + ": the image has " + std::to_string(bad) + " NaN or infinite samples; it is not written";
       return false;
     }
   }
   const OIIO::TypeDesc sampleType = bytes ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
   const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(channels) * sampleType.size();
   const OIIO::stride_t rowBytes = pixelBytes * width;
-  const char* lastRow =
-    static_cast<const char*>(samples->GetVoidPointer(0)) + rowBytes * (height - 1);
+  const char* lastRow = static_cast<const char*>(samples->GetVoidPointer(0)) + rowBytes * (height - 1);
 
   OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
   if (ext == "exr")
@@ -138,8 +135,7 @@ bool vtkOpenImageIOWriter::Write()
     out->set_ioproxy(&proxy);
   }
   vtkShadeKitStderrCapture quiet; // the format libraries' own messages
-  bool ok = out->open(file.GetTemporaryPath(), spec) &&
-    out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
+  bool ok = out->open(file.GetTemporaryPath(), spec) && out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
   std::string why = ok ? "" : out->geterror();
   ok = out->close() && ok;
   if (!ok)

@@ -25,13 +25,11 @@ vec3 DirectionToLight(const vtkShadeKitLight& light, const vec3& point, const ve
 
 //------------------------------------------------------------------------------
 vtkShadeKitLightingEquation::Terms vtkShadeKitLightingEquation::Evaluate(
-  const vtkShadeKitLightingModel& model, const std::vector<vtkShadeKitLight>& lights,
-  const vtkShadeKitMaterial& front, const vec3& point, const vec3& normal, const Viewer& viewer,
-  const vtkShadeKitMaterial* back)
+  const vtkShadeKitLightingModel& model, const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& front,
+  const vec3& point, const vec3& normal, const Viewer& viewer, const vtkShadeKitMaterial* back)
 {
   const vec3 towardsViewer = sk_normalize_or(viewer.Direction, vec3(0.0, 0.0, 1.0));
-  const vec3 V =
-    model.LocalViewer ? sk_normalize_or(viewer.Position - point, towardsViewer) : towardsViewer;
+  const vec3 V = model.LocalViewer ? sk_normalize_or(viewer.Position - point, towardsViewer) : towardsViewer;
   // A zero normal (zero-area triangle, zero gradient) is lit as if it faced the viewer.
   vec3 N = sk_normalize_or(normal, V);
   const vtkShadeKitMaterial* m = &front;
@@ -87,8 +85,7 @@ vtkShadeKitLightingEquation::Terms vtkShadeKitLightingEquation::Evaluate(
       }
     }
     const vec3 ambient = m->Ambient * light.Ambient;
-    const bool attenuateAmbient =
-      model.AttenuationConvention == vtkShadeKitLightingModel::Attenuation::OpenGL;
+    const bool attenuateAmbient = model.AttenuationConvention == vtkShadeKitLightingModel::Attenuation::OpenGL;
     terms.Ambient += attenuateAmbient ? ambient * scale : ambient;
     terms.Diffuse += diffuse * scale;
     terms.Specular += specular * scale;
@@ -97,9 +94,11 @@ vtkShadeKitLightingEquation::Terms vtkShadeKitLightingEquation::Evaluate(
 }
 
 //------------------------------------------------------------------------------
-vtkShadeKitLightingEquation::vec3 vtkShadeKitLightingEquation::Colour(
-  const vtkShadeKitLightingModel& model, const std::vector<vtkShadeKitLight>& lights,
-  const vtkShadeKitMaterial& material, const vec3& point, const vec3& normal, const Viewer& viewer)
+vtkShadeKitLightingEquation::vec3 vtkShadeKitLightingEquation::Colour(const vtkShadeKitLightingModel& model,
+                                                                      const std::vector<vtkShadeKitLight>& lights,
+                                                                      const vtkShadeKitMaterial& material,
+                                                                      const vec3& point, const vec3& normal,
+                                                                      const Viewer& viewer)
 {
   return Evaluate(model, lights, material, point, normal, viewer).Total();
 }

@@ -31,8 +31,8 @@ public:
   /** Where the surface is seen from. */
   struct Viewer
   {
-    vec3 Position{ 0.0, 0.0, 1.0 };   // the eye, used with a local viewer
-    vec3 Direction{ 0.0, 0.0, 1.0 };  // towards the eye (unit), used with an infinite viewer
+    vec3 Position{ 0.0, 0.0, 1.0 };  // the eye, used with a local viewer
+    vec3 Direction{ 0.0, 0.0, 1.0 }; // towards the eye (unit), used with an infinite viewer
   };
 
   /** The contribution of each term, for tests and for figures that show them apart. */
@@ -47,15 +47,13 @@ public:
    * viewer, so that degenerate triangles are never NaN). With TwoSided, a normal facing away
    * from the viewer is flipped and `back` (if given) is used.
    */
-  static Terms Evaluate(const vtkShadeKitLightingModel& model,
-    const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& front,
-    const vec3& point, const vec3& normal, const Viewer& viewer,
-    const vtkShadeKitMaterial* back = nullptr);
+  static Terms Evaluate(const vtkShadeKitLightingModel& model, const std::vector<vtkShadeKitLight>& lights,
+                        const vtkShadeKitMaterial& front, const vec3& point, const vec3& normal, const Viewer& viewer,
+                        const vtkShadeKitMaterial* back = nullptr);
 
   /** The same, summed. */
-  static vec3 Colour(const vtkShadeKitLightingModel& model,
-    const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,
-    const vec3& point, const vec3& normal, const Viewer& viewer);
+  static vec3 Colour(const vtkShadeKitLightingModel& model, const std::vector<vtkShadeKitLight>& lights,
+                     const vtkShadeKitMaterial& material, const vec3& point, const vec3& normal, const Viewer& viewer);
 
   /** OpenGL's clamp of a lit colour to [0, 1]; NaN stays NaN so that it is seen. */
   static vec3 Clamp(const vec3& colour);

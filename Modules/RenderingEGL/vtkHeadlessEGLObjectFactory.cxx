@@ -26,8 +26,7 @@ vtkSmartPointer<vtkHeadlessEGLObjectFactory> RegisteredFactory;
 vtkObject* CreateWindowIfHeadless()
 {
   // Returning null lets the next factory (vtkRenderingOpenGL2's X window) answer.
-  return vtkHeadlessEGLObjectFactory::HeadlessWindowWanted() ? vtkHeadlessEGLRenderWindow::New()
-                                                            : nullptr;
+  return vtkHeadlessEGLObjectFactory::HeadlessWindowWanted() ? vtkHeadlessEGLRenderWindow::New() : nullptr;
 }
 
 vtkObject* CreateInteractorIfHeadless()
@@ -47,11 +46,11 @@ struct LoadTimeRegistration
 vtkHeadlessEGLObjectFactory::vtkHeadlessEGLObjectFactory()
 {
   this->RegisterOverride("vtkRenderWindow", "vtkHeadlessEGLRenderWindow",
-    "Headless EGL render window (no X server needed)", 1, CreateWindowIfHeadless);
+                         "Headless EGL render window (no X server needed)", 1, CreateWindowIfHeadless);
   // Without a display VTK's X interactor crashes in XSync; a generic one (no event loop: Start()
   // returns) lets programs that create an interactor run headless.
   this->RegisterOverride("vtkRenderWindowInteractor", "vtkGenericRenderWindowInteractor",
-    "Interactor without an event loop, for the headless window", 1, CreateInteractorIfHeadless);
+                         "Interactor without an event loop, for the headless window", 1, CreateInteractorIfHeadless);
 }
 
 const char* vtkHeadlessEGLObjectFactory::GetVTKSourceVersion()
@@ -70,8 +69,7 @@ bool vtkHeadlessEGLObjectFactory::HeadlessWindowWanted()
   const char* requested = std::getenv("VTK_DEFAULT_OPENGL_WINDOW");
   if (requested && *requested)
   {
-    if (!std::strcmp(requested, "vtkEGLRenderWindow") ||
-      !std::strcmp(requested, "vtkHeadlessEGLRenderWindow"))
+    if (!std::strcmp(requested, "vtkEGLRenderWindow") || !std::strcmp(requested, "vtkHeadlessEGLRenderWindow"))
     {
       return true;
     }

@@ -47,22 +47,38 @@ const char* EGLErrorName(EGLint error)
 {
   switch (error)
   {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_CURRENT_SURFACE: return "EGL_BAD_CURRENT_SURFACE";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_NATIVE_PIXMAP: return "EGL_BAD_NATIVE_PIXMAP";
-    case EGL_BAD_NATIVE_WINDOW: return "EGL_BAD_NATIVE_WINDOW";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-    case EGL_CONTEXT_LOST: return "EGL_CONTEXT_LOST";
-    default: return "unknown EGL error";
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_CURRENT_SURFACE:
+      return "EGL_BAD_CURRENT_SURFACE";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_NATIVE_PIXMAP:
+      return "EGL_BAD_NATIVE_PIXMAP";
+    case EGL_BAD_NATIVE_WINDOW:
+      return "EGL_BAD_NATIVE_WINDOW";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
+    case EGL_CONTEXT_LOST:
+      return "EGL_CONTEXT_LOST";
+    default:
+      return "unknown EGL error";
   }
 }
 } // namespace
@@ -95,7 +111,8 @@ struct vtkHeadlessEGLRenderWindow::Context
       this->Attempts += why.str() + "\n";
       return false;
     }
-    auto fail = [&](const char* step) {
+    auto fail = [&](const char* step)
+    {
       why << label << ": " << step << " failed (" << EGLErrorName(eglGetError()) << ")";
       this->Attempts += why.str() + "\n";
       if (this->GLContext != EGL_NO_CONTEXT)
@@ -114,23 +131,33 @@ struct vtkHeadlessEGLRenderWindow::Context
     {
       return fail("eglBindAPI(EGL_OPENGL_API)");
     }
-    const bool surfaceless =
-      HasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
+    const bool surfaceless = HasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
     // VTK draws into its own framebuffer objects: the config only needs desktop GL, and a
     // pbuffer when the display cannot make a context current without a surface.
-    const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
-      surfaceless ? EGL_DONT_CARE : EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-      EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE };
+    const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT,
+                                        EGL_SURFACE_TYPE,
+                                        surfaceless ? EGL_DONT_CARE : EGL_PBUFFER_BIT,
+                                        EGL_RED_SIZE,
+                                        8,
+                                        EGL_GREEN_SIZE,
+                                        8,
+                                        EGL_BLUE_SIZE,
+                                        8,
+                                        EGL_ALPHA_SIZE,
+                                        8,
+                                        EGL_NONE };
     EGLConfig config = nullptr;
     EGLint configCount = 0;
-    if (eglChooseConfig(display, configAttributes, &config, 1, &configCount) != EGL_TRUE ||
-      configCount < 1)
+    if (eglChooseConfig(display, configAttributes, &config, 1, &configCount) != EGL_TRUE || configCount < 1)
     {
       return fail("eglChooseConfig (OpenGL, RGBA8)");
     }
     // VTK 9.1's OpenGL2 backend needs a 3.2 core profile.
-    const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION,
-      2, EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+    const EGLint contextAttributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 2, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE
+    };
     this->GLContext = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
     if (this->GLContext == EGL_NO_CONTEXT)
     {
@@ -169,15 +196,13 @@ struct vtkHeadlessEGLRenderWindow::Context
     const char* only = std::getenv("SHADEKIT_EGL_PLATFORM");
     auto wanted = [only](const char* name) { return !only || !*only || std::strcmp(only, name) == 0; };
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
 
     if (wanted("device"))
     {
-      auto queryDevices =
-        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-      if (!HasExtension(clientExtensions, "EGL_EXT_platform_device") || !queryDevices ||
-        !getPlatformDisplay)
+      auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+      if (!HasExtension(clientExtensions, "EGL_EXT_platform_device") || !queryDevices || !getPlatformDisplay)
       {
         this->Attempts += "device: EGL_EXT_platform_device not available\n";
       }
@@ -185,8 +210,7 @@ struct vtkHeadlessEGLRenderWindow::Context
       {
         EGLint count = 0;
         std::vector<EGLDeviceEXT> devices(16);
-        if (queryDevices(static_cast<EGLint>(devices.size()), devices.data(), &count) != EGL_TRUE ||
-          count < 1)
+        if (queryDevices(static_cast<EGLint>(devices.size()), devices.data(), &count) != EGL_TRUE || count < 1)
         {
           this->Attempts += "device: eglQueryDevicesEXT found no device\n";
         }
@@ -211,9 +235,8 @@ struct vtkHeadlessEGLRenderWindow::Context
       {
         this->Attempts += "surfaceless: EGL_MESA_platform_surfaceless not available\n";
       }
-      else if (this->TryDisplay(
-                 getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-                 "surfaceless"))
+      else if (this->TryDisplay(getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
+                                "surfaceless"))
       {
         return true;
       }
@@ -224,8 +247,8 @@ struct vtkHeadlessEGLRenderWindow::Context
     }
     if (this->Attempts.empty())
     {
-      this->Attempts = std::string("SHADEKIT_EGL_PLATFORM=") + only +
-        " names no platform (use device, surfaceless or default)\n";
+      this->Attempts =
+        std::string("SHADEKIT_EGL_PLATFORM=") + only + " names no platform (use device, surfaceless or default)\n";
     }
     return false;
   }
@@ -344,8 +367,8 @@ void vtkHeadlessEGLRenderWindow::OpenGLInitContext()
   const GLenum result = glewInit();
   if (result != GLEW_OK && result != GLEW_ERROR_NO_GLX_DISPLAY)
   {
-    vtkErrorMacro("GLEW could not load OpenGL entry points: "
-      << reinterpret_cast<const char*>(glewGetErrorString(result)));
+    vtkErrorMacro(
+      "GLEW could not load OpenGL entry points: " << reinterpret_cast<const char*>(glewGetErrorString(result)));
     return;
   }
   if (!GLEW_VERSION_3_2)
@@ -413,8 +436,7 @@ void vtkHeadlessEGLRenderWindow::MakeCurrent()
   {
     return;
   }
-  if (eglMakeCurrent(this->EGL->Display, this->EGL->Surface, this->EGL->Surface,
-        this->EGL->GLContext) != EGL_TRUE)
+  if (eglMakeCurrent(this->EGL->Display, this->EGL->Surface, this->EGL->Surface, this->EGL->GLContext) != EGL_TRUE)
   {
     vtkErrorMacro("eglMakeCurrent failed: " << EGLErrorName(eglGetError()));
   }
@@ -484,8 +506,8 @@ int* vtkHeadlessEGLRenderWindow::GetScreenSize()
 }
 
 //------------------------------------------------------------------------------
-int vtkHeadlessEGLRenderWindow::ReadPixels(
-  const vtkRecti& rect, int front, int glFormat, int glType, void* data, int right)
+int vtkHeadlessEGLRenderWindow::ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
+                                           int right)
 {
   if (!this->EnsureContext() || !this->Initialized)
   {

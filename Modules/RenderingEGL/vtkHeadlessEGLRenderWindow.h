@@ -64,8 +64,7 @@ public:
   int* GetScreenSize() VTK_SIZEHINT(2) override;
   vtkTypeBool IsDirect() override { return 1; }
 
-  int ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
-    int right = 0) override;
+  int ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data, int right = 0) override;
   /**
    * The bit depths of VTK's render framebuffer, where everything is drawn (the base class asks
    * whichever framebuffer is bound, here often the surfaceless default one, with no buffers:

@@ -41,17 +41,16 @@ std::string LightTerms(const Features& f, const std::string& prefix)
     else
     {
       terms += Replace(vtkShadeKitShaderChunk("cook_torrance"), "@FRESNEL@",
-        f.Fresnel == vtkShadeKitMaterial::Fresnel::Exact ? "sk_fresnel_exact" : "sk_fresnel_schlick");
+                       f.Fresnel == vtkShadeKitMaterial::Fresnel::Exact ? "sk_fresnel_exact" : "sk_fresnel_schlick");
     }
     specularSum = " + specular";
   }
   if (f.LightAmbient)
   {
-    terms += Replace(vtkShadeKitShaderChunk("ambient_light"), "@SCALE@",
-      f.LectureAttenuation ? "" : "scale * ");
+    terms += Replace(vtkShadeKitShaderChunk("ambient_light"), "@SCALE@", f.LectureAttenuation ? "" : "scale * ");
   }
   terms += Replace(Replace(vtkShadeKitShaderChunk("light_sum"), "@SPECULAR@", specularSum), "@SHADOW@",
-    f.Shadows ? " * @LIGHT@Shadow[i]" : "");
+                   f.Shadows ? " * @LIGHT@Shadow[i]" : "");
   return Replace(terms, "@LIGHT@", prefix);
 }
 
@@ -59,18 +58,17 @@ std::string LightLoop(const Features& f, const char* chunk, const std::string& p
 {
   std::string loop = vtkShadeKitShaderChunk(chunk);
   loop = Replace(loop, "//SK::Attenuation\n",
-    f.Attenuation ? Replace(vtkShadeKitShaderChunk("attenuation"), "@LIGHT@", prefix) : "");
+                 f.Attenuation ? Replace(vtkShadeKitShaderChunk("attenuation"), "@LIGHT@", prefix) : "");
   return Replace(loop, "//SK::LightTerms\n", LightTerms(f, prefix));
 }
 
 // Uniform declarations of one light type.
-void DeclareLights(std::ostringstream& out, const Features& f, int count, const char* define,
-  const std::string& prefix, bool positional, bool spot)
+void DeclareLights(std::ostringstream& out, const Features& f, int count, const char* define, const std::string& prefix,
+                   bool positional, bool spot)
 {
   out << "#define " << define << " " << count << "\n";
-  const auto declare = [&](const char* type, const std::string& name) {
-    out << "uniform " << type << " " << prefix << name << "[" << define << "];\n";
-  };
+  const auto declare = [&](const char* type, const std::string& name)
+  { out << "uniform " << type << " " << prefix << name << "[" << define << "];\n"; };
   declare("vec3", positional ? "Position" : "ToLight");
   declare("vec3", "Diffuse");
   if (f.Specular)
@@ -228,7 +226,7 @@ std::map<std::uint64_t, std::string>& Cache()
 }
 
 void Add(std::vector<vtkShadeKitShaderBuilder::Uniform>& uniforms, const std::string& name,
-  const std::vector<vtkShadeKitGLSL::vec3>& values)
+         const std::vector<vtkShadeKitGLSL::vec3>& values)
 {
   vtkShadeKitShaderBuilder::Uniform u{ name, 3, {} };
   for (const auto& v : values)
@@ -239,7 +237,7 @@ void Add(std::vector<vtkShadeKitShaderBuilder::Uniform>& uniforms, const std::st
 }
 
 void Add(std::vector<vtkShadeKitShaderBuilder::Uniform>& uniforms, const std::string& name,
-  const std::vector<double>& values)
+         const std::vector<double>& values)
 {
   vtkShadeKitShaderBuilder::Uniform u{ name, 1, {} };
   for (double v : values)

@@ -34,9 +34,9 @@ public:
   static const std::string& LightingSource(const vtkShadeKitShaderFeatures& features);
 
   /** The uniforms LightingSource(features) declares, with their values. */
-  static std::vector<Uniform> Uniforms(const vtkShadeKitShaderFeatures& features,
-    const vtkShadeKitLightingModel& model, const std::vector<vtkShadeKitLight>& lights,
-    const vtkShadeKitMaterial& material);
+  static std::vector<Uniform> Uniforms(const vtkShadeKitShaderFeatures& features, const vtkShadeKitLightingModel& model,
+                                       const std::vector<vtkShadeKitLight>& lights,
+                                       const vtkShadeKitMaterial& material);
 
   /** How many variants have been built so far (each key once). */
   static std::size_t CachedVariants();

@@ -13,13 +13,16 @@ bool NonZero(const vtkShadeKitGLSL::vec3& v)
 } // namespace
 
 static_assert(vtkShadeKitShaderFeatures::ShadingBits + vtkShadeKitShaderFeatures::ReflectionBits +
-      vtkShadeKitShaderFeatures::FresnelBits + 3 * vtkShadeKitShaderFeatures::LightCountBits +
-      std::size(vtkShadeKitShaderFeatureFlags) <= 64,
-  "the feature key has outgrown 64 bits");
-static_assert(static_cast<int>(vtkShadeKitShaderFeatures::Shading::Phong) < (1 << vtkShadeKitShaderFeatures::ShadingBits) &&
-    static_cast<int>(vtkShadeKitMaterial::Reflection::CookTorrance) < (1 << vtkShadeKitShaderFeatures::ReflectionBits) &&
-    static_cast<int>(vtkShadeKitMaterial::Fresnel::Schlick) < (1 << vtkShadeKitShaderFeatures::FresnelBits),
-  "an enumeration has outgrown its field of the feature key");
+                  vtkShadeKitShaderFeatures::FresnelBits + 3 * vtkShadeKitShaderFeatures::LightCountBits +
+                  std::size(vtkShadeKitShaderFeatureFlags) <=
+                64,
+              "the feature key has outgrown 64 bits");
+static_assert(static_cast<int>(vtkShadeKitShaderFeatures::Shading::Phong) <
+                  (1 << vtkShadeKitShaderFeatures::ShadingBits) &&
+                static_cast<int>(vtkShadeKitMaterial::Reflection::CookTorrance) <
+                  (1 << vtkShadeKitShaderFeatures::ReflectionBits) &&
+                static_cast<int>(vtkShadeKitMaterial::Fresnel::Schlick) < (1 << vtkShadeKitShaderFeatures::FresnelBits),
+              "an enumeration has outgrown its field of the feature key");
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitShaderFeatures::IsSpot(const vtkShadeKitLight& light)
@@ -54,7 +57,8 @@ vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::AllFeaturesOf(const vtkShad
 
 //------------------------------------------------------------------------------
 vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKitLightingModel& model,
-  const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material, Shading shading)
+                                                               const std::vector<vtkShadeKitLight>& lights,
+                                                               const vtkShadeKitMaterial& material, Shading shading)
 {
   vtkShadeKitShaderFeatures f;
   f.ShadingModel = shading;
@@ -63,17 +67,15 @@ vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKit
     return f; // unlit: nothing else matters
   }
   f.Reflection = material.Model;
-  f.Fresnel = material.Model == vtkShadeKitMaterial::Reflection::CookTorrance
-    ? material.FresnelModel
-    : vtkShadeKitMaterial::Fresnel::Exact;
+  f.Fresnel = material.Model == vtkShadeKitMaterial::Reflection::CookTorrance ? material.FresnelModel
+                                                                              : vtkShadeKitMaterial::Fresnel::Exact;
   // Cook-Torrance always needs its chunk: its Fresnel term also takes energy from diffuse.
   f.Specular = material.Model == vtkShadeKitMaterial::Reflection::CookTorrance ||
     (material.Model != vtkShadeKitMaterial::Reflection::Lambert && NonZero(material.Specular));
   f.Emission = NonZero(material.Emission);
   f.GlobalAmbient = NonZero(material.Ambient * model.GlobalAmbient);
   f.LocalViewer = model.LocalViewer;
-  f.LectureAttenuation =
-    model.AttenuationConvention == vtkShadeKitLightingModel::Attenuation::Lecture;
+  f.LectureAttenuation = model.AttenuationConvention == vtkShadeKitLightingModel::Attenuation::Lecture;
   f.TwoSided = model.TwoSided;
   const vtkShadeKitGLSL::vec3 unattenuated(1.0, 0.0, 0.0);
   for (const vtkShadeKitLight& light : lights)
@@ -98,7 +100,8 @@ std::uint64_t vtkShadeKitShaderFeatures::Key() const
 {
   std::uint64_t key = 0;
   int at = 0;
-  const auto pack = [&](std::uint64_t value, int bits) {
+  const auto pack = [&](std::uint64_t value, int bits)
+  {
     key |= value << at;
     at += bits;
   };
@@ -134,8 +137,7 @@ std::string vtkShadeKitShaderFeatures::Describe() const
   {
     out << (this->Fresnel == vtkShadeKitMaterial::Fresnel::Exact ? " fresnel-exact" : " fresnel-schlick");
   }
-  out << " directional=" << this->DirectionalLights << " point=" << this->PointLights
-      << " spot=" << this->SpotLights;
+  out << " directional=" << this->DirectionalLights << " point=" << this->PointLights << " spot=" << this->SpotLights;
   for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
   {
     if (this->*flag.Member)

@@ -37,11 +37,11 @@ public:
   int DirectionalLights = 0;
   int PointLights = 0;
   int SpotLights = 0;
-  bool Attenuation = false;    // some positional light has attenuation other than (1, 0, 0)
-  bool Emission = false;       // the material emits
-  bool Specular = false;       // a specular term exists (colour non-zero, model not Lambert)
-  bool LightAmbient = false;   // some light has an ambient colour
-  bool GlobalAmbient = false;  // global ambient times material ambient is not zero
+  bool Attenuation = false;   // some positional light has attenuation other than (1, 0, 0)
+  bool Emission = false;      // the material emits
+  bool Specular = false;      // a specular term exists (colour non-zero, model not Lambert)
+  bool LightAmbient = false;  // some light has an ambient colour
+  bool GlobalAmbient = false; // global ambient times material ambient is not zero
   bool LocalViewer = false;
   bool LectureAttenuation = false; // light ambient not attenuated
   bool TwoSided = false;
@@ -64,8 +64,8 @@ public:
   bool AllFeatures = false;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
-    const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,
-    Shading shading);
+                                             const std::vector<vtkShadeKitLight>& lights,
+                                             const vtkShadeKitMaterial& material, Shading shading);
 
   /**
    * The all-features variant of `specialised`, for measuring what specialisation saves: it

@@ -35,7 +35,8 @@ double vtkShadeKitShadingPredictor::SilhouetteError(double delta, double r, doub
 }
 
 std::array<double, 4> vtkShadeKitShadingPredictor::PredictErrors(const vtkShadeKitMaterial& m,
-  const std::vector<vtkShadeKitLight>& lights, double delta, double radiusPixels, double ambient)
+                                                                 const std::vector<vtkShadeKitLight>& lights,
+                                                                 double delta, double radiusPixels, double ambient)
 {
   if (lights.empty())
   {
@@ -70,12 +71,12 @@ std::array<double, 4> vtkShadeKitShadingPredictor::PredictErrors(const vtkShadeK
   const double constant = 0.3 * D + std::sqrt(L * f) * S;
   const double silhouette = SilhouetteError(delta, radiusPixels, ambient + 0.3 * D);
   return { std::hypot(constant, silhouette), std::hypot(flat, silhouette), std::hypot(gouraud, silhouette),
-    silhouette };
+           silhouette };
 }
 
 //------------------------------------------------------------------------------
-vtkShadeKitShadingPredictor::Shading vtkShadeKitShadingPredictor::Choose(
-  const std::array<double, 4>& errors, double budget)
+vtkShadeKitShadingPredictor::Shading vtkShadeKitShadingPredictor::Choose(const std::array<double, 4>& errors,
+                                                                         double budget)
 {
   for (Shading s : { Shading::Constant, Shading::Gouraud, Shading::Flat })
   {

@@ -53,8 +53,8 @@ public:
    * largest ambient term (global and lights' ambient times the material's).
    */
   static std::array<double, 4> PredictErrors(const vtkShadeKitMaterial& material,
-    const std::vector<vtkShadeKitLight>& lights, double normalDeviation, double radiusPixels = 0.0,
-    double ambient = 0.0);
+                                             const std::vector<vtkShadeKitLight>& lights, double normalDeviation,
+                                             double radiusPixels = 0.0, double ambient = 0.0);
 
   /** E_silhouette above. */
   static double SilhouetteError(double normalDeviation, double radiusPixels, double edgeColour);

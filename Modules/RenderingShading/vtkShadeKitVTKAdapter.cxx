@@ -76,8 +76,8 @@ std::vector<vtkShadeKitLight> vtkShadeKitVTKAdapter::LightsOf(vtkRenderer* rende
 }
 
 //------------------------------------------------------------------------------
-vtkShadeKitMaterial vtkShadeKitVTKAdapter::MaterialOf(
-  vtkProperty* property, const vtkShadeKitMaterial& base, double shininess)
+vtkShadeKitMaterial vtkShadeKitVTKAdapter::MaterialOf(vtkProperty* property, const vtkShadeKitMaterial& base,
+                                                      double shininess)
 {
   vtkShadeKitMaterial m = base;
   m.Ambient = Times(property->GetAmbientColor(), property->GetAmbient());

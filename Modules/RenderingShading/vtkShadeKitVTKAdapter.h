@@ -43,7 +43,8 @@ public:
    * with the colours, shininess and opacity of `property`; `shininess` >= 0 replaces the
    * property's SpecularPower.
    */
-  static vtkShadeKitMaterial MaterialOf(vtkProperty* property, const vtkShadeKitMaterial& base, double shininess = -1.0);
+  static vtkShadeKitMaterial MaterialOf(vtkProperty* property, const vtkShadeKitMaterial& base,
+                                        double shininess = -1.0);
 
   /** The renderer's global ambient and two-sided lighting; the rest as OpenGL's defaults. */
   static vtkShadeKitLightingModel LightingModelOf(vtkRenderer* renderer);

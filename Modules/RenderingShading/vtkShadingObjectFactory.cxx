@@ -23,7 +23,7 @@ vtkObject* CreateShadingMapper()
 vtkShadingObjectFactory::vtkShadingObjectFactory()
 {
   this->RegisterOverride("vtkPolyDataMapper", "vtkShadingPolyDataMapper",
-    "ShadeKit's mapper: true Gouraud, Phong, flat and constant shading", 1, CreateShadingMapper);
+                         "ShadeKit's mapper: true Gouraud, Phong, flat and constant shading", 1, CreateShadingMapper);
 }
 
 const char* vtkShadingObjectFactory::GetVTKSourceVersion()

@@ -66,7 +66,8 @@ bool PlainVarying(const std::string& declaration, std::string& type, std::string
     }
   }
   const size_t nameStart = at;
-  while (at < declaration.size() && (std::isalnum(static_cast<unsigned char>(declaration[at])) || declaration[at] == '_'))
+  while (at < declaration.size() &&
+         (std::isalnum(static_cast<unsigned char>(declaration[at])) || declaration[at] == '_'))
   {
     ++at;
   }
@@ -98,7 +99,7 @@ std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type stage
     const size_t start = line.find_first_not_of(" \t");
     std::string type, name;
     if (start != std::string::npos && line.compare(start, qualifier.size(), qualifier) == 0 &&
-      PlainVarying(line.substr(start + qualifier.size()), type, name))
+        PlainVarying(line.substr(start + qualifier.size()), type, name))
     {
       // The varying carries a * w; `name` becomes a global the shader reads or writes as before.
       out << qualifier << type << " " << name << "_skW;\n" << type << " " << name << ";\n";
@@ -128,7 +129,8 @@ std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type stage
   {
     const std::string emit = "EmitVertex();";
     const std::string writes = conversions + "  skScreenW = gl_Position.w;\n";
-    for (size_t at = result.find(emit); at != std::string::npos; at = result.find(emit, at + writes.size() + emit.size()))
+    for (size_t at = result.find(emit); at != std::string::npos;
+         at = result.find(emit, at + writes.size() + emit.size()))
     {
       result.insert(at, writes);
     }
@@ -229,8 +231,8 @@ void vtkShadingPolyDataMapper::SetLightingModel(const vtkShadeKitLightingModel& 
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetPhysicalMaterial(
-  vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction, double roughness, double metallic)
+void vtkShadingPolyDataMapper::SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
+                                                   double roughness, double metallic)
 {
   this->Extras.FresnelModel = fresnel;
   this->Extras.IndexOfRefraction = indexOfRefraction;
@@ -258,8 +260,8 @@ std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* re
 }
 
 //------------------------------------------------------------------------------
-vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                                 vtkActor* act)
 {
   Draw d{ this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), {} };
   if (this->AutoShading)
@@ -270,13 +272,13 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
       this->DeviationTime = this->CurrentInput->GetMTime();
     }
     // The object's radius on screen, for the silhouette's share of the error.
-    const double radiusPixels = this->CurrentInput && ren->GetRenderWindow()
-      ? vtkShadeKitShadingPredictor::ScreenRadius(act, ren)
-      : 0.0;
-    const double ambient = std::max({ d.Material.Ambient.x * d.Model.GlobalAmbient.x, d.Material.Ambient.y * d.Model.GlobalAmbient.y,
-      d.Material.Ambient.z * d.Model.GlobalAmbient.z });
-    this->PredictedErrors = vtkShadeKitShadingPredictor::PredictErrors(
-      d.Material, d.Lights, this->NormalDeviation, radiusPixels, ambient);
+    const double radiusPixels =
+      this->CurrentInput && ren->GetRenderWindow() ? vtkShadeKitShadingPredictor::ScreenRadius(act, ren) : 0.0;
+    const double ambient =
+      std::max({ d.Material.Ambient.x * d.Model.GlobalAmbient.x, d.Material.Ambient.y * d.Model.GlobalAmbient.y,
+                 d.Material.Ambient.z * d.Model.GlobalAmbient.z });
+    this->PredictedErrors =
+      vtkShadeKitShadingPredictor::PredictErrors(d.Material, d.Lights, this->NormalDeviation, radiusPixels, ambient);
     this->AutoChoice = vtkShadeKitShadingPredictor::Choose(this->PredictedErrors, this->ErrorBudget);
   }
   vtkShadeKitShaderFeatures& f = d.Features;
@@ -292,8 +294,8 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
   // Gouraud light per fragment, with the face's or the interpolated normal.
   // Shadow maps are looked up per fragment too.
   f.Shadows = ShadowMapped(act);
-  const bool fragmentColours = this->HaveCellScalars || this->HaveTextures(act) ||
-    act->GetBackfaceProperty() != nullptr || f.Shadows;
+  const bool fragmentColours =
+    this->HaveCellScalars || this->HaveTextures(act) || act->GetBackfaceProperty() != nullptr || f.Shadows;
   const bool pointColours = this->VBOs->GetNumberOfComponents("scalarColor") != 0;
   const bool vertexNormals = this->VBOs->GetNumberOfComponents("normalMC") == 3;
   const bool triangles =
@@ -318,8 +320,7 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   // Constant shading is drawn as VTK draws unlit surfaces (no normals in the shaders): it lowers
   // the light complexity VTK records; restore it first so that VTK sees no change of its own.
@@ -339,8 +340,7 @@ bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(
     info.LastLightComplexity = 0;
   }
   auto previous = this->Draws.find(&cellBO);
-  const bool changed =
-    previous == this->Draws.end() || previous->second.Features.Key() != draw.Features.Key();
+  const bool changed = previous == this->Draws.end() || previous->second.Features.Key() != draw.Features.Key();
   this->Draws[&cellBO] = std::move(draw);
   return base || changed;
 }
@@ -352,24 +352,24 @@ bool vtkShadingPolyDataMapper::LitPerFace(const vtkShadeKitShaderFeatures& f)
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::GetShaderTemplate(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkShadingPolyDataMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                 vtkActor* act)
 {
   this->Superclass::GetShaderTemplate(shaders, ren, act);
   // Flat shading lights each triangle once, in a geometry shader. VTK's own one (for edges)
   // has the same tags and is kept; a user's shader code is left alone.
   const auto draw = this->Draws.find(this->LastBoundBO);
   if (draw != this->Draws.end() && LitPerFace(draw->second.Features) &&
-    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0 &&
-    shaders[vtkShader::Geometry]->GetSource().empty())
+      this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0 &&
+      shaders[vtkShader::Geometry]->GetSource().empty())
   {
     shaders[vtkShader::Geometry]->SetSource(vtkShadeKitShaderChunk("flat_face_geometry"));
   }
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::ReplaceShaderLight(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkShadingPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                  vtkActor* act)
 {
   if (this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity == 0)
   {
@@ -398,8 +398,8 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::LightPerVertex(
-  std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features)
+void vtkShadingPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders,
+                                              const vtkShadeKitShaderFeatures& features)
 {
   // Front and back colours per vertex; the fragment picks by facing, as OpenGL's two-sided
   // lighting does.
@@ -416,21 +416,25 @@ void vtkShadingPolyDataMapper::LightPerVertex(
               "  skDiffuse = skDiffuseCoefficient * scalarColor.rgb;\n";
   }
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
-    declarations + "\nout vec3 skFrontColourVSOutput;\nout vec3 skBackColourVSOutput;\n");
-  const std::string viewer =
-    features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
-  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
+                               declarations + "\nout vec3 skFrontColourVSOutput;\nout vec3 skBackColourVSOutput;\n");
+  const std::string viewer = features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  vtkShaderProgram::Substitute(
+    vs, "//VTK::Light::Impl",
     // A zero-length normal (a degenerate mesh's) is lit as if it faced the viewer.
-    "  vec3 skV = " + viewer + ";\n"
-    "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : skV;\n" + colours +
-    // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
-    "  skFrontColourVSOutput = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
-    "  skBackColourVSOutput = " +
-    std::string(features.TwoSided ? "clamp(sk_shade(vertexVCVSOutput.xyz, -skN, skV), 0.0, 1.0)"
-                                  : "skFrontColourVSOutput") + ";\n");
+    "  vec3 skV = " + viewer +
+      ";\n"
+      "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : skV;\n" +
+      colours +
+      // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
+      "  skFrontColourVSOutput = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
+      "  skBackColourVSOutput = " +
+      std::string(features.TwoSided ? "clamp(sk_shade(vertexVCVSOutput.xyz, -skN, skV), 0.0, 1.0)"
+                                    : "skFrontColourVSOutput") +
+      ";\n");
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-    "in vec3 skFrontColourVSOutput;\nin vec3 skBackColourVSOutput;\n");
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+                               "in vec3 skFrontColourVSOutput;\nin vec3 skBackColourVSOutput;\n");
+  vtkShaderProgram::Substitute(
+    fs, "//VTK::Light::Impl",
     "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n"
     "  //VTK::Light::Impl\n",
     false);
@@ -439,8 +443,8 @@ void vtkShadingPolyDataMapper::LightPerVertex(
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::LightPerFace(
-  std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features)
+void vtkShadingPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders,
+                                            const vtkShadeKitShaderFeatures& features)
 {
   std::string gs = shaders[vtkShader::Geometry]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
@@ -468,25 +472,28 @@ void vtkShadingPolyDataMapper::LightPerFace(
     // Point scalars: the face's colour is theirs at the point it is lit at.
     declarations += "uniform float skAmbientCoefficient;\nuniform float skDiffuseCoefficient;\n";
     colours = std::string("  vec3 skFaceColour = ") +
-      (features.ProvokingVertex ? "vertexColorVSOutput[2].rgb;\n"
-                                : "(vertexColorVSOutput[0].rgb + vertexColorVSOutput[1].rgb + vertexColorVSOutput[2].rgb) / 3.0;\n") +
+      (features.ProvokingVertex
+         ? "vertexColorVSOutput[2].rgb;\n"
+         : "(vertexColorVSOutput[0].rgb + vertexColorVSOutput[1].rgb + vertexColorVSOutput[2].rgb) / 3.0;\n") +
       "  skAmbient = skAmbientCoefficient * skFaceColour;\n"
       "  skDiffuse = skDiffuseCoefficient * skFaceColour;\n";
   }
   vtkShaderProgram::Substitute(face, "//SK::FacePoint\n", point);
   vtkShaderProgram::Substitute(face, "//SK::FaceColours\n", colours);
   vtkShaderProgram::Substitute(face, "@VIEWER@", features.LocalViewer ? "normalize(-skFaceP)" : "vec3(0.0, 0.0, 1.0)");
-  vtkShaderProgram::Substitute(face, "@BACK@",
-    features.TwoSided ? "clamp(sk_shade(skFaceP, -skFaceN, skFaceV), 0.0, 1.0)" : "skFaceFront");
+  vtkShaderProgram::Substitute(
+    face, "@BACK@", features.TwoSided ? "clamp(sk_shade(skFaceP, -skFaceN, skFaceV), 0.0, 1.0)" : "skFaceFront");
   vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec",
-    declarations + "\nflat out vec3 skFaceFrontGSOutput;\nflat out vec3 skFaceBackGSOutput;\n");
+                               declarations +
+                                 "\nflat out vec3 skFaceFrontGSOutput;\nflat out vec3 skFaceBackGSOutput;\n");
   vtkShaderProgram::Substitute(gs, "//VTK::Normal::Start", "//VTK::Normal::Start\n" + face);
   vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl",
-    "skFaceFrontGSOutput = skFaceFront;\n    skFaceBackGSOutput = skFaceBack;");
+                               "skFaceFrontGSOutput = skFaceFront;\n    skFaceBackGSOutput = skFaceBack;");
   // (VTK's shader cache renames the fragment shader's VSOutput inputs to GSOutput.)
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-    "flat in vec3 skFaceFrontVSOutput;\nflat in vec3 skFaceBackVSOutput;\n");
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+                               "flat in vec3 skFaceFrontVSOutput;\nflat in vec3 skFaceBackVSOutput;\n");
+  vtkShaderProgram::Substitute(
+    fs, "//VTK::Light::Impl",
     "  gl_FragData[0] = vec4(gl_FrontFacing ? skFaceFrontVSOutput : skFaceBackVSOutput, opacity);\n"
     "  //VTK::Light::Impl\n",
     false);
@@ -496,7 +503,7 @@ void vtkShadingPolyDataMapper::LightPerFace(
 
 //------------------------------------------------------------------------------
 void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
-  const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
+                                                const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
 {
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   std::string shadowFactors, normal;
@@ -509,7 +516,8 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
     vtkCollectionSimpleIterator it;
     ren->GetLights()->InitTraversal(it);
     int index = 0;
-    for (vtkLight* light = ren->GetLights()->GetNextLight(it); light; light = ren->GetLights()->GetNextLight(it), ++index)
+    for (vtkLight* light = ren->GetLights()->GetNextLight(it); light;
+         light = ren->GetLights()->GetNextLight(it), ++index)
     {
       if (!light->GetSwitch())
       {
@@ -541,31 +549,31 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
     normal = std::string("  vec3 skN = ") +
       (features.TwoSided ? "normalVCVSOutput" : "gl_FrontFacing ? normalVCVSOutput : -normalVCVSOutput") + ";\n";
   }
-  const std::string viewer =
-    features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
+  const std::string viewer = features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
   // (vtkShadowMapPass keeps the tag when it adds its declarations: ours come after them.)
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", vtkShadeKitShaderBuilder::LightingSource(features));
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-    shadowFactors + normal +
-      // VTK normalised the interpolated normal: a zero one (a degenerate mesh's) is now NaN or
-      // zero, and is lit as if it faced the viewer (NaN fails the comparison too).
-      "  vec3 skV = " + viewer + ";\n"
-      "  skN = dot(skN, skN) > 0.25 ? skN : skV;\n"
-      "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
-      "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, skV), opacity);\n"
-      "  //VTK::Light::Impl\n",
-    false);
+                               shadowFactors + normal +
+                                 // VTK normalised the interpolated normal: a zero one (a degenerate mesh's) is now NaN
+                                 // or zero, and is lit as if it faced the viewer (NaN fails the comparison too).
+                                 "  vec3 skV = " + viewer +
+                                 ";\n"
+                                 "  skN = dot(skN, skN) > 0.25 ? skN : skV;\n"
+                                 "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
+                                 "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, skV), opacity);\n"
+                                 "  //VTK::Light::Impl\n",
+                               false);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkShadingPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                   vtkActor* act)
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   const auto draw = this->Draws.find(this->LastBoundBO);
   if (draw != this->Draws.end() && draw->second.Features.ScreenSpaceInterpolation &&
-    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
+      this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
   {
     // The lecture's anomaly: every varying interpolated linearly in screen space.
     const bool geometry = !shaders[vtkShader::Geometry]->GetSource().empty();
@@ -583,8 +591,7 @@ void vtkShadingPolyDataMapper::ReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::SetLightingShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkShadingPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   if (this->PrimitiveInfo[&cellBO].LastLightComplexity == 0)
   {
@@ -601,8 +608,7 @@ void vtkShadingPolyDataMapper::SetLightingShaderParameters(
     program->SetUniformf("skAmbientCoefficient", static_cast<float>(p->GetAmbient()));
     program->SetUniformf("skDiffuseCoefficient", static_cast<float>(p->GetDiffuse()));
   }
-  for (const auto& u :
-    vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material))
+  for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material))
   {
     const int count = static_cast<int>(u.Values.size()) / u.Components;
     if (u.Components == 3)

@@ -112,8 +112,8 @@ public:
   void SetShininess(double n);
   void SetLightingModel(const vtkShadeKitLightingModel& model);
   /** Cook-Torrance's physical parameters (the rest of the material comes from vtkProperty). */
-  void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
-    double roughness, double metallic);
+  void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction, double roughness,
+                           double metallic);
 
   /** The features of the last shader built. */
   const vtkShadeKitShaderFeatures& GetLastFeatures() const { return this->LastFeatures; }
@@ -133,13 +133,10 @@ protected:
   ~vtkShadingPolyDataMapper() override = default;
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
-  void GetShaderTemplate(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
-  void ReplaceShaderLight(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
 private:
   vtkShadingPolyDataMapper(const vtkShadingPolyDataMapper&) = delete;
@@ -160,8 +157,8 @@ private:
   static bool LitPerFace(const vtkShadeKitShaderFeatures& features);
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
-  void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
-    const vtkShadeKitShaderFeatures& features, vtkRenderer* ren);
+  void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
+                        vtkRenderer* ren);
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;

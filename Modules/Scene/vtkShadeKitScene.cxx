@@ -13,9 +13,9 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkShadeKitPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadingPolyDataMapper.h"
 #include "vtkSmartPointer.h"
@@ -43,8 +43,7 @@ vtkSmartPointer<vtkPolyData> MakeSource(const Object& object)
   {
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();
     sphere->SetRadius(Parameter(object, "radius"));
-    sphere->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1),
-      Parameter(object, "center", 2));
+    sphere->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1), Parameter(object, "center", 2));
     sphere->SetThetaResolution(static_cast<int>(Parameter(object, "theta_resolution")));
     sphere->SetPhiResolution(static_cast<int>(Parameter(object, "phi_resolution")));
     source = sphere;
@@ -66,8 +65,7 @@ vtkSmartPointer<vtkPolyData> MakeSource(const Object& object)
     cube->SetXLength(Parameter(object, "x_length"));
     cube->SetYLength(Parameter(object, "y_length"));
     cube->SetZLength(Parameter(object, "z_length"));
-    cube->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1),
-      Parameter(object, "center", 2));
+    cube->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1), Parameter(object, "center", 2));
     source = cube;
   }
   else if (object.SourceType == "cylinder")
@@ -77,8 +75,7 @@ vtkSmartPointer<vtkPolyData> MakeSource(const Object& object)
     cylinder->SetHeight(Parameter(object, "height"));
     cylinder->SetResolution(static_cast<int>(Parameter(object, "resolution")));
     cylinder->SetCapping(Parameter(object, "capping") != 0);
-    cylinder->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1),
-      Parameter(object, "center", 2));
+    cylinder->SetCenter(Parameter(object, "center", 0), Parameter(object, "center", 1), Parameter(object, "center", 2));
     source = cylinder;
   }
   else // torus: the parser admits nothing else
@@ -115,14 +112,14 @@ void ApplyMaterial(const vtkShadeKitSceneDescription::Material& m, vtkProperty* 
 }
 
 // Fills the keys that the scene did not give from the mesh file's own material (.mtl).
-void MergeFileMaterial(const vtkMeshFileReader::FileMaterial& file,
-  vtkShadeKitSceneDescription::Material& material)
+void MergeFileMaterial(const vtkMeshFileReader::FileMaterial& file, vtkShadeKitSceneDescription::Material& material)
 {
   if (!file.Present)
   {
     return;
   }
-  auto take = [&material](const char* key, bool has, const vtkShadeKitColor& from, vtkShadeKitColor& to) {
+  auto take = [&material](const char* key, bool has, const vtkShadeKitColor& from, vtkShadeKitColor& to)
+  {
     if (has && !material.Given.count(key))
     {
       to = from;
@@ -197,7 +194,7 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
   if (l.Type == vtkShadeKitSceneDescription::LightType::Spot)
   {
     light->SetFocalPoint(l.Position[0] + l.Direction[0], l.Position[1] + l.Direction[1],
-      l.Position[2] + l.Direction[2]);
+                         l.Position[2] + l.Direction[2]);
     light->SetConeAngle(l.SpotCutoff);
     light->SetExponent(l.SpotExponent);
   }
@@ -212,7 +209,8 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
 // The actor of one object: ShadeKit's mapper with the object's shading, reflection and material,
 // and its placement.
 vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& object, vtkPolyData* geometry,
-  const vtkShadeKitSceneDescription::Material& material, const vtkShadeKitLightingModel& lightingModel)
+                                    const vtkShadeKitSceneDescription::Material& material,
+                                    const vtkShadeKitLightingModel& lightingModel)
 {
   // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
   // emission, shininess without VTK's clamp at 128, and OpenGL's light model.
@@ -255,8 +253,8 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   {
     mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
   }
-  mapper->SetPerspectiveCorrectInterpolation(
-    object.Interpolation == vtkShadeKitSceneDescription::Interpolation::Perspective);
+  mapper->SetPerspectiveCorrectInterpolation(object.Interpolation ==
+                                             vtkShadeKitSceneDescription::Interpolation::Perspective);
   const auto& placement = object.Placement;
   vtkNew<vtkTransform> transform;
   transform->PostMultiply(); // scale, then rotate, then translate
@@ -339,8 +337,8 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitScene::ReadGeometry(
-  size_t index, vtkSmartPointer<vtkPolyData>& geometry, vtkShadeKitSceneDescription::Material& material)
+bool vtkShadeKitScene::ReadGeometry(size_t index, vtkSmartPointer<vtkPolyData>& geometry,
+                                    vtkShadeKitSceneDescription::Material& material)
 {
   const vtkShadeKitSceneDescription& scene = this->Description;
   const auto& object = scene.Objects[index];
@@ -374,14 +372,15 @@ bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& g
   {
     if (!geometry->GetPointData()->GetNormals())
     {
-      this->ErrorMessage = scene.FileName + ": objects[" + std::to_string(index) +
-        "].normals.method: 'file', but " + (object.Mesh.empty() ? "the source" : object.Mesh) + " has no normals";
+      this->ErrorMessage = scene.FileName + ": objects[" + std::to_string(index) + "].normals.method: 'file', but " +
+        (object.Mesh.empty() ? "the source" : object.Mesh) + " has no normals";
       return false;
     }
     return true;
   }
   if (!normal.Given &&
-    (geometry->GetPointData()->GetNormals() || object.Shading == Shading::Flat || object.Shading == Shading::Constant))
+      (geometry->GetPointData()->GetNormals() || object.Shading == Shading::Flat ||
+       object.Shading == Shading::Constant))
   {
     return true; // the file's or the source's normals, or none needed
   }
@@ -398,12 +397,12 @@ bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& g
   normals->Update();
   geometry = normals->GetOutput();
   std::string report;
-  const std::pair<vtkIdType, const char*> counts[] = {
-    { normals->GetDegenerateFaces(), "zero-area faces skipped" },
-    { normals->GetRepeatedVertices(), "repeated vertices ignored" },
-    { normals->GetNonManifoldEdges(), "non-manifold edges" },
-    { normals->GetFlippedFaces(), "faces re-oriented" },
-    { normals->GetVerticesWithoutNormal(), "vertices with no valid face, given (0, 0, 1)" } };
+  const std::pair<vtkIdType, const char*> counts[] = { { normals->GetDegenerateFaces(), "zero-area faces skipped" },
+                                                       { normals->GetRepeatedVertices(), "repeated vertices ignored" },
+                                                       { normals->GetNonManifoldEdges(), "non-manifold edges" },
+                                                       { normals->GetFlippedFaces(), "faces re-oriented" },
+                                                       { normals->GetVerticesWithoutNormal(),
+                                                         "vertices with no valid face, given (0, 0, 1)" } };
   for (const auto& [count, what] : counts)
   {
     if (count > 0)
@@ -414,7 +413,7 @@ bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& g
   if (!report.empty())
   {
     this->Warnings.push_back(scene.FileName + ": objects[" + std::to_string(index) + "] (" + object.Name +
-      "): normals: " + report);
+                             "): normals: " + report);
   }
   return true;
 }

@@ -69,10 +69,10 @@ private:
 
   // Populate()'s phases, for object `index` of the description; false with ErrorMessage set.
   bool ReadGeometry(size_t index, vtkSmartPointer<vtkPolyData>& geometry,
-    vtkShadeKitSceneDescription::Material& material); // the mesh and its file's material, or the source
+                    vtkShadeKitSceneDescription::Material& material); // the mesh and its file's material, or the source
   bool GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& geometry); // the "normals" key's, or defaults
-  void AddLights(vtkRenderer* renderer) const; // the scene's, or OpenGL's default headlight
-  void PlaceCamera(vtkRenderer* renderer) const; // the scene's camera, or VTK's framing
+  void AddLights(vtkRenderer* renderer) const;                            // the scene's, or OpenGL's default headlight
+  void PlaceCamera(vtkRenderer* renderer) const;                          // the scene's camera, or VTK's framing
 
   vtkShadeKitSceneDescription Description;
   bool AllowAnyPath = false;

@@ -4,16 +4,16 @@
 #include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
 #include "vtkFloatArray.h"
+#include "vtkFramebufferPass.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkImageData.h"
-#include "vtkFramebufferPass.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitScene.h"
 #include "vtkTextureObject.h"
@@ -56,8 +56,7 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
   }
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(image.MultiSamples);
-  window->SetSize(this->Size[0] > 0 ? this->Size[0] : image.Width,
-    this->Size[1] > 0 ? this->Size[1] : image.Height);
+  window->SetSize(this->Size[0] > 0 ? this->Size[0] : image.Width, this->Size[1] > 0 ? this->Size[1] : image.Height);
   window->AddRenderer(renderer);
   if (auto* egl = vtkHeadlessEGLRenderWindow::SafeDownCast(window))
   {
@@ -68,8 +67,7 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
     egl->RemoveObserver(tag);
     if (!ok)
     {
-      this->ErrorMessage =
-        "no OpenGL context: EGL failed on every platform:\n" + egl->GetContextAttempts();
+      this->ErrorMessage = "no OpenGL context: EGL failed on every platform:\n" + egl->GetContextAttempts();
       return false;
     }
     // The driver's own limit, before it is asked to allocate (VTK would only fail later, vaguely).
@@ -185,7 +183,7 @@ bool vtkShadeKitSceneRenderer::ReadBack()
   vtkTextureObject* target = this->FloatTarget ? this->FloatTarget->GetColorTexture() : nullptr;
   auto* gl = vtkOpenGLRenderWindow::SafeDownCast(this->Window);
   if (target && gl && target->GetHandle() && static_cast<int>(target->GetWidth()) == width &&
-    static_cast<int>(target->GetHeight()) == height)
+      static_cast<int>(target->GetHeight()) == height)
   {
     rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
     gl->MakeCurrent();

@@ -11,14 +11,14 @@
 
 #include "vtkShadeKitLightingModel.h" // the core's enumerations the scene chooses from
 #include "vtkShadeKitMaterial.h"
-#include "vtkShadeKitPathPolicy.h"    // for the folders a scene may read
+#include "vtkShadeKitPathPolicy.h" // for the folders a scene may read
 
 #include <array>
 #include <cstddef>
-#include <utility>
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 using vtkShadeKitColor = std::array<double, 3>;
@@ -139,22 +139,21 @@ struct vtkShadeKitSceneDescription
     bool Given = false;
     NormalMethod Method = NormalMethod::Newell;
     NormalWeighting Weighting = NormalWeighting::Angle;
-    double FeatureAngle = -1.0;      // degrees; < 0: no splitting
+    double FeatureAngle = -1.0; // degrees; < 0: no splitting
   };
 
   struct Object
   {
     std::string Name;
-    std::string Mesh;        // absolute path, empty for a source
-    std::string SourceType;  // "sphere" | "plane" | "cube" | "cylinder" | "torus"
+    std::string Mesh;                                            // absolute path, empty for a source
+    std::string SourceType;                                      // "sphere" | "plane" | "cube" | "cylinder" | "torus"
     std::map<std::string, std::vector<double>> SourceParameters; // filled with defaults
     Material Surface;
     vtkShadeKitSceneDescription::Shading Shading = vtkShadeKitSceneDescription::Shading::Gouraud;
-    double ErrorBudget = 0.01;       // "auto": the RMSE the choice must stay within
+    double ErrorBudget = 0.01; // "auto": the RMSE the choice must stay within
     vtkShadeKitMaterial::Reflection Reflection = vtkShadeKitMaterial::Reflection::Blinn;
     vtkShadeKitSceneDescription::FlatRule FlatRule = vtkShadeKitSceneDescription::FlatRule::Centroid;
-    vtkShadeKitSceneDescription::Interpolation Interpolation =
-      vtkShadeKitSceneDescription::Interpolation::Perspective;
+    vtkShadeKitSceneDescription::Interpolation Interpolation = vtkShadeKitSceneDescription::Interpolation::Perspective;
     Normals Normal;
     Transform Placement;
   };
@@ -179,50 +178,48 @@ struct vtkShadeKitSceneDescription
 template <typename Enum>
 struct vtkShadeKitSceneNames;
 
-#define VTK_SHADEKIT_SCENE_NAMES(Enum, ...)                                                         \
-  template <>                                                                                      \
-  struct vtkShadeKitSceneNames<Enum>                                                               \
-  {                                                                                                \
-    static constexpr std::pair<Enum, const char*> Table[] = { __VA_ARGS__ };                       \
+#define VTK_SHADEKIT_SCENE_NAMES(Enum, ...)                                                                            \
+  template <>                                                                                                          \
+  struct vtkShadeKitSceneNames<Enum>                                                                                   \
+  {                                                                                                                    \
+    static constexpr std::pair<Enum, const char*> Table[] = { __VA_ARGS__ };                                           \
   }
 
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::LightType,
-  { vtkShadeKitSceneDescription::LightType::Directional, "directional" },
-  { vtkShadeKitSceneDescription::LightType::Point, "point" },
-  { vtkShadeKitSceneDescription::LightType::Spot, "spot" },
-  { vtkShadeKitSceneDescription::LightType::Headlight, "headlight" });
+                         { vtkShadeKitSceneDescription::LightType::Directional, "directional" },
+                         { vtkShadeKitSceneDescription::LightType::Point, "point" },
+                         { vtkShadeKitSceneDescription::LightType::Spot, "spot" },
+                         { vtkShadeKitSceneDescription::LightType::Headlight, "headlight" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Shading,
-  { vtkShadeKitSceneDescription::Shading::Constant, "constant" },
-  { vtkShadeKitSceneDescription::Shading::Flat, "flat" },
-  { vtkShadeKitSceneDescription::Shading::Gouraud, "gouraud" },
-  { vtkShadeKitSceneDescription::Shading::Phong, "phong" },
-  { vtkShadeKitSceneDescription::Shading::Auto, "auto" });
-VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Reflection,
-  { vtkShadeKitMaterial::Reflection::Phong, "phong" },
-  { vtkShadeKitMaterial::Reflection::Blinn, "blinn" },
-  { vtkShadeKitMaterial::Reflection::Lambert, "lambert" },
-  { vtkShadeKitMaterial::Reflection::CookTorrance, "cook-torrance" });
-VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Fresnel,
-  { vtkShadeKitMaterial::Fresnel::Exact, "exact" },
-  { vtkShadeKitMaterial::Fresnel::Schlick, "schlick" });
+                         { vtkShadeKitSceneDescription::Shading::Constant, "constant" },
+                         { vtkShadeKitSceneDescription::Shading::Flat, "flat" },
+                         { vtkShadeKitSceneDescription::Shading::Gouraud, "gouraud" },
+                         { vtkShadeKitSceneDescription::Shading::Phong, "phong" },
+                         { vtkShadeKitSceneDescription::Shading::Auto, "auto" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Reflection, { vtkShadeKitMaterial::Reflection::Phong, "phong" },
+                         { vtkShadeKitMaterial::Reflection::Blinn, "blinn" },
+                         { vtkShadeKitMaterial::Reflection::Lambert, "lambert" },
+                         { vtkShadeKitMaterial::Reflection::CookTorrance, "cook-torrance" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Fresnel, { vtkShadeKitMaterial::Fresnel::Exact, "exact" },
+                         { vtkShadeKitMaterial::Fresnel::Schlick, "schlick" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitLightingModel::Attenuation,
-  { vtkShadeKitLightingModel::Attenuation::OpenGL, "opengl" },
-  { vtkShadeKitLightingModel::Attenuation::Lecture, "lecture" });
+                         { vtkShadeKitLightingModel::Attenuation::OpenGL, "opengl" },
+                         { vtkShadeKitLightingModel::Attenuation::Lecture, "lecture" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::FlatRule,
-  { vtkShadeKitSceneDescription::FlatRule::Centroid, "centroid" },
-  { vtkShadeKitSceneDescription::FlatRule::ProvokingVertex, "provoking-vertex" });
+                         { vtkShadeKitSceneDescription::FlatRule::Centroid, "centroid" },
+                         { vtkShadeKitSceneDescription::FlatRule::ProvokingVertex, "provoking-vertex" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Interpolation,
-  { vtkShadeKitSceneDescription::Interpolation::Perspective, "perspective" },
-  { vtkShadeKitSceneDescription::Interpolation::ScreenSpace, "screen-space" });
+                         { vtkShadeKitSceneDescription::Interpolation::Perspective, "perspective" },
+                         { vtkShadeKitSceneDescription::Interpolation::ScreenSpace, "screen-space" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalMethod,
-  { vtkShadeKitSceneDescription::NormalMethod::File, "file" },
-  { vtkShadeKitSceneDescription::NormalMethod::Triangle, "triangle" },
-  { vtkShadeKitSceneDescription::NormalMethod::Newell, "newell" },
-  { vtkShadeKitSceneDescription::NormalMethod::ThreeVertex, "three_vertex" });
+                         { vtkShadeKitSceneDescription::NormalMethod::File, "file" },
+                         { vtkShadeKitSceneDescription::NormalMethod::Triangle, "triangle" },
+                         { vtkShadeKitSceneDescription::NormalMethod::Newell, "newell" },
+                         { vtkShadeKitSceneDescription::NormalMethod::ThreeVertex, "three_vertex" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalWeighting,
-  { vtkShadeKitSceneDescription::NormalWeighting::Uniform, "uniform" },
-  { vtkShadeKitSceneDescription::NormalWeighting::Area, "area" },
-  { vtkShadeKitSceneDescription::NormalWeighting::Angle, "angle" });
+                         { vtkShadeKitSceneDescription::NormalWeighting::Uniform, "uniform" },
+                         { vtkShadeKitSceneDescription::NormalWeighting::Area, "area" },
+                         { vtkShadeKitSceneDescription::NormalWeighting::Angle, "angle" });
 #undef VTK_SHADEKIT_SCENE_NAMES
 
 /** The file's name of `value`. */

@@ -61,10 +61,7 @@ public:
     return it == this->Value.end() ? nullptr : &*it;
   }
 
-  std::string Child(const std::string& key) const
-  {
-    return this->Path.empty() ? key : this->Path + "." + key;
-  }
+  std::string Child(const std::string& key) const { return this->Path.empty() ? key : this->Path + "." + key; }
 
   void Finish() const
   {
@@ -72,8 +69,7 @@ public:
     {
       if (std::find(this->Known.begin(), this->Known.end(), it.key()) == this->Known.end())
       {
-        throw SceneError{ this->Child(it.key()),
-          "unknown key (expected one of: " + Join(this->Known) + ")" };
+        throw SceneError{ this->Child(it.key()), "unknown key (expected one of: " + Join(this->Known) + ")" };
       }
     }
   }
@@ -98,8 +94,7 @@ public:
     return v->get<bool>();
   }
 
-  std::string Choice(const std::string& key, const std::string& fallback,
-    const std::vector<std::string>& allowed)
+  std::string Choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed)
   {
     const json* v = this->Find(key);
     if (!v)
@@ -128,8 +123,7 @@ public:
   }
 
   // An [x, y, z] triple; `greyAllowed` also takes one number for (v, v, v), as colours do.
-  std::array<double, 3> Triple(
-    const std::string& key, const std::array<double, 3>& fallback, bool greyAllowed)
+  std::array<double, 3> Triple(const std::string& key, const std::array<double, 3>& fallback, bool greyAllowed)
   {
     const json* v = this->Find(key);
     return v ? AsTriple(*v, this->Child(key), greyAllowed) : fallback;
@@ -164,8 +158,8 @@ public:
     if (!v.is_array() || v.size() != 3)
     {
       throw SceneError{ path,
-        std::string("expected an array of 3 numbers") + (greyAllowed ? " (or one number)" : "") +
-          ", got " + (v.is_array() ? "an array of " + std::to_string(v.size()) : TypeName(v)) };
+                        std::string("expected an array of 3 numbers") + (greyAllowed ? " (or one number)" : "") +
+                          ", got " + (v.is_array() ? "an array of " + std::to_string(v.size()) : TypeName(v)) };
     }
     std::array<double, 3> out{};
     for (size_t i = 0; i < 3; ++i)
@@ -209,9 +203,10 @@ void ParseImage(const json& value, vtkShadeKitSceneDescription::Image& image)
   for (auto [name, d] : { std::make_pair("width", w), std::make_pair("height", h) })
   {
     Require(d == std::floor(d) && d >= 1 && d <= vtkShadeKitSceneParser::MaximumImageSide, r.Child(name),
-      "must be a whole number from 1 to " + std::to_string(vtkShadeKitSceneParser::MaximumImageSide));
+            "must be a whole number from 1 to " + std::to_string(vtkShadeKitSceneParser::MaximumImageSide));
   }
-  const std::string tooLarge = vtkShadeKitSceneParser::CheckImageSize(static_cast<long long>(w), static_cast<long long>(h));
+  const std::string tooLarge =
+    vtkShadeKitSceneParser::CheckImageSize(static_cast<long long>(w), static_cast<long long>(h));
   Require(tooLarge.empty(), "image", tooLarge);
   image.Width = static_cast<int>(w);
   image.Height = static_cast<int>(h);
@@ -219,7 +214,7 @@ void ParseImage(const json& value, vtkShadeKitSceneDescription::Image& image)
   RequireColor(image.Background, r.Child("background"));
   const double samples = r.Number("multisamples", image.MultiSamples);
   Require(samples == std::floor(samples) && samples >= 0 && samples <= 64, r.Child("multisamples"),
-    "must be a whole number from 0 to 64");
+          "must be a whole number from 0 to 64");
   image.MultiSamples = static_cast<int>(samples);
   r.Finish();
 }
@@ -233,16 +228,16 @@ void ParseCamera(const json& value, vtkShadeKitSceneDescription::Camera& camera)
   camera.ViewUp = r.Triple("view_up", camera.ViewUp, false);
   camera.ViewAngle = r.Number("view_angle", camera.ViewAngle);
   Require(camera.ViewAngle > 0 && camera.ViewAngle < 180, r.Child("view_angle"),
-    "must be between 0 and 180 degrees (exclusive)");
-  const vtkShadeKitVector sight{ { camera.FocalPoint[0] - camera.Position[0],
-    camera.FocalPoint[1] - camera.Position[1], camera.FocalPoint[2] - camera.Position[2] } };
+          "must be between 0 and 180 degrees (exclusive)");
+  const vtkShadeKitVector sight{ { camera.FocalPoint[0] - camera.Position[0], camera.FocalPoint[1] - camera.Position[1],
+                                   camera.FocalPoint[2] - camera.Position[2] } };
   Require(Length(sight) > 0, r.Child("focal_point"), "must differ from camera.position");
   Require(Length(camera.ViewUp) > 0, r.Child("view_up"), "must not be the zero vector");
   const vtkShadeKitVector cross{ { sight[1] * camera.ViewUp[2] - sight[2] * camera.ViewUp[1],
-    sight[2] * camera.ViewUp[0] - sight[0] * camera.ViewUp[2],
-    sight[0] * camera.ViewUp[1] - sight[1] * camera.ViewUp[0] } };
+                                   sight[2] * camera.ViewUp[0] - sight[0] * camera.ViewUp[2],
+                                   sight[0] * camera.ViewUp[1] - sight[1] * camera.ViewUp[0] } };
   Require(Length(cross) > 1e-12 * Length(sight) * Length(camera.ViewUp), r.Child("view_up"),
-    "must not be parallel to the direction of view");
+          "must not be parallel to the direction of view");
   if (const json* range = r.Find("clipping_range"))
   {
     const std::string path = r.Child("clipping_range");
@@ -250,11 +245,10 @@ void ParseCamera(const json& value, vtkShadeKitSceneDescription::Camera& camera)
     camera.ClippingRange[0] = ObjectReader::AsNumber((*range)[0], path + "[0]");
     camera.ClippingRange[1] = ObjectReader::AsNumber((*range)[1], path + "[1]");
     Require(camera.ClippingRange[0] > 0 && camera.ClippingRange[1] > camera.ClippingRange[0], path,
-      "needs 0 < near < far");
+            "needs 0 < near < far");
     camera.HasClippingRange = true;
   }
-  camera.Parallel =
-    r.Choice("projection", "perspective", { "perspective", "parallel" }) == "parallel";
+  camera.Parallel = r.Choice("projection", "perspective", { "perspective", "parallel" }) == "parallel";
   camera.ParallelScale = r.Number("parallel_scale", camera.ParallelScale);
   Require(camera.ParallelScale > 0, r.Child("parallel_scale"), "must be > 0");
   r.Finish();
@@ -281,13 +275,14 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
   const bool directed = light.Type == Type::Directional || light.Type == Type::Spot;
   if (positional)
   {
-    Require(r.Find("position") != nullptr, r.Child("position"), std::string("missing (a ") + vtkShadeKitSceneName(light.Type) + " light needs one)");
+    Require(r.Find("position") != nullptr, r.Child("position"),
+            std::string("missing (a ") + vtkShadeKitSceneName(light.Type) + " light needs one)");
     light.Position = r.Triple("position", light.Position, false);
   }
   if (directed)
   {
     Require(r.Find("direction") != nullptr, r.Child("direction"),
-      std::string("missing (a ") + vtkShadeKitSceneName(light.Type) + " light needs one)");
+            std::string("missing (a ") + vtkShadeKitSceneName(light.Type) + " light needs one)");
     light.Direction = r.Triple("direction", light.Direction, false);
     Require(Length(light.Direction) > 0, r.Child("direction"), "must not be the zero vector");
   }
@@ -301,14 +296,14 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
   {
     light.Attenuation = r.Triple("attenuation", light.Attenuation, false);
     Require(light.Attenuation[0] >= 0 && light.Attenuation[1] >= 0 && light.Attenuation[2] >= 0 &&
-        light.Attenuation[0] + light.Attenuation[1] + light.Attenuation[2] > 0,
-      r.Child("attenuation"), "[c0, c1, c2] must be >= 0 and not all 0");
+              light.Attenuation[0] + light.Attenuation[1] + light.Attenuation[2] > 0,
+            r.Child("attenuation"), "[c0, c1, c2] must be >= 0 and not all 0");
   }
   if (light.Type == Type::Spot)
   {
     light.SpotCutoff = r.Number("spot_cutoff", 45.0);
-    Require((light.SpotCutoff >= 0 && light.SpotCutoff <= 90) || light.SpotCutoff == 180,
-      r.Child("spot_cutoff"), "must be from 0 to 90 degrees, or 180 (no cone), as in OpenGL");
+    Require((light.SpotCutoff >= 0 && light.SpotCutoff <= 90) || light.SpotCutoff == 180, r.Child("spot_cutoff"),
+            "must be from 0 to 90 degrees, or 180 (no cone), as in OpenGL");
     light.SpotExponent = r.Number("spot_exponent", light.SpotExponent);
     Require(light.SpotExponent >= 0, r.Child("spot_exponent"), "must be >= 0");
   }
@@ -316,13 +311,13 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
   return light;
 }
 
-void ParseMaterial(const json& value, const std::string& path,
-  vtkShadeKitSceneDescription::Material& material)
+void ParseMaterial(const json& value, const std::string& path, vtkShadeKitSceneDescription::Material& material)
 {
   ObjectReader r(value, path);
   const std::pair<const char*, vtkShadeKitColor*> colours[] = { { "ambient", &material.Ambient },
-    { "diffuse", &material.Diffuse }, { "specular", &material.Specular },
-    { "emission", &material.Emission } };
+                                                                { "diffuse", &material.Diffuse },
+                                                                { "specular", &material.Specular },
+                                                                { "emission", &material.Emission } };
   for (const auto& [key, colour] : colours)
   {
     *colour = r.Triple(key, *colour, true);
@@ -366,22 +361,31 @@ const std::map<std::string, std::vector<SourceParameter>>& SourceTypes()
   using P = SourceParameter;
   static const std::map<std::string, std::vector<SourceParameter>> types = {
     { "sphere",
-      { { "radius", { 0.5 }, P::Positive }, { "center", { 0, 0, 0 }, P::Point },
+      { { "radius", { 0.5 }, P::Positive },
+        { "center", { 0, 0, 0 }, P::Point },
         { "theta_resolution", { 24 }, P::Resolution, 3 },
         { "phi_resolution", { 16 }, P::Resolution, 3 } } },
     { "plane",
-      { { "width", { 1 }, P::Positive }, { "height", { 1 }, P::Positive },
-        { "x_resolution", { 1 }, P::Resolution, 1 }, { "y_resolution", { 1 }, P::Resolution, 1 } } },
+      { { "width", { 1 }, P::Positive },
+        { "height", { 1 }, P::Positive },
+        { "x_resolution", { 1 }, P::Resolution, 1 },
+        { "y_resolution", { 1 }, P::Resolution, 1 } } },
     { "cube",
-      { { "x_length", { 1 }, P::Positive }, { "y_length", { 1 }, P::Positive },
-        { "z_length", { 1 }, P::Positive }, { "center", { 0, 0, 0 }, P::Point } } },
+      { { "x_length", { 1 }, P::Positive },
+        { "y_length", { 1 }, P::Positive },
+        { "z_length", { 1 }, P::Positive },
+        { "center", { 0, 0, 0 }, P::Point } } },
     { "cylinder",
-      { { "radius", { 0.5 }, P::Positive }, { "height", { 1 }, P::Positive },
-        { "resolution", { 24 }, P::Resolution, 3 }, { "capping", { 1 }, P::Flag },
+      { { "radius", { 0.5 }, P::Positive },
+        { "height", { 1 }, P::Positive },
+        { "resolution", { 24 }, P::Resolution, 3 },
+        { "capping", { 1 }, P::Flag },
         { "center", { 0, 0, 0 }, P::Point } } },
     { "torus",
-      { { "ring_radius", { 1 }, P::Positive }, { "cross_section_radius", { 0.25 }, P::Positive },
-        { "u_resolution", { 48 }, P::Resolution, 3 }, { "v_resolution", { 24 }, P::Resolution, 3 } } },
+      { { "ring_radius", { 1 }, P::Positive },
+        { "cross_section_radius", { 0.25 }, P::Positive },
+        { "u_resolution", { 48 }, P::Resolution, 3 },
+        { "v_resolution", { 24 }, P::Resolution, 3 } } },
   };
   return types;
 }
@@ -409,7 +413,7 @@ std::vector<double> ParseSourceParameter(const json& v, const std::string& path,
       const double d = ObjectReader::AsNumber(v, path);
       // 4096 x 4096 already makes a 33-million-triangle sphere: more is a typo, not a scene.
       Require(d == std::floor(d) && d >= p.Minimum && d <= 4096, path,
-        "must be a whole number from " + std::to_string(static_cast<int>(p.Minimum)) + " to 4096");
+              "must be a whole number from " + std::to_string(static_cast<int>(p.Minimum)) + " to 4096");
       return { d };
     }
   }
@@ -435,8 +439,7 @@ void ParseSource(const json& value, const std::string& path, vtkShadeKitSceneDes
   r.Finish();
 }
 
-void ParseTransform(const json& value, const std::string& path,
-  vtkShadeKitSceneDescription::Transform& transform)
+void ParseTransform(const json& value, const std::string& path, vtkShadeKitSceneDescription::Transform& transform)
 {
   ObjectReader r(value, path);
   transform.Translate = r.Triple("translate", transform.Translate, false);
@@ -452,8 +455,8 @@ void ParseTransform(const json& value, const std::string& path,
     Require(Length(transform.RotateAxis) > 0, child, "the rotation axis must not be zero");
   }
   transform.Scale = r.Triple("scale", transform.Scale, true);
-  Require(transform.Scale[0] != 0 && transform.Scale[1] != 0 && transform.Scale[2] != 0,
-    r.Child("scale"), "scale factors must not be 0");
+  Require(transform.Scale[0] != 0 && transform.Scale[1] != 0 && transform.Scale[2] != 0, r.Child("scale"),
+          "scale factors must not be 0");
   r.Finish();
 }
 
@@ -467,7 +470,7 @@ std::vector<std::string> DataRoots()
     {
       const std::string name = entry->d_name;
       if (name != "." && name != ".." &&
-        !vtkShadeKitPathPolicy::Canonical(vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + name).empty())
+          !vtkShadeKitPathPolicy::Canonical(vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + name).empty())
       {
         names.push_back(name);
       }
@@ -479,7 +482,7 @@ std::vector<std::string> DataRoots()
 }
 
 vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::string& path,
-  const std::string& baseDirectory, vtkShadeKitPathPolicy& files)
+                                                const std::string& baseDirectory, vtkShadeKitPathPolicy& files)
 {
   ObjectReader r(value, path);
   vtkShadeKitSceneDescription::Object object;
@@ -502,7 +505,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
       const size_t slash = reference.find('/');
       const std::string root = reference.substr(1, slash == std::string::npos ? std::string::npos : slash - 1);
       Require(!root.empty() && slash != std::string::npos && root != "." && root != "..", r.Child("mesh"),
-        "'" + reference + "': expected @root/file");
+              "'" + reference + "': expected @root/file");
       const std::string folder = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + root;
       if (vtkShadeKitPathPolicy::Canonical(folder).empty())
       {
@@ -511,8 +514,12 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
         {
           known += (known.empty() ? "@" : ", @") + name;
         }
-        throw SceneError{ r.Child("mesh"), "'" + reference + "': unknown data root @" + root + " (the data roots are " +
-            (known.empty() ? std::string("none: ") + vtkShadeKitSceneParser::ExternalDataDirectory() + " is empty" : known) + ")" };
+        throw SceneError{ r.Child("mesh"),
+                          "'" + reference + "': unknown data root @" + root + " (the data roots are " +
+                            (known.empty()
+                               ? std::string("none: ") + vtkShadeKitSceneParser::ExternalDataDirectory() + " is empty"
+                               : known) +
+                            ")" };
       }
       files.AddRoot(folder, "@" + root);
       reference = folder + reference.substr(slash);
@@ -552,7 +559,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
     normal.Weighting = n.Choice("weighting", normal.Weighting);
     normal.FeatureAngle = n.Number("feature_angle", normal.FeatureAngle);
     Require(n.Find("feature_angle") == nullptr || (normal.FeatureAngle >= 0 && normal.FeatureAngle <= 180),
-      n.Child("feature_angle"), "must be from 0 to 180 degrees");
+            n.Child("feature_angle"), "must be from 0 to 180 degrees");
     n.Finish();
   }
   object.Interpolation = r.Choice("interpolation", object.Interpolation);
@@ -628,7 +635,7 @@ std::string LineAndColumn(const std::string& text, size_t byte)
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitSceneParser::ParseFile(const std::string& fileName, vtkShadeKitSceneDescription& scene,
-  std::string& error, bool allowAnyPath)
+                                       std::string& error, bool allowAnyPath)
 {
   std::string text;
   if (!vtkShadeKitInputFile::Read(fileName, "scene file", vtkShadeKitInputFile::SceneLimit, text, error))
@@ -649,8 +656,7 @@ std::string vtkShadeKitSceneParser::CheckImageSize(long long width, long long he
   if (width * height > MaximumImagePixels)
   {
     return std::to_string(width) + "x" + std::to_string(height) + " is " + std::to_string(width * height) +
-      " pixels, more than the " + std::to_string(MaximumImagePixels) +
-      " (8192x8192) ShadeKit renders in one image";
+      " pixels, more than the " + std::to_string(MaximumImagePixels) + " (8192x8192) ShadeKit renders in one image";
   }
   return std::string();
 }
@@ -664,7 +670,8 @@ std::string vtkShadeKitSceneParser::ExternalDataDirectory()
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::string& fileName,
-  const std::string& baseDirectory, vtkShadeKitSceneDescription& scene, std::string& error, bool allowAnyPath)
+                                       const std::string& baseDirectory, vtkShadeKitSceneDescription& scene,
+                                       std::string& error, bool allowAnyPath)
 {
   json root;
   try
@@ -675,8 +682,8 @@ bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::strin
   {
     std::string what = e.what();
     const size_t detail = what.find("syntax error");
-    error = fileName + ":" + LineAndColumn(text, e.byte) + ": invalid JSON: " +
-      (detail == std::string::npos ? what : what.substr(detail));
+    error = fileName + ":" + LineAndColumn(text, e.byte) +
+      ": invalid JSON: " + (detail == std::string::npos ? what : what.substr(detail));
     return false;
   }
   catch (const json::exception& e)
@@ -706,7 +713,7 @@ bool vtkShadeKitSceneParser::ParseText(const std::string& text, const std::strin
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitSceneParser::DescribeMesh(const std::string& meshFile, vtkShadeKitSceneDescription& scene,
-  std::string& error, bool allowAnyPath)
+                                          std::string& error, bool allowAnyPath)
 {
   std::string problem;
   if (!vtkMeshFileReader::CheckReadable(meshFile, problem))

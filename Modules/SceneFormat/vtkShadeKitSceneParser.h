@@ -24,13 +24,12 @@ class SHADEKITSCENEFORMAT_EXPORT vtkShadeKitSceneParser
 {
 public:
   /** Parse a scene file. Mesh paths are resolved against the file's folder. */
-  static bool ParseFile(const std::string& fileName, vtkShadeKitSceneDescription& scene,
-    std::string& error, bool allowAnyPath = false);
+  static bool ParseFile(const std::string& fileName, vtkShadeKitSceneDescription& scene, std::string& error,
+                        bool allowAnyPath = false);
 
   /** Parse scene text; `fileName` is used for messages, `baseDirectory` to resolve mesh paths. */
-  static bool ParseText(const std::string& text, const std::string& fileName,
-    const std::string& baseDirectory, vtkShadeKitSceneDescription& scene, std::string& error,
-    bool allowAnyPath = false);
+  static bool ParseText(const std::string& text, const std::string& fileName, const std::string& baseDirectory,
+                        vtkShadeKitSceneDescription& scene, std::string& error, bool allowAnyPath = false);
 
   /**
    * Where a mesh path "@root/file" points: $SHADEKIT_EXTERNAL_DATA if set, else the build tree's
@@ -48,8 +47,8 @@ public:
   static std::string CheckImageSize(long long width, long long height);
 
   /** A scene made of one mesh file, with the default camera (framing it) and a headlight. */
-  static bool DescribeMesh(const std::string& meshFile, vtkShadeKitSceneDescription& scene,
-    std::string& error, bool allowAnyPath = false);
+  static bool DescribeMesh(const std::string& meshFile, vtkShadeKitSceneDescription& scene, std::string& error,
+                           bool allowAnyPath = false);
 };
 
 #endif

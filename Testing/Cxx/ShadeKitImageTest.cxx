@@ -95,7 +95,6 @@ int main(int argc, char* argv[])
     testing->AddArgument(arg.c_str());
   }
   const int result = testing->RegressionTest(producer, threshold);
-  std::cout << "image difference " << testing->GetImageDifference() << " (threshold " << threshold
-            << ")\n";
+  std::cout << "image difference " << testing->GetImageDifference() << " (threshold " << threshold << ")\n";
   return result == vtkTesting::PASSED ? 0 : 1;
 }

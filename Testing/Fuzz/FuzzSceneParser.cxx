@@ -30,25 +30,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   const std::string text(reinterpret_cast<const char*>(data), size);
   if (vtkShadeKitSceneParser::ParseText(text, "fuzz.json", folder, scene, error))
   {
-    for (double v : scene.Output.Background) Check(v);
+    for (double v : scene.Output.Background)
+      Check(v);
     for (const auto& light : scene.Lights)
     {
-      for (double v : light.Diffuse) Check(v);
-      for (double v : light.Specular) Check(v);
-      for (double v : light.Position) Check(v);
+      for (double v : light.Diffuse)
+        Check(v);
+      for (double v : light.Specular)
+        Check(v);
+      for (double v : light.Position)
+        Check(v);
     }
     for (const auto& object : scene.Objects)
     {
-      for (double v : object.Surface.Diffuse) Check(v);
+      for (double v : object.Surface.Diffuse)
+        Check(v);
       Check(object.Surface.Shininess);
       Check(object.Surface.IndexOfRefraction);
       for (const auto& parameter : object.SourceParameters)
       {
-        for (double v : parameter.second) Check(v);
+        for (double v : parameter.second)
+          Check(v);
       }
     }
     if (scene.Output.Width < 1 || scene.Output.Height < 1 ||
-      static_cast<long long>(scene.Output.Width) * scene.Output.Height > vtkShadeKitSceneParser::MaximumImagePixels)
+        static_cast<long long>(scene.Output.Width) * scene.Output.Height > vtkShadeKitSceneParser::MaximumImagePixels)
     {
       std::abort();
     }

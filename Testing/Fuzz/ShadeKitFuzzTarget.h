@@ -14,7 +14,8 @@ namespace shadekit_fuzz
 // An empty folder of this process's own, made once.
 inline const std::string& ScratchFolder()
 {
-  static const std::string folder = [] {
+  static const std::string folder = []
+  {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/shadekit-fuzz-XXXXXX";
     if (!mkdtemp(&pattern[0]))

@@ -24,9 +24,10 @@ public:
       return;
     }
     this->Window->MakeCurrent();
-    this->Vertex = this->Compile(GL_VERTEX_SHADER,
-      "#version 150\nvoid main() { vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);"
-      " gl_Position = vec4(p, 0.0, 1.0); }\n");
+    this->Vertex =
+      this->Compile(GL_VERTEX_SHADER,
+                    "#version 150\nvoid main() { vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);"
+                    " gl_Position = vec4(p, 0.0, 1.0); }\n");
     glGenTextures(1, &this->Texture);
     glBindTexture(GL_TEXTURE_2D, this->Texture);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, size, size, 0, GL_RGBA, GL_FLOAT, nullptr);
@@ -55,8 +56,8 @@ public:
    * Compiles `fragmentSource`, calls `setUniforms(program)`, draws, and returns Size*Size*4
    * floats (bottom row first). Empty, with GetError() set, if the shader does not compile.
    */
-  std::vector<float> Run(const std::string& fragmentSource,
-    const std::function<void(GLuint)>& setUniforms = [](GLuint) {})
+  std::vector<float> Run(
+    const std::string& fragmentSource, const std::function<void(GLuint)>& setUniforms = [](GLuint) {})
   {
     std::vector<float> pixels;
     const GLuint fragment = this->Compile(GL_FRAGMENT_SHADER, fragmentSource);

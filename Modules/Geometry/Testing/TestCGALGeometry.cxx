@@ -84,8 +84,10 @@ TEST(CGALGeometry, ReadsTheRealOFFMeshes)
   {
     const char* File;
     vtkIdType Points, Faces;
-  } meshes[] = { { "fandisk.off", 6475, 12946 }, { "elephant.off", 2775, 5558 }, { "bunny00.off", 37706, 75408 },
-    { "sphere966.off", 926, 1848 } };
+  } meshes[] = { { "fandisk.off", 6475, 12946 },
+                 { "elephant.off", 2775, 5558 },
+                 { "bunny00.off", 37706, 75408 },
+                 { "sphere966.off", 926, 1848 } };
   for (const auto& m : meshes)
   {
     auto mesh = ReadOFF(Cgal + m.File);
@@ -105,7 +107,7 @@ TEST(CGALGeometry, ReadsINRImagesWithTheirSpacing)
     double Spacing[3];
     int Type;
   } images[] = { { "skull_2.9.inr", { 64, 64, 64 }, { 3.94, 3.94, 3.65 }, VTK_FLOAT },
-    { "liver.inr.gz", { 438, 353, 165 }, { 0.617, 0.617, 1.333 }, VTK_UNSIGNED_CHAR } };
+                 { "liver.inr.gz", { 438, 353, 165 }, { 0.617, 0.617, 1.333 }, VTK_UNSIGNED_CHAR } };
   for (const auto& i : images)
   {
     vtkNew<vtkShadeKitINRReader> reader;

@@ -1,7 +1,7 @@
 // vtkShadeKitPolyDataNormals: vertex normals against the analytic normals of smooth surfaces,
 // face-normal methods on slivers, feature-angle splitting, orientation, and degenerate input.
-#include "vtkShadeKitNormalFormulas.h"
 #include "vtkShadeKitImplicitNormals.h"
+#include "vtkShadeKitNormalFormulas.h"
 #include "vtkShadeKitParametricSurface.h"
 #include "vtkShadeKitPolyDataNormals.h"
 
@@ -15,10 +15,10 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkParametricEllipsoid.h"
-#include "vtkQuadric.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkQuadric.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
@@ -74,7 +74,8 @@ vtkSmartPointer<vtkPolyData> Grid(int n, bool poles, const std::function<vec3(do
     }
   }
   vtkNew<vtkCellArray> triangles;
-  const auto triangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+  const auto triangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
     const vtkIdType t[3] = { a, b, c };
     triangles->InsertNextCell(3, t);
   };
@@ -107,7 +108,8 @@ std::vector<Surface> Surfaces()
 {
   return {
     { "sphere",
-      [](int r) {
+      [](int r)
+      {
         vtkNew<vtkSphereSource> s;
         s->SetThetaResolution(r);
         s->SetPhiResolution(r / 2 + 1);
@@ -115,20 +117,25 @@ std::vector<Surface> Surfaces()
       },
       [](const vec3& p) { return normalize(p); } },
     { "torus",
-      [](int r) {
-        return Grid(r, false, [](double u, double v) {
-          return vec3((1 + 0.4 * std::cos(v)) * std::cos(u), (1 + 0.4 * std::cos(v)) * std::sin(u), 0.4 * std::sin(v));
-        });
+      [](int r)
+      {
+        return Grid(r, false,
+                    [](double u, double v) {
+                      return vec3((1 + 0.4 * std::cos(v)) * std::cos(u), (1 + 0.4 * std::cos(v)) * std::sin(u),
+                                  0.4 * std::sin(v));
+                    });
       },
-      [](const vec3& p) {
+      [](const vec3& p)
+      {
         const double d = std::sqrt(p.x * p.x + p.y * p.y);
         return normalize(p - vec3(p.x / d, p.y / d, 0.0));
       } },
     { "ellipsoid",
-      [](int r) {
-        return Grid(r, true, [](double u, double v) {
-          return vec3(std::sin(v) * std::cos(u), 0.6 * std::sin(v) * std::sin(u), 0.3 * std::cos(v));
-        });
+      [](int r)
+      {
+        return Grid(r, true,
+                    [](double u, double v)
+                    { return vec3(std::sin(v) * std::cos(u), 0.6 * std::sin(v) * std::sin(u), 0.3 * std::cos(v)); });
       },
       [](const vec3& p) { return normalize(vec3(p.x, p.y / 0.36, p.z / 0.09)); } },
   };
@@ -152,7 +159,7 @@ std::pair<double, double> NormalError(vtkPolyData* normals, const std::function<
 }
 
 vtkSmartPointer<vtkPolyData> Normals(vtkPolyData* mesh, int weighting, double featureAngle = -1,
-  int method = vtkShadeKitPolyDataNormals::NEWELL)
+                                     int method = vtkShadeKitPolyDataNormals::NEWELL)
 {
   vtkNew<vtkShadeKitPolyDataNormals> filter;
   filter->SetInputData(mesh);
@@ -245,7 +252,7 @@ TEST(PolyDataNormals, ThreeVertexFormulaFailsOnNearlyCollinearCornersNewellDoesN
   mesh->SetPolys(polygon);
   double errors[3];
   for (int method : { vtkShadeKitPolyDataNormals::TRIANGLE, vtkShadeKitPolyDataNormals::NEWELL,
-         vtkShadeKitPolyDataNormals::THREE_VERTEX })
+                      vtkShadeKitPolyDataNormals::THREE_VERTEX })
   {
     vtkNew<vtkShadeKitPolyDataNormals> filter;
     filter->SetInputData(mesh);
@@ -349,8 +356,8 @@ TEST(PolyDataNormals, DegenerateInputIsCountedAndNeverNaN)
   // repeated vertex, one touching a NaN point, and a fin making an edge non-manifold.
   vtkNew<vtkPoints> points;
   const double nan = std::nan("");
-  const double coordinates[][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 2, 2, 0 },
-    { nan, 0, 0 }, { 0.5, 0.5, 1 } };
+  const double coordinates[][3] = { { 0, 0, 0 }, { 1, 0, 0 },   { 1, 1, 0 },    { 0, 1, 0 },
+                                    { 2, 2, 0 }, { nan, 0, 0 }, { 0.5, 0.5, 1 } };
   for (const auto& c : coordinates)
   {
     points->InsertNextPoint(c);
@@ -428,9 +435,9 @@ TEST(ImplicitNormals, TheGradientAnalyticallyAndOnAnAnisotropicGrid)
 {
   // An ellipsoid x^2 + (y/0.6)^2 + (z/0.3)^2 = 1: points on it from the grid mesh, normals from
   // vtkQuadric's analytic gradient and from the field sampled on voxels of 0.02 x 0.02 x 0.05.
-  auto mesh = Grid(48, true, [](double u, double v) {
-    return vec3(std::sin(v) * std::cos(u), 0.6 * std::sin(v) * std::sin(u), 0.3 * std::cos(v));
-  });
+  auto mesh = Grid(48, true,
+                   [](double u, double v)
+                   { return vec3(std::sin(v) * std::cos(u), 0.6 * std::sin(v) * std::sin(u), 0.3 * std::cos(v)); });
   const auto exact = [](const vec3& p) { return normalize(vec3(p.x, p.y / 0.36, p.z / 0.09)); };
   vtkNew<vtkQuadric> quadric;
   quadric->SetCoefficients(1, 1 / 0.36, 1 / 0.09, 0, 0, 0, 0, 0, 0, -1);

@@ -23,7 +23,8 @@ struct Tree
     {
       mkdir(dir.c_str(), 0755);
     }
-    for (const std::string& file : { this->Scene + "/meshes/a.obj", this->Data + "/d.off", this->Outside + "/secret.obj" })
+    for (const std::string& file :
+         { this->Scene + "/meshes/a.obj", this->Data + "/d.off", this->Outside + "/secret.obj" })
     {
       std::ofstream(file) << "x";
     }
@@ -91,7 +92,7 @@ TEST(PathPolicy, RefusesAPathOutsideWhetherOrNotItExists)
   EXPECT_FALSE(policy.Resolve("meshes/../missing.obj", tree.Scene, path, problem));
   EXPECT_NE(problem.find("No such file"), std::string::npos) << problem;
   EXPECT_EQ(vtkShadeKitPathPolicy::Intended(tree.Scene + "/a/../b/./c.obj"),
-    vtkShadeKitPathPolicy::Canonical(tree.Scene) + "/b/c.obj");
+            vtkShadeKitPathPolicy::Canonical(tree.Scene) + "/b/c.obj");
 }
 
 TEST(PathPolicy, AllowAnyPathLiftsIt)

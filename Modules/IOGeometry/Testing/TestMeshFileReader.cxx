@@ -86,12 +86,14 @@ TEST_P(MeshFormats, ReadsPointsFacesAndNormals)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(DataMeshes, MeshFormats,
-  ::testing::Values(FormatCase{ "icosphere.obj", 162, 320, true },
-    FormatCase{ "icosphere.vtp", 162, 320, true }, FormatCase{ "icosphere.vtk", 42, 80, false },
-    FormatCase{ "icosphere.ply", 42, 80, false }, FormatCase{ "icosahedron.stl", 12, 20, false },
-    FormatCase{ "cube.off", 8, 6, false }, FormatCase{ "icosphere.gltf", 42, 80, false }),
-  [](const ::testing::TestParamInfo<FormatCase>& param) {
+INSTANTIATE_TEST_SUITE_P(
+  DataMeshes, MeshFormats,
+  ::testing::Values(FormatCase{ "icosphere.obj", 162, 320, true }, FormatCase{ "icosphere.vtp", 162, 320, true },
+                    FormatCase{ "icosphere.vtk", 42, 80, false }, FormatCase{ "icosphere.ply", 42, 80, false },
+                    FormatCase{ "icosahedron.stl", 12, 20, false }, FormatCase{ "cube.off", 8, 6, false },
+                    FormatCase{ "icosphere.gltf", 42, 80, false }),
+  [](const ::testing::TestParamInfo<FormatCase>& param)
+  {
     std::string name = param.param.File;
     for (char& ch : name)
     {
@@ -190,8 +192,7 @@ TEST(MeshFileReader, PointsWithoutFaces)
 
 TEST(MeshFileReader, MissingMaterialLibrary)
 {
-  ExpectError(WriteText("nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
-    "missing.mtl");
+  ExpectError(WriteText("nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "missing.mtl");
 }
 
 TEST(MeshFileReader, MaterialNotInLibrary)
@@ -199,9 +200,8 @@ TEST(MeshFileReader, MaterialNotInLibrary)
   const std::string mtl = Temp("lib.mtl");
   std::ofstream(mtl) << "newmtl red\nKd 1 0 0\n";
   const std::string objName = mtl.substr(mtl.find_last_of('/') + 1);
-  ExpectError(WriteText("wrongmtl.obj",
-                "mtllib " + objName + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl blue\nf 1 2 3\n"),
-    "material 'blue'");
+  ExpectError(WriteText("wrongmtl.obj", "mtllib " + objName + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl blue\nf 1 2 3\n"),
+              "material 'blue'");
 }
 
 TEST(OFFReader, ReportsTheLineOfAMalformedVertex)
@@ -230,8 +230,7 @@ TEST(OFFReader, RejectsTruncatedFiles)
 
 TEST(OFFReader, ReadsNormalsOfNOFF)
 {
-  const std::string path =
-    WriteText("normals.off", "NOFF 3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n");
+  const std::string path = WriteText("normals.off", "NOFF 3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n");
   vtkNew<vtkShadeKitOFFReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
@@ -286,11 +285,11 @@ void ExpectSameMesh(vtkPolyData* read, vtkPolyData* written, const std::string& 
   }
   ASSERT_NE(read->GetPointData()->GetNormals(), nullptr) << what;
   EXPECT_NEAR(read->GetPointData()->GetNormals()->GetComponent(5, 1),
-    written->GetPointData()->GetNormals()->GetComponent(5, 1), 1e-6)
+              written->GetPointData()->GetNormals()->GetComponent(5, 1), 1e-6)
     << what;
   ASSERT_NE(read->GetPointData()->GetTCoords(), nullptr) << what;
   EXPECT_NEAR(read->GetPointData()->GetTCoords()->GetComponent(7, 0),
-    written->GetPointData()->GetTCoords()->GetComponent(7, 0), 1e-6)
+              written->GetPointData()->GetTCoords()->GetComponent(7, 0), 1e-6)
     << what;
 }
 } // namespace
@@ -314,7 +313,8 @@ TEST(VTPReader, ReadsEveryEncodingVTKWrites)
               continue;
             }
             const std::string what = "mode " + std::to_string(mode) + " compressor " + std::to_string(compressor) +
-              " header " + std::to_string(header) + " base64 " + std::to_string(base64) + " big " + std::to_string(bigEndian);
+              " header " + std::to_string(header) + " base64 " + std::to_string(base64) + " big " +
+              std::to_string(bigEndian);
             const std::string path = Temp("modes.vtp");
             vtkNew<vtkXMLPolyDataWriter> writer;
             writer->SetInputData(mesh);
@@ -384,7 +384,8 @@ TEST(LegacyVTKReader, ReducesAnUnstructuredGridToItsSurface)
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 6);
   }
   // A tetrahedron with three points is refused before VTK's surface filter sees it.
-  ExpectError(WriteText("badtet.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
-                                      "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"),
-    "cell 0 of type 10 has 3 points (expected 4)");
+  ExpectError(WriteText("badtet.vtk",
+                        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                        "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"),
+              "cell 0 of type 10 has 3 points (expected 4)");
 }

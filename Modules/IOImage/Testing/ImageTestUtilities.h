@@ -16,8 +16,8 @@
 
 // A width x height float RGBA image whose pixel (x, y) (VTK order: y = 0 is the bottom row) is
 // given by `colour`.
-inline vtkSmartPointer<vtkImageData> MakeImage(
-  int width, int height, const std::function<std::array<float, 4>(int, int)>& colour)
+inline vtkSmartPointer<vtkImageData> MakeImage(int width, int height,
+                                               const std::function<std::array<float, 4>(int, int)>& colour)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(width, height, 1);

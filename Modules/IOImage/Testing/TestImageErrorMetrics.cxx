@@ -11,7 +11,7 @@
 namespace
 {
 std::string WriteImage(const std::string& name, int width, int height,
-  const std::function<std::array<float, 4>(int, int)>& colour)
+                       const std::function<std::array<float, 4>(int, int)>& colour)
 {
   const std::string path = TempPath(name);
   vtkNew<vtkOpenImageIOWriter> writer;
@@ -42,7 +42,8 @@ TEST(ImageErrorMetrics, OneDifferentPixelGivesExactNumbers)
   // 4 x 4 RGB(A), one pixel differs by 0.5 in red only: over 16 pixels x 4 channels,
   // RMSE = sqrt(0.25 / 64) = 0.0625, PSNR = 20 log10(1 / 0.0625) = 24.08 dB.
   auto base = [](int, int) { return std::array<float, 4>{ { 0.25f, 0.25f, 0.25f, 1 } }; };
-  auto changed = [](int x, int y) {
+  auto changed = [](int x, int y)
+  {
     return (x == 2 && y == 1) ? std::array<float, 4>{ { 0.75f, 0.25f, 0.25f, 1 } }
                               : std::array<float, 4>{ { 0.25f, 0.25f, 0.25f, 1 } };
   };

@@ -86,15 +86,18 @@ TEST_P(FormatRoundTrip, KeepsPixelsAndOrientation)
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, FormatRoundTrip,
-  ::testing::Values(std::make_tuple("png", "uint8", 0.5 / 255 + 1e-6),
-    std::make_tuple("exr", "float", 1e-7), std::make_tuple("tif", "uint16", 0.5 / 65535 + 1e-6)));
+                         ::testing::Values(std::make_tuple("png", "uint8", 0.5 / 255 + 1e-6),
+                                           std::make_tuple("exr", "float", 1e-7),
+                                           std::make_tuple("tif", "uint16", 0.5 / 65535 + 1e-6)));
 
 TEST(OpenImageIOWriter, JpegIsRgbAndKeepsFlatRegions)
 {
   // JPEG is lossy at sharp single pixels: check 16x16 blocks, red on top, green below.
-  auto image = MakeImage(16, 32, [](int, int y) {
-    return y >= 16 ? std::array<float, 4>{ { 1, 0, 0, 1 } } : std::array<float, 4>{ { 0, 1, 0, 1 } };
-  });
+  auto image =
+    MakeImage(16, 32,
+              [](int, int y) {
+                return y >= 16 ? std::array<float, 4>{ { 1, 0, 0, 1 } } : std::array<float, 4>{ { 0, 1, 0, 1 } };
+              });
   const std::string path = TempPath("blocks.jpg");
   ASSERT_TRUE(Write(image, path));
   OIIO::ImageBuf file(path);
@@ -116,9 +119,11 @@ TEST(OpenImageIOWriter, RefusesNanAndInfinityButKeepsHDR)
   const float inf = std::numeric_limits<float>::infinity();
   for (const float bad : { nan, inf, -inf })
   {
-    auto image = MakeImage(2, 1, [&](int x, int) {
-      return x == 0 ? std::array<float, 4>{ { bad, 0.5f, 0, 1 } } : std::array<float, 4>{ { 2, 0.5f, 0, 1 } };
-    });
+    auto image = MakeImage(
+      2, 1,
+      [&](int x, int) {
+        return x == 0 ? std::array<float, 4>{ { bad, 0.5f, 0, 1 } } : std::array<float, 4>{ { 2, 0.5f, 0, 1 } };
+      });
     const std::string path = TempPath("special.exr");
     std::string error;
     EXPECT_FALSE(Write(image, path, &error));

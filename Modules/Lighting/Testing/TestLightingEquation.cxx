@@ -42,8 +42,8 @@ vtkShadeKitLight Point(vec3 position, vec3 attenuation = vec3(1, 0, 0))
   return light;
 }
 
-vtkShadeKitMaterial Shiny(double shininess, vtkShadeKitMaterial::Reflection model =
-                                               vtkShadeKitMaterial::Reflection::Blinn)
+vtkShadeKitMaterial Shiny(double shininess,
+                          vtkShadeKitMaterial::Reflection model = vtkShadeKitMaterial::Reflection::Blinn)
 {
   vtkShadeKitMaterial m;
   m.Ambient = vec3(0.1, 0.2, 0.3);
@@ -117,8 +117,8 @@ TEST(LightingEquation, SpotLightsOnlyInsideTheirCone)
   EXPECT_NEAR(in.Diffuse.x, m.Diffuse.x * c * c * c, 1e-12); // N.L * spot^2
   ExpectNear(out.Diffuse, vec3(0, 0, 0));
   spot.SpotCutoff = 180; // no cone: OpenGL ignores the exponent
-  EXPECT_NEAR(Equation::Evaluate(model, { spot }, m, outside, Up, Front).Diffuse.x,
-    m.Diffuse.x * std::cos(40 * Degree), 1e-12);
+  EXPECT_NEAR(Equation::Evaluate(model, { spot }, m, outside, Up, Front).Diffuse.x, m.Diffuse.x * std::cos(40 * Degree),
+              1e-12);
 }
 
 TEST(LightingEquation, PhongAndBlinnAgreeAtTheMirrorDirection)
@@ -127,11 +127,14 @@ TEST(LightingEquation, PhongAndBlinnAgreeAtTheMirrorDirection)
   const vtkShadeKitLight light = Directional(vec3(-1, 0, -1)); // arrives at 45 degrees
   Equation::Viewer mirror;
   mirror.Direction = vtkShadeKitGLSL::normalize(vec3(-1, 0, 1));
-  const auto phong = Equation::Evaluate(model, { light }, Shiny(80, vtkShadeKitMaterial::Reflection::Phong), Origin, Up, mirror);
-  const auto blinn = Equation::Evaluate(model, { light }, Shiny(80, vtkShadeKitMaterial::Reflection::Blinn), Origin, Up, mirror);
+  const auto phong =
+    Equation::Evaluate(model, { light }, Shiny(80, vtkShadeKitMaterial::Reflection::Phong), Origin, Up, mirror);
+  const auto blinn =
+    Equation::Evaluate(model, { light }, Shiny(80, vtkShadeKitMaterial::Reflection::Blinn), Origin, Up, mirror);
   ExpectNear(phong.Specular, vec3(0.25, 0.25, 0.25), 1e-12);
   ExpectNear(blinn.Specular, vec3(0.25, 0.25, 0.25), 1e-12);
-  const auto lambert = Equation::Evaluate(model, { light }, Shiny(80, vtkShadeKitMaterial::Reflection::Lambert), Origin, Up, mirror);
+  const auto lambert =
+    Equation::Evaluate(model, { light }, Shiny(80, vtkShadeKitMaterial::Reflection::Lambert), Origin, Up, mirror);
   ExpectNear(lambert.Specular, vec3(0, 0, 0));
 }
 
@@ -156,8 +159,7 @@ TEST(LightingEquation, ShininessZeroIsKsTimesIlWhereLit)
   const vtkShadeKitMaterial m = Shiny(0);
   for (double degrees : { 0.0, 45.0, 89.0 })
   {
-    const vtkShadeKitLight light =
-      Directional(vec3(-std::sin(degrees * Degree), 0, -std::cos(degrees * Degree)));
+    const vtkShadeKitLight light = Directional(vec3(-std::sin(degrees * Degree), 0, -std::cos(degrees * Degree)));
     ExpectNear(Equation::Evaluate(model, { light }, m, Origin, Up, Front).Specular, m.Specular);
   }
   const vtkShadeKitLight behind = Directional(vec3(0, 0, 1)); // N.L < 0: f_i = 0
@@ -196,7 +198,7 @@ TEST(LightingEquation, GrazingLightIsSmallAndFinite)
   vtkShadeKitLightingModel model;
   const vtkShadeKitLight light = Directional(vec3(-1, 0, -1e-7)); // N.L about 1e-7
   for (auto reflection : { vtkShadeKitMaterial::Reflection::Phong, vtkShadeKitMaterial::Reflection::Blinn,
-         vtkShadeKitMaterial::Reflection::CookTorrance })
+                           vtkShadeKitMaterial::Reflection::CookTorrance })
   {
     const auto t = Equation::Evaluate(model, { light }, Shiny(30, reflection), Origin, Up, Front);
     EXPECT_TRUE(Finite(t.Total()));
@@ -270,8 +272,8 @@ TEST(LightingEquation, CookTorranceIsItsFormulaAtTheMirrorDirection)
     mirror.Direction = vec3(-std::sin(degrees * Degree), 0, std::cos(degrees * Degree));
     const double c = std::cos(degrees * Degree);
     const double alpha = m.Roughness * m.Roughness;
-    const double expected = sk_fresnel_exact(c, 1.5) * SK_PI * sk_ggx_distribution(Up, Up, alpha) *
-      sk_smith_ggx(c, c, alpha) / (4.0 * c);
+    const double expected =
+      sk_fresnel_exact(c, 1.5) * SK_PI * sk_ggx_distribution(Up, Up, alpha) * sk_smith_ggx(c, c, alpha) / (4.0 * c);
     const auto t = Equation::Evaluate(model, { light }, m, Origin, Up, mirror);
     EXPECT_NEAR(t.Specular.x, expected, 1e-9 * expected) << degrees;
     // Energy the Fresnel term reflects is taken from the diffuse term.

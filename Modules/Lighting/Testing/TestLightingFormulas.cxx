@@ -1,8 +1,8 @@
 // The shared formulas (glsl/shadekit_lighting.glsl as C++): the numbers of docs/lighting.md
 // section 6, and every formula defined on its whole domain.
+#include "ShadeKitTestText.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
-#include "ShadeKitTestText.h"
 
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ TEST(LightingFormulas, AttenuationIsOpenGLsAndFinite)
   EXPECT_DOUBLE_EQ(sk_attenuation(vec3(1, 0, 0), 10.0), 1.0);
   EXPECT_DOUBLE_EQ(sk_attenuation(vec3(1, 0.5, 0.25), 2.0), 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(sk_attenuation(vec3(0, 0, 1), 4.0), 1.0 / 16.0); // 1/d^2
-  const double atZero = sk_attenuation(vec3(0, 0, 1), 0.0);            // light on the surface
+  const double atZero = sk_attenuation(vec3(0, 0, 1), 0.0);         // light on the surface
   EXPECT_TRUE(std::isfinite(atZero));
   EXPECT_EQ(atZero * 0.0, 0.0); // a zero term stays zero: no inf * 0
 }
@@ -160,9 +160,8 @@ TEST(LightingFormulas, GLSLSourceIsTheSameFile)
 {
   const std::string glsl = vtkShadeKitLightingFormulas::GLSLSource();
   EXPECT_EQ(glsl.rfind("#define real float\n", 0), 0u);
-  for (const char* name : { "real sk_power(", "real sk_attenuation(", "real sk_spot(",
-         "real sk_blinn_specular(", "real sk_phong_specular(", "real sk_fresnel_exact(",
-         "real sk_cook_torrance_specular(" })
+  for (const char* name : { "real sk_power(", "real sk_attenuation(", "real sk_spot(", "real sk_blinn_specular(",
+                            "real sk_phong_specular(", "real sk_fresnel_exact(", "real sk_cook_torrance_specular(" })
   {
     EXPECT_NE(glsl.find(name), std::string::npos) << name;
   }

@@ -52,7 +52,7 @@ std::array<double, 4> Reference(int i, int j)
   const double a = 80.0 * u * SK_PI / 180.0, b = -80.0 * v * SK_PI / 180.0, c = -60.0 * v * SK_PI / 180.0;
   const vec3 L(std::sin(a), 0, std::cos(a)), V(std::sin(b), 0, std::cos(b)), W(std::sin(c), 0, std::cos(c));
   return { { sk_fresnel_exact(u, 1.0 + 2.0 * v), sk_fresnel_schlick(u, 0.5 + 2.0 * v),
-    sk_blinn_specular(N, L, V, 1.0 + 200.0 * v), sk_cook_torrance_specular(N, L, W, 0.05 + 0.95 * v) } };
+             sk_blinn_specular(N, L, V, 1.0 + 200.0 * v), sk_cook_torrance_specular(N, L, W, 0.05 + 0.95 * v) } };
 }
 
 } // namespace
@@ -61,8 +61,8 @@ TEST(LightingFormulasOnGPU, CompileAndMatchTheCppReference)
 {
   ShadeKitGPUGrid grid(Size);
   ASSERT_TRUE(grid.Ready()) << grid.GetError();
-  const std::vector<float> pixels = grid.Run(
-    std::string("#version 150\n") + vtkShadeKitLightingFormulas::GLSLSource() + Parameters + Body);
+  const std::vector<float> pixels =
+    grid.Run(std::string("#version 150\n") + vtkShadeKitLightingFormulas::GLSLSource() + Parameters + Body);
   ASSERT_FALSE(pixels.empty()) << "the shared formulas are not valid GLSL:\n" << grid.GetError();
 
   double worst[4] = { 0, 0, 0, 0 };
@@ -74,8 +74,7 @@ TEST(LightingFormulasOnGPU, CompileAndMatchTheCppReference)
       for (int c = 0; c < 4; ++c)
       {
         const double gpu = pixels[(j * Size + i) * 4 + c];
-        ASSERT_TRUE(std::isfinite(gpu) && gpu >= 0.0)
-          << "cell " << i << ", " << j << ", formula " << c << ": " << gpu;
+        ASSERT_TRUE(std::isfinite(gpu) && gpu >= 0.0) << "cell " << i << ", " << j << ", formula " << c << ": " << gpu;
         // float rounding: relative to the value, absolute near 0
         worst[c] = std::max(worst[c], std::fabs(gpu - expected[c]) / std::max(1.0, std::fabs(expected[c])));
       }

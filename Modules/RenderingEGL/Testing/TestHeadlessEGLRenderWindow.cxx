@@ -36,8 +36,7 @@ struct Scene
   vtkNew<vtkHeadlessEGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
 
-  Scene(int width, int height, double r, double g, double b, bool withSquare = false,
-    double distance = 5.0)
+  Scene(int width, int height, double r, double g, double b, bool withSquare = false, double distance = 5.0)
   {
     this->Window->SetSize(width, height);
     this->Window->SetMultiSamples(0);
@@ -74,8 +73,8 @@ struct Scene
 
 TEST(HeadlessEGLRenderWindow, RendersBackgroundAtManySizes)
 {
-  for (auto size : { std::make_pair(1, 1), std::make_pair(3, 7), std::make_pair(640, 480),
-         std::make_pair(2048, 2048), std::make_pair(4000, 30) })
+  for (auto size : { std::make_pair(1, 1), std::make_pair(3, 7), std::make_pair(640, 480), std::make_pair(2048, 2048),
+                     std::make_pair(4000, 30) })
   {
     Scene scene(size.first, size.second, 0.25, 0.5, 1.0);
     scene.Window->Render();
@@ -177,7 +176,8 @@ TEST(HeadlessEGLRenderWindow, MultisamplesWhenAsked)
 {
   // A sphere's silhouette: without multisampling every pixel is pure white or black, with it
   // edge pixels take intermediate values.
-  auto countEdgePixels = [](int samples) {
+  auto countEdgePixels = [](int samples)
+  {
     vtkNew<vtkHeadlessEGLRenderWindow> window;
     window->SetSize(64, 64);
     window->SetMultiSamples(samples);
@@ -265,8 +265,7 @@ TEST(FactorySelection, ReturnsExpectedClass)
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   ASSERT_NE(window, nullptr);
   EXPECT_STREQ(window->GetClassName(), expected);
-  EXPECT_EQ(vtkHeadlessEGLObjectFactory::HeadlessWindowWanted(),
-    std::string(expected) == "vtkHeadlessEGLRenderWindow");
+  EXPECT_EQ(vtkHeadlessEGLObjectFactory::HeadlessWindowWanted(), std::string(expected) == "vtkHeadlessEGLRenderWindow");
 }
 
 // Run by ctest with no EGL vendor library; skipped otherwise.

@@ -8,15 +8,13 @@
 #include "vtkCellArray.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneSource.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
-#include "vtkTexture.h"
-#include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
-#include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -24,12 +22,14 @@
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
 #include "vtkScalarBarActor.h"
-#include "vtkLookupTable.h"
+#include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
-#include "vtkImageData.h"
+#include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
@@ -189,8 +189,8 @@ void LookAtTheUnitSquare(vtkRenderer* renderer)
 
 // An unlit quad [x0, x1] x [y0, y1] at height z: its colour shows unchanged (ambient 1,
 // diffuse 0), so that blending can be computed exactly.
-vtkSmartPointer<vtkActor> UnlitQuad(double x0, double x1, double y0, double y1, double z,
-  const double colour[3], double opacity)
+vtkSmartPointer<vtkActor> UnlitQuad(double x0, double x1, double y0, double y1, double z, const double colour[3],
+                                    double opacity)
 {
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(x0, y0, z);
@@ -226,7 +226,7 @@ int IntermediatePixels(vtkRenderWindow* window)
 // A window of one renderer, of the given size, samples and background, showing a white triangle
 // at a slant, unlit: every edge pixel is either fully in or out unless something anti-aliases it.
 vtkSmartPointer<vtkRenderWindow> SlantedTriangleWindow(int width, int height, int samples = 0,
-  std::array<double, 3> background = { 0, 0, 0 })
+                                                       std::array<double, 3> background = { 0, 0, 0 })
 {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetSize(width, height);
@@ -281,9 +281,8 @@ vtkSmartPointer<vtkTexture> Checker(const unsigned char even[3], const unsigned 
   {
     if (std::abs(got[c] - want[c]) > 3.0)
     {
-      return ::testing::AssertionFailure() << "(" << got[0] << ", " << got[1] << ", " << got[2]
-                                           << ") instead of (" << want[0] << ", " << want[1] << ", "
-                                           << want[2] << ")";
+      return ::testing::AssertionFailure() << "(" << got[0] << ", " << got[1] << ", " << got[2] << ") instead of ("
+                                           << want[0] << ", " << want[1] << ", " << want[2] << ")";
     }
   }
   return ::testing::AssertionSuccess();
@@ -459,8 +458,7 @@ TEST(RealApplications, SeveralWindowsCreatedAndDestroyedRepeatedly)
     std::vector<vtkSmartPointer<vtkRenderWindow>> windows;
     for (int w = 0; w < 3; ++w)
     {
-      windows.push_back(SlantedTriangleWindow(64 + 8 * w, 48, 0,
-        { double(w == 0), double(w == 1), double(w == 2) }));
+      windows.push_back(SlantedTriangleWindow(64 + 8 * w, 48, 0, { double(w == 0), double(w == 1), double(w == 2) }));
     }
     for (int pass = 0; pass < 2; ++pass)
     {
@@ -473,7 +471,7 @@ TEST(RealApplications, SeveralWindowsCreatedAndDestroyedRepeatedly)
     {
       const int* size = windows[w]->GetSize();
       EXPECT_EQ(Pixel(windows[w], size[0] - 1, size[1] - 1),
-        (std::array<int, 3>{ 255 * (w == 0), 255 * (w == 1), 255 * (w == 2) }))
+                (std::array<int, 3>{ 255 * (w == 0), 255 * (w == 1), 255 * (w == 2) }))
         << "round " << round << ", window " << w;
       EXPECT_EQ(Pixel(windows[w], size[0] / 2, size[1] / 2), (std::array<int, 3>{ 255, 255, 255 }));
     }

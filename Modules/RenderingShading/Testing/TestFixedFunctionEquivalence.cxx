@@ -39,20 +39,20 @@ struct FixedFunctionContext
 
   FixedFunctionContext()
   {
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay)
     {
       return;
     }
     this->Display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major, minor;
-    if (this->Display == EGL_NO_DISPLAY || !eglInitialize(this->Display, &major, &minor) ||
-      !eglBindAPI(EGL_OPENGL_API))
+    if (this->Display == EGL_NO_DISPLAY || !eglInitialize(this->Display, &major, &minor) || !eglBindAPI(EGL_OPENGL_API))
     {
       return;
     }
-    const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_NONE };
+    const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_DONT_CARE,
+                                        EGL_NONE };
     EGLConfig config;
     EGLint count = 0;
     if (!eglChooseConfig(this->Display, configAttributes, &config, 1, &count) || count < 1)
@@ -61,8 +61,8 @@ struct FixedFunctionContext
     }
     // No attributes: OpenGL's default context, which has the compatibility profile.
     this->Context = eglCreateContext(this->Display, config, EGL_NO_CONTEXT, nullptr);
-    this->Ready = this->Context != EGL_NO_CONTEXT &&
-      eglMakeCurrent(this->Display, EGL_NO_SURFACE, EGL_NO_SURFACE, this->Context);
+    this->Ready =
+      this->Context != EGL_NO_CONTEXT && eglMakeCurrent(this->Display, EGL_NO_SURFACE, EGL_NO_SURFACE, this->Context);
   }
 
   ~FixedFunctionContext()
@@ -200,14 +200,17 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
     if (!l.IsPositional())
     {
       const auto d = vtkShadeKitGLSL::normalize(-l.Direction);
-      const GLfloat position[4] = { static_cast<GLfloat>(d.x), static_cast<GLfloat>(d.y), static_cast<GLfloat>(d.z), 0.0f };
+      const GLfloat position[4] = { static_cast<GLfloat>(d.x), static_cast<GLfloat>(d.y), static_cast<GLfloat>(d.z),
+                                    0.0f };
       glLightfv(light, GL_POSITION, position);
       continue;
     }
-    const GLfloat position[4] = { static_cast<GLfloat>(l.Position.x), static_cast<GLfloat>(l.Position.y), static_cast<GLfloat>(l.Position.z), 1.0f };
+    const GLfloat position[4] = { static_cast<GLfloat>(l.Position.x), static_cast<GLfloat>(l.Position.y),
+                                  static_cast<GLfloat>(l.Position.z), 1.0f };
     glLightfv(light, GL_POSITION, position);
     const auto axis = vtkShadeKitGLSL::normalize(l.Direction);
-    const GLfloat direction[3] = { static_cast<GLfloat>(axis.x), static_cast<GLfloat>(axis.y), static_cast<GLfloat>(axis.z) };
+    const GLfloat direction[3] = { static_cast<GLfloat>(axis.x), static_cast<GLfloat>(axis.y),
+                                   static_cast<GLfloat>(axis.z) };
     glLightfv(light, GL_SPOT_DIRECTION, direction);
     glLightf(light, GL_SPOT_CUTOFF, static_cast<GLfloat>(l.SpotCutoff));
     glLightf(light, GL_SPOT_EXPONENT, static_cast<GLfloat>(l.SpotExponent));
@@ -228,7 +231,7 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
       double x[3], normal[3];
       mesh->GetPoint(ids[k], x);
       normals->GetTuple(ids[k], normal);
-      glNormal3dv(normal);        // the camera only translates: world normals are eye normals
+      glNormal3dv(normal);                // the camera only translates: world normals are eye normals
       glVertex3d(x[0], x[1], x[2] - 5.0); // world to eye: the camera sits at z = 5
     }
   }
@@ -242,7 +245,8 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
   double worst = 0;
   for (int i = 0; i < Size * Size; ++i)
   {
-    const bool drawnByShadeKit = shadekit->GetComponent(i, 0) + shadekit->GetComponent(i, 1) + shadekit->GetComponent(i, 2) > 0;
+    const bool drawnByShadeKit =
+      shadekit->GetComponent(i, 0) + shadekit->GetComponent(i, 1) + shadekit->GetComponent(i, 2) > 0;
     const bool drawnByFixed = fixed[i * 4 + 3] > 0;
     if (!drawnByShadeKit || !drawnByFixed)
     {
@@ -257,8 +261,8 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
     worst = std::max(worst, error);
     close += error <= 2.0 / 255 ? 1 : 0;
   }
-  std::cout << "fixed function vs ShadeKit Gouraud: " << close << " of " << both
-            << " pixels within 2/255, worst " << worst * 255 << "/255\n";
+  std::cout << "fixed function vs ShadeKit Gouraud: " << close << " of " << both << " pixels within 2/255, worst "
+            << worst * 255 << "/255\n";
   EXPECT_GT(both, 1100); // a sphere of radius 0.5 in a view 2.4 high: pi (20 px)^2
   EXPECT_GE(static_cast<double>(close) / both, 0.999);
   glDeleteFramebuffers(1, &framebuffer);

@@ -1,6 +1,6 @@
 // vtkShadeKitShaderBuilder: a feature absent from a scene is absent from its shader text.
-#include "ShaderTestScenes.h"
 #include "ShadeKitTestText.h"
+#include "ShaderTestScenes.h"
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 
@@ -19,10 +19,9 @@ bool Has(const std::string& text, const std::string& what)
 }
 
 std::string Source(const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& m,
-  Shading shading = Shading::Phong, vtkShadeKitLightingModel model = vtkShadeKitLightingModel())
+                   Shading shading = Shading::Phong, vtkShadeKitLightingModel model = vtkShadeKitLightingModel())
 {
-  return vtkShadeKitShaderBuilder::LightingSource(
-    vtkShadeKitShaderFeatures::FromScene(model, lights, m, shading));
+  return vtkShadeKitShaderBuilder::LightingSource(vtkShadeKitShaderFeatures::FromScene(model, lights, m, shading));
 }
 } // namespace
 
@@ -31,8 +30,8 @@ TEST(ShaderBuilder, OneDirectionalLightWithoutSpecular)
   const std::string s = Source({ Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial());
   EXPECT_TRUE(Has(s, "sk_lambert(N, L)"));
   EXPECT_TRUE(Has(s, "SK_DIRECTIONAL_LIGHTS 1"));
-  for (const char* absent : { "specular", "Specular", "sk_power", "sk_attenuation", "sk_spot",
-         "SK_POINT_LIGHTS", "SK_SPOT_LIGHTS", "skEmission", "Ambient[" })
+  for (const char* absent : { "specular", "Specular", "sk_power", "sk_attenuation", "sk_spot", "SK_POINT_LIGHTS",
+                              "SK_SPOT_LIGHTS", "skEmission", "Ambient[" })
   {
     EXPECT_FALSE(Has(s, absent)) << absent;
   }
@@ -80,17 +79,22 @@ TEST(ShaderBuilder, AmbientConventions)
   vtkShadeKitLightingModel lecture;
   lecture.AttenuationConvention = vtkShadeKitLightingModel::Attenuation::Lecture;
   EXPECT_TRUE(Has(Source({ light }, vtkShadeKitMaterial()), "colour += scale * skAmbient * skPointAmbient[i];"));
-  EXPECT_TRUE(Has(Source({ light }, vtkShadeKitMaterial(), Shading::Phong, lecture), "colour += skAmbient * skPointAmbient[i];"));
+  EXPECT_TRUE(
+    Has(Source({ light }, vtkShadeKitMaterial(), Shading::Phong, lecture), "colour += skAmbient * skPointAmbient[i];"));
   vtkShadeKitLightingModel dark;
   dark.GlobalAmbient = vec3(0.0);
-  EXPECT_FALSE(Has(Source({ Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial(), Shading::Phong, dark), "skGlobalAmbient"));
+  EXPECT_FALSE(
+    Has(Source({ Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial(), Shading::Phong, dark), "skGlobalAmbient"));
 }
 
 TEST(ShaderBuilder, ConstantShadingHasNoLighting)
 {
-  const std::string s = Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, Material(Reflection::Blinn, vec3(1), 30), Shading::Constant);
+  const std::string s =
+    Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, Material(Reflection::Blinn, vec3(1), 30), Shading::Constant);
   EXPECT_TRUE(Has(s, "return skAmbient + skDiffuse;"));
-  EXPECT_FALSE(Has(s, "sk_"  "lambert"));
+  EXPECT_FALSE(Has(s,
+                   "sk_"
+                   "lambert"));
   EXPECT_FALSE(Has(s, "SK_POINT_LIGHTS"));
 }
 
@@ -100,10 +104,12 @@ TEST(ShaderBuilder, VariantsAreBuiltOncePerKey)
   const vtkShadeKitLightingModel model;
   const auto before = vtkShadeKitShaderBuilder::CachedVariants();
   const std::string& first = vtkShadeKitShaderBuilder::LightingSource(vtkShadeKitShaderFeatures::FromScene(
-    model, { Directional(vec3(0, 0, -1)), Directional(vec3(0, 1, -1)), Directional(vec3(1, 0, -1)) }, m, Shading::Phong));
+    model, { Directional(vec3(0, 0, -1)), Directional(vec3(0, 1, -1)), Directional(vec3(1, 0, -1)) }, m,
+    Shading::Phong));
   const auto after = vtkShadeKitShaderBuilder::CachedVariants();
   const std::string& again = vtkShadeKitShaderBuilder::LightingSource(vtkShadeKitShaderFeatures::FromScene(
-    model, { Directional(vec3(0, 1, -1)), Directional(vec3(0, 0, -1)), Directional(vec3(2, 0, -1)) }, m, Shading::Phong));
+    model, { Directional(vec3(0, 1, -1)), Directional(vec3(0, 0, -1)), Directional(vec3(2, 0, -1)) }, m,
+    Shading::Phong));
   EXPECT_EQ(after, before + 1);
   EXPECT_EQ(vtkShadeKitShaderBuilder::CachedVariants(), after);
   EXPECT_EQ(&first, &again);

@@ -12,8 +12,8 @@ using Reflection = vtkShadeKitMaterial::Reflection;
 TEST(ShaderFeatures, DefaultSceneNeedsLittle)
 {
   // OpenGL's defaults: specular 0, emission 0, one directional light without attenuation.
-  const auto f = vtkShadeKitShaderFeatures::FromScene(
-    vtkShadeKitLightingModel(), { Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial(), Shading::Gouraud);
+  const auto f = vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(), { Directional(vec3(0, 0, -1)) },
+                                                      vtkShadeKitMaterial(), Shading::Gouraud);
   EXPECT_EQ(f.DirectionalLights, 1);
   EXPECT_EQ(f.PointLights + f.SpotLights, 0);
   EXPECT_FALSE(f.Specular);
@@ -28,23 +28,32 @@ TEST(ShaderFeatures, SpecularOnlyWithAColourAndAModel)
 {
   const vtkShadeKitLightingModel model;
   const std::vector<vtkShadeKitLight> lights = { Directional(vec3(0, 0, -1)) };
-  EXPECT_TRUE(vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::Phong, vec3(0.5), 10), Shading::Phong).Specular);
-  EXPECT_FALSE(vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::Phong, vec3(0.0), 10), Shading::Phong).Specular);
-  EXPECT_FALSE(vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::Lambert, vec3(0.5), 10), Shading::Phong).Specular);
+  EXPECT_TRUE(
+    vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::Phong, vec3(0.5), 10), Shading::Phong)
+      .Specular);
+  EXPECT_FALSE(
+    vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::Phong, vec3(0.0), 10), Shading::Phong)
+      .Specular);
+  EXPECT_FALSE(
+    vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::Lambert, vec3(0.5), 10), Shading::Phong)
+      .Specular);
   // Cook-Torrance keeps its Fresnel term even without a specular colour: it also dims diffuse.
-  EXPECT_TRUE(vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::CookTorrance, vec3(0.0), 10), Shading::Phong).Specular);
+  EXPECT_TRUE(vtkShadeKitShaderFeatures::FromScene(model, lights, Material(Reflection::CookTorrance, vec3(0.0), 10),
+                                                   Shading::Phong)
+                .Specular);
 }
 
 TEST(ShaderFeatures, LightTypesAttenuationAndSpots)
 {
-  const auto f = vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(),
+  const auto f = vtkShadeKitShaderFeatures::FromScene(
+    vtkShadeKitLightingModel(),
     { Point(vec3(0, 0, 1)), Spot(vec3(0, 0, 1), vec3(0, 0, -1), 180, 5), Spot(vec3(1, 0, 1), vec3(0, 0, -1), 30, 5) },
     vtkShadeKitMaterial(), Shading::Phong);
   EXPECT_EQ(f.PointLights, 2) << "a 180 degree spot is a point light";
   EXPECT_EQ(f.SpotLights, 1);
   EXPECT_FALSE(f.Attenuation) << "all at (1, 0, 0)";
-  const auto g = vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(),
-    { Point(vec3(0, 0, 1), vec3(1, 0, 0.1)) }, vtkShadeKitMaterial(), Shading::Phong);
+  const auto g = vtkShadeKitShaderFeatures::FromScene(
+    vtkShadeKitLightingModel(), { Point(vec3(0, 0, 1), vec3(1, 0, 0.1)) }, vtkShadeKitMaterial(), Shading::Phong);
   EXPECT_TRUE(g.Attenuation);
 }
 
@@ -59,20 +68,24 @@ TEST(ShaderFeatures, KeysTellVariantsApart)
       for (int lights = 1; lights <= 16; lights *= 2)
       {
         std::vector<vtkShadeKitLight> many(lights, Directional(vec3(0, 0, -1)));
-        keys.insert(vtkShadeKitShaderFeatures::FromScene(model, many, Material(reflection, vec3(0.5), 20), shading).Key());
+        keys.insert(
+          vtkShadeKitShaderFeatures::FromScene(model, many, Material(reflection, vec3(0.5), 20), shading).Key());
       }
     }
   }
   EXPECT_EQ(keys.size(), 3u * 4u * 5u);
-  const auto a = vtkShadeKitShaderFeatures::FromScene(model, { Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial(), Shading::Phong);
-  const auto b = vtkShadeKitShaderFeatures::FromScene(model, { Directional(vec3(1, 0, -1), vec3(0.3)) }, vtkShadeKitMaterial(), Shading::Phong);
+  const auto a =
+    vtkShadeKitShaderFeatures::FromScene(model, { Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial(), Shading::Phong);
+  const auto b = vtkShadeKitShaderFeatures::FromScene(model, { Directional(vec3(1, 0, -1), vec3(0.3)) },
+                                                      vtkShadeKitMaterial(), Shading::Phong);
   EXPECT_EQ(a.Key(), b.Key()) << "values are uniforms, not part of the key";
 }
 
 TEST(ShaderFeatures, ConstantShadingNeedsNoLights)
 {
-  const auto f = vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(),
-    { Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, Material(Reflection::Blinn, vec3(1), 10), Shading::Constant);
+  const auto f =
+    vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(), { Point(vec3(0, 0, 1), vec3(0, 0, 1)) },
+                                         Material(Reflection::Blinn, vec3(1), 10), Shading::Constant);
   EXPECT_EQ(f.PointLights, 0);
   EXPECT_FALSE(f.Specular);
   EXPECT_EQ(f.Describe(), "constant");

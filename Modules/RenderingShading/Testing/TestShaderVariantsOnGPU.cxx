@@ -1,8 +1,8 @@
 // Each generated lighting variant, compiled by the OpenGL driver and evaluated per pixel on a
 // sphere of normals, against vtkShadeKitLightingEquation (double) at the same points. The
 // differences left are float rounding.
-#include "ShaderTestScenes.h"
 #include "ShadeKitGPUGrid.h"
+#include "ShaderTestScenes.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitShaderBuilder.h"
@@ -109,18 +109,21 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
       (c.Model.LocalViewer ? "#define SK_TEST_LOCAL_VIEWER\n" : "") +
       vtkShadeKitShaderBuilder::LightingSource(features) + Main;
     std::string unused;
-    const std::vector<float> pixels = grid.Run(source, [&](GLuint program) {
-      for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, c.Model, c.Lights, c.Material))
-      {
-        const GLint location = glGetUniformLocation(program, u.Name.c_str());
-        if (location == -1)
-        {
-          unused += u.Name + " ";
-        }
-        const GLsizei count = static_cast<GLsizei>(u.Values.size() / u.Components);
-        (u.Components == 3 ? glUniform3fv : glUniform1fv)(location, count, u.Values.data());
-      }
-    });
+    const std::vector<float> pixels =
+      grid.Run(source,
+               [&](GLuint program)
+               {
+                 for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, c.Model, c.Lights, c.Material))
+                 {
+                   const GLint location = glGetUniformLocation(program, u.Name.c_str());
+                   if (location == -1)
+                   {
+                     unused += u.Name + " ";
+                   }
+                   const GLsizei count = static_cast<GLsizei>(u.Values.size() / u.Components);
+                   (u.Components == 3 ? glUniform3fv : glUniform1fv)(location, count, u.Values.data());
+                 }
+               });
     ASSERT_FALSE(pixels.empty()) << features.Describe() << " does not compile:\n" << grid.GetError();
     EXPECT_TRUE(unused.empty()) << "declared but unused in " << features.Describe() << ": " << unused;
 

@@ -221,10 +221,10 @@ struct Scene
 
   // The same against the shading model's definition.
   double FractionWithin(double tolerance, double* worst, int* covered, bool perspectiveCorrect = true,
-    bool provoking = false)
+                        bool provoking = false)
   {
-    return this->FractionMatching(
-      [&](const Hit& hit) { return this->Expected(hit, perspectiveCorrect, provoking); }, tolerance, worst, covered);
+    return this->FractionMatching([&](const Hit& hit) { return this->Expected(hit, perspectiveCorrect, provoking); },
+                                  tolerance, worst, covered);
   }
 };
 
@@ -269,8 +269,8 @@ TEST(ShadingAccuracy, EveryShadingReflectionAndLightMatchesTheCore)
         int covered = 0;
         const double fraction = scene.FractionWithin(2.0 / 255, &worst, &covered);
         std::cout << Name(shading) << " shading, " << Name(reflection) << " reflection, " << light
-                  << " light: " << fraction * 100 << "% of " << covered << " pixels within 2/255, worst "
-                  << worst * 255 << "/255\n";
+                  << " light: " << fraction * 100 << "% of " << covered << " pixels within 2/255, worst " << worst * 255
+                  << "/255\n";
         EXPECT_GT(covered, 6000); // pi / (2.2 / 101)^2 = 6620 pixels, less the edges
         EXPECT_GE(fraction, 0.999) << Name(shading) << " " << Name(reflection) << " " << light << ": "
                                    << scene.Mapper->GetLastFeatures().Describe();
@@ -297,8 +297,7 @@ TEST(ShadingAccuracy, FlatIsOneColourPerFaceWhateverThePropertySays)
   EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
   EXPECT_NE(scene.Mapper->GetLastGeometryShader().find("sk_shade(skFaceP"), std::string::npos);
-  EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos)
-    << "no lighting per fragment";
+  EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos) << "no lighting per fragment";
 }
 
 TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
@@ -310,8 +309,7 @@ TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
   scene.Mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
   double worst = 0;
   int covered = 0;
-  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.999)
-    << "worst " << worst * 255 << "/255";
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().ProvokingVertex);
   // And the two rules differ on this scene.
   scene.Mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::FaceCentroid);
@@ -357,8 +355,12 @@ TEST(ShadingAccuracy, ScreenSpaceInterpolationShowsTheLecturesAnomaly)
   EXPECT_GE(screen, 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, true), 0.9) << "the two differ";
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().ScreenSpaceInterpolation);
-  EXPECT_NE(scene.Mapper->GetLastVertexShader().find("skFrontColourVSOutput_skW = skFrontColourVSOutput * gl_Position.w;"), std::string::npos);
-  EXPECT_NE(scene.Mapper->GetLastFragmentShader().find("skFrontColourVSOutput = skFrontColourVSOutput_skW / skScreenW;"), std::string::npos);
+  EXPECT_NE(
+    scene.Mapper->GetLastVertexShader().find("skFrontColourVSOutput_skW = skFrontColourVSOutput * gl_Position.w;"),
+    std::string::npos);
+  EXPECT_NE(
+    scene.Mapper->GetLastFragmentShader().find("skFrontColourVSOutput = skFrontColourVSOutput_skW / skScreenW;"),
+    std::string::npos);
 }
 
 TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
@@ -384,15 +386,16 @@ TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
   scene.SetLight("point");
   scene.Mapper->SetShadingModelToGouraud();
   // The reference: Gouraud with each vertex's material taking its colour (Ka = Kd = 1).
-  const auto reference = [&](const Hit& hit) {
+  const auto reference = [&](const Hit& hit)
+  {
     vec3 P[3], N[3], expected(0.0);
     scene.Corners(hit, P, N);
     for (int v = 0; v < 3; ++v)
     {
       auto material = scene.Mapper->MaterialOf(scene.Actor);
       const vtkIdType id = hit.Points[v];
-      material.Ambient = material.Diffuse = vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1),
-                                              colours->GetComponent(id, 2)) * (1.0 / 255);
+      material.Ambient = material.Diffuse =
+        vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1), colours->GetComponent(id, 2)) * (1.0 / 255);
       expected = expected + hit.Perspective[v] * scene.Core(material, P[v], N[v]);
     }
     return expected;
@@ -421,8 +424,8 @@ TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
     EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << Name(shading) << " worst " << worst * 255;
     EXPECT_TRUE(scene.Mapper->GetLastFeatures().AllFeatures);
     const std::string lit = shading == Shading::Phong ? scene.Mapper->GetLastFragmentShader()
-      : shading == Shading::Gouraud                    ? scene.Mapper->GetLastVertexShader()
-                                                       : scene.Mapper->GetLastGeometryShader();
+      : shading == Shading::Gouraud                   ? scene.Mapper->GetLastVertexShader()
+                                                      : scene.Mapper->GetLastGeometryShader();
     for (const char* code : { "sk_spot(", "sk_attenuation(", "skEmission", "skGlobalAmbient", "skSpotAmbient" })
     {
       EXPECT_NE(lit.find(code), std::string::npos) << Name(shading) << ": " << code;
@@ -635,10 +638,13 @@ TEST(ShadingAccuracy, FlatColoursByPointAndCellScalars)
     scene.Mapper->SetShadingModelToFlat();
     scene.LookFrom(vec3(0, 0, 5), true);
     scene.SetLight("point");
-    const auto colourOf = [&](vtkIdType id) {
-      return vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1), colours->GetComponent(id, 2)) * (1.0 / 255);
+    const auto colourOf = [&](vtkIdType id)
+    {
+      return vec3(colours->GetComponent(id, 0), colours->GetComponent(id, 1), colours->GetComponent(id, 2)) *
+        (1.0 / 255);
     };
-    const auto reference = [&](const Hit& hit) {
+    const auto reference = [&](const Hit& hit)
+    {
       vec3 P[3], N[3];
       scene.Corners(hit, P, N);
       auto material = scene.Mapper->MaterialOf(scene.Actor);

@@ -40,8 +40,8 @@ struct Rendered
   vtkNew<vtkShadingPolyDataMapper> Mapper;
   vtkNew<vtkFloatArray> Pixels;
 
-  Rendered(vtkShadingPolyDataMapper::Shading shading, int resolution, bool specular,
-    double shininess = 30, double diffuse = 1.0, bool fromProperty = false)
+  Rendered(vtkShadingPolyDataMapper::Shading shading, int resolution, bool specular, double shininess = 30,
+           double diffuse = 1.0, bool fromProperty = false)
   {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(1.0);
@@ -64,9 +64,9 @@ struct Rendered
     this->Mapper->SetShininess(shininess);
     if (fromProperty)
     {
-      shading == vtkShadingPolyDataMapper::Shading::Flat ? p->SetInterpolationToFlat()
+      shading == vtkShadingPolyDataMapper::Shading::Flat        ? p->SetInterpolationToFlat()
         : shading == vtkShadingPolyDataMapper::Shading::Gouraud ? p->SetInterpolationToGouraud()
-                                                                 : p->SetInterpolationToPhong();
+                                                                : p->SetInterpolationToPhong();
     }
     this->Renderer->AddActor(this->Actor);
     this->Renderer->AutomaticLightCreationOff();
@@ -195,7 +195,8 @@ TEST(ShadingPolyDataMapper, GouraudMissesTheHighlightOfACoarseMesh)
   // A dim surface with a sharp highlight, so that no channel saturates.
   Rendered gouraud(vtkShadingPolyDataMapper::Shading::Gouraud, 8, true, 200, 0.3);
   Rendered phong(vtkShadingPolyDataMapper::Shading::Phong, 8, true, 200, 0.3);
-  auto brightest = [](vtkFloatArray* pixels) {
+  auto brightest = [](vtkFloatArray* pixels)
+  {
     double peak = 0;
     for (vtkIdType k = 0; k < Size * Size; ++k)
     {
@@ -221,7 +222,7 @@ TEST(ShadingPolyDataMapper, FollowsThePropertysInterpolation)
 {
   // An existing pipeline's SetInterpolationTo...() now means what it says.
   for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-         vtkShadingPolyDataMapper::Shading::Phong })
+                        vtkShadingPolyDataMapper::Shading::Phong })
   {
     Rendered r(shading, 32, true, 30, 1.0, true);
     EXPECT_EQ(r.Mapper->GetLastFeatures().ShadingModel, shading) << r.Mapper->GetLastFeatures().Describe();
@@ -262,7 +263,7 @@ TEST(ShadingPolyDataMapper, EveryShadingWithOneDirectionalLight)
 {
   // The smallest variants: no point light, no specular, so almost no formula in the shader.
   for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-         vtkShadingPolyDataMapper::Shading::Phong })
+                        vtkShadingPolyDataMapper::Shading::Phong })
   {
     Rendered r(shading, 64, false);
     r.Renderer->RemoveLight(vtkLight::SafeDownCast(r.Renderer->GetLights()->GetItemAsObject(1)));
@@ -344,24 +345,24 @@ TEST(ShadingPolyDataMapper, WorksWithDepthPeelingOITAndPicking)
   // independent translucency, and hardware picking (vtkPropPicker renders ids with the mapper's
   // own shaders).
   for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-         vtkShadingPolyDataMapper::Shading::Phong })
-  for (int peeling : { 1, 0 })
-  {
-    Rendered r(shading, 32, true);
-    r.Renderer->SetBackground(0, 1, 0);
-    r.Renderer->SetUseDepthPeeling(peeling);
-    r.Renderer->SetMaximumNumberOfPeels(4);
-    r.Actor->GetProperty()->SetOpacity(0.5);
-    r.Window->Render();
-    r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
-    const double green = r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 1);
-    EXPECT_GT(green, 0.3) << "the green background shows through the half-transparent sphere; peeling " << peeling;
-    EXPECT_LT(green, 0.95) << "peeling " << peeling;
-    vtkNew<vtkPropPicker> picker;
-    ASSERT_TRUE(picker->Pick(Size / 2, Size / 2, 0, r.Renderer));
-    EXPECT_EQ(picker->GetActor(), r.Actor.GetPointer());
-    EXPECT_FALSE(picker->Pick(2, 2, 0, r.Renderer)) << "a corner shows only background";
-  }
+                        vtkShadingPolyDataMapper::Shading::Phong })
+    for (int peeling : { 1, 0 })
+    {
+      Rendered r(shading, 32, true);
+      r.Renderer->SetBackground(0, 1, 0);
+      r.Renderer->SetUseDepthPeeling(peeling);
+      r.Renderer->SetMaximumNumberOfPeels(4);
+      r.Actor->GetProperty()->SetOpacity(0.5);
+      r.Window->Render();
+      r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
+      const double green = r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 1);
+      EXPECT_GT(green, 0.3) << "the green background shows through the half-transparent sphere; peeling " << peeling;
+      EXPECT_LT(green, 0.95) << "peeling " << peeling;
+      vtkNew<vtkPropPicker> picker;
+      ASSERT_TRUE(picker->Pick(Size / 2, Size / 2, 0, r.Renderer));
+      EXPECT_EQ(picker->GetActor(), r.Actor.GetPointer());
+      EXPECT_FALSE(picker->Pick(2, 2, 0, r.Renderer)) << "a corner shows only background";
+    }
 }
 
 TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
@@ -369,7 +370,8 @@ TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
   // A surface with its own edges drawn over it: VTK's polygon offset pushes the surface back so
   // that the coincident lines show. With ShadeKit's mapper drawing the surface, as many edge
   // pixels show as with VTK's stock mapper, and more than without the offset.
-  const auto edgePixels = [](bool shadeKit) {
+  const auto edgePixels = [](bool shadeKit)
+  {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(24);
     sphere->SetPhiResolution(24);

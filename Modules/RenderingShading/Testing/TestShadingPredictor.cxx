@@ -40,7 +40,7 @@ TEST(ShadingPredictor, ErrorsFallWithTheTessellationAndRiseWithTheShininess)
     EXPECT_LT(finer[2], e[2]) << "a finer mesh, a smaller Gouraud error";
   }
   EXPECT_GT(vtkShadeKitShadingPredictor::PredictErrors(Shiny(300), OneLight(), 0.1)[2],
-    vtkShadeKitShadingPredictor::PredictErrors(Shiny(3), OneLight(), 0.1)[2])
+            vtkShadeKitShadingPredictor::PredictErrors(Shiny(3), OneLight(), 0.1)[2])
     << "a sharper highlight, more for Gouraud to miss";
   // Unlit, every model draws the same: no error to predict. No specular (Lambert): Gouraud's
   // error is the diffuse interpolation's alone, second order in the normal deviation.

@@ -42,8 +42,7 @@ std::array<double, 4> Pixel(vtkImageData* image, int x, int y)
 {
   vtkDataArray* rgba = image->GetPointData()->GetScalars();
   const vtkIdType i = static_cast<vtkIdType>(y) * image->GetDimensions()[0] + x;
-  return { { rgba->GetComponent(i, 0), rgba->GetComponent(i, 1), rgba->GetComponent(i, 2),
-    rgba->GetComponent(i, 3) } };
+  return { { rgba->GetComponent(i, 0), rgba->GetComponent(i, 1), rgba->GetComponent(i, 2), rgba->GetComponent(i, 3) } };
 }
 } // namespace
 
@@ -107,8 +106,7 @@ TEST(ShadeKitScene, MtlMaterialFillsWhatTheSceneLeavesOut)
                                            "material": {"diffuse": [0, 0, 1]}}]})"));
   vtkNew<vtkRenderer> renderer;
   ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
-  vtkProperty* property =
-    vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(0))->GetProperty();
+  vtkProperty* property = vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(0))->GetProperty();
   EXPECT_DOUBLE_EQ(property->GetDiffuseColor()[2], 1.0);  // the scene's
   EXPECT_DOUBLE_EQ(property->GetAmbientColor()[0], 0.19); // the .mtl's Ka
   EXPECT_DOUBLE_EQ(property->GetSpecularPower(), 12.8);   // the .mtl's Ns
@@ -116,8 +114,7 @@ TEST(ShadeKitScene, MtlMaterialFillsWhatTheSceneLeavesOut)
 
 TEST(ShadeKitScene, UnreadableMeshAddsNothing)
 {
-  const std::string path =
-    std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-broken.off";
+  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-broken.off";
   std::ofstream(path) << "OFF\n3 1 0\n0 0 0\n";
   vtkNew<vtkShadeKitScene> scene;
   ASSERT_TRUE(Load(scene, R"({"objects": [{"source": {"type": "cube"}}, {"mesh": ")" + path + R"("}]})", true));

@@ -72,9 +72,11 @@ std::string Scene(const std::string& material, const std::string& light, const s
   return R"({"image": {"width": 64, "height": 64},
     "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
     "lighting": {"global_ambient": 0},
-    "lights": [)" + light + R"(],
+    "lights": [)" +
+    light + R"(],
     "objects": [{"source": {"type": "sphere", "radius": 1, "theta_resolution": 32, "phi_resolution": 32},
-                 "shading": "phong", "material": )" + material + "}" + extra + "]}";
+                 "shading": "phong", "material": )" +
+    material + "}" + extra + "]}";
 }
 
 const std::string Sun = R"({"type": "directional", "direction": [0, 0, -1]})";
@@ -87,7 +89,8 @@ TEST(ShadingExtremes, ShininessFromZeroToAMillion)
   {
     const std::string shininess = std::to_string(n);
     // The highlight alone (no diffuse): it shrinks as n grows, and is never NaN or Inf.
-    const Counts highlight = Render(Scene(R"({"ambient": 0, "diffuse": 0, "specular": 1, "shininess": )" + shininess + "}", Sun));
+    const Counts highlight =
+      Render(Scene(R"({"ambient": 0, "diffuse": 0, "specular": 1, "shininess": )" + shininess + "}", Sun));
     EXPECT_EQ(highlight.NaN + highlight.Inf, 0) << n;
     EXPECT_LE(highlight.Lit, previous) << "the highlight shrinks as n grows";
     previous = highlight.Lit;
@@ -113,7 +116,7 @@ TEST(ShadingExtremes, GrazingLightAndViewerOppositeTheLight)
   for (const char* direction : { "[1, 0, -1e-7]", "[0, 0, 1]" })
   {
     const Counts c = Render(Scene(R"({"specular": 1, "shininess": 20})",
-      std::string(R"({"type": "directional", "direction": )") + direction + "}"));
+                                  std::string(R"({"type": "directional", "direction": )") + direction + "}"));
     EXPECT_EQ(c.NaN + c.Inf, 0) << direction;
   }
 }
@@ -122,15 +125,16 @@ TEST(ShadingExtremes, PointLightOnTheSurface)
 {
   // At the sphere's nearest point, distance 0 and c0 = 0: the attenuation is capped, not infinite.
   const Counts c = Render(Scene(R"({"specular": 0.5, "shininess": 10})",
-    R"({"type": "point", "position": [0, 0, 1], "attenuation": [0, 0, 1]})"));
+                                R"({"type": "point", "position": [0, 0, 1], "attenuation": [0, 0, 1]})"));
   EXPECT_EQ(c.NaN + c.Inf, 0);
   EXPECT_GT(c.Max, 1.0) << "very bright near the light (HDR, kept in the float target)";
 }
 
 TEST(ShadingExtremes, HighDynamicRangeLight)
 {
-  const Counts c = Render(Scene(R"({"specular": 1, "shininess": 10})",
-    R"({"type": "directional", "direction": [0, 0, -1], "diffuse": 1e4, "specular": 1e4})"));
+  const Counts c =
+    Render(Scene(R"({"specular": 1, "shininess": 10})",
+                 R"({"type": "directional", "direction": [0, 0, -1], "diffuse": 1e4, "specular": 1e4})"));
   EXPECT_EQ(c.NaN + c.Inf, 0);
   EXPECT_GT(c.Max, 1e3);
 }
@@ -145,12 +149,15 @@ TEST(ShadingExtremes, FarFromTheOriginLooksTheSame)
   {
     const std::string o = std::to_string(offset);
     const std::string text = R"({"image": {"width": 64, "height": 64},
-      "camera": {"position": [)" + o + ", 0, 4], \"focal_point\": [" + o + R"(, 0, 0]},
+      "camera": {"position": [)" +
+      o + ", 0, 4], \"focal_point\": [" + o + R"(, 0, 0]},
       "lighting": {"global_ambient": 0},
-      "lights": [{"type": "point", "position": [)" + std::to_string(offset + 2) + R"(, 2, 3]}],
+      "lights": [{"type": "point", "position": [)" +
+      std::to_string(offset + 2) + R"(, 2, 3]}],
       "objects": [{"source": {"type": "sphere", "radius": 1, "theta_resolution": 32, "phi_resolution": 32},
                    "shading": "phong", "material": {"specular": 0.5, "shininess": 30},
-                   "transform": {"translate": [)" + o + ", 0, 0]}}]}";
+                   "transform": {"translate": [)" +
+      o + ", 0, 0]}}]}";
     vtkSmartPointer<vtkImageData> moved;
     const Counts c = Render(text, &moved);
     EXPECT_EQ(c.NaN + c.Inf, 0);
@@ -187,7 +194,8 @@ TEST(ShadingExtremes, ZeroAreaTrianglesAndZeroLengthNormals)
     const std::string text = R"({"image": {"width": 64, "height": 64},
       "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
       "lights": [{"type": "directional", "direction": [0, 0, -1]}],
-      "objects": [{"mesh": ")" + path + R"(", "shading": ")" + shading +
+      "objects": [{"mesh": ")" +
+      path + R"(", "shading": ")" + shading +
       R"(", "material": {"diffuse": [0.8, 0.5, 0.3], "specular": 0.5, "shininess": 20}}]})";
     vtkSmartPointer<vtkImageData> image;
     const Counts c = Render(text, &image);
@@ -218,19 +226,23 @@ TEST(ShadingExtremes, DegenerateMeshWithComputedNormals)
     const std::string text = R"({"image": {"width": 64, "height": 64},
       "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
       "lights": [{"type": "directional", "direction": [0, 0, -1]}],
-      "objects": [{"mesh": ")" + path + R"(", "shading": ")" + shading + R"(",
+      "objects": [{"mesh": ")" +
+      path + R"(", "shading": ")" + shading + R"(",
                    "normals": {"method": "newell", "weighting": "area", "feature_angle": 60}}]})";
     vtkShadeKitSceneDescription description;
     std::string error;
-    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text, "degenerate.json", SHADEKIT_TEST_TEMP_DIR, description, error)) << error;
+    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text, "degenerate.json", SHADEKIT_TEST_TEMP_DIR, description, error))
+      << error;
     vtkNew<vtkShadeKitScene> scene;
     scene->SetDescription(description);
     vtkNew<vtkShadeKitSceneRenderer> renderer;
     ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
     ASSERT_EQ(scene->GetWarnings().size(), 1u);
     const std::string& warning = scene->GetWarnings()[0];
-    EXPECT_NE(warning.find("degenerate.json: objects[0] (degenerate_nonormals.obj): normals: 2 zero-area faces skipped"),
-      std::string::npos) << warning;
+    EXPECT_NE(
+      warning.find("degenerate.json: objects[0] (degenerate_nonormals.obj): normals: 2 zero-area faces skipped"),
+      std::string::npos)
+      << warning;
     EXPECT_NE(warning.find("1 non-manifold edges"), std::string::npos) << warning;
     vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
     long bad = 0, lit = 0;

@@ -34,8 +34,7 @@ TEST(SceneParser, ParsesEverySceneOfTheGallery)
   while (dirent* entry = readdir(dir))
   {
     const std::string name = entry->d_name;
-    if (name.size() < 5 || name.compare(name.size() - 5, 5, ".json") != 0 ||
-      name.find(".schema.") != std::string::npos)
+    if (name.size() < 5 || name.compare(name.size() - 5, 5, ".json") != 0 || name.find(".schema.") != std::string::npos)
     {
       continue;
     }
@@ -80,7 +79,10 @@ TEST(SceneParser, ReadsLightsAsOpenGLDefinesThem)
   ASSERT_TRUE(Parse(std::string(R"({"lights": [
       {"type": "spot", "position": [1, 2, 3], "direction": [0, 0, -1], "spot_cutoff": 180},
       {"type": "point", "position": [0, 0, 1], "attenuation": [0, 0, 1], "ambient": 0.5}],
-    "objects": [)") + Sphere + "]}", scene, error)) << error;
+    "objects": [)") + Sphere +
+                      "]}",
+                    scene, error))
+    << error;
   ASSERT_EQ(scene.Lights.size(), 2u);
   EXPECT_EQ(scene.Lights[0].SpotCutoff, 180);
   EXPECT_EQ(scene.Lights[0].Diffuse[0], 1.0); // default white
@@ -95,7 +97,8 @@ TEST(SceneParser, ReadsThePhysicalMaterial)
   std::string error;
   ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"}, "reflection": "cook-torrance",
     "material": {"fresnel": "schlick", "index_of_refraction": 1.33, "roughness": 0.2, "metallic": 1}}]})",
-    scene, error)) << error;
+                    scene, error))
+    << error;
   const auto& m = scene.Objects.at(0).Surface;
   EXPECT_STREQ(vtkShadeKitSceneName(scene.Objects.at(0).Reflection), "cook-torrance");
   EXPECT_STREQ(vtkShadeKitSceneName(m.Fresnel), "schlick");
@@ -104,10 +107,10 @@ TEST(SceneParser, ReadsThePhysicalMaterial)
   EXPECT_EQ(m.Metallic, 1.0);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"roughness": 2}}]})")
               .find("objects[0].material.roughness: must be from 0 to 1"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"index_of_refraction": 0}}]})")
               .find("objects[0].material.index_of_refraction: must be > 0"),
-    std::string::npos);
+            std::string::npos);
 }
 
 TEST(SceneParser, SyntaxErrorGivesLineAndColumn)
@@ -119,30 +122,27 @@ TEST(SceneParser, SyntaxErrorGivesLineAndColumn)
 
 TEST(SceneParser, UnknownKeyNamesItsPath)
 {
-  const std::string error = ErrorOf(
-    R"({"objects": [{"source": {"type": "sphere"}, "material": {"shinines": 10}}]})");
-  EXPECT_NE(error.find("test.json: objects[0].material.shinines: unknown key"), std::string::npos)
-    << error;
+  const std::string error = ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"shinines": 10}}]})");
+  EXPECT_NE(error.find("test.json: objects[0].material.shinines: unknown key"), std::string::npos) << error;
   EXPECT_NE(error.find("shininess"), std::string::npos) << "the message lists the known keys";
   EXPECT_NE(ErrorOf(std::string(R"({"objects": [)") + Sphere + R"(], "lightz": []})").find(": lightz: unknown key"),
-    std::string::npos);
+            std::string::npos);
 }
 
 TEST(SceneParser, WrongTypeNamesItsPath)
 {
-  EXPECT_NE(ErrorOf(std::string(R"({"lights": [{"type": "point", "position": "up"}], "objects": [)") +
-              Sphere + "]}")
+  EXPECT_NE(ErrorOf(std::string(R"({"lights": [{"type": "point", "position": "up"}], "objects": [)") + Sphere + "]}")
               .find("lights[0].position: expected an array of 3 numbers, got string"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(std::string(R"({"image": {"width": 10.5}, "objects": [)") + Sphere + "]}")
               .find("image.width: must be a whole number"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(std::string(R"({"camera": {"view_angle": "wide"}, "objects": [)") + Sphere + "]}")
               .find("camera.view_angle: expected a number, got string"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "shading": "toon"}]})")
               .find("objects[0].shading: 'toon' is not one of: constant, flat, gouraud, phong, auto"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": {"source": 1}})").find("objects: expected a list"), std::string::npos);
   EXPECT_NE(ErrorOf(R"([1, 2])").find("(top level): expected an object"), std::string::npos);
 }
@@ -152,29 +152,29 @@ TEST(SceneParser, RejectsValuesOutsideTheirRange)
   const std::string spot = R"({"type": "spot", "position": [0,0,1], "direction": [0,0,-1], "spot_cutoff": 120})";
   EXPECT_NE(ErrorOf(R"({"lights": [)" + spot + "], \"objects\": [" + Sphere + "]}")
               .find("lights[0].spot_cutoff: must be from 0 to 90 degrees, or 180"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(std::string(R"({"image": {"width": 100000}, "objects": [)") + Sphere + "]}")
               .find("image.width: must be a whole number from 1 to 16384"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere", "theta_resolution": 100000}}]})")
               .find("objects[0].source.theta_resolution: must be a whole number from 3 to 4096"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere", "radius": 0}}]})")
               .find("objects[0].source.radius: must be > 0"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"opacity": 2}}]})")
               .find("objects[0].material.opacity: must be from 0 to 1"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "transform": {"scale": 0}}]})")
               .find("objects[0].transform.scale: scale factors must not be 0"),
-    std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(R"({"camera": {"position": [0,0,1], "focal_point": [0,0,1]}, "objects": [)") +
-              Sphere + "]}")
-              .find("camera.focal_point: must differ from camera.position"),
+            std::string::npos);
+  EXPECT_NE(
+    ErrorOf(std::string(R"({"camera": {"position": [0,0,1], "focal_point": [0,0,1]}, "objects": [)") + Sphere + "]}")
+      .find("camera.focal_point: must differ from camera.position"),
     std::string::npos);
   EXPECT_NE(ErrorOf(std::string(R"({"camera": {"view_up": [0,0,1]}, "objects": [)") + Sphere + "]}")
               .find("camera.view_up: must not be parallel"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": []})").find("objects: is empty"), std::string::npos);
 }
 
@@ -183,8 +183,8 @@ TEST(SceneParser, MeshPathsAreRelativeToTheSceneFile)
   vtkShadeKitSceneDescription scene;
   std::string error;
   // ../Meshes leaves the scene's folder: allowed only with allowAnyPath.
-  ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(
-    R"({"objects": [{"mesh": "../Meshes/cube.off"}]})", "test.json", Scenes, scene, error, true))
+  ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(R"({"objects": [{"mesh": "../Meshes/cube.off"}]})", "test.json", Scenes,
+                                                scene, error, true))
     << error;
   EXPECT_EQ(scene.Objects.at(0).Mesh, Scenes + "/../Meshes/cube.off");
   EXPECT_EQ(scene.Objects.at(0).Name, "cube.off");
@@ -194,7 +194,8 @@ TEST(SceneParser, ConfinesMeshesToTheScenesFolderAndItsDataRoots)
 {
   const std::string outside = ErrorOf(R"({"objects": [{"mesh": "../Meshes/cube.off"}]})");
   EXPECT_NE(outside.find("test.json: objects[0].mesh: " + Scenes + "/../Meshes/cube.off: refused: it resolves to "),
-    std::string::npos) << outside;
+            std::string::npos)
+    << outside;
   EXPECT_NE(outside.find("which is outside the scene's folder (--allow-any-path allows it)"), std::string::npos)
     << outside;
   EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "/etc/passwd.obj"}]})").find("/etc/passwd.obj"), std::string::npos);
@@ -203,8 +204,7 @@ TEST(SceneParser, ConfinesMeshesToTheScenesFolderAndItsDataRoots)
   std::string error;
   ASSERT_TRUE(Parse(R"({"objects": [{"mesh": "@meshes/cube.off"}]})", scene, error)) << error;
   EXPECT_EQ(scene.Objects.at(0).Name, "cube.off");
-  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@meshes/../../CMakeLists.txt"}]})").find("refused"),
-    std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@meshes/../../CMakeLists.txt"}]})").find("refused"), std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@meshes"}]})").find("expected @root/file"), std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@../x.off"}]})").find("expected @root/file"), std::string::npos);
 }
@@ -212,7 +212,8 @@ TEST(SceneParser, ConfinesMeshesToTheScenesFolderAndItsDataRoots)
 TEST(SceneParser, EveryNumberFitsAFloat)
 {
   // 3.5e38 is a double but an infinite float: refused wherever it appears.
-  for (const char* text : { R"({"image": {"background": 3.5e38}, "objects": [{"source": {"type": "sphere"}}]})",
+  for (const char* text :
+       { R"({"image": {"background": 3.5e38}, "objects": [{"source": {"type": "sphere"}}]})",
          R"({"lights": [{"type": "point", "position": [0, 0, 1e300]}], "objects": [{"source": {"type": "sphere"}}]})",
          R"({"objects": [{"source": {"type": "sphere"}, "material": {"index_of_refraction": 1e300}}]})",
          R"({"objects": [{"source": {"type": "sphere", "radius": 1e39}}]})" })
@@ -229,14 +230,15 @@ TEST(SceneParser, ImagesHaveARealSizeLimit)
 {
   EXPECT_NE(ErrorOf(R"({"image": {"width": 12000, "height": 12000}, "objects": [{"source": {"type": "sphere"}}]})")
               .find("image: 12000x12000 is 144000000 pixels, more than the 67108864 (8192x8192)"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"image": {"width": 16385}, "objects": [{"source": {"type": "sphere"}}]})")
               .find("image.width: must be a whole number from 1 to 16384"),
-    std::string::npos);
+            std::string::npos);
   vtkShadeKitSceneDescription scene;
   std::string error;
-  EXPECT_TRUE(Parse(R"({"image": {"width": 16384, "height": 4096}, "objects": [{"source": {"type": "sphere"}}]})",
-    scene, error)) << error;
+  EXPECT_TRUE(
+    Parse(R"({"image": {"width": 16384, "height": 4096}, "objects": [{"source": {"type": "sphere"}}]})", scene, error))
+    << error;
 }
 
 TEST(SceneParser, MissingMeshNamesTheFile)
@@ -247,7 +249,7 @@ TEST(SceneParser, MissingMeshNamesTheFile)
   EXPECT_NE(error.find("No such file"), std::string::npos) << error;
   EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "x.obj", "source": {"type": "cube"}}]})")
               .find("needs exactly one of 'mesh' or 'source'"),
-    std::string::npos);
+            std::string::npos);
 }
 
 TEST(SceneParser, MissingSceneFileIsNamed)
@@ -297,7 +299,9 @@ TEST(SceneParser, ReadsTheNormalsKey)
   vtkShadeKitSceneDescription scene;
   std::string error;
   ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"},
-    "normals": {"method": "three_vertex", "weighting": "area", "feature_angle": 45}}]})", scene, error)) << error;
+    "normals": {"method": "three_vertex", "weighting": "area", "feature_angle": 45}}]})",
+                    scene, error))
+    << error;
   const auto& n = scene.Objects.at(0).Normal;
   EXPECT_TRUE(n.Given);
   EXPECT_STREQ(vtkShadeKitSceneName(n.Method), "three_vertex");
@@ -305,20 +309,22 @@ TEST(SceneParser, ReadsTheNormalsKey)
   EXPECT_EQ(n.FeatureAngle, 45);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"feature_angle": 200}}]})")
               .find("objects[0].normals.feature_angle: must be from 0 to 180 degrees"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"method": "magic"}}]})")
               .find("objects[0].normals.method: 'magic' is not one of: file, triangle, newell, three_vertex"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "normals": {"smooth": true}}]})")
               .find("objects[0].normals.smooth: unknown key"),
-    std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@cgal/no_such_mesh.off"}]})").find("no_such_mesh.off"), std::string::npos);
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "@cgal/no_such_mesh.off"}]})").find("no_such_mesh.off"),
+            std::string::npos);
 }
 
 TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
 {
   // The tables the parser reads with: each name is one value, and each value has its name.
-  const auto roundTrip = [](auto value) {
+  const auto roundTrip = [](auto value)
+  {
     using Enum = decltype(value);
     const std::string name = vtkShadeKitSceneName(value);
     Enum back{};
@@ -330,7 +336,7 @@ TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
     EXPECT_TRUE(roundTrip(v));
   }
   for (auto v : { vtkShadeKitMaterial::Reflection::Lambert, vtkShadeKitMaterial::Reflection::Phong,
-         vtkShadeKitMaterial::Reflection::Blinn, vtkShadeKitMaterial::Reflection::CookTorrance })
+                  vtkShadeKitMaterial::Reflection::Blinn, vtkShadeKitMaterial::Reflection::CookTorrance })
   {
     EXPECT_TRUE(roundTrip(v));
   }
@@ -338,7 +344,8 @@ TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
   {
     EXPECT_TRUE(roundTrip(v));
   }
-  for (auto v : { D::NormalMethod::File, D::NormalMethod::Triangle, D::NormalMethod::Newell, D::NormalMethod::ThreeVertex })
+  for (auto v :
+       { D::NormalMethod::File, D::NormalMethod::Triangle, D::NormalMethod::Newell, D::NormalMethod::ThreeVertex })
   {
     EXPECT_TRUE(roundTrip(v));
   }
