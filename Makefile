@@ -31,9 +31,11 @@ demo: build
 	env -u DISPLAY $(BUILD_DIR)/bin/shadekit bench --quick --out out/bench | tail -4
 	python3 scripts/summarize-study.py out/bench/results.csv
 
-# The whole suite, headless (DISPLAY unset: the EGL window); then the fuzzing stage: the unit
-# tests of the readers under ASan and UBSan, every fuzz target over its corpus and for 20 s.
+# The format check (scripts/check-format.sh), the whole suite, headless (DISPLAY unset: the EGL
+# window); then the fuzzing stage: the unit tests of the readers under ASan and UBSan, every fuzz
+# target over its corpus and for 20 s.
 test: build fuzz-build
+	bash scripts/check-format.sh
 	cd $(BUILD_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
 	cd $(FUZZ_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)
 

@@ -15,13 +15,14 @@ packages=(
   # scene files; glTF meshes (tinygltf validates what VTK's glTF loader trusted); .vtp: expat for
   # the XML, zlib, LZ4 and LZMA for VTK's three compressors
   nlohmann-json3-dev libtinygltf-dev libexpat1-dev zlib1g-dev liblz4-dev liblzma-dev
-  # CGAL 5.5 (header-only: exact predicates, OFF and INR reading, subdivision, remeshing), and the
+  # CGAL 5.5 (header-only: exact predicates, INR reading, subdivision, remeshing), and the
   # real meshes and images of libcgal-demo's data.tar.gz, extracted into the build tree by CMake
   libcgal-dev libcgal-demo
   # tests: GoogleTest, the JSON Schema check of every scene, and Xvfb for the X-window comparison bench
   libgtest-dev python3 python3-jsonschema
-  # fuzzing (make test's fuzzing stage, make fuzz): clang with libFuzzer and the sanitizer runtimes
-  clang libclang-rt-dev
+  # fuzzing (make test's fuzzing stage, make fuzz): clang with libFuzzer and the sanitizer runtimes;
+  # clang-format for make test's format check (scripts/check-format.sh)
+  clang libclang-rt-dev clang-format
   # unmodified VTK scripts run through the VTK_AUTOLOAD_PATH plugin
   python3-vtk9
   # benchmarks (EGL window vs the stock X window under Xvfb)
