@@ -123,7 +123,12 @@ double vtkShadeKitShadingPredictor::MeanNormalDeviation(vtkPolyData* mesh)
 //------------------------------------------------------------------------------
 double vtkShadeKitShadingPredictor::ScreenRadius(vtkActor* actor, vtkRenderer* renderer)
 {
-  const vtkBoundingBox box(actor->GetBounds());
+  const double* bounds = actor->GetBounds(); // null without a mapper
+  if (!bounds || !vtkBoundingBox(bounds).IsValid())
+  {
+    return 0.0; // nothing on screen
+  }
+  const vtkBoundingBox box(bounds);
   const double radius = 0.5 * box.GetDiagonalLength() / std::sqrt(3.0); // a sphere's inscribed in its box
   vtkCamera* camera = renderer->GetActiveCamera();
   double worldHeight = 2 * camera->GetParallelScale();

@@ -67,7 +67,7 @@ public:
 
   /**
    * r above: the radius, in pixels, of the sphere inscribed in `actor`'s bounding box as
-   * `renderer`'s camera shows it (0 when the renderer has no size yet).
+   * `renderer`'s camera shows it (0 when the renderer has no size yet, or the actor no geometry).
    */
   static double ScreenRadius(vtkActor* actor, vtkRenderer* renderer);
 };

@@ -141,3 +141,13 @@ TEST(ShadingPredictor, ScreenRadiusOfAnActor)
   camera->SetViewAngle(90); // 4 world units over 100 pixels at distance 2
   EXPECT_NEAR(vtkShadeKitShadingPredictor::ScreenRadius(actor, renderer), 25, 1e-9);
 }
+
+TEST(ShadingPredictor, ScreenRadiusOfAnActorWithoutGeometryIsZero)
+{
+  vtkNew<vtkActor> actor; // no mapper: no bounds
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(200, 100);
+  window->AddRenderer(renderer);
+  EXPECT_EQ(vtkShadeKitShadingPredictor::ScreenRadius(actor, renderer), 0.0);
+}
