@@ -67,12 +67,17 @@ inline vec3 PolygonNormal(const vec3* p, std::size_t n, FaceMethod method)
   return sum;
 }
 
+/** The angle (radians) between two vectors: atan2 of |u x v| and u.v, accurate for small and for
+ * nearly straight angles, unlike acos. */
+inline double Angle(const vec3& u, const vec3& v)
+{
+  return std::atan2(vtkShadeKitGeometry::length(vtkShadeKitGeometry::cross(u, v)), vtkShadeKitGeometry::dot(u, v));
+}
+
 /** The angle (radians) of the corner at `at` between the edges to `previous` and `next`. */
 inline double CornerAngle(const vec3& previous, const vec3& at, const vec3& next)
 {
-  const vec3 u = previous - at, v = next - at;
-  // atan2 of |u x v| and u.v: accurate for small and for nearly straight angles, unlike acos.
-  return std::atan2(vtkShadeKitGeometry::length(vtkShadeKitGeometry::cross(u, v)), vtkShadeKitGeometry::dot(u, v));
+  return Angle(previous - at, next - at);
 }
 
 /** The weight of a face in a vertex normal: `normal` is the face's (length twice its area). */
@@ -93,8 +98,7 @@ inline double FaceWeight(Weighting weighting, const vec3& normal, double cornerA
 /** The angle (degrees) between two unit vectors, accurate near 0 and 180. */
 inline double AngleBetween(const vec3& a, const vec3& b)
 {
-  return std::atan2(vtkShadeKitGeometry::length(vtkShadeKitGeometry::cross(a, b)), vtkShadeKitGeometry::dot(a, b)) *
-    (180.0 / 3.14159265358979323846);
+  return Angle(a, b) * (180.0 / 3.14159265358979323846);
 }
 } // namespace vtkShadeKitNormals
 

@@ -317,7 +317,7 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
   } groups[3]; // directional, point, spot
   for (const vtkShadeKitLight& light : lights)
   {
-    const int g = !light.IsPositional() ? 0 : (f.DrawsAsSpot(light) ? 2 : 1);
+    const int g = f.LoopOf(light);
     Group& group = groups[g];
     group.Place.push_back(g == 0 ? vtkShadeKitGLSL::sk_normalize_or(-light.Direction, vec3(0.0, 0.0, 1.0))
                                  : light.Position);
@@ -329,7 +329,6 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
     group.CosCutoff.push_back(vtkShadeKitLightingEquation::CosCutoff(light));
     group.Exponent.push_back(light.SpotExponent);
   }
-  const char* const prefixes[] = { "skDirectional", "skPoint", "skSpot" };
   for (int g = 0; g < 3; ++g)
   {
     const Group& group = groups[g];
@@ -337,7 +336,7 @@ std::vector<vtkShadeKitShaderBuilder::Uniform> vtkShadeKitShaderBuilder::Uniform
     {
       continue;
     }
-    const std::string p = prefixes[g];
+    const std::string p = Features::LoopPrefix(g);
     Add(u, p + (g == 0 ? "ToLight" : "Position"), group.Place);
     Add(u, p + "Diffuse", group.Diffuse);
     if (f.Specular)

@@ -37,6 +37,19 @@ bool vtkShadeKitShaderFeatures::DrawsAsSpot(const vtkShadeKitLight& light) const
 }
 
 //------------------------------------------------------------------------------
+int vtkShadeKitShaderFeatures::LoopOf(const vtkShadeKitLight& light) const
+{
+  return !light.IsPositional() ? 0 : (this->DrawsAsSpot(light) ? 2 : 1);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkShadeKitShaderFeatures::LoopPrefix(int loop)
+{
+  static const char* const prefixes[] = { "skDirectional", "skPoint", "skSpot" };
+  return prefixes[loop];
+}
+
+//------------------------------------------------------------------------------
 vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::AllFeaturesOf(const vtkShadeKitShaderFeatures& specialised)
 {
   vtkShadeKitShaderFeatures f = specialised;

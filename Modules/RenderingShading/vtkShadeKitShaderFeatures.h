@@ -77,6 +77,12 @@ public:
 
   /** Whether `light` is drawn by the spot loop of a variant with these features. */
   bool DrawsAsSpot(const vtkShadeKitLight& light) const;
+  /**
+   * The light loop of a variant with these features that draws `light`: 0 directional, 1 point,
+   * 2 spot; its uniforms are prefixed LoopPrefix(loop) (skDirectional, skPoint, skSpot).
+   */
+  int LoopOf(const vtkShadeKitLight& light) const;
+  static const char* LoopPrefix(int loop);
   /** The light types a spot with this cutoff is drawn as. */
   static bool IsSpot(const vtkShadeKitLight& light);
 

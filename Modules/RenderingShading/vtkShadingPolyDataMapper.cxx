@@ -512,7 +512,7 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
     // vtkShadowMapPass's factor of the renderer's i-th light (switched on or not) goes to that
     // light's place in ShadeKit's per-type arrays, in the order LightsOf() lists them.
     int counts[3] = { 0, 0, 0 };
-    const char* const prefixes[] = { "skDirectional", "skPoint", "skSpot" };
+    vtkMatrix4x4* view = ren->GetActiveCamera()->GetModelViewTransformMatrix();
     vtkCollectionSimpleIterator it;
     ren->GetLights()->InitTraversal(it);
     int index = 0;
@@ -523,12 +523,9 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
       {
         continue;
       }
-      vtkShadeKitLight l;
-      l.Kind = vtkShadeKitVTKAdapter::KindOf(light);
-      l.SpotCutoff = light->GetConeAngle();
-      const int group = !l.IsPositional() ? 0 : (features.DrawsAsSpot(l) ? 2 : 1);
-      shadowFactors += std::string("  ") + prefixes[group] + "Shadow[" + std::to_string(counts[group]++) +
-        "] = factor" + std::to_string(index) + ".r;\n";
+      const int loop = features.LoopOf(vtkShadeKitVTKAdapter::LightOf(light, view));
+      shadowFactors += std::string("  ") + vtkShadeKitShaderFeatures::LoopPrefix(loop) + "Shadow[" +
+        std::to_string(counts[loop]++) + "] = factor" + std::to_string(index) + ".r;\n";
     }
   }
   if (features.ShadingModel == Shading::Flat)
