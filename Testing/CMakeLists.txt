@@ -138,11 +138,12 @@ shadekit_add_cli_test(Render.Size 0
   THEN ${sk} compare "${cli_out}/small.png" "${cli_out}/small.png" THEN_STDOUT "of 2048 ")
 
 # render: overrides and the generated shaders. Gouraud lights in the vertex shader only; a scene
-# without specular, point lights or spots has none of their code.
+# without emission, attenuation, point lights or spots has none of their code: its variant's
+# #defines switch their chunks' code off and it declares none of their uniforms.
 set(dump "${cli_out}/shaders")
 shadekit_add_cli_test(Render.DumpShadersGouraud 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models1.png" --dump-shaders "${dump}1"
-  FILE_MATCHES "${dump}1/2_gouraud.vert|sk_shade\\(vertexVCVSOutput")
+  FILE_MATCHES "${dump}1/2_gouraud.vert|sk_vertex_colours\\(vertexVCVSOutput")
 shadekit_add_cli_test(Render.DumpShadersGouraudFragment 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models2.png" --dump-shaders "${dump}2"
   FILE_DOES_NOT_MATCH "${dump}2/2_gouraud.frag|sk_shade|sk_lambert")
@@ -151,7 +152,7 @@ shadekit_add_cli_test(Render.DumpShadersPhong 0
   FILE_MATCHES "${dump}3/3_phong.frag|sk_phong_specular\\(N, L, V")
 shadekit_add_cli_test(Render.DumpShadersNoAbsentFeatures 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models4.png" --dump-shaders "${dump}4"
-  FILE_DOES_NOT_MATCH "${dump}4/3_phong.frag|sk_attenuation|sk_spot|SK_POINT_LIGHTS|sk_blinn_specular|skEmission")
+  FILE_DOES_NOT_MATCH "${dump}4/3_phong.frag|#define (SK_HAS_ATTENUATION|SK_HAS_EMISSION|SK_POINT_LIGHTS|SK_SPOT_LIGHTS) [1-9]|#define SK_REFLECTION 2|uniform vec3 (skEmission|skPoint|skSpot)")
 # The speed/accuracy study, quick: its files and columns, and how the automatic choice did (at
 # least 95% of the scenes within the budget, at most 1.2 times the cheapest method's cost).
 set(bench_out "${cli_out}/bench")

@@ -3,13 +3,15 @@
  * @brief Assembles the lighting GLSL of one feature key from the chunks of glsl/, and the
  * uniform values that go with it.
  *
- * LightingSource() gives declarations (the variant's uniforms, the shared formulas of
- * ShadeKit::Lighting) and `vec3 sk_shade(vec3 P, vec3 N, vec3 V)`, the lighting equation for
- * exactly the features of the key: a chunk whose feature is absent is not in the text at all.
- * The mapper calls sk_shade per vertex (Gouraud) or per fragment (flat, Phong). Variants are
- * built once per key and cached. Uniforms() lists what the variant declares, with values from
- * the light model, the lights (in the coordinates P is given in: eye coordinates in the mapper)
- * and the material.
+ * LightingSource() is the variant's `#define`s (vtkShadeKitShaderFeatures::Defines()), the shared
+ * formulas of ShadeKit::Lighting, the declarations of the uniforms it reads
+ * (vtkShadeKitShaderFeatures::UniformTable()) and the chunks of LightingChunks(), whole GLSL
+ * files whose code for each feature is guarded by `#if SK_HAS_...`: the compiler drops what
+ * the key leaves out. It defines `vec3 sk_shade(vec3 P, vec3 N, vec3 V)` and, for the stage the
+ * variant lights in, sk_vertex_colours (Gouraud), sk_face_colours (flat) or sk_fragment_colour.
+ * Variants are built once per key and cached. Uniforms() lists the declared uniforms with values
+ * from the light model, the lights (in the coordinates P is given in: eye coordinates in the
+ * mapper) and the material.
  */
 #ifndef vtkShadeKitShaderBuilder_h
 #define vtkShadeKitShaderBuilder_h
@@ -35,8 +37,17 @@ public:
 
   /** The uniforms LightingSource(features) declares, with their values. */
   static std::vector<Uniform> Uniforms(const vtkShadeKitShaderFeatures& features, const vtkShadeKitLightingModel& model,
-                                       const std::vector<vtkShadeKitLight>& lights,
-                                       const vtkShadeKitMaterial& material);
+                                       const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& material,
+                                       double ambientCoefficient = 1.0, double diffuseCoefficient = 1.0);
+
+  /**
+   * What comes before the chunks in LightingSource(): the variant's #defines, the formulas and
+   * the declarations of the uniforms it reads.
+   */
+  static std::string Preamble(const vtkShadeKitShaderFeatures& features);
+
+  /** The chunks of glsl/ in a variant, in order: each uses only what comes before it. */
+  static const std::vector<const char*>& LightingChunks();
 
   /** How many variants have been built so far (each key once). */
   static std::size_t CachedVariants();

@@ -1,6 +1,10 @@
 #include "vtkShadeKitShaderFeatures.h"
 
+#include "vtkShadeKitLightingEquation.h"
+#include "vtkShadeKitLightingFormulas.h"
+
 #include <algorithm>
+#include <cctype>
 #include <iterator>
 #include <sstream>
 
@@ -11,6 +15,127 @@ bool NonZero(const vtkShadeKitGLSL::vec3& v)
   return v.x != 0.0 || v.y != 0.0 || v.z != 0.0;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures::UniformTable()
+{
+  using F = vtkShadeKitShaderFeatures;
+  using vtkShadeKitGLSL::vec3;
+  using Reflection = vtkShadeKitMaterial::Reflection;
+  bool (*const lit)(const F&) = [](const F& f) { return f.ShadingModel != Shading::Constant; };
+  constexpr int directional = 1, point = 2, spot = 4, positional = point | spot, all = 7;
+  // One row per uniform: name, components, light loops, owning feature, further condition, value.
+  static const std::vector<Uniform> table = {
+    // The material's colours: uniforms, or set per vertex or fragment by the calling code from
+    // VTK's colours (scalars, textures) when the variant takes them (vtk-colours).
+    { "skDiffuse", 3, 0, nullptr, +[](const F& f) { return !f.ExternalColours || f.ShadingModel == Shading::Constant; },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Diffuse; } },
+    { "skDiffuse", 3, 0, &F::ExternalColours, lit, nullptr },
+    { "skAmbient", 3, 0, nullptr,
+      +[](const F& f)
+      { return f.ShadingModel == Shading::Constant || (!f.ExternalColours && (f.GlobalAmbient || f.LightAmbient)); },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Ambient; } },
+    { "skAmbient", 3, 0, &F::ExternalColours, lit, nullptr },
+    // Point scalars lit per vertex or per face scale by the property's coefficients.
+    { "skAmbientCoefficient", 1, 0, &F::ExternalColours,
+      +[](const F& f)
+      { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.AmbientCoefficient); } },
+    { "skDiffuseCoefficient", 1, 0, &F::ExternalColours,
+      +[](const F& f)
+      { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.DiffuseCoefficient); } },
+    { "skGlobalAmbient", 3, 0, &F::GlobalAmbient, nullptr,
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Model.GlobalAmbient; } },
+    { "skEmission", 3, 0, &F::Emission, nullptr,
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Emission; } },
+    { "skSpecular", 3, 0, &F::Specular, nullptr,
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Specular; } },
+    { "skRoughness", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection == Reflection::CookTorrance; },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Roughness); } },
+    { "skIndexOfRefraction", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection == Reflection::CookTorrance; },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.IndexOfRefraction); } },
+    { "skMetallic", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection == Reflection::CookTorrance; },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Metallic); } },
+    { "skShininess", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection != Reflection::CookTorrance; },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Shininess); } },
+    // Each light, in eye coordinates: towards a directional light, minus its travel direction.
+    { "ToLight", 3, directional, nullptr, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light)
+      { return vtkShadeKitGLSL::sk_normalize_or(-light.Direction, vec3(0.0, 0.0, 1.0)); } },
+    { "Position", 3, positional, nullptr, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light) { return light.Position; } },
+    { "Diffuse", 3, all, nullptr, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light) { return light.Diffuse; } },
+    { "Specular", 3, all, &F::Specular, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light) { return light.Specular; } },
+    { "Ambient", 3, all, &F::LightAmbient, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light) { return light.Ambient; } },
+    { "Attenuation", 3, positional, &F::Attenuation, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light) { return light.Attenuation; } },
+    // vtkShadowMapPass's factor of each light, set by the fragment shader before sk_shade.
+    { "Shadow", 1, all, &F::Shadows, nullptr, nullptr },
+    { "Axis", 3, spot, nullptr, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light)
+      { return vtkShadeKitGLSL::sk_normalize_or(light.Direction, vec3(0.0, 0.0, -1.0)); } },
+    { "CosCutoff", 1, spot, nullptr, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light)
+      { return vec3(vtkShadeKitLightingEquation::CosCutoff(light)); } },
+    { "Exponent", 1, spot, nullptr, nullptr,
+      +[](const Inputs&, const vtkShadeKitLight& light) { return vec3(light.SpotExponent); } },
+  };
+  return table;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitShaderFeatures::Reads(const Uniform& uniform, int loop) const
+{
+  if (uniform.Loops != 0 && (loop < 0 || !(uniform.Loops & (1 << loop)) || this->LightsIn(loop) == 0))
+  {
+    return false;
+  }
+  return (!uniform.Owner || this->*uniform.Owner) && (!uniform.Also || uniform.Also(*this));
+}
+
+//------------------------------------------------------------------------------
+int vtkShadeKitShaderFeatures::LightsIn(int loop) const
+{
+  const int counts[] = { this->DirectionalLights, this->PointLights, this->SpotLights };
+  return counts[loop];
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitShaderFeatures::Defines() const
+{
+  std::ostringstream out;
+  const auto enumeration = [&out](const char* what, const char* const* names, int count, int value)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      std::string name = names[i];
+      std::transform(name.begin(), name.end(), name.begin(),
+                     [](char c)
+                     { return c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c))); });
+      out << "#define " << what << "_" << name << " " << i << "\n";
+    }
+    out << "#define " << what << " " << value << "\n";
+  };
+  enumeration("SK_SHADING", ShadingNames, static_cast<int>(std::size(ShadingNames)),
+              static_cast<int>(this->ShadingModel));
+  enumeration("SK_REFLECTION", ReflectionNames, static_cast<int>(std::size(ReflectionNames)),
+              static_cast<int>(this->Reflection));
+  enumeration("SK_FRESNEL", FresnelNames, static_cast<int>(std::size(FresnelNames)), static_cast<int>(this->Fresnel));
+  for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
+  {
+    out << "#define " << flag.Define << " " << (this->*flag.Member ? 1 : 0) << "\n";
+  }
+  const char* const counts[] = { "SK_DIRECTIONAL_LIGHTS", "SK_POINT_LIGHTS", "SK_SPOT_LIGHTS" };
+  for (int loop = 0; loop < 3; ++loop)
+  {
+    out << "#define " << counts[loop] << " " << this->LightsIn(loop) << "\n";
+  }
+  return out.str();
+}
 
 static_assert(vtkShadeKitShaderFeatures::ShadingBits + vtkShadeKitShaderFeatures::ReflectionBits +
                   vtkShadeKitShaderFeatures::FresnelBits + 3 * vtkShadeKitShaderFeatures::LightCountBits +
@@ -23,6 +148,13 @@ static_assert(static_cast<int>(vtkShadeKitShaderFeatures::Shading::Phong) <
                   (1 << vtkShadeKitShaderFeatures::ReflectionBits) &&
                 static_cast<int>(vtkShadeKitMaterial::Fresnel::Schlick) < (1 << vtkShadeKitShaderFeatures::FresnelBits),
               "an enumeration has outgrown its field of the feature key");
+static_assert(std::size(vtkShadeKitShaderFeatures::ShadingNames) ==
+                  static_cast<size_t>(vtkShadeKitShaderFeatures::Shading::Phong) + 1 &&
+                std::size(vtkShadeKitShaderFeatures::ReflectionNames) ==
+                  static_cast<size_t>(vtkShadeKitMaterial::Reflection::CookTorrance) + 1 &&
+                std::size(vtkShadeKitShaderFeatures::FresnelNames) ==
+                  static_cast<size_t>(vtkShadeKitMaterial::Fresnel::Schlick) + 1,
+              "an enumeration's values and names differ");
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitShaderFeatures::IsSpot(const vtkShadeKitLight& light)
@@ -137,18 +269,16 @@ std::uint64_t vtkShadeKitShaderFeatures::Key() const
 //------------------------------------------------------------------------------
 std::string vtkShadeKitShaderFeatures::Describe() const
 {
-  static const char* const shadings[] = { "constant", "flat", "gouraud", "phong" };
-  static const char* const reflections[] = { "lambert", "phong", "blinn", "cook-torrance" };
   std::ostringstream out;
-  out << shadings[static_cast<int>(this->ShadingModel)];
+  out << ShadingNames[static_cast<int>(this->ShadingModel)];
   if (this->ShadingModel == Shading::Constant)
   {
     return out.str();
   }
-  out << " " << reflections[static_cast<int>(this->Reflection)];
+  out << " " << ReflectionNames[static_cast<int>(this->Reflection)];
   if (this->Reflection == vtkShadeKitMaterial::Reflection::CookTorrance)
   {
-    out << (this->Fresnel == vtkShadeKitMaterial::Fresnel::Exact ? " fresnel-exact" : " fresnel-schlick");
+    out << " fresnel-" << FresnelNames[static_cast<int>(this->Fresnel)];
   }
   out << " directional=" << this->DirectionalLights << " point=" << this->PointLights << " spot=" << this->SpotLights;
   for (const Flag& flag : vtkShadeKitShaderFeatureFlags)

@@ -7,6 +7,11 @@
  * Lambert, no attenuation code when every positional light has (1, 0, 0), no spot code without
  * a spot (a spot with a 180 degree cutoff is a point light), no loop for an absent light type.
  * Key() packs it into 64 bits: equal keys, equal shaders.
+ *
+ * The variant a key selects is described by two tables below: vtkShadeKitShaderFeatureFlags
+ * (each on/off feature: its bit, its name, its GLSL `#define`) and vtkShadeKitShaderUniforms
+ * (each uniform: the feature that owns it and how its value is filled). The key, Describe(),
+ * the `#define` preamble, the declarations and the uniform values are all made from them.
  */
 #ifndef vtkShadeKitShaderFeatures_h
 #define vtkShadeKitShaderFeatures_h
@@ -94,12 +99,31 @@ public:
   /** A readable form of the key, e.g. "phong blinn directional=1 point=2 attenuation specular". */
   std::string Describe() const;
 
-  /** An on/off feature: its name in Describe() and its member (vtkShadeKitShaderFeatureFlags). */
+  /**
+   * An on/off feature (vtkShadeKitShaderFeatureFlags): its name in Describe(), its member, and
+   * the GLSL macro, 0 or 1, that guards its code in the chunks (`#if SK_HAS_SPECULAR`).
+   */
   struct Flag
   {
     const char* Name;
     bool vtkShadeKitShaderFeatures::*Member;
+    const char* Define;
   };
+
+  /** The names of the enumerations' values, in Describe() and as GLSL macros (SK_SHADING_PHONG). */
+  static constexpr const char* ShadingNames[] = { "constant", "flat", "gouraud", "phong" };
+  static constexpr const char* ReflectionNames[] = { "lambert", "phong", "blinn", "cook-torrance" };
+  static constexpr const char* FresnelNames[] = { "exact", "schlick" };
+
+  /**
+   * The GLSL preamble of this variant: every flag's macro (0 or 1), the enumerations
+   * (SK_SHADING, SK_REFLECTION, SK_FRESNEL and their values' names) and the light counts
+   * (SK_DIRECTIONAL_LIGHTS, SK_POINT_LIGHTS, SK_SPOT_LIGHTS).
+   */
+  std::string Defines() const;
+
+  /** The number of lights of loop 0 (directional), 1 (point) or 2 (spot). */
+  int LightsIn(int loop) const;
 
   // The key's fields, in bits.
   static constexpr int ShadingBits = 2;    // Shading's 4 values
@@ -108,27 +132,68 @@ public:
   static constexpr int LightCountBits = 12;
   static constexpr int MaxLightsPerType = (1 << LightCountBits) - 1;
   bool operator==(const vtkShadeKitShaderFeatures& other) const { return this->Key() == other.Key(); }
+
+  /** What uniform values are made from (vtkShadeKitShaderUniforms' Value). */
+  struct Inputs
+  {
+    const vtkShadeKitLightingModel& Model;
+    const vtkShadeKitMaterial& Material;
+    // vtkProperty's ambient and diffuse coefficients, which scale point scalars (GL_COLOR_MATERIAL).
+    double AmbientCoefficient;
+    double DiffuseCoefficient;
+  };
+
+  /**
+   * A uniform of the lighting code (vtkShadeKitShaderUniforms): declared and filled exactly
+   * when the variant's code reads it.
+   */
+  struct Uniform
+  {
+    // The whole name, or, for a light's uniform, the part after its loop's prefix (skSpot + Axis).
+    const char* Name;
+    int Components; // 1 (float) or 3 (vec3)
+    // 0: one value for the draw; else the light loops (bit 0 directional, 1 point, 2 spot) that
+    // read it, an array with one element per light of the loop.
+    int Loops;
+    // The feature whose code reads it (nullptr: none in particular), and a further condition.
+    bool vtkShadeKitShaderFeatures::*Owner;
+    bool (*Also)(const vtkShadeKitShaderFeatures&);
+    // Its value (for a light's uniform, at `light`). nullptr: not a uniform but a plain global
+    // that the calling code sets before sk_shade (VTK's per-fragment colours, shadow factors).
+    vtkShadeKitGLSL::vec3 (*Value)(const Inputs&, const vtkShadeKitLight& light);
+  };
+
+  /**
+   * Every uniform of the lighting code, in the order they are declared (the table is in
+   * vtkShadeKitShaderFeatures.cxx, beside the fill functions it names).
+   */
+  static const std::vector<Uniform>& UniformTable();
+
+  /** Whether a variant with these features reads `uniform` (for a light's, in loop `loop`). */
+  bool Reads(const Uniform& uniform, int loop = -1) const;
 };
 
 /**
- * Every on/off feature of the key. Key() and Describe() are made from this table, one bit each,
- * in its order; a new feature is a member above and a row here.
+ * Every on/off feature of the key. Key(), Describe() and the `#define`s of Defines() are made
+ * from this table, one bit each, in its order; a new feature is a member above, a row here, its
+ * uniforms in vtkShadeKitShaderUniforms and its code in a chunk under `#if` (README, "Adding a
+ * shader feature").
  */
 inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[] = {
-  { "attenuation", &vtkShadeKitShaderFeatures::Attenuation },
-  { "emission", &vtkShadeKitShaderFeatures::Emission },
-  { "specular", &vtkShadeKitShaderFeatures::Specular },
-  { "light-ambient", &vtkShadeKitShaderFeatures::LightAmbient },
-  { "global-ambient", &vtkShadeKitShaderFeatures::GlobalAmbient },
-  { "local-viewer", &vtkShadeKitShaderFeatures::LocalViewer },
-  { "lecture", &vtkShadeKitShaderFeatures::LectureAttenuation },
-  { "two-sided", &vtkShadeKitShaderFeatures::TwoSided },
-  { "vtk-colours", &vtkShadeKitShaderFeatures::ExternalColours },
-  { "per-fragment", &vtkShadeKitShaderFeatures::LitPerFragment },
-  { "provoking-vertex", &vtkShadeKitShaderFeatures::ProvokingVertex },
-  { "noperspective", &vtkShadeKitShaderFeatures::ScreenSpaceInterpolation },
-  { "all-features", &vtkShadeKitShaderFeatures::AllFeatures },
-  { "shadows", &vtkShadeKitShaderFeatures::Shadows },
+  { "attenuation", &vtkShadeKitShaderFeatures::Attenuation, "SK_HAS_ATTENUATION" },
+  { "emission", &vtkShadeKitShaderFeatures::Emission, "SK_HAS_EMISSION" },
+  { "specular", &vtkShadeKitShaderFeatures::Specular, "SK_HAS_SPECULAR" },
+  { "light-ambient", &vtkShadeKitShaderFeatures::LightAmbient, "SK_HAS_LIGHT_AMBIENT" },
+  { "global-ambient", &vtkShadeKitShaderFeatures::GlobalAmbient, "SK_HAS_GLOBAL_AMBIENT" },
+  { "local-viewer", &vtkShadeKitShaderFeatures::LocalViewer, "SK_HAS_LOCAL_VIEWER" },
+  { "lecture", &vtkShadeKitShaderFeatures::LectureAttenuation, "SK_HAS_LECTURE_ATTENUATION" },
+  { "two-sided", &vtkShadeKitShaderFeatures::TwoSided, "SK_HAS_TWO_SIDED" },
+  { "vtk-colours", &vtkShadeKitShaderFeatures::ExternalColours, "SK_HAS_VTK_COLOURS" },
+  { "per-fragment", &vtkShadeKitShaderFeatures::LitPerFragment, "SK_HAS_PER_FRAGMENT" },
+  { "provoking-vertex", &vtkShadeKitShaderFeatures::ProvokingVertex, "SK_HAS_PROVOKING_VERTEX" },
+  { "noperspective", &vtkShadeKitShaderFeatures::ScreenSpaceInterpolation, "SK_HAS_NOPERSPECTIVE" },
+  { "all-features", &vtkShadeKitShaderFeatures::AllFeatures, "SK_HAS_ALL_FEATURES" },
+  { "shadows", &vtkShadeKitShaderFeatures::Shadows, "SK_HAS_SHADOWS" },
 };
 
 #endif

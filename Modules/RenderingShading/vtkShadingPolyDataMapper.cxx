@@ -5,6 +5,7 @@
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkLightingMapPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
@@ -50,6 +51,14 @@ bool ShadowMapped(vtkActor* act)
     }
   }
   return false;
+}
+
+// Whether vtkLightingMapPass draws this actor: its normal or luminance image is VTK's own
+// lighting information, which VTK's mapper writes.
+bool LightingMapped(vtkActor* act)
+{
+  vtkInformation* info = act->GetPropertyKeys();
+  return info && (info->Has(vtkLightingMapPass::RENDER_LUMINANCE()) || info->Has(vtkLightingMapPass::RENDER_NORMALS()));
 }
 
 // A plain float or vector varying: what follows "in " or "out " is "vec3 name;" (possibly with a
@@ -333,14 +342,20 @@ bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, 
   }
   // The base class also refreshes its record of the lighting; always let it run.
   const bool base = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
-  Draw draw = this->DrawFor(cellBO, ren, act);
-  if (draw.Features.ShadingModel == Shading::Constant && info.LastLightComplexity > 0)
+  Draw draw;
+  draw.Owned = !LightingMapped(act);
+  if (draw.Owned)
+  {
+    draw = this->DrawFor(cellBO, ren, act);
+  }
+  if (draw.Owned && draw.Features.ShadingModel == Shading::Constant && info.LastLightComplexity > 0)
   {
     this->LoweredLightComplexity[&cellBO] = info.LastLightComplexity;
     info.LastLightComplexity = 0;
   }
   auto previous = this->Draws.find(&cellBO);
-  const bool changed = previous == this->Draws.end() || previous->second.Features.Key() != draw.Features.Key();
+  const bool changed = previous == this->Draws.end() || previous->second.Owned != draw.Owned ||
+    previous->second.Features.Key() != draw.Features.Key();
   this->Draws[&cellBO] = std::move(draw);
   return base || changed;
 }
@@ -359,7 +374,7 @@ void vtkShadingPolyDataMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkSh
   // Flat shading lights each triangle once, in a geometry shader. VTK's own one (for edges)
   // has the same tags and is kept; a user's shader code is left alone.
   const auto draw = this->Draws.find(this->LastBoundBO);
-  if (draw != this->Draws.end() && LitPerFace(draw->second.Features) &&
+  if (draw != this->Draws.end() && draw->second.Owned && LitPerFace(draw->second.Features) &&
       this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0 &&
       shaders[vtkShader::Geometry]->GetSource().empty())
   {
@@ -371,6 +386,12 @@ void vtkShadingPolyDataMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkSh
 void vtkShadingPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
                                                   vtkActor* act)
 {
+  if (!this->Draws[this->LastBoundBO].Owned)
+  {
+    // Not a shading model: vtkLightingMapPass's normal or luminance image, VTK's own code.
+    this->Superclass::ReplaceShaderLight(shaders, ren, act);
+    return;
+  }
   if (this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity == 0)
   {
     // Unlit (constant shading, lighting off, lines and points without normals).
@@ -401,104 +422,60 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkS
 void vtkShadingPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders,
                                               const vtkShadeKitShaderFeatures& features)
 {
-  // Front and back colours per vertex; the fragment picks by facing, as OpenGL's two-sided
-  // lighting does.
+  // Front and back colours per vertex (glsl/vertex_colours.glsl); the fragment picks by facing.
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
-  std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  std::string declarations = vtkShadeKitShaderBuilder::LightingSource(features);
-  std::string colours;
-  if (features.ExternalColours)
-  {
-    // Point scalars are the vertex's ambient and diffuse colour (OpenGL's GL_COLOR_MATERIAL,
-    // VTK's default scalar mode), times the property's coefficients.
-    declarations += "uniform float skAmbientCoefficient;\nuniform float skDiffuseCoefficient;\n";
-    colours = "  skAmbient = skAmbientCoefficient * scalarColor.rgb;\n"
-              "  skDiffuse = skDiffuseCoefficient * scalarColor.rgb;\n";
-  }
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
-                               declarations + "\nout vec3 skFrontColourVSOutput;\nout vec3 skBackColourVSOutput;\n");
-  const std::string viewer = features.LocalViewer ? "normalize(-vertexVCVSOutput.xyz)" : "vec3(0.0, 0.0, 1.0)";
-  vtkShaderProgram::Substitute(
-    vs, "//VTK::Light::Impl",
-    // A zero-length normal (a degenerate mesh's) is lit as if it faced the viewer.
-    "  vec3 skV = " + viewer +
-      ";\n"
-      "  vec3 skN = length(normalVCVSOutput) > 0.0 ? normalize(normalVCVSOutput) : skV;\n" +
-      colours +
-      // OpenGL clamps each vertex's colour to [0, 1] before interpolating it (2.14.1).
-      "  skFrontColourVSOutput = clamp(sk_shade(vertexVCVSOutput.xyz, skN, skV), 0.0, 1.0);\n"
-      "  skBackColourVSOutput = " +
-      std::string(features.TwoSided ? "clamp(sk_shade(vertexVCVSOutput.xyz, -skN, skV), 0.0, 1.0)"
-                                    : "skFrontColourVSOutput") +
-      ";\n");
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-                               "in vec3 skFrontColourVSOutput;\nin vec3 skBackColourVSOutput;\n");
-  vtkShaderProgram::Substitute(
-    fs, "//VTK::Light::Impl",
-    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n"
-    "  //VTK::Light::Impl\n",
-    false);
+                               vtkShadeKitShaderBuilder::LightingSource(features) +
+                                 "\nout vec3 skFrontColourVSOutput;\nout vec3 skBackColourVSOutput;\n");
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
+                               std::string("  sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput, ") +
+                                 (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") +
+                                 ", skFrontColourVSOutput, skBackColourVSOutput);\n");
   shaders[vtkShader::Vertex]->SetSource(vs);
-  shaders[vtkShader::Fragment]->SetSource(fs);
+  UseFacingColours(shaders[vtkShader::Fragment], "");
 }
 
 //------------------------------------------------------------------------------
 void vtkShadingPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders,
                                             const vtkShadeKitShaderFeatures& features)
 {
+  // Each triangle's colours, once, in the geometry shader (glsl/face_colours.glsl), from its
+  // corners, the provoking vertex's normal where the mesh has normals, and its point scalars.
   std::string gs = shaders[vtkShader::Geometry]->GetSource();
-  std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  std::string declarations = vtkShadeKitShaderBuilder::LightingSource(features);
-  std::string face = vtkShadeKitShaderChunk("flat_face");
-  // The point the face is lit at: its centroid, or (GL_FLAT) its provoking vertex with that
-  // vertex's own normal where the mesh has one.
-  std::string point;
   const bool vertexNormals = gs.find("in vec3 normalVCVSOutput[]") != std::string::npos;
-  if (features.ProvokingVertex)
-  {
-    point = "  vec3 skFaceP = vertexVCVSOutput[2].xyz;\n";
-    if (vertexNormals)
-    {
-      point += "  skFaceN = length(normalVCVSOutput[2]) > 0.0 ? normalize(normalVCVSOutput[2]) : skFaceN;\n";
-    }
-  }
-  else
-  {
-    point = "  vec3 skFaceP = (vertexVCVSOutput[0].xyz + vertexVCVSOutput[1].xyz + vertexVCVSOutput[2].xyz) / 3.0;\n";
-  }
-  std::string colours;
-  if (features.ExternalColours)
-  {
-    // Point scalars: the face's colour is theirs at the point it is lit at.
-    declarations += "uniform float skAmbientCoefficient;\nuniform float skDiffuseCoefficient;\n";
-    colours = std::string("  vec3 skFaceColour = ") +
-      (features.ProvokingVertex
-         ? "vertexColorVSOutput[2].rgb;\n"
-         : "(vertexColorVSOutput[0].rgb + vertexColorVSOutput[1].rgb + vertexColorVSOutput[2].rgb) / 3.0;\n") +
-      "  skAmbient = skAmbientCoefficient * skFaceColour;\n"
-      "  skDiffuse = skDiffuseCoefficient * skFaceColour;\n";
-  }
-  vtkShaderProgram::Substitute(face, "//SK::FacePoint\n", point);
-  vtkShaderProgram::Substitute(face, "//SK::FaceColours\n", colours);
-  vtkShaderProgram::Substitute(face, "@VIEWER@", features.LocalViewer ? "normalize(-skFaceP)" : "vec3(0.0, 0.0, 1.0)");
-  vtkShaderProgram::Substitute(
-    face, "@BACK@", features.TwoSided ? "clamp(sk_shade(skFaceP, -skFaceN, skFaceV), 0.0, 1.0)" : "skFaceFront");
+  const std::string colour = features.ExternalColours ? "vertexColorVSOutput[" : "";
+  const auto corner = [&](int i)
+  { return features.ExternalColours ? colour + std::to_string(i) + "].rgb" : std::string("vec3(0.0)"); };
   vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec",
-                               declarations +
-                                 "\nflat out vec3 skFaceFrontGSOutput;\nflat out vec3 skFaceBackGSOutput;\n");
-  vtkShaderProgram::Substitute(gs, "//VTK::Normal::Start", "//VTK::Normal::Start\n" + face);
+                               vtkShadeKitShaderBuilder::LightingSource(features) +
+                                 "\nflat out vec3 skFrontColourGSOutput;\nflat out vec3 skBackColourGSOutput;\n");
+  vtkShaderProgram::Substitute(
+    gs, "//VTK::Normal::Start",
+    "//VTK::Normal::Start\n  vec3 skFaceFront, skFaceBack;\n"
+    "  sk_face_colours(vertexVCVSOutput[0].xyz, vertexVCVSOutput[1].xyz, vertexVCVSOutput[2].xyz, " +
+      std::string(vertexNormals ? "normalVCVSOutput[2]" : "vec3(0.0)") + ", " + corner(0) + ", " + corner(1) + ", " +
+      corner(2) + ", skFaceFront, skFaceBack);");
   vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl",
-                               "skFaceFrontGSOutput = skFaceFront;\n    skFaceBackGSOutput = skFaceBack;");
+                               "skFrontColourGSOutput = skFaceFront;\n    skBackColourGSOutput = skFaceBack;");
+  shaders[vtkShader::Geometry]->SetSource(gs);
   // (VTK's shader cache renames the fragment shader's VSOutput inputs to GSOutput.)
+  UseFacingColours(shaders[vtkShader::Fragment], "flat ");
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingPolyDataMapper::UseFacingColours(vtkShader* fragment, const char* qualifier)
+{
+  // The front colour on front faces, the back one on back faces, as OpenGL's two-sided lighting.
+  std::string fs = fragment->GetSource();
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-                               "flat in vec3 skFaceFrontVSOutput;\nflat in vec3 skFaceBackVSOutput;\n");
+                               std::string(qualifier) + "in vec3 skFrontColourVSOutput;\n" + qualifier +
+                                 "in vec3 skBackColourVSOutput;\n");
   vtkShaderProgram::Substitute(
     fs, "//VTK::Light::Impl",
-    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFaceFrontVSOutput : skFaceBackVSOutput, opacity);\n"
+    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n"
     "  //VTK::Light::Impl\n",
     false);
-  shaders[vtkShader::Geometry]->SetSource(gs);
-  shaders[vtkShader::Fragment]->SetSource(fs);
+  fragment->SetSource(fs);
 }
 
 //------------------------------------------------------------------------------
@@ -506,7 +483,7 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
                                                 const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
 {
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  std::string shadowFactors, normal;
+  std::string shadowFactors;
   if (features.Shadows)
   {
     // vtkShadowMapPass's factor of the renderer's i-th light (switched on or not) goes to that
@@ -528,36 +505,12 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
         std::to_string(counts[loop]++) + "] = factor" + std::to_string(index) + ".r;\n";
     }
   }
-  if (features.ShadingModel == Shading::Flat)
-  {
-    // The face's normal from the surface itself (VTK's interpolated normal would be smooth),
-    // facing the viewer as VTK's normal does; one-sided lighting turns it back on back faces.
-    normal = "  vec3 skN = normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz)));\n"
-             "  skN = dot(skN, cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : -vertexVC.xyz) < 0.0 ? -skN : skN;\n";
-    if (!features.TwoSided)
-    {
-      normal += "  skN = gl_FrontFacing ? skN : -skN;\n";
-    }
-  }
-  else
-  {
-    // VTK has turned normalVCVSOutput towards the viewer on back faces (two-sided lighting);
-    // one-sided lighting turns it back.
-    normal = std::string("  vec3 skN = ") +
-      (features.TwoSided ? "normalVCVSOutput" : "gl_FrontFacing ? normalVCVSOutput : -normalVCVSOutput") + ";\n";
-  }
-  const std::string viewer = features.LocalViewer ? "normalize(-vertexVC.xyz)" : "vec3(0.0, 0.0, 1.0)";
   // (vtkShadowMapPass keeps the tag when it adds its declarations: ours come after them.)
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", vtkShadeKitShaderBuilder::LightingSource(features));
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-                               shadowFactors + normal +
-                                 // VTK normalised the interpolated normal: a zero one (a degenerate mesh's) is now NaN
-                                 // or zero, and is lit as if it faced the viewer (NaN fails the comparison too).
-                                 "  vec3 skV = " + viewer +
-                                 ";\n"
-                                 "  skN = dot(skN, skN) > 0.25 ? skN : skV;\n"
-                                 "  skDiffuse = diffuseColor;\n  skAmbient = ambientColor;\n"
-                                 "  gl_FragData[0] = vec4(sk_shade(vertexVC.xyz, skN, skV), opacity);\n"
+                               shadowFactors +
+                                 "  gl_FragData[0] = vec4(sk_fragment_colour(vertexVC.xyz, normalVCVSOutput, "
+                                 "cameraParallel == 1, diffuseColor, ambientColor), opacity);\n"
                                  "  //VTK::Light::Impl\n",
                                false);
   shaders[vtkShader::Fragment]->SetSource(fs);
@@ -569,7 +522,7 @@ void vtkShadingPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtk
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   const auto draw = this->Draws.find(this->LastBoundBO);
-  if (draw != this->Draws.end() && draw->second.Features.ScreenSpaceInterpolation &&
+  if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.ScreenSpaceInterpolation &&
       this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
   {
     // The lecture's anomaly: every varying interpolated linearly in screen space.
@@ -590,22 +543,16 @@ void vtkShadingPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtk
 //------------------------------------------------------------------------------
 void vtkShadingPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
-  if (this->PrimitiveInfo[&cellBO].LastLightComplexity == 0)
+  if (this->PrimitiveInfo[&cellBO].LastLightComplexity == 0 || !this->Draws[&cellBO].Owned)
   {
     this->Superclass::SetLightingShaderParameters(cellBO, ren, act);
     return;
   }
   const Draw& draw = this->Draws[&cellBO]; // gathered this frame by GetNeedToRebuildShaders()
   vtkShaderProgram* program = cellBO.Program;
-  const auto& f = draw.Features;
-  if (f.ExternalColours && !f.LitPerFragment && f.ShadingModel != Shading::Phong)
-  {
-    // Point scalars lit per vertex or per face (LightPerVertex, LightPerFace).
-    vtkProperty* p = act->GetProperty();
-    program->SetUniformf("skAmbientCoefficient", static_cast<float>(p->GetAmbient()));
-    program->SetUniformf("skDiffuseCoefficient", static_cast<float>(p->GetDiffuse()));
-  }
-  for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material))
+  vtkProperty* property = act->GetProperty();
+  for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material,
+                                                          property->GetAmbient(), property->GetDiffuse()))
   {
     const int count = static_cast<int>(u.Values.size()) / u.Components;
     if (u.Components == 3)

@@ -30,6 +30,9 @@
  *
  * Without two-sided lighting (vtkShadeKitLightingModel::TwoSided, or the renderer's
  * TwoSidedLighting when no model is set) a back face is lit with its own, averted normal.
+ *
+ * What is not a shading model is VTK's: vtkLightingMapPass's normal and luminance images are
+ * drawn by vtkOpenGLPolyDataMapper's code, unchanged.
  */
 #ifndef vtkShadingPolyDataMapper_h
 #define vtkShadingPolyDataMapper_h
@@ -150,6 +153,9 @@ private:
     std::vector<vtkShadeKitLight> Lights;
     vtkShadeKitMaterial Material;
     vtkShadeKitShaderFeatures Features;
+    // False for what is not a shading model (vtkLightingMapPass's normal and luminance images):
+    // the superclass draws it.
+    bool Owned = true;
   };
   Draw DrawFor(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act);
 
@@ -159,6 +165,8 @@ private:
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
                         vtkRenderer* ren);
+  // The fragment shader of the per-vertex and per-face paths: their front or back colour.
+  static void UseFacingColours(vtkShader* fragment, const char* qualifier);
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;

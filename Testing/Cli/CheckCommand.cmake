@@ -33,12 +33,13 @@ if (DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
   string(APPEND problems "${EXPECT_FILE} was not written\n")
 endif ()
 # FILE_MATCHES / FILE_DOES_NOT_MATCH: "path|regex", a file the command wrote and what it must
-# (or must not) contain.
+# (or must not) contain. The regex is all that follows the first "|", alternatives included.
 foreach (kind FILE_MATCHES FILE_DOES_NOT_MATCH)
   if (NOT problems AND DEFINED ${kind})
-    string(REPLACE "|" ";" pair "${${kind}}")
-    list(GET pair 0 path)
-    list(GET pair 1 regex)
+    string(FIND "${${kind}}" "|" bar)
+    string(SUBSTRING "${${kind}}" 0 ${bar} path)
+    math(EXPR bar "${bar} + 1")
+    string(SUBSTRING "${${kind}}" ${bar} -1 regex)
     if (NOT EXISTS "${path}")
       string(APPEND problems "${path} was not written\n")
     else ()

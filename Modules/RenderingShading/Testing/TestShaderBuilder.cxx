@@ -1,6 +1,8 @@
-// vtkShadeKitShaderBuilder: a feature absent from a scene is absent from its shader text.
-#include "ShadeKitTestText.h"
+// vtkShadeKitShaderBuilder: a feature absent from a scene is absent from the code its shader
+// compiles (what the GLSL preprocessor keeps of the chunks, with the variant's #defines).
+#include "ShadeKitGLSLActiveCode.h"
 #include "ShaderTestScenes.h"
+#include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 
@@ -12,10 +14,25 @@ using Reflection = vtkShadeKitMaterial::Reflection;
 
 namespace
 {
-// Whether the code (comments left out: they may name any feature) contains `what`.
-bool Has(const std::string& text, const std::string& what)
+// Whether the code the preprocessor keeps contains `what`, outside the shared formulas (every
+// variant holds them all; the compiler drops those it does not call).
+bool Has(const std::string& source, const std::string& what)
 {
-  return ShadeKitWithoutComments(text).find(what) != std::string::npos;
+  std::string text = source;
+  const std::string formulas = vtkShadeKitLightingFormulas::GLSLSource();
+  const size_t at = text.find(formulas);
+  EXPECT_NE(at, std::string::npos) << "the formulas are in every variant";
+  if (at != std::string::npos)
+  {
+    text.erase(at, formulas.size());
+  }
+  return ShadeKitGLSLActiveCode(text).find(what) != std::string::npos;
+}
+
+// Whether the variant's preamble defines `macro` as `value`.
+bool Defines(const std::string& source, const std::string& macro, int value)
+{
+  return source.find("#define " + macro + " " + std::to_string(value) + "\n") != std::string::npos;
 }
 
 std::string Source(const std::vector<vtkShadeKitLight>& lights, const vtkShadeKitMaterial& m,
@@ -29,9 +46,11 @@ TEST(ShaderBuilder, OneDirectionalLightWithoutSpecular)
 {
   const std::string s = Source({ Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial());
   EXPECT_TRUE(Has(s, "sk_lambert(N, L)"));
-  EXPECT_TRUE(Has(s, "SK_DIRECTIONAL_LIGHTS 1"));
-  for (const char* absent : { "specular", "Specular", "sk_power", "sk_attenuation", "sk_spot", "SK_POINT_LIGHTS",
-                              "SK_SPOT_LIGHTS", "skEmission", "Ambient[" })
+  EXPECT_TRUE(Defines(s, "SK_DIRECTIONAL_LIGHTS", 1));
+  EXPECT_TRUE(Defines(s, "SK_POINT_LIGHTS", 0));
+  EXPECT_TRUE(Defines(s, "SK_SPOT_LIGHTS", 0));
+  for (const char* absent : { "skSpecular", "Specular[", "_specular(", "sk_attenuation(", "sk_spot(", "skPoint",
+                              "skSpot", "skEmission", "Ambient[" })
   {
     EXPECT_FALSE(Has(s, absent)) << absent;
   }
@@ -53,23 +72,24 @@ TEST(ShaderBuilder, EachReflectionModelBringsOnlyItsFormula)
   EXPECT_TRUE(Has(cook, "sk_fresnel_schlick(cosH"));
   EXPECT_FALSE(Has(cook, "sk_fresnel_exact("));
   EXPECT_FALSE(Has(cook, "skShininess"));
-  EXPECT_TRUE(Has(cook, "sk_ggx_distribution("));
+  EXPECT_TRUE(Has(cook, "sk_cook_torrance_specular("));
   const std::string lambert = Source(lights, Material(Reflection::Lambert, vec3(0.5), 10));
-  EXPECT_FALSE(Has(lambert, "specular"));
+  EXPECT_FALSE(Has(lambert, "_specular("));
+  EXPECT_FALSE(Has(lambert, "skSpecular"));
 }
 
 TEST(ShaderBuilder, AttenuationAndSpotCodeOnlyWhenUsed)
 {
   const std::string plain = Source({ Point(vec3(0, 0, 1)) }, vtkShadeKitMaterial());
-  EXPECT_TRUE(Has(plain, "SK_POINT_LIGHTS 1"));
+  EXPECT_TRUE(Defines(plain, "SK_POINT_LIGHTS", 1));
   EXPECT_FALSE(Has(plain, "sk_attenuation"));
   EXPECT_FALSE(Has(plain, "sk_spot"));
   const std::string attenuated = Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, vtkShadeKitMaterial());
   EXPECT_TRUE(Has(attenuated, "sk_attenuation(skPointAttenuation[i]"));
   const std::string spot = Source({ Spot(vec3(0, 0, 1), vec3(0, 0, -1), 30, 2) }, vtkShadeKitMaterial());
   EXPECT_TRUE(Has(spot, "sk_spot(L, skSpotAxis[i]"));
-  EXPECT_FALSE(Has(spot, "SK_POINT_LIGHTS"));
-  EXPECT_FALSE(Has(spot, "SK_DIRECTIONAL_LIGHTS"));
+  EXPECT_FALSE(Has(spot, "skPoint"));
+  EXPECT_FALSE(Has(spot, "skDirectional"));
 }
 
 TEST(ShaderBuilder, AmbientConventions)
@@ -78,9 +98,12 @@ TEST(ShaderBuilder, AmbientConventions)
   light.Ambient = vec3(0.5);
   vtkShadeKitLightingModel lecture;
   lecture.AttenuationConvention = vtkShadeKitLightingModel::Attenuation::Lecture;
-  EXPECT_TRUE(Has(Source({ light }, vtkShadeKitMaterial()), "colour += scale * skAmbient * skPointAmbient[i];"));
-  EXPECT_TRUE(
-    Has(Source({ light }, vtkShadeKitMaterial(), Shading::Phong, lecture), "colour += skAmbient * skPointAmbient[i];"));
+  const std::string opengl = Source({ light }, vtkShadeKitMaterial());
+  EXPECT_TRUE(Has(opengl, "colour += scale * skAmbient * lightAmbient;"));
+  EXPECT_TRUE(Has(opengl, "skPointAmbient[i]"));
+  const std::string unattenuated = Source({ light }, vtkShadeKitMaterial(), Shading::Phong, lecture);
+  EXPECT_TRUE(Has(unattenuated, "colour += skAmbient * lightAmbient;"));
+  EXPECT_FALSE(Has(unattenuated, "scale * skAmbient"));
   vtkShadeKitLightingModel dark;
   dark.GlobalAmbient = vec3(0.0);
   EXPECT_FALSE(
@@ -92,10 +115,9 @@ TEST(ShaderBuilder, ConstantShadingHasNoLighting)
   const std::string s =
     Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, Material(Reflection::Blinn, vec3(1), 30), Shading::Constant);
   EXPECT_TRUE(Has(s, "return skAmbient + skDiffuse;"));
-  EXPECT_FALSE(Has(s,
-                   "sk_"
-                   "lambert"));
-  EXPECT_FALSE(Has(s, "SK_POINT_LIGHTS"));
+  EXPECT_FALSE(Has(s, "sk_lambert("));
+  EXPECT_FALSE(Has(s, "skPoint"));
+  EXPECT_TRUE(Defines(s, "SK_POINT_LIGHTS", 0));
 }
 
 TEST(ShaderBuilder, VariantsAreBuiltOncePerKey)
@@ -144,5 +166,27 @@ TEST(ShaderBuilder, UniformsMatchTheDeclarations)
     {
       EXPECT_FLOAT_EQ(u.Values[2], 1.0f) << "towards the light: minus the travel direction";
     }
+  }
+}
+
+TEST(ShaderBuilder, ActiveCodeKeepsOnlyTheBranchesTaken)
+{
+  // The test's own preprocessor, on which the tests above rely.
+  const std::string code = ShadeKitGLSLActiveCode("#define A 1\n#define B 0\n#define F(x) g(x)\n"
+                                                  "#if A && !B\none F(2)\n#elif A\ntwo\n#else\nthree\n#endif\n"
+                                                  "#if B || (A == 2)\nfour\n#endif\n#ifdef A\nfive\n#endif\n");
+  EXPECT_EQ(code, "one g(2)\nfive\n");
+}
+
+TEST(ShaderBuilder, EveryChunkIsGuardedAndBalanced)
+{
+  // A chunk is a whole file of GLSL: its #if and #endif pair up, and no placeholder is left for
+  // text substitution.
+  for (const char* chunk : vtkShadeKitShaderBuilder::LightingChunks())
+  {
+    const std::string& text = vtkShadeKitShaderChunk(chunk);
+    EXPECT_NO_THROW(ShadeKitGLSLActiveCode(text)) << chunk;
+    EXPECT_EQ(text.find("//SK::"), std::string::npos) << chunk;
+    EXPECT_EQ(text.find('@'), std::string::npos) << chunk;
   }
 }

@@ -6,6 +6,7 @@
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitShaderBuilder.h"
+#include "vtkShadeKitShaderChunks.h"
 
 #include <gtest/gtest.h>
 
@@ -151,5 +152,51 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
       }
     }
     EXPECT_LT(worst, 2e-4) << features.Describe();
+  }
+}
+
+TEST(ShaderVariantsOnGPU, EveryChunkCompilesWithWhatComesBeforeIt)
+{
+  // Each chunk, in variants that take each of its branches, compiled by the driver after the
+  // variant's preamble and the chunks before it only: none depends on text that follows it.
+  ShadeKitGPUGrid grid(4);
+  ASSERT_TRUE(grid.Ready()) << grid.GetError();
+  const vtkShadeKitLightingModel model;
+  vtkShadeKitLight spot = Spot(vec3(-1, 0.5, 0), vec3(0, 0, -1), 25, 4);
+  spot.Ambient = vec3(0.1);
+  spot.Attenuation = vec3(1, 0.1, 0);
+  const std::vector<vtkShadeKitLight> lights = { Directional(vec3(-1, -1, -1)), Point(vec3(1, 1, -1)), spot };
+  std::vector<vtkShadeKitShaderFeatures> variants;
+  for (auto reflection : { Reflection::Lambert, Reflection::Phong, Reflection::Blinn, Reflection::CookTorrance })
+  {
+    for (auto shading : { Shading::Constant, Shading::Flat, Shading::Gouraud, Shading::Phong })
+    {
+      vtkShadeKitMaterial m = Material(reflection, vec3(0.5), 20);
+      m.Emission = vec3(0.1);
+      auto f = vtkShadeKitShaderFeatures::FromScene(model, lights, m, shading);
+      variants.push_back(f);
+      // The other branches: VTK's colours, per-fragment lighting, GL_FLAT, two-sided lighting, a
+      // local viewer, the lecture's attenuation, shadows, Schlick's Fresnel, all features.
+      f.ExternalColours = true;
+      f.ProvokingVertex = shading == Shading::Flat;
+      f.TwoSided = true;
+      f.LocalViewer = true;
+      f.LectureAttenuation = true;
+      f.Fresnel = vtkShadeKitMaterial::Fresnel::Schlick;
+      variants.push_back(f);
+      f.LitPerFragment = shading != Shading::Constant;
+      f.Shadows = true;
+      variants.push_back(vtkShadeKitShaderFeatures::AllFeaturesOf(f));
+    }
+  }
+  for (const auto& features : variants)
+  {
+    std::string source = "#version 150\n" + vtkShadeKitShaderBuilder::Preamble(features);
+    for (const char* chunk : vtkShadeKitShaderBuilder::LightingChunks())
+    {
+      source += vtkShadeKitShaderChunk(chunk);
+      const std::vector<float> pixels = grid.Run(source + "out vec4 colour;\nvoid main() { colour = vec4(0.0); }\n");
+      ASSERT_FALSE(pixels.empty()) << chunk << " in " << features.Describe() << ":\n" << grid.GetError();
+    }
   }
 }

@@ -3,6 +3,8 @@
 // what the model defines in double precision (constant: ambient + diffuse; flat: the face lit
 // once; Gouraud: the vertices lit, clamped, then interpolated; Phong: the interpolated normal,
 // re-normalised, lit at the point), for every reflection model and light type.
+#include "ShadeKitGLSLActiveCode.h"
+#include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitTriangleRasterizer.h"
 #include "vtkShadingPolyDataMapper.h"
 
@@ -408,6 +410,19 @@ TEST(ShadingAccuracy, GouraudLightsPointScalarsPerVertex)
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().ExternalColours);
 }
 
+// The code of a shader the GLSL preprocessor keeps, without the shared formulas (in every
+// variant; the compiler drops those not called).
+static std::string ChunkCode(std::string shader)
+{
+  const std::string formulas = vtkShadeKitLightingFormulas::GLSLSource();
+  const size_t at = shader.find(formulas);
+  if (at != std::string::npos)
+  {
+    shader.erase(at, formulas.size());
+  }
+  return ShadeKitGLSLActiveCode(shader);
+}
+
 TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
 {
   // What the specialisation benchmark compares: the general shader must compute the same thing.
@@ -423,9 +438,9 @@ TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
     int covered = 0;
     EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << Name(shading) << " worst " << worst * 255;
     EXPECT_TRUE(scene.Mapper->GetLastFeatures().AllFeatures);
-    const std::string lit = shading == Shading::Phong ? scene.Mapper->GetLastFragmentShader()
-      : shading == Shading::Gouraud                   ? scene.Mapper->GetLastVertexShader()
-                                                      : scene.Mapper->GetLastGeometryShader();
+    const std::string lit = ChunkCode(shading == Shading::Phong       ? scene.Mapper->GetLastFragmentShader()
+                                        : shading == Shading::Gouraud ? scene.Mapper->GetLastVertexShader()
+                                                                      : scene.Mapper->GetLastGeometryShader());
     for (const char* code : { "sk_spot(", "sk_attenuation(", "skEmission", "skGlobalAmbient", "skSpotAmbient" })
     {
       EXPECT_NE(lit.find(code), std::string::npos) << Name(shading) << ": " << code;
@@ -433,7 +448,7 @@ TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
   }
   scene.Mapper->SetShaderSpecialization(true);
   scene.Render();
-  const std::string specialised = scene.Mapper->GetLastFragmentShader();
+  const std::string specialised = ChunkCode(scene.Mapper->GetLastFragmentShader());
   for (const char* code : { "sk_spot(", "skEmission", "skGlobalAmbient", "skPointAmbient" })
   {
     EXPECT_EQ(specialised.find(code), std::string::npos) << code;

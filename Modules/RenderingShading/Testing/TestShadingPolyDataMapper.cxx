@@ -5,11 +5,13 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCameraPass.h"
 #include "vtkElevationFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkLightingMapPass.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkPolyDataMapper.h"
@@ -22,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -424,4 +427,78 @@ TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
   EXPECT_GT(stock, 1000);
   EXPECT_NEAR(shadeKit, stock, 0.01 * stock);
   EXPECT_GT(shadeKit, without + 50) << "the offset shows lines the depth test hid";
+}
+
+TEST(ShadingPolyDataMapper, LightingMapPassDrawsWhatVTKsMapperDraws)
+{
+  // vtkLightingMapPass's normal and luminance images are VTK's own lighting information, not a
+  // shading model: ShadeKit's mapper hands those draws to VTK's, and the images are the stock
+  // mapper's. Its own shading comes back once the pass is gone.
+  const auto render = [](bool shadeKit, int type, int interpolation, vtkFloatArray* pixels)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(32);
+    sphere->SetPhiResolution(32);
+    vtkSmartPointer<vtkPolyDataMapper> mapper;
+    if (shadeKit)
+    {
+      mapper = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
+    }
+    else
+    {
+      mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    }
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetSpecular(0.5);
+    actor->GetProperty()->SetInterpolation(interpolation);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(actor);
+    renderer->ResetCamera();
+    vtkNew<vtkLightingMapPass> map;
+    map->SetRenderType(static_cast<vtkLightingMapPass::RenderMode>(type));
+    vtkNew<vtkCameraPass> camera;
+    camera->SetDelegatePass(map);
+    vtkNew<vtkHeadlessEGLRenderWindow> window;
+    window->SetSize(64, 64);
+    window->SetMultiSamples(0);
+    window->AddRenderer(renderer);
+    if (type >= 0)
+    {
+      renderer->SetPass(camera);
+    }
+    window->Render();
+    if (type >= 0 && shadeKit)
+    {
+      renderer->SetPass(nullptr); // and back to ShadeKit's shading in the same window
+      window->Render();
+      renderer->SetPass(camera);
+      window->Render();
+    }
+    pixels->SetNumberOfComponents(4);
+    window->GetRGBAPixelData(0, 0, 63, 63, 1, pixels);
+  };
+  const auto largestDifference = [](vtkFloatArray* a, vtkFloatArray* b)
+  {
+    double worst = 0;
+    for (vtkIdType k = 0; k < a->GetNumberOfValues(); ++k)
+    {
+      worst = std::max(worst, std::fabs(static_cast<double>(a->GetValue(k)) - b->GetValue(k)));
+    }
+    return worst;
+  };
+  for (int interpolation : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+  {
+    for (int type : { vtkLightingMapPass::NORMALS, vtkLightingMapPass::LUMINANCE })
+    {
+      vtkNew<vtkFloatArray> stock, shadeKit, shaded;
+      render(false, type, interpolation, stock);
+      render(true, type, interpolation, shadeKit);
+      render(true, -1, interpolation, shaded);
+      ASSERT_EQ(stock->GetNumberOfValues(), 64 * 64 * 4);
+      EXPECT_LE(largestDifference(stock, shadeKit), 1.0 / 255) << "render type " << type << ", " << interpolation;
+      EXPECT_GT(largestDifference(stock, shaded), 0.1) << "the pass's image is not the shaded one";
+    }
+  }
 }

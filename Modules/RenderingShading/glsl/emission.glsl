@@ -1,2 +1,0 @@
-  // Emission: light the surface gives off itself (GL_EMISSION).
-  colour += skEmission;
