@@ -1,7 +1,9 @@
 // Frame time of each ShadeKit shading model against VTK's stock vtkOpenGLPolyDataMapper, on the
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
 // and machine; and of ShadeKit's specialised shaders against its all-features variant (the
-// same image). One iteration = Render() + reading the pixels back (which waits for the GPU).
+// same image); and what keeping the light counts in the feature key costs and saves. One
+// iteration = Render() + reading the pixels back (which waits for the GPU); first_frame_ms is
+// the first frame of a new window, shader compilation included.
 #include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkShadingPolyDataMapper.h"
 
@@ -15,8 +17,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVector.h"
 
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 
 namespace
 {
@@ -61,6 +66,11 @@ void Measure(benchmark::State& state, vtkOpenGLPolyDataMapper* mapper, int inter
   window->SetSize(size, size);
   window->AddRenderer(renderer);
   vtkNew<vtkUnsignedCharArray> pixels;
+  const auto start = std::chrono::steady_clock::now();
+  window->Render();
+  window->GetPixelData(0, 0, size - 1, size - 1, 1, pixels, 0);
+  state.counters["first_frame_ms"] =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   for (int i = 0; i < 3; ++i) // warm-up: shaders, buffers
   {
     window->Render();
@@ -141,8 +151,42 @@ void SpecialisationMatrix(benchmark::internal::Benchmark* b)
   }
   b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
 }
+// Light counts in the key (a program per count, loops of exactly N) against one program for
+// every count: range(0) N point lights, lit; range(1) 0: N in the key, 1: always 16 lights, the
+// 16 - N others black, the cost of fixed arrays looped over in full (a count uniform would stop
+// the loop at N but keep it dynamic). Phong, 512x512, 2e3 triangles: fill-bound, where the
+// per-fragment loop is the frame.
+void LightCount(benchmark::State& state)
+{
+  const int lit = static_cast<int>(state.range(0));
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+  for (int i = 0; i < (state.range(1) != 0 ? 16 : lit); ++i)
+  {
+    auto light = Light(true);
+    light->SetPosition(2 - 0.25 * i, 1, 3);
+    light->SetDiffuseColor(i < lit ? vtkVector3d(0.1, 0.1, 0.1).GetData() : vtkVector3d(0, 0, 0).GetData());
+    light->SetSpecularColor(i < lit ? vtkVector3d(0.1, 0.1, 0.1).GetData() : vtkVector3d(0, 0, 0).GetData());
+    lights.push_back(light);
+  }
+  vtkNew<vtkShadingPolyDataMapper> mapper;
+  mapper->SetShadingModel(vtkShadingPolyDataMapper::Shading::Phong);
+  Measure(state, mapper, VTK_PHONG, lights, 512, 32);
+}
+
+void LightCountMatrix(benchmark::internal::Benchmark* b)
+{
+  for (int fixed : { 0, 1 })
+  {
+    for (int lit : { 1, 2, 4, 8, 16 })
+    {
+      b->Args({ lit, fixed });
+    }
+  }
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+}
 } // namespace
 
 BENCHMARK(ShadingModel)->Apply(Matrix);
 BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
+BENCHMARK(LightCount)->Apply(LightCountMatrix);
 BENCHMARK_MAIN();
