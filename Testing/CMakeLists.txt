@@ -169,7 +169,7 @@ shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${
 # and no normals at all.
 shadekit_add_cli_test(Render.DumpShadersFlatLightsFaces 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models5.png" --dump-shaders "${dump}5"
-  FILE_MATCHES "${dump}5/1_flat.geom|sk_shade\\(skFaceP, skFaceN")
+  FILE_MATCHES "${dump}5/1_flat.geom|sk_face_colours\\(vertexVCVSOutput")
 shadekit_add_cli_test(Render.DumpShadersFlatFragmentUnlit 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models6.png" --dump-shaders "${dump}6"
   FILE_DOES_NOT_MATCH "${dump}6/1_flat.frag|sk_shade|sk_lambert")

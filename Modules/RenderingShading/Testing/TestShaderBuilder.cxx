@@ -85,7 +85,8 @@ TEST(ShaderBuilder, AttenuationAndSpotCodeOnlyWhenUsed)
   EXPECT_FALSE(Has(plain, "sk_attenuation"));
   EXPECT_FALSE(Has(plain, "sk_spot"));
   const std::string attenuated = Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, vtkShadeKitMaterial());
-  EXPECT_TRUE(Has(attenuated, "sk_attenuation(skPointAttenuation[i]"));
+  EXPECT_TRUE(Has(attenuated, "sk_to_light(P, N, skPointPosition[i], skPointAttenuation[i], scale)"));
+  EXPECT_TRUE(Has(attenuated, "sk_attenuation(k, length(toLight))"));
   const std::string spot = Source({ Spot(vec3(0, 0, 1), vec3(0, 0, -1), 30, 2) }, vtkShadeKitMaterial());
   EXPECT_TRUE(Has(spot, "sk_spot(L, skSpotAxis[i]"));
   EXPECT_FALSE(Has(spot, "skPoint"));

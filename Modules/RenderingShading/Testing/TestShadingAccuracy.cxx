@@ -298,7 +298,7 @@ TEST(ShadingAccuracy, FlatIsOneColourPerFaceWhateverThePropertySays)
   int covered = 0;
   EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
-  EXPECT_NE(scene.Mapper->GetLastGeometryShader().find("sk_shade(skFaceP"), std::string::npos);
+  EXPECT_NE(scene.Mapper->GetLastGeometryShader().find("sk_face_colours(vertexVCVSOutput"), std::string::npos);
   EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos) << "no lighting per fragment";
 }
 
@@ -697,7 +697,7 @@ TEST(ShadingAccuracy, FlatFacesWithVTKsEdges)
   EXPECT_LT(fraction, 0.99) << "the edges are drawn";
   const std::string& gs = scene.Mapper->GetLastGeometryShader();
   EXPECT_NE(gs.find("edgeEqn"), std::string::npos);
-  EXPECT_NE(gs.find("sk_shade(skFaceP"), std::string::npos);
+  EXPECT_NE(gs.find("sk_face_colours(vertexVCVSOutput"), std::string::npos);
 }
 
 TEST(ShadingAccuracy, AutomaticShadingStaysWithinItsBudget)

@@ -18,21 +18,6 @@ void sk_face_colours(vec3 p0, vec3 p1, vec3 p2, vec3 lastNormal, vec3 c0, vec3 c
   vec3 skFaceP = (p0 + p1 + p2) / 3.0;
   vec3 skFaceColour = (c0 + c1 + c2) / 3.0;
 #endif
-#if SK_HAS_LOCAL_VIEWER
-  vec3 skFaceV = normalize(-skFaceP);
-#else
-  vec3 skFaceV = vec3(0.0, 0.0, 1.0);
-#endif
-#if SK_HAS_VTK_COLOURS
-  // Point scalars: the face's colour is theirs at the point it is lit at.
-  skAmbient = skAmbientCoefficient * skFaceColour;
-  skDiffuse = skDiffuseCoefficient * skFaceColour;
-#endif
-  front = clamp(sk_shade(skFaceP, skFaceN, skFaceV), 0.0, 1.0);
-#if SK_HAS_TWO_SIDED
-  back = clamp(sk_shade(skFaceP, -skFaceN, skFaceV), 0.0, 1.0);
-#else
-  back = front;
-#endif
+  sk_front_and_back(skFaceP, skFaceN, sk_view_direction(skFaceP), skFaceColour, front, back);
 }
 #endif

@@ -17,11 +17,7 @@ vec3 sk_fragment_colour(vec3 P, vec3 normal, bool parallelProjection, vec3 diffu
   // One-sided lighting: a back face is lit with its own, averted normal.
   N = gl_FrontFacing ? N : -N;
 #endif
-#if SK_HAS_LOCAL_VIEWER
-  vec3 V = normalize(-P);
-#else
-  vec3 V = vec3(0.0, 0.0, 1.0);
-#endif
+  vec3 V = sk_view_direction(P);
   // VTK normalised the interpolated normal: a zero one (a degenerate mesh's) is now NaN or zero,
   // and is lit as if it faced the viewer (NaN fails the comparison too).
   N = dot(N, N) > 0.25 ? N : V;

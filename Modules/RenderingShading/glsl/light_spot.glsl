@@ -4,12 +4,9 @@ void sk_add_spot_lights(inout vec3 colour, vec3 P, vec3 N, vec3 V)
 {
   for (int i = 0; i < SK_SPOT_LIGHTS; ++i)
   {
-    vec3 toLight = skSpotPosition[i] - P;
-    vec3 L = sk_normalize_or(toLight, N);
-    real scale = sk_spot(L, skSpotAxis[i], skSpotCosCutoff[i], skSpotExponent[i]);
-#if SK_HAS_ATTENUATION
-    scale *= sk_attenuation(skSpotAttenuation[i], length(toLight));
-#endif
+    real attenuation;
+    vec3 L = sk_to_light(P, N, skSpotPosition[i], SK_IF_ATTENUATION(skSpotAttenuation[i]), attenuation);
+    real scale = sk_spot(L, skSpotAxis[i], skSpotCosCutoff[i], skSpotExponent[i]) * attenuation;
     sk_add_light(colour, N, L, V, scale, SK_IF_SHADOWS(skSpotShadow[i]), skSpotDiffuse[i],
       SK_IF_SPECULAR(skSpotSpecular[i]), SK_IF_LIGHT_AMBIENT(skSpotAmbient[i]));
   }

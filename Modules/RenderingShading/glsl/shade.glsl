@@ -1,3 +1,14 @@
+// The unit direction to the viewer from P (eye coordinates): to the eye for a local viewer, else
+// +z, the viewer at infinity (OpenGL's default).
+vec3 sk_view_direction(vec3 P)
+{
+#if SK_HAS_LOCAL_VIEWER
+  return normalize(-P);
+#else
+  return vec3(0.0, 0.0, 1.0);
+#endif
+}
+
 // The colour of a surface point: P in eye coordinates, N its unit normal, V the unit direction
 // to the viewer. The lighting equation of docs/lighting.md with exactly the variant's terms.
 vec3 sk_shade(vec3 P, vec3 N, vec3 V)
@@ -27,3 +38,23 @@ vec3 sk_shade(vec3 P, vec3 N, vec3 V)
   return colour;
 #endif
 }
+
+#if (SK_SHADING == SK_SHADING_FLAT || SK_SHADING == SK_SHADING_GOURAUD) && !SK_HAS_PER_FRAGMENT
+// A vertex's or a face's front and back colours (Gouraud, flat), clamped to [0, 1] as OpenGL does
+// before it interpolates them (2.14.1). `scalar` is the point scalars' colour where the mesh has
+// them: its ambient and diffuse colour (OpenGL's GL_COLOR_MATERIAL, VTK's default scalar mode)
+// times the property's coefficients.
+void sk_front_and_back(vec3 P, vec3 N, vec3 V, vec3 scalar, out vec3 front, out vec3 back)
+{
+#if SK_HAS_VTK_COLOURS
+  skAmbient = skAmbientCoefficient * scalar;
+  skDiffuse = skDiffuseCoefficient * scalar;
+#endif
+  front = clamp(sk_shade(P, N, V), 0.0, 1.0);
+#if SK_HAS_TWO_SIDED
+  back = clamp(sk_shade(P, -N, V), 0.0, 1.0);
+#else
+  back = front;
+#endif
+}
+#endif
