@@ -1,6 +1,7 @@
 vtk_module_add_module(ShadeKit::Geometry
   CLASSES
     vtkShadeKitPolyDataNormals
+    vtkShadeKitNormalsCore
     vtkShadeKitINRReader
     vtkShadeKitLoopSubdivision
     vtkShadeKitIsotropicRemeshing
