@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <type_traits>
 
@@ -130,16 +131,21 @@ struct Work
   Index Corners = 0;
   std::vector<Index> OwnedCornerOffsets, OwnedCornerVertex, CornerOfId;
   std::vector<char> Valid, Flip;
-  std::vector<Index> IncidenceOffsets, Incidence;
+  // The corners of valid faces at each vertex v: [IncidenceOffsets[v], IncidenceOffsets[v + 1])
+  // into Incidence. Written once each, so not zeroed first (nor is Mate).
+  std::vector<Index> IncidenceOffsets;
+  std::unique_ptr<Index[]> Incidence;
   // Across corner c's edge (c to Next(c)): the other face's corner at Vertex(c), where exactly two
   // valid faces share the edge; else NoMate.
   static constexpr Index NoMate = -1;
-  std::vector<Index> Mate;
+  std::unique_ptr<Index[]> Mate;
   // Corner -> output point: the group's vertex or copy (AccumulateNormals, NumberCopies).
   static constexpr Index CopyMark = Index(1) << (sizeof(Index) * 8 - 2);
   std::vector<Index> PointOfCorner;
   std::vector<std::pair<Index, vec3>> Copies; // first corner of a copy group, its normal
   mutable std::vector<vec3> Scratch;
+  float* PointNormals = nullptr; // 3 per input point: the caller's, or the result's
+  float* CellNormals = nullptr;  // 3 per face
 };
 
 // 1. Finite points.
@@ -269,8 +275,9 @@ void BuildIncidence(Work<Index, Real>& w)
     }
   }
   std::partial_sum(w.IncidenceOffsets.begin(), w.IncidenceOffsets.end(), w.IncidenceOffsets.begin());
-  w.Incidence.resize(static_cast<std::size_t>(w.IncidenceOffsets.back()));
-  std::vector<Index> cursor(w.IncidenceOffsets.begin(), w.IncidenceOffsets.end() - 1);
+  w.Incidence.reset(new Index[static_cast<std::size_t>(w.IncidenceOffsets.back())]);
+  // Each vertex's offset serves as its cursor, and ends at the next vertex's start: shifted back.
+  Index* cursor = w.IncidenceOffsets.data();
   for (Index f = 0; f < w.In.FaceCount; ++f)
   {
     for (Index c = w.CornerBegin(f); w.Valid[f] && c < w.CornerEnd(f); ++c)
@@ -278,6 +285,8 @@ void BuildIncidence(Work<Index, Real>& w)
       w.Incidence[cursor[w.Vertex(c)]++] = c;
     }
   }
+  std::copy_backward(cursor, cursor + w.In.PointCount, cursor + w.In.PointCount + 1);
+  cursor[0] = 0;
 }
 
 // The corners at one vertex v with their neighbours along their faces: the edges at v are the
@@ -291,7 +300,7 @@ struct Fan
   void Gather(const Work<Index, Real>& w, Index v)
   {
     const Index begin = w.IncidenceOffsets[v], end = w.IncidenceOffsets[v + 1];
-    this->Corner.assign(w.Incidence.begin() + begin, w.Incidence.begin() + end);
+    this->Corner.assign(w.Incidence.get() + begin, w.Incidence.get() + end);
     this->NextVertex.resize(this->Corner.size());
     this->PreviousVertex.resize(this->Corner.size());
     for (std::size_t i = 0; i < this->Corner.size(); ++i)
@@ -325,7 +334,7 @@ void LinkEdges(Work<Index, Real>& w, bool mates)
 {
   if (mates)
   {
-    w.Mate.assign(static_cast<std::size_t>(w.Corners), Work<Index, Real>::NoMate);
+    w.Mate.reset(new Index[static_cast<std::size_t>(w.Corners)]); // every valid face's corner is set below
   }
   Fan<Index> fan;
   for (Index v = 0; v < w.In.PointCount; ++v)
@@ -335,9 +344,9 @@ void LinkEdges(Work<Index, Real>& w, bool mates)
     {
       std::size_t other = i;
       const std::size_t uses = fan.Uses(fan.NextVertex[i], i, other);
-      if (mates && uses == 2)
+      if (mates)
       {
-        w.Mate[fan.Corner[i]] = fan.Corner[other];
+        w.Mate[fan.Corner[i]] = uses == 2 ? fan.Corner[other] : Work<Index, Real>::NoMate;
       }
       // Counted at the first of v's corners that uses the edge, from the lower vertex.
       for (const Index x : { fan.NextVertex[i], fan.PreviousVertex[i] })
@@ -431,8 +440,7 @@ template <typename Index, typename Real>
 void AccumulateNormals(Work<Index, Real>& w)
 {
   const Index points = w.In.PointCount;
-  w.Out.PointNormals.resize(3 * static_cast<std::size_t>(points));
-  float* normals = w.Out.PointNormals.data();
+  float* normals = w.PointNormals;
   const bool split = !(w.Set.FeatureAngle < 0); // NaN: no face pair is joined, every corner split
   const bool angle = w.Set.Weights == Weighting::Angle;
   const auto unit = [&](vec3 sum)
@@ -550,7 +558,7 @@ void AccumulateNormals(Work<Index, Real>& w)
       }
     }
   }
-  std::vector<Index>().swap(w.Incidence);
+  w.Incidence.reset();
   std::vector<Index>().swap(w.IncidenceOffsets);
 }
 
@@ -564,8 +572,8 @@ void NumberCopies(Work<Index, Real>& w)
   }
   std::sort(w.Copies.begin(), w.Copies.end(),
             [](const std::pair<Index, vec3>& a, const std::pair<Index, vec3>& b) { return a.first < b.first; });
-  std::vector<float>& normals = w.Out.PointNormals;
-  normals.reserve(normals.size() + 3 * w.Copies.size());
+  std::vector<float>& normals = w.Out.CopyNormals;
+  normals.reserve(3 * w.Copies.size());
   Index next = w.In.PointCount;
   std::size_t nextCopy = 0;
   for (Index c = 0; c < w.Corners; ++c)
@@ -627,9 +635,8 @@ void FaceNormals(Work<Index, Real>& w)
 {
   const Index* offsets = w.In.Offsets;
   const Index* ids = w.In.Ids; // a skipped face's output ids are its input ids
-  const float* normals = w.Out.PointNormals.data();
-  w.Out.CellNormals.resize(3 * static_cast<std::size_t>(w.In.FaceCount));
-  float* out = w.Out.CellNormals.data();
+  const float* normals = w.PointNormals;
+  float* out = w.CellNormals;
   for (Index f = 0; f < w.In.FaceCount; ++f)
   {
     vec3 n(0.0);
@@ -672,11 +679,24 @@ bool Collinear(const vec3* p, std::size_t n)
 }
 
 template <typename Index, typename Real>
-Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& settings)
+Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& settings, float* pointNormals,
+                             float* cellNormals)
 {
   static_assert(std::is_signed<Index>::value && (sizeof(Index) == 4 || sizeof(Index) == 8), "32 or 64 bits");
   Result<Index> result;
   Work<Index, Real> w(mesh, settings, result);
+  if (!pointNormals)
+  {
+    result.PointNormals.resize(3 * static_cast<std::size_t>(mesh.PointCount));
+    pointNormals = result.PointNormals.data();
+  }
+  if (!cellNormals && settings.CellNormals)
+  {
+    result.CellNormals.resize(3 * static_cast<std::size_t>(mesh.FaceCount));
+    cellNormals = result.CellNormals.data();
+  }
+  w.PointNormals = pointNormals;
+  w.CellNormals = cellNormals;
   FinitePoints(w);
   BuildCorners(w);
   ClassifyFaces(w);
@@ -685,8 +705,7 @@ Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& sett
   if (settings.Consistency)
   {
     OrientFaces(w);
-    std::vector<Index>().swap(w.Mate);
-    result.Flipped = w.Flip;
+    w.Mate.reset();
   }
   AccumulateNormals(w);
   NumberCopies(w);
@@ -695,13 +714,15 @@ Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& sett
   {
     FaceNormals(w);
   }
+  result.Flipped = std::move(w.Flip);
   return result;
 }
 
 // Every signed type of 32 or 64 bits, so that VTK's vtkTypeInt64 (long long) and std::int64_t
 // (long, on LP64) both are.
 #define SHADEKIT_NORMALS_CORE(Index, Real)                                                                             \
-  template SHADEKITGEOMETRY_EXPORT Result<Index> ComputeNormals(const Mesh<Index, Real>&, const Settings&);
+  template SHADEKITGEOMETRY_EXPORT Result<Index> ComputeNormals(const Mesh<Index, Real>&, const Settings&, float*,     \
+                                                                float*);
 SHADEKIT_NORMALS_CORE(int, float)
 SHADEKIT_NORMALS_CORE(int, double)
 SHADEKIT_NORMALS_CORE(long, float)

@@ -76,8 +76,9 @@ template <typename Index>
 struct Result
 {
   Counts Count;
-  std::vector<float> PointNormals; // 3 per output point, unit length
-  std::vector<float> CellNormals;  // 3 per face (Settings::CellNormals), unit length
+  std::vector<float> PointNormals; // 3 per input point, unit length (unless the caller's array took them)
+  std::vector<float> CopyNormals;  // 3 per copy, unit length
+  std::vector<float> CellNormals;  // 3 per face (Settings::CellNormals; unless the caller's array took them)
   std::vector<Index> CopiedFrom;
   std::vector<char> Flipped; // per face: 1 where re-oriented (empty without Consistency)
   // The faces' ids, with the input's offsets (a flipped face keeps its first vertex, as VTK
@@ -86,10 +87,15 @@ struct Result
   std::vector<Index> Ids;
 };
 
-/** Every phase, in order. Index: int, long or long long (32 or 64 bits); Real: float or double. A 32-bit
- * mesh must have fewer than 2^30 connectivity ids (the split marks use the top bits). */
+/**
+ * Every phase, in order. Index: int, long or long long (32 or 64 bits); Real: float or double. A
+ * 32-bit mesh must have fewer than 2^30 connectivity ids (the split marks use the top bits).
+ * pointNormals (3 floats per input point) and cellNormals (3 per face), where given, receive the
+ * normals in place of the result's vectors: a caller's output array is then written once.
+ */
 template <typename Index, typename Real>
-SHADEKITGEOMETRY_EXPORT Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& settings);
+SHADEKITGEOMETRY_EXPORT Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& settings,
+                                                     float* pointNormals = nullptr, float* cellNormals = nullptr);
 
 /**
  * Exactly: are the points p[0..n-1] on one line (or all one point)? A cheap floating-point test

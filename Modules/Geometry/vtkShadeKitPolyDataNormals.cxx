@@ -34,19 +34,19 @@ void AddCount(vtkFieldData* field, const char* name, vtkIdType value)
   field->AddArray(a);
 }
 
-vtkSmartPointer<vtkFloatArray> NormalArray(const std::vector<float>& values)
+vtkSmartPointer<vtkFloatArray> NormalArray(vtkIdType tuples)
 {
   auto a = vtkSmartPointer<vtkFloatArray>::New();
   a->SetName("Normals");
   a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / 3));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  a->SetNumberOfTuples(tuples);
   return a;
 }
 
 // The input as the core's views (cells stored with ids of type Index, VTK's 32- or 64-bit
-// storage); points that are neither float nor double are read into doubles. Then the output from
-// the core's result: it shares the input's points and cells when nothing is split or re-oriented.
+// storage); points that are neither float nor double are read into doubles. The core writes the
+// normals into the output's arrays; the rest of the output is built from its result, sharing the
+// input's points and cells when nothing is split or re-oriented.
 template <typename Index>
 Core::Counts Run(vtkPolyData* input, const Core::Settings& settings, vtkPolyData* output)
 {
@@ -57,8 +57,13 @@ Core::Counts Run(vtkPolyData* input, const Core::Settings& settings, vtkPolyData
   const Index pointCount = static_cast<Index>(input->GetNumberOfPoints());
   const Index faces = static_cast<Index>(polys->GetNumberOfCells());
   vtkDataArray* points = input->GetPoints()->GetData();
+  // Cell normals only where they are output (no other cells beside the polygons).
+  Core::Settings run = settings;
+  run.CellNormals = settings.CellNormals && input->GetNumberOfCells() == faces;
+  auto normals = NormalArray(pointCount);
+  const auto cellNormals = run.CellNormals ? NormalArray(faces) : nullptr;
   Core::Result<Index> result;
-  const auto run = [&](const auto* coordinates)
+  const auto compute = [&](const auto* coordinates)
   {
     using Real = std::remove_const_t<std::remove_pointer_t<decltype(coordinates)>>;
     Core::Mesh<Index, Real> mesh;
@@ -67,15 +72,16 @@ Core::Counts Run(vtkPolyData* input, const Core::Settings& settings, vtkPolyData
     mesh.Offsets = offsetArray->GetPointer(0);
     mesh.Ids = idArray->GetPointer(0);
     mesh.FaceCount = faces;
-    result = Core::ComputeNormals(mesh, settings);
+    result =
+      Core::ComputeNormals(mesh, run, normals->GetPointer(0), cellNormals ? cellNormals->GetPointer(0) : nullptr);
   };
   if (auto* floats = vtkFloatArray::SafeDownCast(points))
   {
-    run(static_cast<const float*>(floats->GetPointer(0)));
+    compute(static_cast<const float*>(floats->GetPointer(0)));
   }
   else if (auto* doubles = vtkDoubleArray::SafeDownCast(points))
   {
-    run(static_cast<const double*>(doubles->GetPointer(0)));
+    compute(static_cast<const double*>(doubles->GetPointer(0)));
   }
   else
   {
@@ -84,7 +90,7 @@ Core::Counts Run(vtkPolyData* input, const Core::Settings& settings, vtkPolyData
     {
       points->GetTuple(i, copy.data() + 3 * static_cast<size_t>(i));
     }
-    run(static_cast<const double*>(copy.data()));
+    compute(static_cast<const double*>(copy.data()));
   }
 
   vtkSmartPointer<vtkCellArray> outPolys = polys;
@@ -127,8 +133,13 @@ Core::Counts Run(vtkPolyData* input, const Core::Settings& settings, vtkPolyData
       outPD->CopyData(inPD, copiedFrom[k], to);
     }
     output->SetPoints(outPoints);
+    // The input points' normals and the copies' (growing the array in place could double it).
+    const auto all = NormalArray(total);
+    std::copy(normals->GetPointer(0), normals->GetPointer(0) + 3 * pointCount, all->GetPointer(0));
+    std::copy(result.CopyNormals.begin(), result.CopyNormals.end(), all->GetPointer(3 * pointCount));
+    normals = all;
   }
-  outPD->SetNormals(NormalArray(result.PointNormals));
+  outPD->SetNormals(normals);
   output->SetVerts(input->GetVerts());
   output->SetLines(input->GetLines());
   output->SetPolys(outPolys);
@@ -136,9 +147,9 @@ Core::Counts Run(vtkPolyData* input, const Core::Settings& settings, vtkPolyData
   vtkCellData* outCD = output->GetCellData();
   outCD->CopyNormalsOff();
   outCD->PassData(input->GetCellData());
-  if (settings.CellNormals && input->GetNumberOfCells() == faces)
+  if (cellNormals)
   {
-    outCD->SetNormals(NormalArray(result.CellNormals));
+    outCD->SetNormals(cellNormals);
   }
   return result.Count;
 }
