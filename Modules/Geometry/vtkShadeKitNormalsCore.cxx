@@ -456,6 +456,16 @@ void AccumulateNormals(Work<Index, Real>& w)
   // A corner's contribution: its face's unit normal by the face's weight.
   const auto contribution = [&](Index c, Index v)
   {
+    if (w.AllTriangles)
+    {
+      // The same formulas on the triangle's three points, each read once.
+      const Index base = c - c % 3, k = c - base;
+      const vec3 p[3] = { w.Point(w.Vertex(base)), w.Point(w.Vertex(base + 1)), w.Point(w.Vertex(base + 2)) };
+      const vec3 raw = vtkShadeKitNormals::TriangleNormal(p[0], p[1], p[2]);
+      const vec3 faceNormal = w.Flip.empty() || !w.Flip[base / 3] ? raw : -raw;
+      const double cornerAngle = angle ? vtkShadeKitNormals::CornerAngle(p[(k + 2) % 3], p[k], p[(k + 1) % 3]) : 0.0;
+      return normalize(faceNormal) * vtkShadeKitNormals::FaceWeight(w.Set.Weights, faceNormal, cornerAngle);
+    }
     const vec3 faceNormal = w.FaceNormal(w.FaceOf(c));
     const double cornerAngle = angle
       ? vtkShadeKitNormals::CornerAngle(w.Point(w.Vertex(w.Previous(c))), w.Point(v), w.Point(w.Vertex(w.Next(c))))
