@@ -11,3 +11,9 @@ shadekit_add_gtest(ShadeKitGeometryCGALTests
   LIBRARIES ShadeKit::Geometry ShadeKit::IOGeometry VTK::FiltersSources VTK::FiltersCore VTK::CommonDataModel)
 target_compile_definitions(ShadeKitGeometryCGALTests PRIVATE
   SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")
+
+# The VTK-free normals core on plain arrays: counts, flips, splits and the exact collinearity
+# test, without a vtkPolyData.
+shadekit_add_gtest(ShadeKitNormalsCoreTests
+  SOURCES TestNormalsCore.cxx
+  LIBRARIES ShadeKit::Geometry)
