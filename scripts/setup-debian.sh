@@ -15,6 +15,8 @@ packages=(
   # scene files; glTF meshes (tinygltf validates what VTK's glTF loader trusted); .vtp: expat for
   # the XML, zlib, LZ4 and LZMA for VTK's three compressors
   nlohmann-json3-dev libtinygltf-dev libexpat1-dev zlib1g-dev liblz4-dev liblzma-dev
+  # the shadekit command line: CLI11 (header-only) parses it and generates its --help
+  libcli11-dev
   # CGAL 5.5 (header-only: exact predicates, INR reading, subdivision, remeshing), and the
   # real meshes and images of libcgal-demo's data.tar.gz, extracted into the build tree by CMake
   libcgal-dev libcgal-demo

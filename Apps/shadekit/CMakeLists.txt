@@ -1,3 +1,6 @@
+# CLI11 (Debian's libcli11-dev, header-only): the command line's parser and its generated help.
+find_package(CLI11 2.1 CONFIG REQUIRED)
+
 add_executable(shadekit
   shadekit.cxx
   shadekitArguments.cxx
@@ -9,7 +12,7 @@ target_link_libraries(shadekit PRIVATE
   ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
   ShadeKit::Lighting ShadeKit::Geometry VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
   VTK::CommonComputationalGeometry VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
-  VTK::RenderingContextOpenGL2 VTK::CommonDataModel)
+  VTK::RenderingContextOpenGL2 VTK::CommonDataModel CLI11::CLI11)
 target_compile_options(shadekit PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit MODULES
   ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)

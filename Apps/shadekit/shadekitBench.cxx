@@ -52,6 +52,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace
@@ -60,23 +61,22 @@ using vtkShadeKitGLSL::vec3;
 using Shading = vtkShadingPolyDataMapper::Shading;
 using Reflection = vtkShadingPolyDataMapper::Reflection;
 
-const char* const Help = R"(usage: shadekit bench [--quick] [--out DIR] [--budget E] [--scenes TEXT]
-
-Renders a matrix of scenes (spheres and tori at several tessellations, shininess, 1 to 16
+const char* const About = R"(Renders a matrix of scenes (spheres and tori at several tessellations, shininess, 1 to 16
 lights of every type, image sizes, multisampling) with every method (constant, flat, Gouraud,
 Phong shading, each reflection model; VTK's stock mapper as the baseline; ShadeKit's automatic
 choice), and measures each: median, minimum and maximum frame time over warm frames (pixels
 read back, so the GPU has finished), shader build time, GPU buffer bytes, and the error against
 the lighting core evaluated per pixel on the exact surface (RMSE, maximum, at the brightest
 highlight). Writes DIR/results.csv, DIR/results.md and DIR/plots/<scene>.png (error against time,
-the Pareto front drawn), then prints how the automatic choice did as its last two lines.
+the Pareto front drawn), then prints how the automatic choice did as its last two lines.)";
 
-options:
-  --quick      a subset that runs in about a minute (make demo, the tests)
-  --out DIR    where to write (default out/bench)
-  --budget E   the automatic choice's error budget, an RMSE in [0, 1] (default 0.01)
-  --scenes T   only the scenes whose name contains T (e.g. fandisk, torus48, _l16_)
-)";
+struct Options
+{
+  bool Quick = false;
+  std::string Out = "out/bench";
+  double Budget = 0.01;
+  std::string Only; // --scenes
+};
 
 const double Eye = 5.0; // the camera sits at (0, 0, Eye), looking down -z, parallel projection
 
@@ -549,50 +549,19 @@ bool Plot(const std::vector<Row>& rows, const std::string& file)
   writer->SetFileName(file);
   return writer->Write();
 }
-} // namespace
 
-int shadekitBench(const std::vector<std::string>& args)
+int Run(const CLI::App& command, const Options& o)
 {
   using namespace shadekit;
-  if (IsHelp(args))
+  const std::vector<std::string> unexpected = command.remaining();
+  if (!unexpected.empty())
   {
-    std::cout << Help;
-    return Success;
+    return Fail("bench", UnknownOption("bench", unexpected.front()));
   }
-  bool quick = false;
-  std::string out = "out/bench";
-  double budget = 0.01;
-  std::string only;
-  for (size_t i = 0; i < args.size(); ++i)
-  {
-    if (args[i] == "--quick")
-    {
-      quick = true;
-    }
-    else if (args[i] == "--out" || args[i] == "--budget" || args[i] == "--scenes")
-    {
-      if (i + 1 >= args.size())
-      {
-        return Fail("bench", args[i] + " needs a value (see shadekit bench --help)");
-      }
-      if (args[i] == "--scenes")
-      {
-        only = args[++i];
-      }
-      else if (args[i] == "--out")
-      {
-        out = args[++i];
-      }
-      else if (!ParseNumber(args[++i], budget) || !(budget > 0 && budget <= 1))
-      {
-        return Fail("bench", "--budget '" + args[i] + "': expected a number in (0, 1]");
-      }
-    }
-    else
-    {
-      return Fail("bench", "unknown option '" + args[i] + "' (see shadekit bench --help)");
-    }
-  }
+  const bool quick = o.Quick;
+  const std::string& out = o.Out;
+  const double budget = o.Budget;
+  const std::string& only = o.Only;
   // The matrix. --quick: what runs in about a minute here.
   std::vector<SceneSpec> scenes;
   const std::vector<std::string> shapes = { "sphere", "torus" };
@@ -728,4 +697,28 @@ int shadekitBench(const std::vector<std::string>& args)
   std::cout << "auto: cost ratio " << std::setprecision(2) << ratio
             << " (median, against the cheapest method within budget)\n";
   return Success;
+}
+} // namespace
+
+shadekit::Command shadekitBench(CLI::App& shadekit)
+{
+  auto o = std::make_shared<Options>();
+  CLI::App* command =
+    shadekit::AddCommand(shadekit, "bench", "", "the speed/accuracy study: CSV, Markdown, plots", About);
+  command->add_flag("--quick", o->Quick, "a subset that runs in about a minute (make demo, the tests)");
+  shadekit::AddOutput(*command, o->Out, "DIR", "where to write (default out/bench)");
+  shadekit::AddValue(
+    *command, "--budget", "E",
+    [o](const std::string& text)
+    {
+      if (!shadekit::ParseNumber(text, o->Budget) || !(o->Budget > 0 && o->Budget <= 1))
+      {
+        return "--budget '" + text + "': expected a number in (0, 1]";
+      }
+      return std::string();
+    },
+    "the automatic choice's error budget, an RMSE in (0, 1] (default 0.01)");
+  command->add_option("--scenes", o->Only, "only the scenes whose name contains T (e.g. fandisk, torus48, _l16_)")
+    ->type_name("T");
+  return { command, [command, o]() { return Run(*command, *o); } };
 }

@@ -5,61 +5,53 @@
 
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 namespace
 {
-const char* const Help = R"(usage: shadekit compare A B [--threshold T] [--tolerance E]
-
-Compares two images (any format OpenImageIO reads) over their common channels, as floats in
+const char* const About = R"(Compares two images (any format OpenImageIO reads) over their common channels, as floats in
 [0, 1], and prints RMSE, PSNR, the mean and maximum absolute error and the number of pixels that
 differ by more than E in some channel. A NaN or infinite sample in either image is a difference:
-it is counted, the errors are infinite, and the exit status is 1 whatever the threshold.
+it is counted, the errors are infinite, and the exit status is 1 whatever the threshold.)";
 
-options:
-  --threshold T   exit with status 1 when the RMSE exceeds T (default: never)
-  --tolerance E   per-sample tolerance for the pixel count (default 1/255)
-)";
-} // namespace
+struct Options
+{
+  std::string A, B;
+  std::optional<double> Threshold; // none: never over it
+  double Tolerance = 1.0 / 255.0;
+};
 
-int shadekitCompare(const std::vector<std::string>& args)
+// --threshold and --tolerance: a number >= 0, handed to `set`.
+std::function<std::string(const std::string&)> NonNegative(const std::string& name, std::function<void(double)> set)
+{
+  return [name, set](const std::string& text)
+  {
+    double value = 0;
+    if (!shadekit::ParseNumber(text, value) || value < 0)
+    {
+      return name + " needs a number >= 0";
+    }
+    set(value);
+    return std::string();
+  };
+}
+
+int Run(const CLI::App& command, Options& o)
 {
   using namespace shadekit;
-  if (IsHelp(args))
+  const std::vector<std::string> unexpected = command.remaining();
+  if (!unexpected.empty() && unexpected.front()[0] == '-')
   {
-    std::cout << Help;
-    return Success;
+    return Fail("compare", UnknownOption("compare", unexpected.front()));
   }
-  std::vector<std::string> files;
-  double threshold = -1, tolerance = 1.0 / 255.0;
-  for (size_t i = 0; i < args.size(); ++i)
-  {
-    const std::string& a = args[i];
-    if (a == "--threshold" || a == "--tolerance")
-    {
-      double value = 0;
-      if (i + 1 >= args.size() || !ParseNumber(args[i + 1], value) || value < 0)
-      {
-        return Fail("compare", a + " needs a number >= 0");
-      }
-      (a == "--threshold" ? threshold : tolerance) = value;
-      ++i;
-    }
-    else if (!a.empty() && a[0] == '-')
-    {
-      return Fail("compare", "unknown option '" + a + "' (see shadekit compare --help)");
-    }
-    else
-    {
-      files.push_back(a);
-    }
-  }
-  if (files.size() != 2)
+  if (o.B.empty() || !unexpected.empty())
   {
     return Fail("compare", "expected two image files (see shadekit compare --help)");
   }
   vtkImageErrorMetrics::Result r;
   std::string error;
-  if (!vtkImageErrorMetrics::CompareFiles(files[0], files[1], tolerance, r, error))
+  if (!vtkImageErrorMetrics::CompareFiles(o.A, o.B, o.Tolerance, r, error))
   {
     return Fail("compare", error);
   }
@@ -69,17 +61,32 @@ int shadekitCompare(const std::vector<std::string>& args)
   std::cout << "mean_abs_error " << r.MeanError << "\n";
   std::cout << "max_abs_error " << r.MaxError << " at (" << r.MaxX << ", " << r.MaxY << ") channel " << r.MaxChannel
             << "\n";
-  std::cout << "pixels_over_tolerance " << r.PixelsOverTolerance << " of " << r.Pixels << " (tolerance " << tolerance
+  std::cout << "pixels_over_tolerance " << r.PixelsOverTolerance << " of " << r.Pixels << " (tolerance " << o.Tolerance
             << ")\n";
   if (r.NonFiniteSamples > 0)
   {
     std::cout << "nonfinite_samples " << r.NonFiniteSamples << " (NaN or infinite: the images differ)\n";
     return OverThreshold;
   }
-  if (threshold >= 0 && r.RMSE > threshold)
+  if (o.Threshold && r.RMSE > *o.Threshold)
   {
-    std::cout << "over threshold: rmse " << r.RMSE << " > " << threshold << "\n";
+    std::cout << "over threshold: rmse " << r.RMSE << " > " << *o.Threshold << "\n";
     return OverThreshold;
   }
   return Success;
+}
+} // namespace
+
+shadekit::Command shadekitCompare(CLI::App& shadekit)
+{
+  auto o = std::make_shared<Options>();
+  CLI::App* command =
+    shadekit::AddCommand(shadekit, "compare", "A B", "image differences; exit 1 when RMSE > T", About);
+  command->add_option("A", o->A, "the first image")->type_name("");
+  command->add_option("B", o->B, "the second image")->type_name("");
+  shadekit::AddValue(*command, "--threshold", "T", NonNegative("--threshold", [o](double t) { o->Threshold = t; }),
+                     "exit with status 1 when the RMSE exceeds T (default: never)");
+  shadekit::AddValue(*command, "--tolerance", "E", NonNegative("--tolerance", [o](double e) { o->Tolerance = e; }),
+                     "per-sample tolerance for the pixel count (default 1/255)");
+  return { command, [command, o]() { return Run(*command, *o); } };
 }

@@ -13,21 +13,16 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <unistd.h>
 
 namespace
 {
-const char* const Help = R"(usage: shadekit info [--env]
-
-Prints the render window class that vtkRenderWindow::New() returns here (set by DISPLAY and
+const char* const About = R"(Prints the render window class that vtkRenderWindow::New() returns here (set by DISPLAY and
 VTK_DEFAULT_OPENGL_WINDOW), the EGL platform, vendor and version when it is the headless EGL
-window, and the OpenGL vendor, renderer and version, and VTK's version.
-
-  --env   print the lines to export so that unmodified VTK programs and scripts (Debian's VTK
-          9.1, python3-vtk9) get ShadeKit: VTK_AUTOLOAD_PATH, and the optional mapper switch
-)";
+window, and the OpenGL vendor, renderer and version, and VTK's version.)";
 
 // The folder of ShadeKit's VTK_AUTOLOAD_PATH plugin: beside this program's lib/ in the build
 // tree (lib/vtk-autoload) or in an install (lib/shadekit/vtk-autoload); empty if neither.
@@ -58,17 +53,16 @@ const char* Env(const char* name)
   const char* value = std::getenv(name);
   return value ? value : "(unset)";
 }
-} // namespace
 
-int shadekitInfo(const std::vector<std::string>& args)
+int Run(const CLI::App& command, bool env)
 {
   using namespace shadekit;
-  if (IsHelp(args))
+  const std::vector<std::string> unexpected = command.remaining();
+  if (!unexpected.empty())
   {
-    std::cout << Help;
-    return Success;
+    return Fail("info", "unexpected argument '" + unexpected.front() + "' (see shadekit info --help)");
   }
-  if (args.size() == 1 && args.front() == "--env")
+  if (env)
   {
     const std::string folder = AutoloadFolder();
     if (folder.empty())
@@ -79,10 +73,6 @@ int shadekitInfo(const std::vector<std::string>& args)
               << "# optional: ShadeKit's shading mapper for every vtkPolyDataMapper (true Gouraud, flat, Phong)\n"
               << "# export SHADEKIT_SHADING_MAPPER=1\n";
     return Success;
-  }
-  if (!args.empty())
-  {
-    return Fail("info", "unexpected argument '" + args.front() + "'");
   }
   std::cout << "shadekit " << SHADEKIT_VERSION << "\n";
   std::cout << "vtk_version " << vtkVersion::GetVTKVersion() << "\n";
@@ -121,4 +111,15 @@ int shadekitInfo(const std::vector<std::string>& args)
     std::cout << "gl_version " << gl->GetState()->GetVersion() << "\n";
   }
   return Success;
+}
+} // namespace
+
+shadekit::Command shadekitInfo(CLI::App& shadekit)
+{
+  auto env = std::make_shared<bool>(false);
+  CLI::App* command = shadekit::AddCommand(shadekit, "info", "", "window class, EGL, OpenGL and VTK versions", About);
+  command->add_flag("--env", *env,
+                    "print the lines to export so that unmodified VTK programs and scripts (Debian's VTK\n"
+                    "9.1, python3-vtk9) get ShadeKit: VTK_AUTOLOAD_PATH, and the optional mapper switch");
+  return { command, [command, env]() { return Run(*command, *env); } };
 }

@@ -27,28 +27,22 @@
 
 namespace
 {
-const char* const Help = R"(usage: shadekit render SCENE.json|MESH -o OUT [--size WxH] [--shading MODEL]
-                       [--reflection MODEL] [--dump-shaders DIR] [--allow-any-path]
-
-Renders a scene file (Data/Scenes/README.md) or a mesh file alone (.vtp .vtk .stl .ply .obj .off
+const char* const About =
+  R"(Renders a scene file (Data/Scenes/README.md) or a mesh file alone (.vtp .vtk .stl .ply .obj .off
 .gltf .glb; default camera framing it, one headlight) and writes OUT through OpenImageIO:
   .png  8-bit RGBA      .exr  32-bit float RGBA (NaN and Inf kept)
   .tif  16-bit RGBA     .jpg  8-bit RGB
+Images are at most 16384 pixels a side and 8192x8192 pixels in all.)";
 
-options:
-  -o, --output OUT   the image to write (required)
-  --size WxH         image size in pixels, overriding the scene's image.width/height
-  --shading MODEL    constant, flat, gouraud, phong or auto for every object
-  --reflection MODEL phong, blinn, lambert or cook-torrance for every object
-  --dump-shaders DIR write each object's generated shaders to DIR/<n>_<name>.vert, .frag
-                     (and .geom for flat shading, which lights each face in a geometry
-                     shader), and its feature key to .key
-  --allow-any-path   let the scene read files outside its folder and the data roots it
-                     names (@cgal/...): absolute paths, '..', links that point out
-  --verbose          also print VTK's own messages (kept quiet otherwise)
-
-Images are at most 16384 pixels a side and 8192x8192 pixels in all.
-)";
+struct Options
+{
+  std::string Input, Output, DumpFolder;
+  // --shading and --reflection, by the scene format's own names.
+  std::optional<vtkShadeKitSceneDescription::Shading> Shading;
+  std::optional<vtkShadeKitMaterial::Reflection> Reflection;
+  int Width = 0, Height = 0; // 0: the scene's
+  bool AllowAnyPath = false;
+};
 
 // "a, b or c": the scene format's names of an enumeration, for a message.
 template <typename Enum>
@@ -61,6 +55,24 @@ std::string Alternatives()
     out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   }
   return out;
+}
+
+// --shading, --reflection: one of the scene format's names of `Enum`.
+template <typename Enum>
+CLI::Option* AddChoice(CLI::App& command, const std::string& name, std::optional<Enum>& target,
+                       const std::string& description)
+{
+  const auto parse = [name, &target](const std::string& text)
+  {
+    Enum value;
+    if (!vtkShadeKitSceneValue(text, value))
+    {
+      return name + " '" + text + "': expected " + Alternatives<Enum>();
+    }
+    target = value;
+    return std::string();
+  };
+  return shadekit::AddValue(command, name, "MODEL", parse, description);
 }
 
 // The image's folder exists and is writable, and `output` is not a folder: checked before
@@ -162,137 +174,64 @@ bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene
   }
   return true;
 }
-} // namespace
 
-int shadekitRender(const std::vector<std::string>& args)
+int Run(const CLI::App& command, const Options& o)
 {
   using namespace shadekit;
-  if (IsHelp(args))
+  const std::vector<std::string> unexpected = command.remaining();
+  if (!unexpected.empty())
   {
-    std::cout << Help;
-    return Success;
+    return Fail("render",
+                unexpected.front()[0] == '-' ? UnknownOption("render", unexpected.front())
+                                             : "more than one input ('" + o.Input + "', '" + unexpected.front() + "')");
   }
-  std::string input, output, dumpFolder;
-  // --shading and --reflection, by the scene format's own names.
-  std::optional<vtkShadeKitSceneDescription::Shading> shading;
-  std::optional<vtkShadeKitMaterial::Reflection> reflection;
-  int width = 0, height = 0;
-  bool allowAnyPath = false;
-  for (size_t i = 0; i < args.size(); ++i)
-  {
-    const std::string& a = args[i];
-    if (a == "-o" || a == "--output" || a == "--size" || a == "--shading" || a == "--reflection" ||
-        a == "--dump-shaders")
-    {
-      if (i + 1 >= args.size())
-      {
-        return Fail("render", a + " needs a value");
-      }
-      const std::string& value = args[++i];
-      if (a == "--size")
-      {
-        if (!ParseSize(value, width, height))
-        {
-          return Fail("render", "--size '" + value + "': expected WxH, each from 1 to 16384");
-        }
-        const std::string tooLarge = vtkShadeKitSceneParser::CheckImageSize(width, height);
-        if (!tooLarge.empty())
-        {
-          return Fail("render", "--size " + tooLarge);
-        }
-      }
-      else if (a == "--shading")
-      {
-        vtkShadeKitSceneDescription::Shading model;
-        if (!vtkShadeKitSceneValue(value, model))
-        {
-          return Fail("render",
-                      "--shading '" + value + "': expected " + Alternatives<vtkShadeKitSceneDescription::Shading>());
-        }
-        shading = model;
-      }
-      else if (a == "--reflection")
-      {
-        vtkShadeKitMaterial::Reflection model;
-        if (!vtkShadeKitSceneValue(value, model))
-        {
-          return Fail("render",
-                      "--reflection '" + value + "': expected " + Alternatives<vtkShadeKitMaterial::Reflection>());
-        }
-        reflection = model;
-      }
-      else if (a == "--dump-shaders")
-      {
-        dumpFolder = value;
-      }
-      else
-      {
-        output = value;
-      }
-    }
-    else if (a == "--allow-any-path")
-    {
-      allowAnyPath = true;
-    }
-    else if (!a.empty() && a[0] == '-')
-    {
-      return Fail("render", "unknown option '" + a + "' (see shadekit render --help)");
-    }
-    else if (input.empty())
-    {
-      input = a;
-    }
-    else
-    {
-      return Fail("render", "more than one input ('" + input + "', '" + a + "')");
-    }
-  }
-  if (input.empty())
+  if (o.Input.empty())
   {
     return Fail("render", "no scene or mesh file given (see shadekit render --help)");
   }
-  if (output.empty())
+  if (o.Output.empty())
   {
     return Fail("render", "no output file given (-o OUT)");
   }
-  if (!vtkOpenImageIOWriter::IsSupportedFileName(output))
+  if (!vtkOpenImageIOWriter::IsSupportedFileName(o.Output))
   {
-    return Fail("render", output + ": unknown image format (use .png .exr .tif or .jpg)");
+    return Fail("render", o.Output + ": unknown image format (use .png .exr .tif or .jpg)");
   }
   // Where the image goes must be writable before minutes are spent rendering it.
   std::string problem;
-  if (!CheckOutputPath(output, "image", problem) || (!dumpFolder.empty() && !CheckOutputFolder(dumpFolder, problem)))
+  if (!CheckOutputPath(o.Output, "image", problem) ||
+      (!o.DumpFolder.empty() && !CheckOutputFolder(o.DumpFolder, problem)))
   {
     return Fail("render", problem);
   }
-  const bool isMesh = vtkMeshFileReader::IsMeshFileName(input);
-  const std::string extension = vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(input));
+  const bool isMesh = vtkMeshFileReader::IsMeshFileName(o.Input);
+  const std::string extension = vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(o.Input));
   if (!isMesh && extension != ".json")
   {
     return Fail("render",
-                input + ": not a scene (.json) nor a mesh file ShadeKit reads (" + "'" + extension +
+                o.Input + ": not a scene (.json) nor a mesh file ShadeKit reads (" + "'" + extension +
                   "'; meshes: .vtp .vtk .stl .ply .obj .off .gltf .glb)");
   }
 
   vtkNew<vtkShadeKitScene> scene;
-  scene->SetAllowAnyPath(allowAnyPath);
-  const bool loaded = isMesh ? scene->LoadMesh(input) : scene->LoadFile(input);
+  scene->SetAllowAnyPath(o.AllowAnyPath);
+  const bool loaded = isMesh ? scene->LoadMesh(o.Input) : scene->LoadFile(o.Input);
   if (!loaded)
   {
     return Fail("render", scene->GetErrorMessage());
   }
-  if (shading || reflection)
+  if (o.Shading || o.Reflection)
   {
     vtkShadeKitSceneDescription description = scene->GetDescription();
     for (auto& object : description.Objects)
     {
-      object.Shading = shading.value_or(object.Shading);
-      object.Reflection = reflection.value_or(object.Reflection);
+      object.Shading = o.Shading.value_or(object.Shading);
+      object.Reflection = o.Reflection.value_or(object.Reflection);
     }
     scene->SetDescription(description);
   }
   vtkNew<vtkShadeKitSceneRenderer> renderer;
-  renderer->SetSize(width, height);
+  renderer->SetSize(o.Width, o.Height);
   if (!renderer->Render(scene))
   {
     const bool contextFailed = renderer->GetErrorMessage().rfind("no OpenGL context", 0) == 0;
@@ -303,16 +242,50 @@ int shadekitRender(const std::vector<std::string>& args)
     std::cerr << "shadekit render: warning: " << warning << "\n";
   }
   std::string error;
-  if (!dumpFolder.empty() && !DumpShaders(renderer->GetRenderer(), scene->GetDescription(), dumpFolder, error))
+  if (!o.DumpFolder.empty() && !DumpShaders(renderer->GetRenderer(), scene->GetDescription(), o.DumpFolder, error))
   {
     return Fail("render", error);
   }
   vtkNew<vtkOpenImageIOWriter> writer;
   writer->SetInputData(renderer->GetImage());
-  writer->SetFileName(output);
+  writer->SetFileName(o.Output);
   if (!writer->Write())
   {
     return Fail("render", writer->GetErrorMessage());
   }
   return Success;
+}
+} // namespace
+
+shadekit::Command shadekitRender(CLI::App& shadekit)
+{
+  auto o = std::make_shared<Options>();
+  CLI::App* command = shadekit::AddCommand(shadekit, "render", "SCENE.json|MESH -o OUT",
+                                           "render a scene file (or one mesh) to an image", About);
+  command->add_option("SCENE.json|MESH", o->Input, "the scene file, or a mesh file to render alone")->type_name("");
+  shadekit::AddOutput(*command, o->Output, "OUT", "the image to write (required)");
+  shadekit::AddValue(
+    *command, "--size", "WxH",
+    [o](const std::string& text)
+    {
+      if (!shadekit::ParseSize(text, o->Width, o->Height))
+      {
+        return "--size '" + text + "': expected WxH, each from 1 to 16384";
+      }
+      const std::string tooLarge = vtkShadeKitSceneParser::CheckImageSize(o->Width, o->Height);
+      return tooLarge.empty() ? tooLarge : "--size " + tooLarge;
+    },
+    "image size in pixels, overriding the scene's image.width/height");
+  AddChoice(*command, "--shading", o->Shading, "constant, flat, gouraud, phong or auto for every object");
+  AddChoice(*command, "--reflection", o->Reflection, "phong, blinn, lambert or cook-torrance for every object");
+  command
+    ->add_option("--dump-shaders", o->DumpFolder,
+                 "write each object's generated shaders to DIR/<n>_<name>.vert, .frag\n"
+                 "(and .geom for flat shading, which lights each face in a geometry\n"
+                 "shader), and its feature key to .key")
+    ->type_name("DIR");
+  command->add_flag("--allow-any-path", o->AllowAnyPath,
+                    "let the scene read files outside its folder and the data roots it\n"
+                    "names (@cgal/...): absolute paths, '..', links that point out");
+  return { command, [command, o]() { return Run(*command, *o); } };
 }
