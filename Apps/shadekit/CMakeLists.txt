@@ -7,7 +7,14 @@ add_executable(shadekit
   shadekitRender.cxx
   shadekitCompare.cxx
   shadekitInfo.cxx
-  shadekitBench.cxx)
+  shadekitBench.cxx
+  bench/shadekitBenchMatrix.cxx
+  bench/shadekitBenchScene.cxx
+  bench/shadekitBenchShapes.cxx
+  bench/shadekitBenchReference.cxx
+  bench/shadekitBenchRun.cxx
+  bench/shadekitBenchReport.cxx
+  bench/shadekitBenchPlot.cxx)
 target_link_libraries(shadekit PRIVATE
   ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
   ShadeKit::Lighting ShadeKit::Geometry VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -149,6 +150,18 @@ CLI::Option* AddOutput(CLI::App& command, std::string& path, const std::string& 
                        const std::string& description)
 {
   return command.add_option("-o,--output,--out", path, description)->type_name(valueName);
+}
+
+bool MakeFolder(const std::string& folder, std::string& error)
+{
+  std::error_code code;
+  std::filesystem::create_directories(folder, code);
+  if (code)
+  {
+    error = folder + ": cannot create the folder: " + code.message();
+    return false;
+  }
+  return true;
 }
 
 bool ParseNumber(const std::string& text, double& value)

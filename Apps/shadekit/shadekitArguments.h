@@ -55,6 +55,10 @@ CLI::Option* AddValue(CLI::App& command, const std::string& names, const std::st
 CLI::Option* AddOutput(CLI::App& command, std::string& path, const std::string& valueName,
                        const std::string& description);
 
+// Makes `folder` and the folders above it that are missing; false (with `error`, naming the
+// folder) if it cannot.
+bool MakeFolder(const std::string& folder, std::string& error);
+
 // A number with nothing after it; false otherwise (and for NaN or infinity).
 bool ParseNumber(const std::string& text, double& value);
 

@@ -21,7 +21,6 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -133,11 +132,8 @@ bool CheckOutputFolder(const std::string& folder, std::string& problem)
 bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene, const std::string& folder,
                  std::string& error)
 {
-  std::error_code code;
-  std::filesystem::create_directory(folder, code);
-  if (code)
+  if (!shadekit::MakeFolder(folder, error))
   {
-    error = folder + ": cannot create the folder: " + code.message();
     return false;
   }
   vtkActorCollection* actors = renderer->GetActors();
