@@ -119,7 +119,8 @@ shadekit::Command shadekitInfo(CLI::App& shadekit)
   auto env = std::make_shared<bool>(false);
   CLI::App* command = shadekit::AddCommand(shadekit, "info", "", "window class, EGL, OpenGL and VTK versions", About);
   command->add_flag("--env", *env,
-                    "print the lines to export so that unmodified VTK programs and scripts (Debian's VTK\n"
-                    "9.1, python3-vtk9) get ShadeKit: VTK_AUTOLOAD_PATH, and the optional mapper switch");
+                    "print the lines to export so that unmodified VTK programs and\n"
+                    "scripts (Debian's VTK 9.1, python3-vtk9) get ShadeKit: VTK_AUTOLOAD_PATH,\n"
+                    "and the optional mapper switch");
   return { command, [command, env]() { return Run(*command, *env); } };
 }
