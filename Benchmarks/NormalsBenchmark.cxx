@@ -1,7 +1,7 @@
 // Vertex normals of ShadeKit's vtkShadeKitPolyDataNormals against VTK's vtkPolyDataNormals on
 // the same input: the bunny (75e3 triangles, libcgal-demo) and a 1e6-triangle sphere, without
 // and with splitting at a 30 degree feature angle, consistency on in both.
-#include "vtkMeshFileReader.h"
+#include "vtkShadeKitMeshFileReader.h"
 #include "vtkShadeKitPolyDataNormals.h"
 
 #include "vtkNew.h"
@@ -22,7 +22,7 @@ vtkSmartPointer<vtkPolyData> Input(int which)
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   if (which == 0)
   {
-    vtkNew<vtkMeshFileReader> reader;
+    vtkNew<vtkShadeKitMeshFileReader> reader;
     reader->SetFileName(std::string(SHADEKIT_EXTERNAL_DATA_DIR) + "/cgal/bunny00.off");
     if (reader->Read()) // else an empty mesh: the benchmark then times nothing
     {

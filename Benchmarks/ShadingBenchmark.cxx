@@ -4,8 +4,8 @@
 // same image); and what keeping the light counts in the feature key costs and saves. One
 // iteration = Render() + reading the pixels back (which waits for the GPU); first_frame_ms is
 // the first frame of a new window, shader compilation included.
-#include "vtkHeadlessEGLRenderWindow.h"
-#include "vtkShadingPolyDataMapper.h"
+#include "vtkShadeKitEGLRenderWindow.h"
+#include "vtkShadeKitPolyDataMapper.h"
 
 #include "vtkActor.h"
 #include "vtkLight.h"
@@ -25,10 +25,10 @@
 
 namespace
 {
-const vtkShadingPolyDataMapper::Shading Models[] = { vtkShadingPolyDataMapper::Shading::Constant,
-                                                     vtkShadingPolyDataMapper::Shading::Flat,
-                                                     vtkShadingPolyDataMapper::Shading::Gouraud,
-                                                     vtkShadingPolyDataMapper::Shading::Phong };
+const vtkShadeKitPolyDataMapper::Shading Models[] = { vtkShadeKitPolyDataMapper::Shading::Constant,
+                                                      vtkShadeKitPolyDataMapper::Shading::Flat,
+                                                      vtkShadeKitPolyDataMapper::Shading::Gouraud,
+                                                      vtkShadeKitPolyDataMapper::Shading::Phong };
 
 vtkSmartPointer<vtkLight> Light(bool positional)
 {
@@ -61,7 +61,7 @@ void Measure(benchmark::State& state, vtkOpenGLPolyDataMapper* mapper, int inter
   {
     renderer->AddLight(light);
   }
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
   window->SetMultiSamples(0);
   window->SetSize(size, size);
   window->AddRenderer(renderer);
@@ -98,7 +98,7 @@ void ShadingModel(benchmark::State& state)
   }
   else
   {
-    auto shading = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
+    auto shading = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
     shading->SetShadingModel(Models[model - 1]);
     mapper = shading;
   }
@@ -126,7 +126,7 @@ void Matrix(benchmark::internal::Benchmark* b)
 // all-features variant adds attenuation, the spot cone, emission and the ambient terms.
 void Specialisation(benchmark::State& state)
 {
-  vtkNew<vtkShadingPolyDataMapper> mapper;
+  vtkNew<vtkShadeKitPolyDataMapper> mapper;
   const int model = static_cast<int>(state.range(0));
   mapper->SetShadingModel(Models[model - 1]);
   mapper->SetShaderSpecialization(state.range(1) != 0);
@@ -168,8 +168,8 @@ void LightCount(benchmark::State& state)
     light->SetSpecularColor(i < lit ? vtkVector3d(0.1, 0.1, 0.1).GetData() : vtkVector3d(0, 0, 0).GetData());
     lights.push_back(light);
   }
-  vtkNew<vtkShadingPolyDataMapper> mapper;
-  mapper->SetShadingModel(vtkShadingPolyDataMapper::Shading::Phong);
+  vtkNew<vtkShadeKitPolyDataMapper> mapper;
+  mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Phong);
   Measure(state, mapper, VTK_PHONG, lights, 512, 32);
 }
 

@@ -5,7 +5,7 @@
 // would hide the window's own cost). One iteration = Render() + reading the RGB pixels back,
 // which also waits for the GPU to finish. Run with DISPLAY set (scripts/bench-window.sh starts
 // Xvfb); without a display only the EGL rows run.
-#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 
 #include "vtkActor.h"
 #include "vtkNew.h"
@@ -82,6 +82,6 @@ void Sizes(benchmark::internal::Benchmark* b)
 }
 } // namespace
 
-BENCHMARK_TEMPLATE(RenderAndReadBack, vtkHeadlessEGLRenderWindow)->Apply(Sizes);
+BENCHMARK_TEMPLATE(RenderAndReadBack, vtkShadeKitEGLRenderWindow)->Apply(Sizes);
 BENCHMARK_TEMPLATE(RenderAndReadBack, vtkXOpenGLRenderWindow)->Apply(Sizes);
 BENCHMARK_MAIN();

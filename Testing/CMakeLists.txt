@@ -114,7 +114,7 @@ shadekit_add_cli_test(LibrariesNotSearchedInTheCurrentFolder 0 COMMAND ${sk} inf
 
 # info
 shadekit_add_cli_test(Info 0 COMMAND ${sk} info
-  STDOUT "window_class vtkHeadlessEGLRenderWindow.*egl_platform (device|surfaceless|default).*egl_vendor .*gl_vendor .*gl_renderer .*gl_version [0-9]")
+  STDOUT "window_class vtkShadeKitEGLRenderWindow.*egl_platform (device|surfaceless|default).*egl_vendor .*gl_vendor .*gl_renderer .*gl_version [0-9]")
 shadekit_add_cli_test(InfoVtkVersion 0 COMMAND ${sk} info STDOUT "vtk_version 9\\.1")
 shadekit_add_cli_test(InfoBadArgument 2 COMMAND ${sk} info --bogus STDERR "unexpected argument")
 shadekit_add_cli_test(InfoNoEGL 3 COMMAND ${sk} info
@@ -319,10 +319,10 @@ if (NOT SHADEKIT_SANITIZE)
     endforeach ()
     set_tests_properties(Python.${name}.window PROPERTIES
       ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}"
-      PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)")
+      PASS_REGULAR_EXPRESSION "^vtkShadeKitEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)")
     set_tests_properties(Python.${name}.mapper PROPERTIES
       ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1"
-      PASS_REGULAR_EXPRESSION "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+      PASS_REGULAR_EXPRESSION "^vtkShadeKitEGLRenderWindow rendered \\(mapper vtkShadeKitPolyDataMapper\\)")
     # The script's image headless (plugin) and in VTK's X window (Xvfb, no plugin): equal to an
     # RMSE of 0.01, and nothing printed to stderr headless.
     if (SHADEKIT_XVFB_RUN) # (the X run: see Modules/RenderingEGL/Testing)
@@ -337,7 +337,7 @@ if (NOT SHADEKIT_SANITIZE)
         COMMAND "${SHADEKIT_XVFB_RUN}" -a "${SHADEKIT_SYSTEM_PYTHON}" "${script}")
       set_tests_properties(Python.${name}.DisplayKeepsTheXWindow PROPERTIES
         ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1"
-        PASS_REGULAR_EXPRESSION "^vtkXOpenGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)"
+        PASS_REGULAR_EXPRESSION "^vtkXOpenGLRenderWindow rendered \\(mapper vtkShadeKitPolyDataMapper\\)"
         FAIL_REGULAR_EXPRESSION "${SHADEKIT_VTK_DIAGNOSTICS}" LABELS python)
     endif ()
   endwhile ()

@@ -17,7 +17,7 @@ for b in runs["benchmarks"]:
 print("| image | triangles | EGL ms/frame | X (Xvfb) ms/frame | EGL / X time |")
 print("|---|---|---|---|---|")
 for (size, resolution, window), (egl, triangles) in sorted(medians.items()):
-    if window != "vtkHeadlessEGLRenderWindow":
+    if window != "vtkShadeKitEGLRenderWindow":
         continue
     x = medians.get((size, resolution, "vtkXOpenGLRenderWindow"), (None, 0))[0]
     ratio = f"{egl / x:.2f}" if x else "n/a"

@@ -1,7 +1,7 @@
 // shadekit compare: how far apart two images are.
 #include "shadekitArguments.h"
 
-#include "vtkImageErrorMetrics.h"
+#include "vtkShadeKitImageErrorMetrics.h"
 
 #include <iomanip>
 #include <iostream>
@@ -49,9 +49,9 @@ int Run(const CLI::App& command, Options& o)
   {
     return Fail("compare", "expected two image files (see shadekit compare --help)");
   }
-  vtkImageErrorMetrics::Result r;
+  vtkShadeKitImageErrorMetrics::Result r;
   std::string error;
-  if (!vtkImageErrorMetrics::CompareFiles(o.A, o.B, o.Tolerance, r, error))
+  if (!vtkShadeKitImageErrorMetrics::CompareFiles(o.A, o.B, o.Tolerance, r, error))
   {
     return Fail("compare", error);
   }

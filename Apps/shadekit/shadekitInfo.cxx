@@ -2,12 +2,12 @@
 #include "shadekitArguments.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkVersion.h"
 
@@ -84,7 +84,7 @@ int Run(const CLI::App& command, bool env)
     return Fail("info", "VTK returned no render window (no OpenGL factory registered)", RenderFailed);
   }
   std::cout << "window_class " << window->GetClassName() << "\n";
-  if (auto* egl = vtkHeadlessEGLRenderWindow::SafeDownCast(window))
+  if (auto* egl = vtkShadeKitEGLRenderWindow::SafeDownCast(window))
   {
     vtkNew<vtkCallbackCommand> quiet; // reported below, once
     const unsigned long tag = egl->AddObserver(vtkCommand::ErrorEvent, quiet);

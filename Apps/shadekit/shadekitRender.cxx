@@ -3,15 +3,15 @@
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
-#include "vtkMeshFileReader.h"
 #include "vtkNew.h"
-#include "vtkOpenImageIOWriter.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitMeshFileReader.h"
+#include "vtkShadeKitOpenImageIOWriter.h"
 #include "vtkShadeKitOutputFile.h"
+#include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitScene.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitSceneRenderer.h"
-#include "vtkShadingPolyDataMapper.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <sys/stat.h>
@@ -141,7 +141,7 @@ bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene
   for (size_t index = 0; index < scene.Objects.size(); ++index)
   {
     vtkActor* actor = actors->GetNextActor();
-    auto* mapper = actor ? vtkShadingPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    auto* mapper = actor ? vtkShadeKitPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
     if (!mapper)
     {
       continue;
@@ -189,7 +189,7 @@ int Run(const CLI::App& command, const Options& o)
   {
     return Fail("render", "no output file given (-o OUT)");
   }
-  if (!vtkOpenImageIOWriter::IsSupportedFileName(o.Output))
+  if (!vtkShadeKitOpenImageIOWriter::IsSupportedFileName(o.Output))
   {
     return Fail("render", o.Output + ": unknown image format (use .png .exr .tif or .jpg)");
   }
@@ -200,7 +200,7 @@ int Run(const CLI::App& command, const Options& o)
   {
     return Fail("render", problem);
   }
-  const bool isMesh = vtkMeshFileReader::IsMeshFileName(o.Input);
+  const bool isMesh = vtkShadeKitMeshFileReader::IsMeshFileName(o.Input);
   const std::string extension = vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(o.Input));
   if (!isMesh && extension != ".json")
   {
@@ -242,7 +242,7 @@ int Run(const CLI::App& command, const Options& o)
   {
     return Fail("render", error);
   }
-  vtkNew<vtkOpenImageIOWriter> writer;
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
   writer->SetInputData(renderer->GetImage());
   writer->SetFileName(o.Output);
   if (!writer->Write())

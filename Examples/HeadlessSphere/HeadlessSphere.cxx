@@ -5,12 +5,12 @@
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOpenImageIOWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkShadeKitOpenImageIOWriter.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 
@@ -56,7 +56,7 @@ int main(int argc, char* argv[])
     std::cerr << "the sphere is missing from the centre of the image\n";
     return 1;
   }
-  vtkNew<vtkOpenImageIOWriter> writer;
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
   writer->SetInputData(image);
   writer->SetFileName(output);
   if (!writer->Write())

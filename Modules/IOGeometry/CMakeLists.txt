@@ -1,6 +1,6 @@
 vtk_module_add_module(ShadeKit::IOGeometry
   CLASSES
-    vtkMeshFileReader
+    vtkShadeKitMeshFileReader
     vtkShadeKitMeshReader
     vtkShadeKitSTLReader
     vtkShadeKitPLYReader

@@ -1,5 +1,5 @@
 vtk_module_add_module(ShadeKit::IOImage
   CLASSES
-    vtkOpenImageIOWriter
-    vtkImageErrorMetrics)
+    vtkShadeKitOpenImageIOWriter
+    vtkShadeKitImageErrorMetrics)
 vtk_module_link(ShadeKit::IOImage PRIVATE PkgConfig::OpenImageIO)

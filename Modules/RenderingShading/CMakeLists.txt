@@ -17,8 +17,8 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitShaderBuilder
     vtkShadeKitShadingPredictor
     vtkShadeKitVTKAdapter
-    vtkShadingPolyDataMapper
-    vtkShadingObjectFactory
+    vtkShadeKitPolyDataMapper
+    vtkShadeKitShadingObjectFactory
   HEADERS
     vtkShadeKitShaderChunks.h
   SOURCES

@@ -1,7 +1,7 @@
 /**
  * @class vtkShadeKitShadingPredictor
  * @brief The error each shading model is expected to make on a mesh, known before rendering,
- * and the automatic choice within an error budget (vtkShadingPolyDataMapper's Auto model).
+ * and the automatic choice within an error budget (vtkShadeKitPolyDataMapper's Auto model).
  *
  * The error is the RMSE over the object's pixels (colours in [0, 1], the worst channel),
  * against the lighting equation on the exact surface. The model, from what is known up front:

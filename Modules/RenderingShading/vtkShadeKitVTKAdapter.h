@@ -3,7 +3,7 @@
  * @brief VTK's lights, properties and renderers as the lighting core's lights, materials and
  * lighting model: the one place where VTK's scene turns into the terms of OpenGL's equation.
  *
- * Used by vtkShadingPolyDataMapper for each draw, by shadekit bench for its reference images
+ * Used by vtkShadeKitPolyDataMapper for each draw, by shadekit bench for its reference images
  * and by the tests, so that all of them read a VTK scene the same way:
  * - a light that is switched on, in eye coordinates; its colours times its intensity; a
  *   positional light with a ConeAngle below 180 degrees is a spot (OpenGL's meaning);

@@ -5,7 +5,6 @@
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
 #include "vtkLight.h"
-#include "vtkMeshFileReader.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkParametricFunctionSource.h"
@@ -15,9 +14,10 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitMeshFileReader.h"
+#include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
-#include "vtkShadingPolyDataMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
@@ -112,7 +112,8 @@ void ApplyMaterial(const vtkShadeKitSceneDescription::Material& m, vtkProperty* 
 }
 
 // Fills the keys that the scene did not give from the mesh file's own material (.mtl).
-void MergeFileMaterial(const vtkMeshFileReader::FileMaterial& file, vtkShadeKitSceneDescription::Material& material)
+void MergeFileMaterial(const vtkShadeKitMeshFileReader::FileMaterial& file,
+                       vtkShadeKitSceneDescription::Material& material)
 {
   if (!file.Present)
   {
@@ -214,7 +215,7 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
 {
   // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
   // emission, shininess without VTK's clamp at 128, and OpenGL's light model.
-  vtkNew<vtkShadingPolyDataMapper> mapper;
+  vtkNew<vtkShadeKitPolyDataMapper> mapper;
   mapper->SetInputData(geometry);
   mapper->ScalarVisibilityOff();
   mapper->SetReflection(object.Reflection);
@@ -251,7 +252,7 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   }
   if (object.FlatRule == vtkShadeKitSceneDescription::FlatRule::ProvokingVertex)
   {
-    mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
+    mapper->SetFlatShadingRule(vtkShadeKitPolyDataMapper::FlatShadingRule::ProvokingVertex);
   }
   mapper->SetPerspectiveCorrectInterpolation(object.Interpolation ==
                                              vtkShadeKitSceneDescription::Interpolation::Perspective);
@@ -347,7 +348,7 @@ bool vtkShadeKitScene::ReadGeometry(size_t index, vtkSmartPointer<vtkPolyData>& 
     geometry = MakeSource(object);
     return true;
   }
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(object.Mesh);
   reader->SetPathPolicy(scene.Files);
   if (!reader->Read())

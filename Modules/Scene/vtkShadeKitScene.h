@@ -4,7 +4,7 @@
  *
  * Load a file with LoadFile() (or one mesh with LoadMesh()), then Populate() a vtkRenderer:
  * each object read (ShadeKit's validating readers, confined to the scene's files) or made from
- * its source, given normals as its "normals" key says, and drawn by vtkShadingPolyDataMapper
+ * its source, given normals as its "normals" key says, and drawn by vtkShadeKitPolyDataMapper
  * with its shading, reflection model and material (emission, shininess without VTK's clamp,
  * Cook-Torrance's parameters) and the scene's light model; then the lights and the camera.
  */

@@ -5,7 +5,6 @@
 #include "vtkCallbackCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkFramebufferPass.h"
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -15,6 +14,7 @@
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitScene.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -58,7 +58,7 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
   window->SetMultiSamples(image.MultiSamples);
   window->SetSize(this->Size[0] > 0 ? this->Size[0] : image.Width, this->Size[1] > 0 ? this->Size[1] : image.Height);
   window->AddRenderer(renderer);
-  if (auto* egl = vtkHeadlessEGLRenderWindow::SafeDownCast(window))
+  if (auto* egl = vtkShadeKitEGLRenderWindow::SafeDownCast(window))
   {
     // The failure is returned as this object's error message: keep VTK from printing it too.
     vtkNew<vtkCallbackCommand> quiet;

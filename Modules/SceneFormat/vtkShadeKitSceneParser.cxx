@@ -1,7 +1,7 @@
 #include "vtkShadeKitSceneParser.h"
 
-#include "vtkMeshFileReader.h"
 #include "vtkShadeKitInputFile.h"
+#include "vtkShadeKitMeshFileReader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -526,7 +526,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
     }
     std::string file, problem;
     Require(files.Resolve(reference, baseDirectory, file, problem), r.Child("mesh"), problem);
-    Require(vtkMeshFileReader::CheckReadable(file, problem), r.Child("mesh"), problem);
+    Require(vtkShadeKitMeshFileReader::CheckReadable(file, problem), r.Child("mesh"), problem);
     object.Mesh = file;
     if (object.Name.empty())
     {
@@ -716,7 +716,7 @@ bool vtkShadeKitSceneParser::DescribeMesh(const std::string& meshFile, vtkShadeK
                                           std::string& error, bool allowAnyPath)
 {
   std::string problem;
-  if (!vtkMeshFileReader::CheckReadable(meshFile, problem))
+  if (!vtkShadeKitMeshFileReader::CheckReadable(meshFile, problem))
   {
     error = problem;
     return false;

@@ -4,9 +4,9 @@
 // registers it ahead of VTK's as it loads: EGL wherever there is no display, and as
 // VTK_DEFAULT_OPENGL_WINDOW says); with SHADEKIT_SHADING_MAPPER=1, ShadeKit's polydata mapper
 // replaces VTK's, so that SetInterpolationToGouraud() means per-vertex lighting.
-#include "vtkHeadlessEGLObjectFactory.h"
 #include "vtkObjectFactory.h"
-#include "vtkShadingObjectFactory.h"
+#include "vtkShadeKitEGLObjectFactory.h"
+#include "vtkShadeKitShadingObjectFactory.h"
 #include "vtkVersion.h"
 
 #include <cstdlib>
@@ -37,10 +37,10 @@ public:
 protected:
   vtkShadeKitAutoloadFactory()
   {
-    vtkHeadlessEGLObjectFactory::RegisterFirst();
+    vtkShadeKitEGLObjectFactory::RegisterFirst();
     if (ShadingMapperWanted())
     {
-      vtkShadingObjectFactory::Enable();
+      vtkShadeKitShadingObjectFactory::Enable();
     }
   }
   ~vtkShadeKitAutoloadFactory() override = default;

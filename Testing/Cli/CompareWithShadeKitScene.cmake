@@ -10,7 +10,7 @@ function (run_program image mapper_option)
   execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "VTK_AUTOLOAD_PATH=${AUTOLOAD}"
       "SHADEKIT_SHADING_MAPPER=${mapper_option}" ${PROGRAM} "${image}"
     RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkHeadlessEGLRenderWindow rendered")
+  if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkShadeKitEGLRenderWindow rendered")
     message(FATAL_ERROR "${PROGRAM} (SHADEKIT_SHADING_MAPPER=${mapper_option}): status ${status}\n${out}\n${err}")
   endif ()
   message(STATUS "SHADEKIT_SHADING_MAPPER=${mapper_option}: ${out}")

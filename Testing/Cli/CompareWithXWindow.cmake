@@ -9,7 +9,7 @@ cmake_minimum_required(VERSION 3.20)
 execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "VTK_AUTOLOAD_PATH=${AUTOLOAD}"
     ${PROGRAM} "${OUT}/${NAME}-headless.png"
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkHeadlessEGLRenderWindow rendered")
+if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkShadeKitEGLRenderWindow rendered")
   message(FATAL_ERROR "headless run: status ${status}\n${out}\n${err}")
 endif ()
 if (NOT err STREQUAL "")

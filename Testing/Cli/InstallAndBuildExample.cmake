@@ -8,7 +8,7 @@ if (NOT status EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${status})")
 endif ()
 foreach (file "${PREFIX}/${LIBDIR}/cmake/ShadeKit/ShadeKitConfig.cmake"
-    "${PREFIX}/include/shadekit/vtkHeadlessEGLRenderWindow.h" "${PREFIX}/bin/shadekit")
+    "${PREFIX}/include/shadekit/vtkShadeKitEGLRenderWindow.h" "${PREFIX}/bin/shadekit")
   if (NOT EXISTS "${file}")
     message(FATAL_ERROR "not installed: ${file}")
   endif ()
@@ -23,7 +23,7 @@ if (NOT status EQUAL 0)
 endif ()
 # The installed command-line tool finds its libraries through its RPATH.
 execute_process(COMMAND "${PREFIX}/bin/shadekit" info RESULT_VARIABLE status OUTPUT_VARIABLE out)
-if (NOT status EQUAL 0 OR NOT out MATCHES "window_class vtkHeadlessEGLRenderWindow")
+if (NOT status EQUAL 0 OR NOT out MATCHES "window_class vtkShadeKitEGLRenderWindow")
   message(FATAL_ERROR "installed shadekit info failed (${status}):\n${out}")
 endif ()
 # The installed plugin: `shadekit info --env` names its installed folder, and with that folder in
@@ -37,6 +37,6 @@ endif ()
 execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "VTK_AUTOLOAD_PATH=${folder}"
     SHADEKIT_SHADING_MAPPER=1 "${PLAIN_PROGRAM}"
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)")
+if (NOT status EQUAL 0 OR NOT out MATCHES "^vtkShadeKitEGLRenderWindow rendered \\(mapper vtkShadeKitPolyDataMapper\\)")
   message(FATAL_ERROR "the installed plugin did not take effect (${status}):\n${out}\n${err}")
 endif ()

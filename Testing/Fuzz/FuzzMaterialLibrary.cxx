@@ -1,8 +1,8 @@
 // Fuzz target: an OBJ's material library (.mtl), read through the OBJ reader as a scene would.
 #include "ShadeKitFuzzTarget.h"
 
-#include "vtkMeshFileReader.h"
 #include "vtkNew.h"
+#include "vtkShadeKitMeshFileReader.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
     std::fclose(out);
   }
   static const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(folder + "/input.obj");
   if (!reader->ReadBuffer(obj.data(), obj.size()) && reader->GetErrorMessage().empty())
   {

@@ -1,11 +1,11 @@
-// Fuzz target: vtkMeshFileReader on one format (SHADEKIT_FUZZ_EXTENSION: "obj", "ply", ...).
-// Any input must give either a mesh that passes vtkMeshFileReader::Validate() or an error that
+// Fuzz target: vtkShadeKitMeshFileReader on one format (SHADEKIT_FUZZ_EXTENSION: "obj", "ply", ...).
+// Any input must give either a mesh that passes vtkShadeKitMeshFileReader::Validate() or an error that
 // names the file; never a crash, a hang, a leak or undefined behaviour.
 #include "ShadeKitFuzzTarget.h"
 
-#include "vtkMeshFileReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkShadeKitMeshFileReader.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -14,13 +14,13 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
 {
   static const std::string fileName = shadekit_fuzz::ScratchFolder() + "/input." SHADEKIT_FUZZ_EXTENSION;
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(fileName);
   if (reader->ReadBuffer(reinterpret_cast<const char*>(data), size))
   {
     std::string problem;
     vtkPolyData* mesh = reader->GetOutput();
-    if (!mesh || !vtkMeshFileReader::Validate(mesh, problem))
+    if (!mesh || !vtkShadeKitMeshFileReader::Validate(mesh, problem))
     {
       std::fprintf(stderr, "accepted a mesh that does not validate: %s\n", problem.c_str());
       std::abort();

@@ -4,8 +4,8 @@
 #ifndef ShadeKitGPUGrid_h
 #define ShadeKitGPUGrid_h
 
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkNew.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtk_glew.h"
 
 #include <functional>
@@ -117,7 +117,7 @@ private:
 
   int Size;
   std::string Error;
-  vtkNew<vtkHeadlessEGLRenderWindow> Window;
+  vtkNew<vtkShadeKitEGLRenderWindow> Window;
   GLuint Vertex = 0, Texture = 0, Framebuffer = 0, VertexArray = 0;
 };
 

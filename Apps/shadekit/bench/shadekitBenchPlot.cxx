@@ -1,6 +1,6 @@
 #include "shadekitBenchPlot.h"
 
-#include "vtkOpenImageIOWriter.h"
+#include "vtkShadeKitOpenImageIOWriter.h"
 
 #include "vtkAxis.h"
 #include "vtkChartXY.h"
@@ -114,7 +114,7 @@ bool Plot(const std::vector<Row>& rows, const std::string& file)
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
-  vtkNew<vtkOpenImageIOWriter> writer;
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
   writer->SetInputData(grab->GetOutput());
   writer->SetFileName(file);
   return writer->Write();

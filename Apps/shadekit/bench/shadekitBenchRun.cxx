@@ -1,6 +1,6 @@
 #include "shadekitBenchRun.h"
 
-#include "vtkShadingPolyDataMapper.h"
+#include "vtkShadeKitPolyDataMapper.h"
 
 #include "vtkActor.h"
 #include "vtkFloatArray.h"
@@ -25,7 +25,7 @@ const std::vector<std::string> Methods = { "stock", "constant", "flat", "gouraud
 namespace
 {
 using vtkShadeKitGLSL::vec3;
-using Shading = vtkShadingPolyDataMapper::Shading;
+using Shading = vtkShadeKitPolyDataMapper::Shading;
 
 // The names of ShadeKit's shading models among the methods.
 const std::pair<Shading, const char*> ShadingMethods[] = { { Shading::Constant, "constant" },
@@ -45,7 +45,7 @@ vtkSmartPointer<vtkOpenGLPolyDataMapper> Mapper(const SceneSpec& spec, const std
     actor->GetProperty()->SetInterpolationToPhong();
     return vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
   }
-  auto shading = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
+  auto shading = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
   shading->SetShininess(spec.Shininess);
   const vtkShadeKitMaterial physical = PhysicalMaterial(spec);
   shading->SetReflection(physical.Model);
@@ -166,7 +166,7 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
   row.Samples = spec.Samples;
   row.GpuBytes = static_cast<double>(mesh->GetNumberOfPoints()) * BytesPerPoint +
     static_cast<double>(row.Triangles) * BytesPerTriangle;
-  if (auto* shading = vtkShadingPolyDataMapper::SafeDownCast(mapper); shading && method == "auto")
+  if (auto* shading = vtkShadeKitPolyDataMapper::SafeDownCast(mapper); shading && method == "auto")
   {
     row.Chose = ShadingName(shading->GetAutoChoice());
   }

@@ -1,7 +1,7 @@
 #include "shadekitBenchShapes.h"
 
-#include "vtkMeshFileReader.h"
 #include "vtkShadeKitLoopSubdivision.h"
+#include "vtkShadeKitMeshFileReader.h"
 #include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
 
@@ -62,7 +62,7 @@ vtkPolyData* RealMesh(const std::string& name, int levels)
     return cached;
   }
   cached = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(vtkShadeKitSceneParser::ExternalDataDirectory() + "/cgal/" + name + ".off");
   if (!reader->Read()) // the build extracted these meshes: a missing one is an empty mesh
   {

@@ -1,10 +1,10 @@
 // CGAL in ShadeKit::Geometry: reading INR images, Loop subdivision and isotropic remeshing, on
 // the real data that libcgal-demo ships (extracted by the build; its OFF meshes read by
 // ShadeKit's own reader), and meshes CGAL rejects.
-#include "vtkMeshFileReader.h"
 #include "vtkShadeKitINRReader.h"
 #include "vtkShadeKitIsotropicRemeshing.h"
 #include "vtkShadeKitLoopSubdivision.h"
+#include "vtkShadeKitMeshFileReader.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -28,7 +28,7 @@ const std::string Cgal = std::string(SHADEKIT_EXTERNAL_DATA_DIR) + "/cgal/";
 
 vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& file)
 {
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(file);
   EXPECT_TRUE(reader->Read()) << reader->GetErrorMessage();
   auto mesh = vtkSmartPointer<vtkPolyData>::New();

@@ -1,5 +1,5 @@
-// vtkMeshFileReader and vtkShadeKitOFFReader: every format of Data/Meshes, and every kind of bad input.
-#include "vtkMeshFileReader.h"
+// vtkShadeKitMeshFileReader and vtkShadeKitOFFReader: every format of Data/Meshes, and every kind of bad input.
+#include "vtkShadeKitMeshFileReader.h"
 #include "vtkShadeKitOFFReader.h"
 
 #include "vtkCellArray.h"
@@ -45,7 +45,7 @@ std::string WriteText(const std::string& name, const std::string& text)
 // Reads `file`; expects failure with an error that names the file and contains `words`.
 void ExpectError(const std::string& file, const std::string& words)
 {
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(file);
   EXPECT_FALSE(reader->Read()) << file;
   EXPECT_EQ(reader->GetOutput(), nullptr);
@@ -69,7 +69,7 @@ class MeshFormats : public ::testing::TestWithParam<FormatCase>
 TEST_P(MeshFormats, ReadsPointsFacesAndNormals)
 {
   const FormatCase c = GetParam();
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(Mesh(c.File));
   ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
   vtkPolyData* mesh = reader->GetOutput();
@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(MeshFileReader, TakesTheUsedMaterialFromTheMtl)
 {
-  vtkNew<vtkMeshFileReader> reader;
+  vtkNew<vtkShadeKitMeshFileReader> reader;
   reader->SetFileName(Mesh("icosphere.obj"));
   ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
   const auto& m = reader->GetMaterial();
@@ -122,11 +122,11 @@ TEST(MeshFileReader, KnowsItsExtensions)
 {
   for (const char* name : { "a.vtp", "b.VTK", "c.stl", "d.ply", "e.obj", "f.off", "g.gltf", "h.GLB" })
   {
-    EXPECT_TRUE(vtkMeshFileReader::IsMeshFileName(name)) << name;
+    EXPECT_TRUE(vtkShadeKitMeshFileReader::IsMeshFileName(name)) << name;
   }
   for (const char* name : { "scene.json", "image.png", "noextension", "dir.obj/file" })
   {
-    EXPECT_FALSE(vtkMeshFileReader::IsMeshFileName(name)) << name;
+    EXPECT_FALSE(vtkShadeKitMeshFileReader::IsMeshFileName(name)) << name;
   }
 }
 
@@ -326,7 +326,7 @@ TEST(VTPReader, ReadsEveryEncodingVTKWrites)
             writer->SetByteOrder(bigEndian ? vtkXMLWriter::BigEndian : vtkXMLWriter::LittleEndian);
             writer->SetBlockSize(96); // several compressed blocks per array
             ASSERT_EQ(writer->Write(), 1) << what;
-            vtkNew<vtkMeshFileReader> reader;
+            vtkNew<vtkShadeKitMeshFileReader> reader;
             reader->SetFileName(path);
             ASSERT_TRUE(reader->Read()) << what << ": " << reader->GetErrorMessage();
             ExpectSameMesh(reader->GetOutput(), mesh, what);
@@ -350,7 +350,7 @@ TEST(LegacyVTKReader, ReadsWhatVTKWrites)
     writer->SetFileName(path.c_str());
     writer->SetFileType(binary ? VTK_BINARY : VTK_ASCII);
     ASSERT_EQ(writer->Write(), 1);
-    vtkNew<vtkMeshFileReader> reader;
+    vtkNew<vtkShadeKitMeshFileReader> reader;
     reader->SetFileName(path);
     ASSERT_TRUE(reader->Read()) << (binary ? "binary: " : "ascii: ") << reader->GetErrorMessage();
     ExpectSameMesh(reader->GetOutput(), mesh, binary ? "binary" : "ascii");
@@ -378,7 +378,7 @@ TEST(LegacyVTKReader, ReducesAnUnstructuredGridToItsSurface)
     writer->SetFileName(path.c_str());
     writer->SetFileType(binary ? VTK_BINARY : VTK_ASCII);
     ASSERT_EQ(writer->Write(), 1);
-    vtkNew<vtkMeshFileReader> reader;
+    vtkNew<vtkShadeKitMeshFileReader> reader;
     reader->SetFileName(path);
     ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 6);

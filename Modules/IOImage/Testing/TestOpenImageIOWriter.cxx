@@ -1,6 +1,6 @@
-// vtkOpenImageIOWriter: each format round-trips, EXR keeps NaN/Inf, errors leave no file.
+// vtkShadeKitOpenImageIOWriter: each format round-trips, EXR keeps NaN/Inf, errors leave no file.
 #include "ImageTestUtilities.h"
-#include "vtkOpenImageIOWriter.h"
+#include "vtkShadeKitOpenImageIOWriter.h"
 
 #include <OpenImageIO/imagebuf.h>
 
@@ -31,7 +31,7 @@ std::array<float, 4> TestPattern(int x, int y)
 
 bool Write(vtkImageData* image, const std::string& path, std::string* error = nullptr)
 {
-  vtkNew<vtkOpenImageIOWriter> writer;
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
   writer->SetInputData(image);
   writer->SetFileName(path);
   const bool ok = writer->Write();
@@ -191,7 +191,7 @@ TEST(OpenImageIOWriter, MissingFolderFailsWithoutPartialFile)
 
 TEST(OpenImageIOWriter, RejectsMissingInput)
 {
-  vtkNew<vtkOpenImageIOWriter> writer;
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
   writer->SetFileName(TempPath("none.png"));
   EXPECT_FALSE(writer->Write());
   EXPECT_NE(writer->GetErrorMessage().find("no image"), std::string::npos);

@@ -32,18 +32,18 @@ function (shadekit_factory_case name expected)
     FactorySelection.ReturnsExpectedClass
     ENVIRONMENT "SHADEKIT_EXPECT_WINDOW=${expected}" MODIFY ${ARGN})
 endfunction ()
-shadekit_factory_case(NoDisplay vtkHeadlessEGLRenderWindow "VTK_DEFAULT_OPENGL_WINDOW=unset:")
-shadekit_factory_case(EmptyDisplay vtkHeadlessEGLRenderWindow
+shadekit_factory_case(NoDisplay vtkShadeKitEGLRenderWindow "VTK_DEFAULT_OPENGL_WINDOW=unset:")
+shadekit_factory_case(EmptyDisplay vtkShadeKitEGLRenderWindow
   "DISPLAY=set:" "VTK_DEFAULT_OPENGL_WINDOW=unset:")
 shadekit_factory_case(DisplaySet vtkXOpenGLRenderWindow
   "DISPLAY=set::99" "VTK_DEFAULT_OPENGL_WINDOW=unset:")
-shadekit_factory_case(DisplaySetAskEGL vtkHeadlessEGLRenderWindow
+shadekit_factory_case(DisplaySetAskEGL vtkShadeKitEGLRenderWindow
   "DISPLAY=set::99" "VTK_DEFAULT_OPENGL_WINDOW=set:vtkEGLRenderWindow")
-shadekit_factory_case(DisplaySetAskHeadless vtkHeadlessEGLRenderWindow
-  "DISPLAY=set::99" "VTK_DEFAULT_OPENGL_WINDOW=set:vtkHeadlessEGLRenderWindow")
+shadekit_factory_case(DisplaySetAskHeadless vtkShadeKitEGLRenderWindow
+  "DISPLAY=set::99" "VTK_DEFAULT_OPENGL_WINDOW=set:vtkShadeKitEGLRenderWindow")
 shadekit_factory_case(NoDisplayForceX vtkXOpenGLRenderWindow
   "VTK_DEFAULT_OPENGL_WINDOW=set:vtkXOpenGLRenderWindow")
-shadekit_factory_case(NoDisplayUnknownName vtkHeadlessEGLRenderWindow
+shadekit_factory_case(NoDisplayUnknownName vtkShadeKitEGLRenderWindow
   "VTK_DEFAULT_OPENGL_WINDOW=set:vtkNoSuchWindow")
 
 # No EGL vendor at all (glvnd finds no driver): one clear error, no crash, nothing rendered.
@@ -67,7 +67,7 @@ foreach (variant autoinit loaded)
   add_test(NAME ShadeKitRenderingEGL.PlainVTKApplication.${variant} COMMAND shadekit-plain-vtk-app-${variant})
   set_tests_properties(ShadeKitRenderingEGL.PlainVTKApplication.${variant} PROPERTIES
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
-    PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered" LABELS unit)
+    PASS_REGULAR_EXPRESSION "vtkShadeKitEGLRenderWindow rendered" LABELS unit)
 endforeach ()
 target_link_libraries(shadekit-plain-vtk-app-autoinit PRIVATE ShadeKit::RenderingEGL)
 vtk_module_autoinit(TARGETS shadekit-plain-vtk-app-autoinit MODULES
@@ -85,11 +85,11 @@ add_dependencies(shadekit-plain-vtk-app-autoload ShadeKitAutoload)
 add_test(NAME ShadeKitRenderingEGL.Autoload.Window COMMAND shadekit-plain-vtk-app-autoload)
 set_tests_properties(ShadeKitRenderingEGL.Autoload.Window PROPERTIES
   ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
-  PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)" LABELS unit)
+  PASS_REGULAR_EXPRESSION "vtkShadeKitEGLRenderWindow rendered \\(mapper vtkOpenGLPolyDataMapper\\)" LABELS unit)
 add_test(NAME ShadeKitRenderingEGL.Autoload.ShadingMapper COMMAND shadekit-plain-vtk-app-autoload)
 set_tests_properties(ShadeKitRenderingEGL.Autoload.ShadingMapper PROPERTIES
   ENVIRONMENT "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR};SHADEKIT_SHADING_MAPPER=1" ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
-  PASS_REGULAR_EXPRESSION "vtkHeadlessEGLRenderWindow rendered \\(mapper vtkShadingPolyDataMapper\\)" LABELS unit)
+  PASS_REGULAR_EXPRESSION "vtkShadeKitEGLRenderWindow rendered \\(mapper vtkShadeKitPolyDataMapper\\)" LABELS unit)
 # With a display the plugin changes nothing: the program keeps VTK's X window (under Xvfb), with
 # the plugin's variable set or not.
 # (Not in the sanitizer build: VTK's own X window path, which these exercise, leaks in Mesa's and

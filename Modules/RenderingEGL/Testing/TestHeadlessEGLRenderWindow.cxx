@@ -1,7 +1,7 @@
 // The headless EGL window: sizes, resizing, several windows, colour and depth read-back,
 // multisampling, factory selection, and failure without any EGL driver.
-#include "vtkHeadlessEGLObjectFactory.h"
-#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkShadeKitEGLObjectFactory.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -33,7 +33,7 @@ bool ContextExpected()
 // covers the middle half of the view at distance `distance` from the camera.
 struct Scene
 {
-  vtkNew<vtkHeadlessEGLRenderWindow> Window;
+  vtkNew<vtkShadeKitEGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
 
   Scene(int width, int height, double r, double g, double b, bool withSquare = false, double distance = 5.0)
@@ -178,7 +178,7 @@ TEST(HeadlessEGLRenderWindow, MultisamplesWhenAsked)
   // edge pixels take intermediate values.
   auto countEdgePixels = [](int samples)
   {
-    vtkNew<vtkHeadlessEGLRenderWindow> window;
+    vtkNew<vtkShadeKitEGLRenderWindow> window;
     window->SetSize(64, 64);
     window->SetMultiSamples(samples);
     vtkNew<vtkRenderer> renderer;
@@ -239,7 +239,7 @@ TEST(HeadlessEGLRenderWindow, ReportsTheBitDepthsItDrawsWith)
 
 TEST(HeadlessEGLRenderWindow, ReportsItsContext)
 {
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
   ASSERT_TRUE(window->EnsureContext());
   EXPECT_FALSE(window->GetEGLPlatform().empty());
   EXPECT_FALSE(window->GetEGLVersion().empty());
@@ -265,7 +265,7 @@ TEST(FactorySelection, ReturnsExpectedClass)
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   ASSERT_NE(window, nullptr);
   EXPECT_STREQ(window->GetClassName(), expected);
-  EXPECT_EQ(vtkHeadlessEGLObjectFactory::HeadlessWindowWanted(), std::string(expected) == "vtkHeadlessEGLRenderWindow");
+  EXPECT_EQ(vtkShadeKitEGLObjectFactory::HeadlessWindowWanted(), std::string(expected) == "vtkShadeKitEGLRenderWindow");
 }
 
 // Run by ctest with no EGL vendor library; skipped otherwise.
@@ -275,7 +275,7 @@ TEST(ContextFailure, ReportsEveryPlatformAndRendersNothing)
   {
     GTEST_SKIP() << "needs SHADEKIT_EXPECT_NO_CONTEXT (set by ctest with no EGL driver)";
   }
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
   window->GlobalWarningDisplayOff();
   window->SetSize(16, 16);
   vtkNew<vtkRenderer> renderer;

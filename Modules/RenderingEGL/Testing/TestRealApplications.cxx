@@ -77,7 +77,7 @@ std::array<int, 3> Pixel(vtkImageData* image, int x, int y)
 TEST(RealApplications, SeveralRenderersInViewports)
 {
   vtkNew<vtkRenderWindow> window;
-  ASSERT_EQ(std::string(window->GetClassName()), "vtkHeadlessEGLRenderWindow");
+  ASSERT_EQ(std::string(window->GetClassName()), "vtkShadeKitEGLRenderWindow");
   window->SetSize(200, 100);
   window->SetMultiSamples(0);
   const double backgrounds[2][3] = { { 1, 0, 0 }, { 0, 0, 1 } };

@@ -2,18 +2,18 @@
 // give what the OpenGL fixed-function pipeline gives (OpenGL 2.1 eq. 2.4) for the same scene.
 // The fixed-function image comes from the driver itself: Mesa's own lighting, in a
 // compatibility-profile EGL context, drawing the same triangles with glBegin/glLight/glMaterial.
-#include "vtkShadingPolyDataMapper.h"
+#include "vtkShadeKitPolyDataMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtk_glew.h"
@@ -98,7 +98,7 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
   triangles->SetInputConnection(sphere->GetOutputPort());
   triangles->Update();
   vtkPolyData* mesh = triangles->GetOutput();
-  vtkNew<vtkShadingPolyDataMapper> mapper;
+  vtkNew<vtkShadeKitPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
   mapper->SetShadingModelToGouraud();
   mapper->SetReflection(vtkShadeKitMaterial::Reflection::Blinn);
@@ -144,7 +144,7 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
   camera->ParallelProjectionOn();
   camera->SetParallelScale(Scale);
   camera->SetClippingRange(1, 10);
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
   window->SetSize(Size, Size);
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);

@@ -5,8 +5,8 @@
 // re-normalised, lit at the point), for every reflection model and light type.
 #include "ShadeKitGLSLActiveCode.h"
 #include "vtkShadeKitLightingFormulas.h"
+#include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitTriangleRasterizer.h"
-#include "vtkShadingPolyDataMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -15,7 +15,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkLight.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -27,6 +26,7 @@
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSequencePass.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadowMapBakerPass.h"
 #include "vtkShadowMapPass.h"
@@ -43,8 +43,8 @@
 #include <string>
 
 using vtkShadeKitGLSL::vec3;
-using Shading = vtkShadingPolyDataMapper::Shading;
-using Reflection = vtkShadingPolyDataMapper::Reflection;
+using Shading = vtkShadeKitPolyDataMapper::Shading;
+using Reflection = vtkShadeKitPolyDataMapper::Reflection;
 
 namespace
 {
@@ -60,10 +60,10 @@ std::vector<Hit> Rasterize(vtkPolyData* mesh, vtkRenderer* renderer)
 
 struct Scene
 {
-  vtkNew<vtkHeadlessEGLRenderWindow> Window;
+  vtkNew<vtkShadeKitEGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
-  vtkNew<vtkShadingPolyDataMapper> Mapper;
+  vtkNew<vtkShadeKitPolyDataMapper> Mapper;
   vtkSmartPointer<vtkPolyData> Mesh;
 
   explicit Scene(vtkPolyData* mesh)
@@ -308,13 +308,13 @@ TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
   scene.LookFrom(vec3(0, 0, 5), true);
   scene.SetLight("point");
   scene.Mapper->SetShadingModelToFlat();
-  scene.Mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::ProvokingVertex);
+  scene.Mapper->SetFlatShadingRule(vtkShadeKitPolyDataMapper::FlatShadingRule::ProvokingVertex);
   double worst = 0;
   int covered = 0;
   EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().ProvokingVertex);
   // And the two rules differ on this scene.
-  scene.Mapper->SetFlatShadingRule(vtkShadingPolyDataMapper::FlatShadingRule::FaceCentroid);
+  scene.Mapper->SetFlatShadingRule(vtkShadeKitPolyDataMapper::FlatShadingRule::FaceCentroid);
   EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.5);
 }
 
@@ -503,7 +503,7 @@ TEST(ShadingAccuracy, WorksWithVTKsShadowMapPass)
   Scene scene(triangles->GetOutput());
   scene.Actor->GetProperty()->SetSpecular(0.0);
   scene.Mapper->SetShadingModelToPhong();
-  vtkNew<vtkShadingPolyDataMapper> ballMapper;
+  vtkNew<vtkShadeKitPolyDataMapper> ballMapper;
   vtkNew<vtkSphereSource> ball;
   ball->SetRadius(0.5);
   ball->SetThetaResolution(32);

@@ -1,14 +1,13 @@
-// vtkShadingPolyDataMapper: a unit sphere seen from +z under parallel projection, so that each
+// vtkShadeKitPolyDataMapper: a unit sphere seen from +z under parallel projection, so that each
 // pixel's exact surface point and normal are known; its colour against vtkShadeKitLightingEquation.
-#include "vtkShadingObjectFactory.h"
-#include "vtkShadingPolyDataMapper.h"
+#include "vtkShadeKitPolyDataMapper.h"
+#include "vtkShadeKitShadingObjectFactory.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
 #include "vtkElevationFilter.h"
 #include "vtkFloatArray.h"
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightingMapPass.h"
@@ -18,6 +17,7 @@
 #include "vtkPropPicker.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
@@ -37,13 +37,13 @@ const double Scale = 1.1; // half the view's height, in world units
 
 struct Rendered
 {
-  vtkNew<vtkHeadlessEGLRenderWindow> Window;
+  vtkNew<vtkShadeKitEGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
-  vtkNew<vtkShadingPolyDataMapper> Mapper;
+  vtkNew<vtkShadeKitPolyDataMapper> Mapper;
   vtkNew<vtkFloatArray> Pixels;
 
-  Rendered(vtkShadingPolyDataMapper::Shading shading, int resolution, bool specular, double shininess = 30,
+  Rendered(vtkShadeKitPolyDataMapper::Shading shading, int resolution, bool specular, double shininess = 30,
            double diffuse = 1.0, bool fromProperty = false)
   {
     vtkNew<vtkSphereSource> sphere;
@@ -67,9 +67,9 @@ struct Rendered
     this->Mapper->SetShininess(shininess);
     if (fromProperty)
     {
-      shading == vtkShadingPolyDataMapper::Shading::Flat        ? p->SetInterpolationToFlat()
-        : shading == vtkShadingPolyDataMapper::Shading::Gouraud ? p->SetInterpolationToGouraud()
-                                                                : p->SetInterpolationToPhong();
+      shading == vtkShadeKitPolyDataMapper::Shading::Flat        ? p->SetInterpolationToFlat()
+        : shading == vtkShadeKitPolyDataMapper::Shading::Gouraud ? p->SetInterpolationToGouraud()
+                                                                 : p->SetInterpolationToPhong();
     }
     this->Renderer->AddActor(this->Actor);
     this->Renderer->AutomaticLightCreationOff();
@@ -172,7 +172,7 @@ struct Rendered
 
 TEST(ShadingPolyDataMapper, PhongMatchesTheLightingCore)
 {
-  Rendered r(vtkShadingPolyDataMapper::Shading::Phong, 128, true);
+  Rendered r(vtkShadeKitPolyDataMapper::Shading::Phong, 128, true);
   double worst = 0;
   const double fraction = r.FractionWithin(2.0 / 255, &worst);
   std::cout << "Phong: " << fraction * 100 << "% of pixels within 2/255, worst " << worst * 255 << "/255\n";
@@ -184,7 +184,7 @@ TEST(ShadingPolyDataMapper, PhongMatchesTheLightingCore)
 TEST(ShadingPolyDataMapper, GouraudMatchesWhereTheLightVariesSlowly)
 {
   // Lambert only: colours vary smoothly, so per-vertex lighting interpolated is close.
-  Rendered r(vtkShadingPolyDataMapper::Shading::Gouraud, 128, false);
+  Rendered r(vtkShadeKitPolyDataMapper::Shading::Gouraud, 128, false);
   double worst = 0;
   const double fraction = r.FractionWithin(2.0 / 255, &worst);
   std::cout << "Gouraud (Lambert): " << fraction * 100 << "% of pixels within 2/255, worst " << worst * 255 << "/255\n";
@@ -196,8 +196,8 @@ TEST(ShadingPolyDataMapper, GouraudMissesTheHighlightOfACoarseMesh)
   // The lecture's complaint: on a coarse mesh the highlight falls between vertices, and
   // interpolating vertex colours cannot bring it back; interpolating normals (Phong) can.
   // A dim surface with a sharp highlight, so that no channel saturates.
-  Rendered gouraud(vtkShadingPolyDataMapper::Shading::Gouraud, 8, true, 200, 0.3);
-  Rendered phong(vtkShadingPolyDataMapper::Shading::Phong, 8, true, 200, 0.3);
+  Rendered gouraud(vtkShadeKitPolyDataMapper::Shading::Gouraud, 8, true, 200, 0.3);
+  Rendered phong(vtkShadeKitPolyDataMapper::Shading::Phong, 8, true, 200, 0.3);
   auto brightest = [](vtkFloatArray* pixels)
   {
     double peak = 0;
@@ -215,7 +215,7 @@ TEST(ShadingPolyDataMapper, GouraudMissesTheHighlightOfACoarseMesh)
 
 TEST(ShadingPolyDataMapper, ShininessHasNoUpperLimit)
 {
-  Rendered r(vtkShadingPolyDataMapper::Shading::Phong, 128, true, 1000);
+  Rendered r(vtkShadeKitPolyDataMapper::Shading::Phong, 128, true, 1000);
   EXPECT_EQ(r.Mapper->MaterialOf(r.Actor).Shininess, 1000);
   double worst = 0;
   EXPECT_GE(r.FractionWithin(2.0 / 255, &worst), 0.999) << "worst " << worst * 255 << "/255";
@@ -224,13 +224,13 @@ TEST(ShadingPolyDataMapper, ShininessHasNoUpperLimit)
 TEST(ShadingPolyDataMapper, FollowsThePropertysInterpolation)
 {
   // An existing pipeline's SetInterpolationTo...() now means what it says.
-  for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-                        vtkShadingPolyDataMapper::Shading::Phong })
+  for (auto shading : { vtkShadeKitPolyDataMapper::Shading::Flat, vtkShadeKitPolyDataMapper::Shading::Gouraud,
+                        vtkShadeKitPolyDataMapper::Shading::Phong })
   {
     Rendered r(shading, 32, true, 30, 1.0, true);
     EXPECT_EQ(r.Mapper->GetLastFeatures().ShadingModel, shading) << r.Mapper->GetLastFeatures().Describe();
   }
-  Rendered gouraud(vtkShadingPolyDataMapper::Shading::Gouraud, 128, false, 30, 1.0, true);
+  Rendered gouraud(vtkShadeKitPolyDataMapper::Shading::Gouraud, 128, false, 30, 1.0, true);
   double worst = 0;
   EXPECT_GE(gouraud.FractionWithin(2.0 / 255, &worst), 0.999);
 }
@@ -241,7 +241,7 @@ TEST(ShadingPolyDataMapper, OneSidedLightingLeavesBackFacesUnlit)
   // the global ambient term; two-sided, it is lit as if it faced the light.
   for (bool twoSided : { false, true })
   {
-    Rendered r(vtkShadingPolyDataMapper::Shading::Phong, 64, false);
+    Rendered r(vtkShadeKitPolyDataMapper::Shading::Phong, 64, false);
     vtkShadeKitLightingModel model;
     model.TwoSided = twoSided;
     model.GlobalAmbient = vec3(0.2);
@@ -265,8 +265,8 @@ TEST(ShadingPolyDataMapper, OneSidedLightingLeavesBackFacesUnlit)
 TEST(ShadingPolyDataMapper, EveryShadingWithOneDirectionalLight)
 {
   // The smallest variants: no point light, no specular, so almost no formula in the shader.
-  for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-                        vtkShadingPolyDataMapper::Shading::Phong })
+  for (auto shading : { vtkShadeKitPolyDataMapper::Shading::Flat, vtkShadeKitPolyDataMapper::Shading::Gouraud,
+                        vtkShadeKitPolyDataMapper::Shading::Phong })
   {
     Rendered r(shading, 64, false);
     r.Renderer->RemoveLight(vtkLight::SafeDownCast(r.Renderer->GetLights()->GetItemAsObject(1)));
@@ -283,8 +283,8 @@ TEST(ShadingObjectFactory, ExistingPipelinesGetTheShadingMapper)
     vtkSmartPointer<vtkPolyDataMapper> stock = vtkSmartPointer<vtkPolyDataMapper>::New();
     EXPECT_STREQ(stock->GetClassName(), "vtkOpenGLPolyDataMapper");
   }
-  vtkShadingObjectFactory::Enable();
-  EXPECT_TRUE(vtkShadingObjectFactory::IsEnabled());
+  vtkShadeKitShadingObjectFactory::Enable();
+  EXPECT_TRUE(vtkShadeKitShadingObjectFactory::IsEnabled());
   // An ordinary pipeline, written for stock VTK, asking for Gouraud shading.
   vtkNew<vtkSphereSource> sphere;
   vtkSmartPointer<vtkPolyDataMapper> mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -294,16 +294,16 @@ TEST(ShadingObjectFactory, ExistingPipelinesGetTheShadingMapper)
   actor->GetProperty()->SetInterpolationToGouraud();
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
   window->SetSize(32, 32);
   window->AddRenderer(renderer);
   window->Render();
-  auto* shading = vtkShadingPolyDataMapper::SafeDownCast(mapper);
+  auto* shading = vtkShadeKitPolyDataMapper::SafeDownCast(mapper);
   ASSERT_NE(shading, nullptr) << mapper->GetClassName();
-  EXPECT_EQ(shading->GetLastFeatures().ShadingModel, vtkShadingPolyDataMapper::Shading::Gouraud);
+  EXPECT_EQ(shading->GetLastFeatures().ShadingModel, vtkShadeKitPolyDataMapper::Shading::Gouraud);
   EXPECT_NE(shading->GetLastVertexShader().find("sk_shade("), std::string::npos)
     << "Gouraud lights in the vertex shader";
-  vtkShadingObjectFactory::Disable();
+  vtkShadeKitShadingObjectFactory::Disable();
   vtkSmartPointer<vtkPolyDataMapper> after = vtkSmartPointer<vtkPolyDataMapper>::New();
   EXPECT_STREQ(after->GetClassName(), "vtkOpenGLPolyDataMapper");
 }
@@ -319,7 +319,7 @@ TEST(ShadingPolyDataMapper, ColoursByScalarsWhenLitPerFragment)
   height->SetInputConnection(sphere->GetOutputPort());
   height->SetLowPoint(0, -0.5, 0);
   height->SetHighPoint(0, 0.5, 0);
-  vtkNew<vtkShadingPolyDataMapper> mapper;
+  vtkNew<vtkShadeKitPolyDataMapper> mapper;
   mapper->SetInputConnection(height->GetOutputPort());
   mapper->ScalarVisibilityOn();
   mapper->SetShadingModelToPhong();
@@ -327,7 +327,7 @@ TEST(ShadingPolyDataMapper, ColoursByScalarsWhenLitPerFragment)
   actor->SetMapper(mapper);
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
-  vtkNew<vtkHeadlessEGLRenderWindow> window;
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
   window->SetSize(64, 64);
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
@@ -347,8 +347,8 @@ TEST(ShadingPolyDataMapper, WorksWithDepthPeelingOITAndPicking)
   // VTK's machinery around the lighting: translucency by depth peeling or (VTK's default) order-
   // independent translucency, and hardware picking (vtkPropPicker renders ids with the mapper's
   // own shaders).
-  for (auto shading : { vtkShadingPolyDataMapper::Shading::Flat, vtkShadingPolyDataMapper::Shading::Gouraud,
-                        vtkShadingPolyDataMapper::Shading::Phong })
+  for (auto shading : { vtkShadeKitPolyDataMapper::Shading::Flat, vtkShadeKitPolyDataMapper::Shading::Gouraud,
+                        vtkShadeKitPolyDataMapper::Shading::Phong })
     for (int peeling : { 1, 0 })
     {
       Rendered r(shading, 32, true);
@@ -368,6 +368,22 @@ TEST(ShadingPolyDataMapper, WorksWithDepthPeelingOITAndPicking)
     }
 }
 
+// ShadeKit's mapper or VTK's stock one, drawing `sphere`: the two sides of a drop-in comparison.
+static vtkSmartPointer<vtkPolyDataMapper> SphereMapper(bool shadeKit, vtkSphereSource* sphere)
+{
+  vtkSmartPointer<vtkPolyDataMapper> mapper;
+  if (shadeKit)
+  {
+    mapper = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
+  }
+  else
+  {
+    mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+  }
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  return mapper;
+}
+
 TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
 {
   // A surface with its own edges drawn over it: VTK's polygon offset pushes the surface back so
@@ -378,16 +394,7 @@ TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(24);
     sphere->SetPhiResolution(24);
-    vtkSmartPointer<vtkPolyDataMapper> surfaceMapper;
-    if (shadeKit)
-    {
-      surfaceMapper = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
-    }
-    else
-    {
-      surfaceMapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
-    }
-    surfaceMapper->SetInputConnection(sphere->GetOutputPort());
+    vtkSmartPointer<vtkPolyDataMapper> surfaceMapper = SphereMapper(shadeKit, sphere);
     vtkNew<vtkActor> surface;
     surface->SetMapper(surfaceMapper);
     surface->GetProperty()->SetColor(0.2, 0.0, 0.0);
@@ -402,7 +409,7 @@ TEST(ShadingPolyDataMapper, CoincidentTopologyOffsetsWorkAsWithVTKsMapper)
     renderer->AddActor(surface);
     renderer->AddActor(edges);
     renderer->ResetCamera();
-    vtkNew<vtkHeadlessEGLRenderWindow> window;
+    vtkNew<vtkShadeKitEGLRenderWindow> window;
     window->SetSize(128, 128);
     window->SetMultiSamples(0);
     window->AddRenderer(renderer);
@@ -439,16 +446,7 @@ TEST(ShadingPolyDataMapper, LightingMapPassDrawsWhatVTKsMapperDraws)
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(32);
     sphere->SetPhiResolution(32);
-    vtkSmartPointer<vtkPolyDataMapper> mapper;
-    if (shadeKit)
-    {
-      mapper = vtkSmartPointer<vtkShadingPolyDataMapper>::New();
-    }
-    else
-    {
-      mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
-    }
-    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkSmartPointer<vtkPolyDataMapper> mapper = SphereMapper(shadeKit, sphere);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->GetProperty()->SetSpecular(0.5);
@@ -460,7 +458,7 @@ TEST(ShadingPolyDataMapper, LightingMapPassDrawsWhatVTKsMapperDraws)
     map->SetRenderType(static_cast<vtkLightingMapPass::RenderMode>(type));
     vtkNew<vtkCameraPass> camera;
     camera->SetDelegatePass(map);
-    vtkNew<vtkHeadlessEGLRenderWindow> window;
+    vtkNew<vtkShadeKitEGLRenderWindow> window;
     window->SetSize(64, 64);
     window->SetMultiSamples(0);
     window->AddRenderer(renderer);

@@ -144,7 +144,7 @@ TEST(ShadeKitSceneRenderer, RendersTheSceneBackgroundAndObjects)
   const auto centre = Pixel(image, 20, 15);
   EXPECT_NEAR(centre[0], 1.0, 1.0 / 255);
   EXPECT_NEAR(centre[1], 0.0, 1.0 / 255);
-  EXPECT_STREQ(renderer->GetRenderWindow()->GetClassName(), "vtkHeadlessEGLRenderWindow");
+  EXPECT_STREQ(renderer->GetRenderWindow()->GetClassName(), "vtkShadeKitEGLRenderWindow");
 }
 
 TEST(ShadeKitSceneRenderer, SizeOverridesTheScene)

@@ -1,5 +1,5 @@
 /**
- * @class vtkMeshFileReader
+ * @class vtkShadeKitMeshFileReader
  * @brief ShadeKit's one entry point for mesh files: any format, chosen by extension, validated.
  *
  * Every format is read by ShadeKit's own reader, which checks every count, index and number as it
@@ -15,8 +15,8 @@
  * The file must be a regular file within vtkShadeKitInputFile::MeshLimit. Errors name the file,
  * and where the reader can, the line, element and value. Nothing is returned on error.
  */
-#ifndef vtkMeshFileReader_h
-#define vtkMeshFileReader_h
+#ifndef vtkShadeKitMeshFileReader_h
+#define vtkShadeKitMeshFileReader_h
 
 #include "ShadeKitIOGeometryModule.h" // for the export macro
 #include "vtkObject.h"
@@ -28,11 +28,11 @@
 
 class vtkPolyData;
 
-class SHADEKITIOGEOMETRY_EXPORT vtkMeshFileReader : public vtkObject
+class SHADEKITIOGEOMETRY_EXPORT vtkShadeKitMeshFileReader : public vtkObject
 {
 public:
-  static vtkMeshFileReader* New();
-  vtkTypeMacro(vtkMeshFileReader, vtkObject);
+  static vtkShadeKitMeshFileReader* New();
+  vtkTypeMacro(vtkShadeKitMeshFileReader, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   using FileMaterial = vtkShadeKitFileMaterial;
@@ -68,12 +68,12 @@ public:
   static bool Validate(vtkPolyData* mesh, std::string& problem);
 
 protected:
-  vtkMeshFileReader() = default;
-  ~vtkMeshFileReader() override = default;
+  vtkShadeKitMeshFileReader() = default;
+  ~vtkShadeKitMeshFileReader() override = default;
 
 private:
-  vtkMeshFileReader(const vtkMeshFileReader&) = delete;
-  void operator=(const vtkMeshFileReader&) = delete;
+  vtkShadeKitMeshFileReader(const vtkShadeKitMeshFileReader&) = delete;
+  void operator=(const vtkShadeKitMeshFileReader&) = delete;
 
   bool Parse(const char* data, size_t size);
 

@@ -1,15 +1,15 @@
-#include "vtkHeadlessEGLObjectFactory.h"
+#include "vtkShadeKitEGLObjectFactory.h"
 
 #include "vtkGenericRenderWindowInteractor.h"
-#include "vtkHeadlessEGLRenderWindow.h"
 #include "vtkObjectFactoryCollection.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkVersion.h"
 
 #include <cstdlib>
 #include <cstring>
 
-vtkStandardNewMacro(vtkHeadlessEGLObjectFactory);
+vtkStandardNewMacro(vtkShadeKitEGLObjectFactory);
 
 // vtkRenderingOpenGL2 must be registered before we reorder, or it would land in front later.
 // (VTK 9.1 exports no matching _Destruct: its factories live until exit.)
@@ -21,31 +21,31 @@ unsigned int RegistrationCount = 0;
 // Owned here as well as by VTK's registry: when the VTK_AUTOLOAD_PATH plugin loaded this library,
 // VTK deletes its registry and unloads the plugin at exit without our Unregister() having run, and
 // this pointer's destructor is then what frees the factory.
-vtkSmartPointer<vtkHeadlessEGLObjectFactory> RegisteredFactory;
+vtkSmartPointer<vtkShadeKitEGLObjectFactory> RegisteredFactory;
 
 vtkObject* CreateWindowIfHeadless()
 {
   // Returning null lets the next factory (vtkRenderingOpenGL2's X window) answer.
-  return vtkHeadlessEGLObjectFactory::HeadlessWindowWanted() ? vtkHeadlessEGLRenderWindow::New() : nullptr;
+  return vtkShadeKitEGLObjectFactory::HeadlessWindowWanted() ? vtkShadeKitEGLRenderWindow::New() : nullptr;
 }
 
 vtkObject* CreateInteractorIfHeadless()
 {
-  return vtkHeadlessEGLObjectFactory::HeadlessWindowWanted() ? vtkGenericRenderWindowInteractor::New() : nullptr;
+  return vtkShadeKitEGLObjectFactory::HeadlessWindowWanted() ? vtkGenericRenderWindowInteractor::New() : nullptr;
 }
 
 // Registers at library load, so that linking the module is enough even without autoinit.
 struct LoadTimeRegistration
 {
-  LoadTimeRegistration() { vtkHeadlessEGLObjectFactory::RegisterFirst(); }
-  ~LoadTimeRegistration() { vtkHeadlessEGLObjectFactory::Unregister(); }
+  LoadTimeRegistration() { vtkShadeKitEGLObjectFactory::RegisterFirst(); }
+  ~LoadTimeRegistration() { vtkShadeKitEGLObjectFactory::Unregister(); }
 } TheLoadTimeRegistration;
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkHeadlessEGLObjectFactory::vtkHeadlessEGLObjectFactory()
+vtkShadeKitEGLObjectFactory::vtkShadeKitEGLObjectFactory()
 {
-  this->RegisterOverride("vtkRenderWindow", "vtkHeadlessEGLRenderWindow",
+  this->RegisterOverride("vtkRenderWindow", "vtkShadeKitEGLRenderWindow",
                          "Headless EGL render window (no X server needed)", 1, CreateWindowIfHeadless);
   // Without a display VTK's X interactor crashes in XSync; a generic one (no event loop: Start()
   // returns) lets programs that create an interactor run headless.
@@ -53,23 +53,23 @@ vtkHeadlessEGLObjectFactory::vtkHeadlessEGLObjectFactory()
                          "Interactor without an event loop, for the headless window", 1, CreateInteractorIfHeadless);
 }
 
-const char* vtkHeadlessEGLObjectFactory::GetVTKSourceVersion()
+const char* vtkShadeKitEGLObjectFactory::GetVTKSourceVersion()
 {
   return VTK_SOURCE_VERSION;
 }
 
-const char* vtkHeadlessEGLObjectFactory::GetDescription()
+const char* vtkShadeKitEGLObjectFactory::GetDescription()
 {
   return "ShadeKit headless EGL render window factory";
 }
 
 //------------------------------------------------------------------------------
-bool vtkHeadlessEGLObjectFactory::HeadlessWindowWanted()
+bool vtkShadeKitEGLObjectFactory::HeadlessWindowWanted()
 {
   const char* requested = std::getenv("VTK_DEFAULT_OPENGL_WINDOW");
   if (requested && *requested)
   {
-    if (!std::strcmp(requested, "vtkEGLRenderWindow") || !std::strcmp(requested, "vtkHeadlessEGLRenderWindow"))
+    if (!std::strcmp(requested, "vtkEGLRenderWindow") || !std::strcmp(requested, "vtkShadeKitEGLRenderWindow"))
     {
       return true;
     }
@@ -84,14 +84,14 @@ bool vtkHeadlessEGLObjectFactory::HeadlessWindowWanted()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLObjectFactory::RegisterFirst()
+void vtkShadeKitEGLObjectFactory::RegisterFirst()
 {
   if (++RegistrationCount != 1)
   {
     return;
   }
   vtkRenderingOpenGL2_AutoInit_Construct();
-  RegisteredFactory = vtkSmartPointer<vtkHeadlessEGLObjectFactory>::New();
+  RegisteredFactory = vtkSmartPointer<vtkShadeKitEGLObjectFactory>::New();
 
   // vtkObjectFactory asks factories in registration order and has no "register first". Moving
   // ours to the front of the collection keeps the others (and the libraries of dynamically loaded
@@ -103,7 +103,7 @@ void vtkHeadlessEGLObjectFactory::RegisterFirst()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLObjectFactory::Unregister()
+void vtkShadeKitEGLObjectFactory::Unregister()
 {
   if (RegistrationCount == 0 || --RegistrationCount != 0)
   {
@@ -117,10 +117,10 @@ void vtkHeadlessEGLObjectFactory::Unregister()
 // The module's autoinit entry points (vtk.module: IMPLEMENTS VTK::RenderingCore).
 SHADEKITRENDERINGEGL_EXPORT void ShadeKitRenderingEGL_AutoInit_Construct()
 {
-  vtkHeadlessEGLObjectFactory::RegisterFirst();
+  vtkShadeKitEGLObjectFactory::RegisterFirst();
 }
 
 SHADEKITRENDERINGEGL_EXPORT void ShadeKitRenderingEGL_AutoInit_Destruct()
 {
-  vtkHeadlessEGLObjectFactory::Unregister();
+  vtkShadeKitEGLObjectFactory::Unregister();
 }

@@ -1,5 +1,5 @@
 /**
- * @class vtkOpenImageIOWriter
+ * @class vtkShadeKitOpenImageIOWriter
  * @brief Writes a 2-D vtkImageData through OpenImageIO; the file extension picks the format.
  *
  * .png and .jpg are written as 8 bits per channel, .tif as 16 bits, .exr as 32-bit float (values
@@ -9,8 +9,8 @@
  * vtkShadeKitOutputFile (an exclusive temporary file in the target's folder, renamed into place
  * when complete), so an error leaves no file behind and a planted link is never written through.
  */
-#ifndef vtkOpenImageIOWriter_h
-#define vtkOpenImageIOWriter_h
+#ifndef vtkShadeKitOpenImageIOWriter_h
+#define vtkShadeKitOpenImageIOWriter_h
 
 #include "ShadeKitIOImageModule.h" // for the export macro
 #include "vtkObject.h"
@@ -20,11 +20,11 @@
 
 class vtkImageData;
 
-class SHADEKITIOIMAGE_EXPORT vtkOpenImageIOWriter : public vtkObject
+class SHADEKITIOIMAGE_EXPORT vtkShadeKitOpenImageIOWriter : public vtkObject
 {
 public:
-  static vtkOpenImageIOWriter* New();
-  vtkTypeMacro(vtkOpenImageIOWriter, vtkObject);
+  static vtkShadeKitOpenImageIOWriter* New();
+  vtkTypeMacro(vtkShadeKitOpenImageIOWriter, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetInputData(vtkImageData* image);
@@ -39,12 +39,12 @@ public:
   static bool IsSupportedFileName(const std::string& fileName);
 
 protected:
-  vtkOpenImageIOWriter() = default;
-  ~vtkOpenImageIOWriter() override = default;
+  vtkShadeKitOpenImageIOWriter() = default;
+  ~vtkShadeKitOpenImageIOWriter() override = default;
 
 private:
-  vtkOpenImageIOWriter(const vtkOpenImageIOWriter&) = delete;
-  void operator=(const vtkOpenImageIOWriter&) = delete;
+  vtkShadeKitOpenImageIOWriter(const vtkShadeKitOpenImageIOWriter&) = delete;
+  void operator=(const vtkShadeKitOpenImageIOWriter&) = delete;
 
   vtkSmartPointer<vtkImageData> Input;
   std::string FileName;

@@ -1,5 +1,5 @@
 /**
- * @class vtkShadingPolyDataMapper
+ * @class vtkShadeKitPolyDataMapper
  * @brief A vtkOpenGLPolyDataMapper whose lighting is ShadeKit's: true per-vertex Gouraud,
  * per-fragment Phong, flat and constant shading, with Phong, Blinn-Phong, Lambert or
  * Cook-Torrance reflection, OpenGL's light model, and shaders generated for what the scene uses.
@@ -34,8 +34,8 @@
  * What is not a shading model is VTK's: vtkLightingMapPass's normal and luminance images are
  * drawn by vtkOpenGLPolyDataMapper's code, unchanged.
  */
-#ifndef vtkShadingPolyDataMapper_h
-#define vtkShadingPolyDataMapper_h
+#ifndef vtkShadeKitPolyDataMapper_h
+#define vtkShadeKitPolyDataMapper_h
 
 #include "ShadeKitRenderingShadingModule.h" // for the export macro
 #include "vtkOpenGLPolyDataMapper.h"
@@ -45,11 +45,11 @@
 #include <map>
 #include <string>
 
-class SHADEKITRENDERINGSHADING_EXPORT vtkShadingPolyDataMapper : public vtkOpenGLPolyDataMapper
+class SHADEKITRENDERINGSHADING_EXPORT vtkShadeKitPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
 public:
-  static vtkShadingPolyDataMapper* New();
-  vtkTypeMacro(vtkShadingPolyDataMapper, vtkOpenGLPolyDataMapper);
+  static vtkShadeKitPolyDataMapper* New();
+  vtkTypeMacro(vtkShadeKitPolyDataMapper, vtkOpenGLPolyDataMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   using Shading = vtkShadeKitShaderFeatures::Shading;
@@ -132,8 +132,8 @@ public:
   vtkShadeKitLightingModel LightingModelOf(vtkRenderer* renderer) const;
 
 protected:
-  vtkShadingPolyDataMapper();
-  ~vtkShadingPolyDataMapper() override = default;
+  vtkShadeKitPolyDataMapper();
+  ~vtkShadeKitPolyDataMapper() override = default;
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
@@ -142,8 +142,8 @@ protected:
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
 private:
-  vtkShadingPolyDataMapper(const vtkShadingPolyDataMapper&) = delete;
-  void operator=(const vtkShadingPolyDataMapper&) = delete;
+  vtkShadeKitPolyDataMapper(const vtkShadeKitPolyDataMapper&) = delete;
+  void operator=(const vtkShadeKitPolyDataMapper&) = delete;
 
   // What one draw of one primitive type lights with, gathered once per frame in
   // GetNeedToRebuildShaders() (VTK calls it first) and used to build the shader and set uniforms.

@@ -1,4 +1,4 @@
-#include "vtkOpenImageIOWriter.h"
+#include "vtkShadeKitOpenImageIOWriter.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -16,7 +16,7 @@
 #include <cmath>
 #include <cstdio>
 
-vtkStandardNewMacro(vtkOpenImageIOWriter);
+vtkStandardNewMacro(vtkShadeKitOpenImageIOWriter);
 
 namespace
 {
@@ -29,20 +29,20 @@ std::string LowerExtension(const std::string& fileName)
 } // namespace
 
 //------------------------------------------------------------------------------
-void vtkOpenImageIOWriter::SetInputData(vtkImageData* image)
+void vtkShadeKitOpenImageIOWriter::SetInputData(vtkImageData* image)
 {
   this->Input = image;
 }
 
 //------------------------------------------------------------------------------
-bool vtkOpenImageIOWriter::IsSupportedFileName(const std::string& fileName)
+bool vtkShadeKitOpenImageIOWriter::IsSupportedFileName(const std::string& fileName)
 {
   const std::string ext = LowerExtension(fileName);
   return ext == "png" || ext == "exr" || ext == "tif" || ext == "tiff" || ext == "jpg" || ext == "jpeg";
 }
 
 //------------------------------------------------------------------------------
-bool vtkOpenImageIOWriter::Write()
+bool vtkShadeKitOpenImageIOWriter::Write()
 {
   this->ErrorMessage.clear();
   const std::string ext = LowerExtension(this->FileName);
@@ -152,7 +152,7 @@ bool vtkOpenImageIOWriter::Write()
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenImageIOWriter::PrintSelf(ostream& os, vtkIndent indent)
+void vtkShadeKitOpenImageIOWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";

@@ -1,5 +1,5 @@
 /**
- * @class vtkHeadlessEGLRenderWindow
+ * @class vtkShadeKitEGLRenderWindow
  * @brief Offscreen OpenGL render window that owns an EGL context and needs no X server.
  *
  * Debian's VTK 9.1 is built for GLX only. This window creates its own EGL context, trying in order
@@ -11,10 +11,10 @@
  * nothing (no crash). Set SHADEKIT_EGL_PLATFORM to `device`, `surfaceless` or `default` to try
  * only that one, and SHADEKIT_EGL_DEVICE to an index to pick a GPU.
  *
- * The window is selected by vtkRenderWindow::New() through vtkHeadlessEGLObjectFactory.
+ * The window is selected by vtkRenderWindow::New() through vtkShadeKitEGLObjectFactory.
  */
-#ifndef vtkHeadlessEGLRenderWindow_h
-#define vtkHeadlessEGLRenderWindow_h
+#ifndef vtkShadeKitEGLRenderWindow_h
+#define vtkShadeKitEGLRenderWindow_h
 
 #include "ShadeKitRenderingEGLModule.h" // for the export macro
 #include "vtkOpenGLRenderWindow.h"
@@ -22,11 +22,11 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
-class SHADEKITRENDERINGEGL_EXPORT vtkHeadlessEGLRenderWindow : public vtkOpenGLRenderWindow
+class SHADEKITRENDERINGEGL_EXPORT vtkShadeKitEGLRenderWindow : public vtkOpenGLRenderWindow
 {
 public:
-  static vtkHeadlessEGLRenderWindow* New();
-  vtkTypeMacro(vtkHeadlessEGLRenderWindow, vtkOpenGLRenderWindow);
+  static vtkShadeKitEGLRenderWindow* New();
+  vtkTypeMacro(vtkShadeKitEGLRenderWindow, vtkOpenGLRenderWindow);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
@@ -76,16 +76,16 @@ public:
   using vtkOpenGLRenderWindow::GetZbufferData;
 
 protected:
-  vtkHeadlessEGLRenderWindow();
-  ~vtkHeadlessEGLRenderWindow() override;
+  vtkShadeKitEGLRenderWindow();
+  ~vtkShadeKitEGLRenderWindow() override;
 
   void CreateAWindow() override;
   void DestroyWindow() override;
   void OpenGLInitContext() override;
 
 private:
-  vtkHeadlessEGLRenderWindow(const vtkHeadlessEGLRenderWindow&) = delete;
-  void operator=(const vtkHeadlessEGLRenderWindow&) = delete;
+  vtkShadeKitEGLRenderWindow(const vtkShadeKitEGLRenderWindow&) = delete;
+  void operator=(const vtkShadeKitEGLRenderWindow&) = delete;
 
   struct Context;
   std::unique_ptr<Context> EGL;

@@ -1,4 +1,4 @@
-#include "vtkHeadlessEGLRenderWindow.h"
+#include "vtkShadeKitEGLRenderWindow.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -15,7 +15,7 @@
 #include <sstream>
 #include <vector>
 
-vtkStandardNewMacro(vtkHeadlessEGLRenderWindow);
+vtkStandardNewMacro(vtkShadeKitEGLRenderWindow);
 
 namespace
 {
@@ -83,7 +83,7 @@ const char* EGLErrorName(EGLint error)
 }
 } // namespace
 
-struct vtkHeadlessEGLRenderWindow::Context
+struct vtkShadeKitEGLRenderWindow::Context
 {
   EGLDisplay Display = EGL_NO_DISPLAY;
   EGLContext GLContext = EGL_NO_CONTEXT;
@@ -278,7 +278,7 @@ struct vtkHeadlessEGLRenderWindow::Context
 };
 
 //------------------------------------------------------------------------------
-vtkHeadlessEGLRenderWindow::vtkHeadlessEGLRenderWindow()
+vtkShadeKitEGLRenderWindow::vtkShadeKitEGLRenderWindow()
   : EGL(new Context)
 {
   // Always offscreen: there is no window to show, VTK's framebuffers hold the image.
@@ -289,7 +289,7 @@ vtkHeadlessEGLRenderWindow::vtkHeadlessEGLRenderWindow()
 }
 
 //------------------------------------------------------------------------------
-vtkHeadlessEGLRenderWindow::~vtkHeadlessEGLRenderWindow()
+vtkShadeKitEGLRenderWindow::~vtkShadeKitEGLRenderWindow()
 {
   this->DestroyWindow();
   vtkRenderer* renderer;
@@ -301,7 +301,7 @@ vtkHeadlessEGLRenderWindow::~vtkHeadlessEGLRenderWindow()
 }
 
 //------------------------------------------------------------------------------
-bool vtkHeadlessEGLRenderWindow::EnsureContext()
+bool vtkShadeKitEGLRenderWindow::EnsureContext()
 {
   if (this->EGL->Display != EGL_NO_DISPLAY)
   {
@@ -316,7 +316,7 @@ bool vtkHeadlessEGLRenderWindow::EnsureContext()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::CreateAWindow()
+void vtkShadeKitEGLRenderWindow::CreateAWindow()
 {
   if (this->EGL->Display != EGL_NO_DISPLAY || this->EGL->Failed)
   {
@@ -341,7 +341,7 @@ void vtkHeadlessEGLRenderWindow::CreateAWindow()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::DestroyWindow()
+void vtkShadeKitEGLRenderWindow::DestroyWindow()
 {
   if (this->EGL->Display == EGL_NO_DISPLAY)
   {
@@ -355,7 +355,7 @@ void vtkHeadlessEGLRenderWindow::DestroyWindow()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::OpenGLInitContext()
+void vtkShadeKitEGLRenderWindow::OpenGLInitContext()
 {
   this->ContextCreationTime.Modified();
   if (this->Initialized)
@@ -385,19 +385,19 @@ void vtkHeadlessEGLRenderWindow::OpenGLInitContext()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Initialize()
+void vtkShadeKitEGLRenderWindow::Initialize()
 {
   this->EnsureContext();
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Finalize()
+void vtkShadeKitEGLRenderWindow::Finalize()
 {
   this->DestroyWindow();
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Start()
+void vtkShadeKitEGLRenderWindow::Start()
 {
   if (!this->EnsureContext() || !this->Initialized)
   {
@@ -407,7 +407,7 @@ void vtkHeadlessEGLRenderWindow::Start()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Frame()
+void vtkShadeKitEGLRenderWindow::Frame()
 {
   if (!this->EnsureContext() || !this->Initialized)
   {
@@ -419,7 +419,7 @@ void vtkHeadlessEGLRenderWindow::Frame()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Render()
+void vtkShadeKitEGLRenderWindow::Render()
 {
   // Without a context every GL call would be a null function pointer: render nothing instead.
   if (!this->EnsureContext() || !this->Initialized)
@@ -430,7 +430,7 @@ void vtkHeadlessEGLRenderWindow::Render()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::MakeCurrent()
+void vtkShadeKitEGLRenderWindow::MakeCurrent()
 {
   if (this->EGL->Display == EGL_NO_DISPLAY || eglGetCurrentContext() == this->EGL->GLContext)
   {
@@ -443,7 +443,7 @@ void vtkHeadlessEGLRenderWindow::MakeCurrent()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::ReleaseCurrent()
+void vtkShadeKitEGLRenderWindow::ReleaseCurrent()
 {
   if (this->EGL->Display != EGL_NO_DISPLAY && this->IsCurrent())
   {
@@ -452,44 +452,44 @@ void vtkHeadlessEGLRenderWindow::ReleaseCurrent()
 }
 
 //------------------------------------------------------------------------------
-bool vtkHeadlessEGLRenderWindow::IsCurrent()
+bool vtkShadeKitEGLRenderWindow::IsCurrent()
 {
   return this->EGL->GLContext != EGL_NO_CONTEXT && eglGetCurrentContext() == this->EGL->GLContext;
 }
 
 //------------------------------------------------------------------------------
-int vtkHeadlessEGLRenderWindow::SupportsOpenGL()
+int vtkShadeKitEGLRenderWindow::SupportsOpenGL()
 {
   return this->EnsureContext() && this->Initialized ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::SetShowWindow(bool)
+void vtkShadeKitEGLRenderWindow::SetShowWindow(bool)
 {
   // There is nothing to show: the window stays offscreen whatever is asked.
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::SetUseOffScreenBuffers(bool)
+void vtkShadeKitEGLRenderWindow::SetUseOffScreenBuffers(bool)
 {
   // Rendering must stay in VTK's framebuffers: blitting to a surfaceless context's default
   // framebuffer (what SetOffScreenRendering(0) would ask) is an OpenGL error.
 }
 
 //------------------------------------------------------------------------------
-void* vtkHeadlessEGLRenderWindow::GetGenericDisplayId()
+void* vtkShadeKitEGLRenderWindow::GetGenericDisplayId()
 {
   return this->EGL->Display;
 }
 
 //------------------------------------------------------------------------------
-void* vtkHeadlessEGLRenderWindow::GetGenericContext()
+void* vtkShadeKitEGLRenderWindow::GetGenericContext()
 {
   return this->EGL->GLContext;
 }
 
 //------------------------------------------------------------------------------
-int* vtkHeadlessEGLRenderWindow::GetScreenSize()
+int* vtkShadeKitEGLRenderWindow::GetScreenSize()
 {
   // No screen: report the largest framebuffer this context can make.
   this->ScreenSize[0] = this->ScreenSize[1] = 16384;
@@ -506,7 +506,7 @@ int* vtkHeadlessEGLRenderWindow::GetScreenSize()
 }
 
 //------------------------------------------------------------------------------
-int vtkHeadlessEGLRenderWindow::ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
+int vtkShadeKitEGLRenderWindow::ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
                                            int right)
 {
   if (!this->EnsureContext() || !this->Initialized)
@@ -517,7 +517,7 @@ int vtkHeadlessEGLRenderWindow::ReadPixels(const vtkRecti& rect, int front, int 
 }
 
 //------------------------------------------------------------------------------
-int vtkHeadlessEGLRenderWindow::GetColorBufferSizes(int* rgba)
+int vtkShadeKitEGLRenderWindow::GetColorBufferSizes(int* rgba)
 {
   if (!rgba)
   {
@@ -539,7 +539,7 @@ int vtkHeadlessEGLRenderWindow::GetColorBufferSizes(int* rgba)
 }
 
 //------------------------------------------------------------------------------
-int vtkHeadlessEGLRenderWindow::GetDepthBufferSize()
+int vtkShadeKitEGLRenderWindow::GetDepthBufferSize()
 {
   if (!this->EnsureContext() || !this->Initialized || !this->RenderFramebuffer->GetFBOIndex())
   {
@@ -554,7 +554,7 @@ int vtkHeadlessEGLRenderWindow::GetDepthBufferSize()
 }
 
 //------------------------------------------------------------------------------
-int vtkHeadlessEGLRenderWindow::GetZbufferData(int x1, int y1, int x2, int y2, float* z)
+int vtkShadeKitEGLRenderWindow::GetZbufferData(int x1, int y1, int x2, int y2, float* z)
 {
   if (!this->EnsureContext() || !this->Initialized)
   {
@@ -564,28 +564,28 @@ int vtkHeadlessEGLRenderWindow::GetZbufferData(int x1, int y1, int x2, int y2, f
 }
 
 //------------------------------------------------------------------------------
-const std::string& vtkHeadlessEGLRenderWindow::GetEGLPlatform() const
+const std::string& vtkShadeKitEGLRenderWindow::GetEGLPlatform() const
 {
   return this->EGL->Platform;
 }
 
-const std::string& vtkHeadlessEGLRenderWindow::GetEGLVendor() const
+const std::string& vtkShadeKitEGLRenderWindow::GetEGLVendor() const
 {
   return this->EGL->Vendor;
 }
 
-const std::string& vtkHeadlessEGLRenderWindow::GetEGLVersion() const
+const std::string& vtkShadeKitEGLRenderWindow::GetEGLVersion() const
 {
   return this->EGL->Version;
 }
 
-const std::string& vtkHeadlessEGLRenderWindow::GetContextAttempts() const
+const std::string& vtkShadeKitEGLRenderWindow::GetContextAttempts() const
 {
   return this->EGL->Attempts;
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+void vtkShadeKitEGLRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EGLPlatform: " << this->EGL->Platform << "\n";

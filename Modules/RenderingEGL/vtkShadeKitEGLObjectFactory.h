@@ -1,9 +1,9 @@
 /**
- * @class vtkHeadlessEGLObjectFactory
- * @brief Makes vtkRenderWindow::New() return vtkHeadlessEGLRenderWindow when there is no display.
+ * @class vtkShadeKitEGLObjectFactory
+ * @brief Makes vtkRenderWindow::New() return vtkShadeKitEGLRenderWindow when there is no display.
  *
  * The choice is made each time a window is created, from the environment:
- *   - VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow or vtkHeadlessEGLRenderWindow: the EGL window;
+ *   - VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow or vtkShadeKitEGLRenderWindow: the EGL window;
  *   - VTK_DEFAULT_OPENGL_WINDOW=vtkXOpenGLRenderWindow: the stock X window (this factory steps aside);
  *   - otherwise the EGL window when DISPLAY is unset or empty, the stock X window when it is set.
  * (VTK 9.4 and later read the same variable, so users of newer VTK already know its name.)
@@ -12,17 +12,17 @@
  * (`vtk_module_autoinit`), and puts itself ahead of vtkRenderingOpenGL2's factory, whose
  * vtkXOpenGLRenderWindow would otherwise answer first and abort without an X server.
  */
-#ifndef vtkHeadlessEGLObjectFactory_h
-#define vtkHeadlessEGLObjectFactory_h
+#ifndef vtkShadeKitEGLObjectFactory_h
+#define vtkShadeKitEGLObjectFactory_h
 
 #include "ShadeKitRenderingEGLModule.h" // for the export macro
 #include "vtkObjectFactory.h"
 
-class SHADEKITRENDERINGEGL_EXPORT vtkHeadlessEGLObjectFactory : public vtkObjectFactory
+class SHADEKITRENDERINGEGL_EXPORT vtkShadeKitEGLObjectFactory : public vtkObjectFactory
 {
 public:
-  static vtkHeadlessEGLObjectFactory* New();
-  vtkTypeMacro(vtkHeadlessEGLObjectFactory, vtkObjectFactory);
+  static vtkShadeKitEGLObjectFactory* New();
+  vtkTypeMacro(vtkShadeKitEGLObjectFactory, vtkObjectFactory);
 
   const char* GetVTKSourceVersion() override;
   const char* GetDescription() override;
@@ -38,12 +38,12 @@ public:
   static void Unregister();
 
 protected:
-  vtkHeadlessEGLObjectFactory();
-  ~vtkHeadlessEGLObjectFactory() override = default;
+  vtkShadeKitEGLObjectFactory();
+  ~vtkShadeKitEGLObjectFactory() override = default;
 
 private:
-  vtkHeadlessEGLObjectFactory(const vtkHeadlessEGLObjectFactory&) = delete;
-  void operator=(const vtkHeadlessEGLObjectFactory&) = delete;
+  vtkShadeKitEGLObjectFactory(const vtkShadeKitEGLObjectFactory&) = delete;
+  void operator=(const vtkShadeKitEGLObjectFactory&) = delete;
 };
 
 #endif

@@ -1,56 +1,56 @@
-#include "vtkShadingObjectFactory.h"
+#include "vtkShadeKitShadingObjectFactory.h"
 
 #include "vtkObjectFactoryCollection.h"
-#include "vtkShadingPolyDataMapper.h"
+#include "vtkShadeKitPolyDataMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkVersion.h"
 
-vtkStandardNewMacro(vtkShadingObjectFactory);
+vtkStandardNewMacro(vtkShadeKitShadingObjectFactory);
 
 // (VTK 9.1 registers vtkRenderingOpenGL2's factory through this; it must be in before ours.)
 void vtkRenderingOpenGL2_AutoInit_Construct();
 
 namespace
 {
-vtkSmartPointer<vtkShadingObjectFactory> Registered;
+vtkSmartPointer<vtkShadeKitShadingObjectFactory> Registered;
 
 vtkObject* CreateShadingMapper()
 {
-  return vtkShadingPolyDataMapper::New();
+  return vtkShadeKitPolyDataMapper::New();
 }
 } // namespace
 
-vtkShadingObjectFactory::vtkShadingObjectFactory()
+vtkShadeKitShadingObjectFactory::vtkShadeKitShadingObjectFactory()
 {
-  this->RegisterOverride("vtkPolyDataMapper", "vtkShadingPolyDataMapper",
+  this->RegisterOverride("vtkPolyDataMapper", "vtkShadeKitPolyDataMapper",
                          "ShadeKit's mapper: true Gouraud, Phong, flat and constant shading", 1, CreateShadingMapper);
 }
 
-const char* vtkShadingObjectFactory::GetVTKSourceVersion()
+const char* vtkShadeKitShadingObjectFactory::GetVTKSourceVersion()
 {
   return VTK_SOURCE_VERSION;
 }
 
-const char* vtkShadingObjectFactory::GetDescription()
+const char* vtkShadeKitShadingObjectFactory::GetDescription()
 {
   return "ShadeKit shading mapper factory";
 }
 
-void vtkShadingObjectFactory::Enable()
+void vtkShadeKitShadingObjectFactory::Enable()
 {
   if (Registered)
   {
     return;
   }
   vtkRenderingOpenGL2_AutoInit_Construct();
-  Registered = vtkSmartPointer<vtkShadingObjectFactory>::New();
+  Registered = vtkSmartPointer<vtkShadeKitShadingObjectFactory>::New();
   // Factories are asked in registration order: put this one first.
   vtkObjectFactory::RegisterFactory(Registered);
   vtkObjectFactory::GetRegisteredFactories()->RemoveItem(Registered);
   vtkObjectFactory::GetRegisteredFactories()->InsertItem(-1, Registered);
 }
 
-void vtkShadingObjectFactory::Disable()
+void vtkShadeKitShadingObjectFactory::Disable()
 {
   if (Registered)
   {
@@ -59,7 +59,7 @@ void vtkShadingObjectFactory::Disable()
   }
 }
 
-bool vtkShadingObjectFactory::IsEnabled()
+bool vtkShadeKitShadingObjectFactory::IsEnabled()
 {
   return Registered != nullptr;
 }

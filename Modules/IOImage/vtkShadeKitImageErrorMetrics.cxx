@@ -1,4 +1,4 @@
-#include "vtkImageErrorMetrics.h"
+#include "vtkShadeKitImageErrorMetrics.h"
 
 #include "vtkShadeKitInputFile.h"
 #include "vtkShadeKitStderrCapture.h"
@@ -34,11 +34,11 @@ bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error
   }
   const OIIO::ImageSpec& spec = image.spec();
   const double samples = static_cast<double>(spec.width) * spec.height * std::max(spec.depth, 1) * spec.nchannels;
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || samples > vtkImageErrorMetrics::MaximumSamples)
+  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || samples > vtkShadeKitImageErrorMetrics::MaximumSamples)
   {
     error = fileName + ": the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " with " +
       std::to_string(spec.nchannels) + " channels, more than compare reads (" +
-      std::to_string(static_cast<long long>(vtkImageErrorMetrics::MaximumSamples)) + " samples)";
+      std::to_string(static_cast<long long>(vtkShadeKitImageErrorMetrics::MaximumSamples)) + " samples)";
     return false;
   }
   // Read everything now, as float, so that a corrupt file fails here and not halfway through.
@@ -56,8 +56,8 @@ bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error
 }
 } // namespace
 
-bool vtkImageErrorMetrics::CompareFiles(const std::string& a, const std::string& b, double tolerance, Result& result,
-                                        std::string& error)
+bool vtkShadeKitImageErrorMetrics::CompareFiles(const std::string& a, const std::string& b, double tolerance,
+                                                Result& result, std::string& error)
 {
   OIIO::ImageBuf first, second;
   if (!Load(a, first, error) || !Load(b, second, error))

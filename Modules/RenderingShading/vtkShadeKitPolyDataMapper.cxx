@@ -1,4 +1,4 @@
-#include "vtkShadingPolyDataMapper.h"
+#include "vtkShadeKitPolyDataMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -28,7 +28,7 @@
 #include <cstring>
 #include <sstream>
 
-vtkStandardNewMacro(vtkShadingPolyDataMapper);
+vtkStandardNewMacro(vtkShadeKitPolyDataMapper);
 
 using vtkShadeKitGLSL::vec3;
 
@@ -155,29 +155,29 @@ std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type stage
 
 } // namespace
 
-vtkShadingPolyDataMapper::vtkShadingPolyDataMapper() = default;
+vtkShadeKitPolyDataMapper::vtkShadeKitPolyDataMapper() = default;
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::SetFlatShadingRule(FlatShadingRule rule)
+void vtkShadeKitPolyDataMapper::SetFlatShadingRule(FlatShadingRule rule)
 {
   this->FlatRule = rule;
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetShaderSpecialization(bool on)
+void vtkShadeKitPolyDataMapper::SetShaderSpecialization(bool on)
 {
   this->Specialize = on;
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetPerspectiveCorrectInterpolation(bool on)
+void vtkShadeKitPolyDataMapper::SetPerspectiveCorrectInterpolation(bool on)
 {
   this->PerspectiveCorrect = on;
   this->Modified();
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::SetShadingModel(Shading model)
+void vtkShadeKitPolyDataMapper::SetShadingModel(Shading model)
 {
   this->ShadingModel = model;
   this->ShadingModelSet = true;
@@ -185,20 +185,20 @@ void vtkShadingPolyDataMapper::SetShadingModel(Shading model)
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetShadingModelToAuto()
+void vtkShadeKitPolyDataMapper::SetShadingModelToAuto()
 {
   this->ShadingModelSet = true;
   this->AutoShading = true;
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetErrorBudget(double rmse)
+void vtkShadeKitPolyDataMapper::SetErrorBudget(double rmse)
 {
   this->ErrorBudget = rmse;
   this->Modified();
 }
 
-vtkShadingPolyDataMapper::Shading vtkShadingPolyDataMapper::GetShadingModelFor(vtkActor* actor) const
+vtkShadeKitPolyDataMapper::Shading vtkShadeKitPolyDataMapper::GetShadingModelFor(vtkActor* actor) const
 {
   if (this->ShadingModelSet)
   {
@@ -215,33 +215,33 @@ vtkShadingPolyDataMapper::Shading vtkShadingPolyDataMapper::GetShadingModelFor(v
   }
 }
 
-void vtkShadingPolyDataMapper::SetShininess(double n)
+void vtkShadeKitPolyDataMapper::SetShininess(double n)
 {
   this->Shininess = n;
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetReflection(Reflection model)
+void vtkShadeKitPolyDataMapper::SetReflection(Reflection model)
 {
   this->Extras.Model = model;
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetEmission(double r, double g, double b)
+void vtkShadeKitPolyDataMapper::SetEmission(double r, double g, double b)
 {
   this->Extras.Emission = vec3(r, g, b);
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetLightingModel(const vtkShadeKitLightingModel& model)
+void vtkShadeKitPolyDataMapper::SetLightingModel(const vtkShadeKitLightingModel& model)
 {
   this->Model = model;
   this->ModelGiven = true;
   this->Modified();
 }
 
-void vtkShadingPolyDataMapper::SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
-                                                   double roughness, double metallic)
+void vtkShadeKitPolyDataMapper::SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction,
+                                                    double roughness, double metallic)
 {
   this->Extras.FresnelModel = fresnel;
   this->Extras.IndexOfRefraction = indexOfRefraction;
@@ -251,26 +251,26 @@ void vtkShadingPolyDataMapper::SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel 
 }
 
 //------------------------------------------------------------------------------
-vtkShadeKitMaterial vtkShadingPolyDataMapper::MaterialOf(vtkActor* actor) const
+vtkShadeKitMaterial vtkShadeKitPolyDataMapper::MaterialOf(vtkActor* actor) const
 {
   return vtkShadeKitVTKAdapter::MaterialOf(actor->GetProperty(), this->Extras, this->Shininess);
 }
 
 //------------------------------------------------------------------------------
-vtkShadeKitLightingModel vtkShadingPolyDataMapper::LightingModelOf(vtkRenderer* renderer) const
+vtkShadeKitLightingModel vtkShadeKitPolyDataMapper::LightingModelOf(vtkRenderer* renderer) const
 {
   return this->ModelGiven ? this->Model : vtkShadeKitVTKAdapter::LightingModelOf(renderer);
 }
 
 //------------------------------------------------------------------------------
-std::vector<vtkShadeKitLight> vtkShadingPolyDataMapper::LightsOf(vtkRenderer* renderer) const
+std::vector<vtkShadeKitLight> vtkShadeKitPolyDataMapper::LightsOf(vtkRenderer* renderer) const
 {
   return vtkShadeKitVTKAdapter::LightsOf(renderer);
 }
 
 //------------------------------------------------------------------------------
-vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
-                                                                 vtkActor* act)
+vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                                   vtkActor* act)
 {
   Draw d{ this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), {} };
   if (this->AutoShading)
@@ -329,7 +329,7 @@ vtkShadingPolyDataMapper::Draw vtkShadingPolyDataMapper::DrawFor(vtkOpenGLHelper
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+bool vtkShadeKitPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   // Constant shading is drawn as VTK draws unlit surfaces (no normals in the shaders): it lowers
   // the light complexity VTK records; restore it first so that VTK sees no change of its own.
@@ -361,14 +361,14 @@ bool vtkShadingPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, 
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadingPolyDataMapper::LitPerFace(const vtkShadeKitShaderFeatures& f)
+bool vtkShadeKitPolyDataMapper::LitPerFace(const vtkShadeKitShaderFeatures& f)
 {
   return f.ShadingModel == Shading::Flat && !f.LitPerFragment;
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
-                                                 vtkActor* act)
+void vtkShadeKitPolyDataMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                  vtkActor* act)
 {
   this->Superclass::GetShaderTemplate(shaders, ren, act);
   // Flat shading lights each triangle once, in a geometry shader. VTK's own one (for edges)
@@ -383,8 +383,8 @@ void vtkShadingPolyDataMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkSh
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
-                                                  vtkActor* act)
+void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                   vtkActor* act)
 {
   if (!this->Draws[this->LastBoundBO].Owned)
   {
@@ -419,8 +419,8 @@ void vtkShadingPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkS
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders,
-                                              const vtkShadeKitShaderFeatures& features)
+void vtkShadeKitPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders,
+                                               const vtkShadeKitShaderFeatures& features)
 {
   // Front and back colours per vertex (glsl/vertex_colours.glsl); the fragment picks by facing.
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
@@ -436,8 +436,8 @@ void vtkShadingPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShade
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders,
-                                            const vtkShadeKitShaderFeatures& features)
+void vtkShadeKitPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders,
+                                             const vtkShadeKitShaderFeatures& features)
 {
   // Each triangle's colours, once, in the geometry shader (glsl/face_colours.glsl), from its
   // corners, the provoking vertex's normal where the mesh has normals, and its point scalars.
@@ -463,7 +463,7 @@ void vtkShadingPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader*
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::UseFacingColours(vtkShader* fragment, const char* qualifier)
+void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char* qualifier)
 {
   // The front colour on front faces, the back one on back faces, as OpenGL's two-sided lighting.
   std::string fs = fragment->GetSource();
@@ -479,8 +479,8 @@ void vtkShadingPolyDataMapper::UseFacingColours(vtkShader* fragment, const char*
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
-                                                const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
+void vtkShadeKitPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
+                                                 const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
 {
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   std::string shadowFactors;
@@ -517,8 +517,8 @@ void vtkShadingPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSha
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
-                                                   vtkActor* act)
+void vtkShadeKitPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                    vtkActor* act)
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   const auto draw = this->Draws.find(this->LastBoundBO);
@@ -541,7 +541,7 @@ void vtkShadingPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtk
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkShadeKitPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   if (this->PrimitiveInfo[&cellBO].LastLightComplexity == 0 || !this->Draws[&cellBO].Owned)
   {
@@ -567,7 +567,7 @@ void vtkShadingPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cell
 }
 
 //------------------------------------------------------------------------------
-void vtkShadingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
+void vtkShadeKitPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "LastFeatures: " << this->LastFeatures.Describe() << "\n";

@@ -1,4 +1,4 @@
-#include "vtkMeshFileReader.h"
+#include "vtkShadeKitMeshFileReader.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -27,7 +27,7 @@
 #include <cstring>
 #include <new>
 
-vtkStandardNewMacro(vtkMeshFileReader);
+vtkStandardNewMacro(vtkShadeKitMeshFileReader);
 
 namespace
 {
@@ -202,7 +202,7 @@ bool CheckFinite(vtkDataArray* array, const char* what, std::string& problem)
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkMeshFileReader::IsMeshFileName(const std::string& fileName)
+bool vtkShadeKitMeshFileReader::IsMeshFileName(const std::string& fileName)
 {
   const std::string ext = LowerExtension(fileName);
   return std::any_of(std::begin(KnownExtensions), std::end(KnownExtensions),
@@ -210,7 +210,7 @@ bool vtkMeshFileReader::IsMeshFileName(const std::string& fileName)
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshFileReader::CheckReadable(const std::string& fileName, std::string& problem)
+bool vtkShadeKitMeshFileReader::CheckReadable(const std::string& fileName, std::string& problem)
 {
   if (!IsMeshFileName(fileName))
   {
@@ -222,14 +222,14 @@ bool vtkMeshFileReader::CheckReadable(const std::string& fileName, std::string& 
 }
 
 //------------------------------------------------------------------------------
-void vtkMeshFileReader::SetPathPolicy(const vtkShadeKitPathPolicy& policy)
+void vtkShadeKitMeshFileReader::SetPathPolicy(const vtkShadeKitPathPolicy& policy)
 {
   this->Policy = policy;
   this->HasPolicy = true;
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshFileReader::Read()
+bool vtkShadeKitMeshFileReader::Read()
 {
   this->Output = nullptr;
   this->Material = FileMaterial();
@@ -248,7 +248,7 @@ bool vtkMeshFileReader::Read()
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshFileReader::ReadBuffer(const char* data, size_t size)
+bool vtkShadeKitMeshFileReader::ReadBuffer(const char* data, size_t size)
 {
   this->Output = nullptr;
   this->Material = FileMaterial();
@@ -279,7 +279,7 @@ bool vtkMeshFileReader::ReadBuffer(const char* data, size_t size)
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshFileReader::Parse(const char* data, size_t size)
+bool vtkShadeKitMeshFileReader::Parse(const char* data, size_t size)
 {
   const std::string ext = LowerExtension(this->FileName);
   ErrorCatcher errors;
@@ -353,7 +353,7 @@ bool vtkMeshFileReader::Parse(const char* data, size_t size)
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshFileReader::Validate(vtkPolyData* mesh, std::string& problem)
+bool vtkShadeKitMeshFileReader::Validate(vtkPolyData* mesh, std::string& problem)
 {
   if (!mesh || !CheckPoints(mesh->GetPoints(), problem))
   {
@@ -374,14 +374,14 @@ bool vtkMeshFileReader::Validate(vtkPolyData* mesh, std::string& problem)
 }
 
 //------------------------------------------------------------------------------
-void vtkMeshFileReader::PrintSelf(ostream& os, vtkIndent indent)
+void vtkShadeKitMeshFileReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
 }
 
 //------------------------------------------------------------------------------
-vtkPolyData* vtkMeshFileReader::GetOutput()
+vtkPolyData* vtkShadeKitMeshFileReader::GetOutput()
 {
   return this->Output;
 }

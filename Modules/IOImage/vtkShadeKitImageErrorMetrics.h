@@ -1,5 +1,5 @@
 /**
- * @class vtkImageErrorMetrics
+ * @class vtkShadeKitImageErrorMetrics
  * @brief Differences between two image files, read by OpenImageIO and compared in double.
  *
  * Samples are compared as floats in [0, 1] (8-bit files are divided by 255), over the channels
@@ -12,14 +12,14 @@
  * Only regular files are read, and only images of at most MaximumSamples samples (the header is
  * read first), so a FIFO, a device or a small file declaring a huge image fails at once.
  */
-#ifndef vtkImageErrorMetrics_h
-#define vtkImageErrorMetrics_h
+#ifndef vtkShadeKitImageErrorMetrics_h
+#define vtkShadeKitImageErrorMetrics_h
 
 #include "ShadeKitIOImageModule.h" // for the export macro
 
 #include <string>
 
-class SHADEKITIOIMAGE_EXPORT vtkImageErrorMetrics
+class SHADEKITIOIMAGE_EXPORT vtkShadeKitImageErrorMetrics
 {
 public:
   struct Result
