@@ -714,8 +714,12 @@ Result<Index> ComputeNormals(const Mesh<Index, Real>& mesh, const Settings& sett
   LinkEdges(w, settings.Consistency);
   if (settings.Consistency)
   {
+    // Orientation needs only the mates: the incidence (a corner each) is freed meanwhile and
+    // built again after, the same: one per-corner array the fewer at the orientation's peak.
+    w.Incidence.reset();
     OrientFaces(w);
     w.Mate.reset();
+    BuildIncidence(w);
   }
   AccumulateNormals(w);
   NumberCopies(w);
