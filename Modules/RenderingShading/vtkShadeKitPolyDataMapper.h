@@ -5,9 +5,10 @@
  * Cook-Torrance reflection, OpenGL's light model, and shaders generated for what the scene uses.
  *
  * VTK builds everything but the lighting (positions, normals, clipping, picking, coincident
- * offsets, depth peeling, shadow maps); this mapper replaces VTK's `//VTK::Light` code by
- * vtkShadeKitShaderBuilder's `sk_shade()` for the draw's feature key, evaluated where the
- * shading model says:
+ * offsets, depth peeling, shadow maps); this mapper replaces VTK's `//VTK::Light` code by one
+ * call of vtkShadeKitShaderBuilder's lighting code for the draw's feature key
+ * (`sk_vertex_colours`, `sk_face_colours` or `sk_fragment_colour`, each evaluating `sk_shade()`),
+ * where the shading model says:
  * - constant: no lighting and no normals; the colour is ambient plus diffuse (VTK's colour with
  *   lighting off), scalars replacing both as in VTK;
  * - flat: once per triangle, in a geometry shader, at the centroid with the geometric normal
