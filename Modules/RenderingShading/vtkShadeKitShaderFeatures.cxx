@@ -22,7 +22,12 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
   using F = vtkShadeKitShaderFeatures;
   using vtkShadeKitGLSL::vec3;
   using Reflection = vtkShadeKitMaterial::Reflection;
-  bool (*const lit)(const F&) = [](const F& f) { return f.ShadingModel != Shading::Constant; };
+  using Condition = bool (*)(const F&);
+  const Condition lit = [](const F& f) { return f.ShadingModel != Shading::Constant; };
+  // Lit once per vertex or face, where point scalars are scaled by the property's coefficients.
+  const Condition litOnce = [](const F& f)
+  { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); };
+  const Condition cookTorrance = [](const F& f) { return f.Reflection == Reflection::CookTorrance; };
   constexpr int directional = 1, point = 2, spot = 4, positional = point | spot, all = 7;
   // One row per uniform: name, components, light loops, owning feature, further condition, value.
   static const std::vector<Uniform> table = {
@@ -37,13 +42,9 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Ambient; } },
     { "skAmbient", 3, 0, &F::ExternalColours, lit, nullptr },
     // Point scalars lit per vertex or per face scale by the property's coefficients.
-    { "skAmbientCoefficient", 1, 0, &F::ExternalColours,
-      +[](const F& f)
-      { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); },
+    { "skAmbientCoefficient", 1, 0, &F::ExternalColours, litOnce,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.AmbientCoefficient); } },
-    { "skDiffuseCoefficient", 1, 0, &F::ExternalColours,
-      +[](const F& f)
-      { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); },
+    { "skDiffuseCoefficient", 1, 0, &F::ExternalColours, litOnce,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.DiffuseCoefficient); } },
     { "skGlobalAmbient", 3, 0, &F::GlobalAmbient, nullptr,
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Model.GlobalAmbient; } },
@@ -51,11 +52,11 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Emission; } },
     { "skSpecular", 3, 0, &F::Specular, nullptr,
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Specular; } },
-    { "skRoughness", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection == Reflection::CookTorrance; },
+    { "skRoughness", 1, 0, &F::Specular, cookTorrance,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Roughness); } },
-    { "skIndexOfRefraction", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection == Reflection::CookTorrance; },
+    { "skIndexOfRefraction", 1, 0, &F::Specular, cookTorrance,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.IndexOfRefraction); } },
-    { "skMetallic", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection == Reflection::CookTorrance; },
+    { "skMetallic", 1, 0, &F::Specular, cookTorrance,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Metallic); } },
     { "skShininess", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection != Reflection::CookTorrance; },
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Shininess); } },
