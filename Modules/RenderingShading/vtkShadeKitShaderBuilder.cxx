@@ -38,7 +38,6 @@ void ForEachUniformRead(const Features& f, Visit visit)
 
 std::string Declarations(const Features& f)
 {
-  static const char* const counts[] = { "SK_DIRECTIONAL_LIGHTS", "SK_POINT_LIGHTS", "SK_SPOT_LIGHTS" };
   std::ostringstream out;
   ForEachUniformRead(f,
                      [&](const Features::Uniform& u, const std::string& name, int loop)
@@ -47,7 +46,7 @@ std::string Declarations(const Features& f)
                        out << (u.Value ? "uniform " : "") << (u.Components == 3 ? "vec3 " : "real ") << name;
                        if (loop >= 0)
                        {
-                         out << "[" << counts[loop] << "]";
+                         out << "[" << Features::LoopCountDefine(loop) << "]";
                        }
                        out << ";\n";
                      });

@@ -130,10 +130,9 @@ std::string vtkShadeKitShaderFeatures::Defines() const
   {
     out << "#define " << flag.Define << " " << (this->*flag.Member ? 1 : 0) << "\n";
   }
-  const char* const counts[] = { "SK_DIRECTIONAL_LIGHTS", "SK_POINT_LIGHTS", "SK_SPOT_LIGHTS" };
   for (int loop = 0; loop < 3; ++loop)
   {
-    out << "#define " << counts[loop] << " " << this->LightsIn(loop) << "\n";
+    out << "#define " << LoopCountDefine(loop) << " " << this->LightsIn(loop) << "\n";
   }
   return out.str();
 }
@@ -180,6 +179,13 @@ const char* vtkShadeKitShaderFeatures::LoopPrefix(int loop)
 {
   static const char* const prefixes[] = { "skDirectional", "skPoint", "skSpot" };
   return prefixes[loop];
+}
+
+//------------------------------------------------------------------------------
+const char* vtkShadeKitShaderFeatures::LoopCountDefine(int loop)
+{
+  static const char* const defines[] = { "SK_DIRECTIONAL_LIGHTS", "SK_POINT_LIGHTS", "SK_SPOT_LIGHTS" };
+  return defines[loop];
 }
 
 //------------------------------------------------------------------------------

@@ -88,6 +88,8 @@ public:
    */
   int LoopOf(const vtkShadeKitLight& light) const;
   static const char* LoopPrefix(int loop);
+  /** The GLSL macro of a loop's light count, which also sizes its arrays (SK_POINT_LIGHTS). */
+  static const char* LoopCountDefine(int loop);
   /** The light types a spot with this cutoff is drawn as. */
   static bool IsSpot(const vtkShadeKitLight& light);
 
