@@ -20,6 +20,9 @@ packages=(
   # CGAL 5.5 (header-only: exact predicates, INR reading, subdivision, remeshing), and the
   # real meshes and images of libcgal-demo's data.tar.gz, extracted into the build tree by CMake
   libcgal-dev libcgal-demo
+  # medical volumes: DICOM series with orientation, position and rescale (vtk-dicom, built for VTK
+  # 9.1); real MR heads (ITK's T1 example, Colin27) and DICOM test files, extracted or read in place
+  libvtk-dicom-dev insighttoolkit5-examples mricron-data python3-pydicom
   # tests: GoogleTest, the JSON Schema check of every scene, and Xvfb for the X-window comparison bench
   libgtest-dev python3 python3-jsonschema
   # fuzzing (make test's fuzzing stage, make fuzz): clang with libFuzzer and the sanitizer runtimes;
