@@ -142,9 +142,86 @@ struct vtkShadeKitSceneDescription
     double FeatureAngle = -1.0; // degrees; < 0: no splitting
   };
 
+  // A volume or isosurface object's grid: a volume file, or the Shepp-Logan phantom sampled.
+  struct Grid
+  {
+    std::string File;                                       // absolute path; empty: the phantom
+    std::array<int, 3> PhantomDimensions{ { 64, 64, 64 } }; // voxels along x, y, z
+    double PhantomSize = 2.0;                               // the phantom's [-1, 1]^3 box, this wide
+    int PhantomSupersampling = 1;                           // n^3 point samples averaged per voxel
+  };
+
+  enum class VolumeMode
+  {
+    Composite,
+    Maximum,
+    Minimum,
+    Average,
+    Isosurface
+  };
+  enum class VolumeInterpolation
+  {
+    Nearest,
+    Trilinear,
+    Tricubic
+  };
+
+  // How a volume object is ray cast ("volume" key); the material's ambient, diffuse and specular
+  // colours' first component, and its shininess, are the shading coefficients.
+  struct Volume
+  {
+    std::vector<std::array<double, 4>> Colour;  // [scalar, r, g, b], scalars strictly increasing
+    std::vector<std::array<double, 2>> Opacity; // [scalar, opacity], scalars strictly increasing
+    double OpacityUnitDistance = 1.0;           // the slab thickness the opacities are for
+    VolumeMode Mode = VolumeMode::Composite;
+    double SampleDistance = 0.0; // world units; 0: half the smallest voxel spacing
+    VolumeInterpolation Interpolation = VolumeInterpolation::Trilinear;
+    bool Shade = true;
+    double IsoValue = 0.0; // mode "isosurface"
+    bool Jitter = false;
+    bool PreIntegrated = false;
+    bool Shadows = false;
+    double ScatteringBlend = 0.0;
+    double Anisotropy = 0.0;
+  };
+
+  enum class IsosurfaceMethod
+  {
+    FlyingEdges,
+    MarchingCubes,
+    CGALMesher
+  };
+  enum class IsosurfaceNormals
+  {
+    Mesh,
+    Gradient
+  };
+
+  // How an isosurface object's mesh is extracted ("isosurface" key), then shaded as a mesh.
+  struct Isosurface
+  {
+    bool ByLabel = false;    // a label map: each label's surface
+    double IsoValue = 0.0;   // without labels
+    std::vector<int> Labels; // with labels; empty: every label but 0
+    IsosurfaceMethod Method = IsosurfaceMethod::FlyingEdges;
+    int SmoothingIterations = 0; // windowed-sinc smoothing; 0: none
+    IsosurfaceNormals Normals = IsosurfaceNormals::Mesh;
+  };
+
+  enum class ObjectKind
+  {
+    Surface,   // a mesh file or a source
+    Volume,    // a grid, ray cast
+    Isosurface // a grid's isosurface, as a mesh
+  };
+
   struct Object
   {
     std::string Name;
+    ObjectKind Kind = ObjectKind::Surface;
+    vtkShadeKitSceneDescription::Grid Data;                      // Volume and Isosurface
+    vtkShadeKitSceneDescription::Volume VolumeStyle;             // Volume
+    vtkShadeKitSceneDescription::Isosurface Extraction;          // Isosurface
     std::string Mesh;                                            // absolute path, empty for a source
     std::string SourceType;                                      // "sphere" | "plane" | "cube" | "cylinder" | "torus"
     std::map<std::string, std::vector<double>> SourceParameters; // filled with defaults
@@ -216,6 +293,23 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalMethod,
                          { vtkShadeKitSceneDescription::NormalMethod::Triangle, "triangle" },
                          { vtkShadeKitSceneDescription::NormalMethod::Newell, "newell" },
                          { vtkShadeKitSceneDescription::NormalMethod::ThreeVertex, "three_vertex" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::VolumeMode,
+                         { vtkShadeKitSceneDescription::VolumeMode::Composite, "composite" },
+                         { vtkShadeKitSceneDescription::VolumeMode::Maximum, "maximum" },
+                         { vtkShadeKitSceneDescription::VolumeMode::Minimum, "minimum" },
+                         { vtkShadeKitSceneDescription::VolumeMode::Average, "average" },
+                         { vtkShadeKitSceneDescription::VolumeMode::Isosurface, "isosurface" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::VolumeInterpolation,
+                         { vtkShadeKitSceneDescription::VolumeInterpolation::Nearest, "nearest" },
+                         { vtkShadeKitSceneDescription::VolumeInterpolation::Trilinear, "trilinear" },
+                         { vtkShadeKitSceneDescription::VolumeInterpolation::Tricubic, "tricubic" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::IsosurfaceMethod,
+                         { vtkShadeKitSceneDescription::IsosurfaceMethod::FlyingEdges, "flying-edges" },
+                         { vtkShadeKitSceneDescription::IsosurfaceMethod::MarchingCubes, "marching-cubes" },
+                         { vtkShadeKitSceneDescription::IsosurfaceMethod::CGALMesher, "cgal-mesher" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::IsosurfaceNormals,
+                         { vtkShadeKitSceneDescription::IsosurfaceNormals::Mesh, "mesh" },
+                         { vtkShadeKitSceneDescription::IsosurfaceNormals::Gradient, "gradient" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalWeighting,
                          { vtkShadeKitSceneDescription::NormalWeighting::Uniform, "uniform" },
                          { vtkShadeKitSceneDescription::NormalWeighting::Area, "area" },

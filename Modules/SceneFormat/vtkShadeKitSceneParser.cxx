@@ -481,6 +481,197 @@ std::vector<std::string> DataRoots()
   return names;
 }
 
+// A file a scene names, as an absolute path the policy allows: "@cgal/fandisk.off" is
+// <external data>/cgal/fandisk.off, and naming a root lets the scene read under it.
+std::string ResolveDataFile(std::string reference, const std::string& path, const std::string& baseDirectory,
+                            vtkShadeKitPathPolicy& files)
+{
+  if (!reference.empty() && reference[0] == '@')
+  {
+    const size_t slash = reference.find('/');
+    const std::string root = reference.substr(1, slash == std::string::npos ? std::string::npos : slash - 1);
+    Require(!root.empty() && slash != std::string::npos && root != "." && root != "..", path,
+            "'" + reference + "': expected @root/file");
+    const std::string folder = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + root;
+    if (vtkShadeKitPathPolicy::Canonical(folder).empty())
+    {
+      std::string known;
+      for (const std::string& name : DataRoots())
+      {
+        known += (known.empty() ? "@" : ", @") + name;
+      }
+      throw SceneError{ path,
+                        "'" + reference + "': unknown data root @" + root + " (the data roots are " +
+                          (known.empty()
+                             ? std::string("none: ") + vtkShadeKitSceneParser::ExternalDataDirectory() + " is empty"
+                             : known) +
+                          ")" };
+    }
+    files.AddRoot(folder, "@" + root);
+    reference = folder + reference.substr(slash);
+  }
+  std::string file, problem;
+  Require(files.Resolve(reference, baseDirectory, file, problem), path, problem);
+  return file;
+}
+
+// A whole number in [lo, hi] at `path`.
+int WholeNumber(const json& v, const std::string& path, int lo, int hi)
+{
+  const double d = ObjectReader::AsNumber(v, path);
+  Require(d == std::floor(d) && d >= lo && d <= hi, path,
+          "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<int>(d);
+}
+
+// "file" or "phantom": where a volume's or an isosurface's grid comes from.
+void ParseGrid(ObjectReader& r, const std::string& baseDirectory, vtkShadeKitPathPolicy& files,
+               vtkShadeKitSceneDescription::Grid& grid)
+{
+  const json* file = r.Find("file");
+  const json* phantom = r.Find("phantom");
+  Require((file != nullptr) != (phantom != nullptr), r.Child("file"),
+          "needs exactly one of 'file' (a volume file or DICOM folder) or 'phantom'");
+  if (file)
+  {
+    Require(file->is_string(), r.Child("file"), "expected a file path, got " + TypeName(*file));
+    grid.File = ResolveDataFile(file->get<std::string>(), r.Child("file"), baseDirectory, files);
+    return;
+  }
+  ObjectReader p(*phantom, r.Child("phantom"));
+  if (const json* d = p.Find("dimensions"))
+  {
+    const std::string child = p.Child("dimensions");
+    if (d->is_number())
+    {
+      const int n = WholeNumber(*d, child, 2, 1024);
+      grid.PhantomDimensions = { { n, n, n } };
+    }
+    else
+    {
+      Require(d->is_array() && d->size() == 3, child, "expected a number or [nx, ny, nz]");
+      for (size_t i = 0; i < 3; ++i)
+      {
+        grid.PhantomDimensions[i] = WholeNumber((*d)[i], child + "[" + std::to_string(i) + "]", 2, 1024);
+      }
+    }
+    const double voxels = 1.0 * grid.PhantomDimensions[0] * grid.PhantomDimensions[1] * grid.PhantomDimensions[2];
+    Require(voxels <= 512.0 * 512 * 512, child, "more than 512^3 voxels");
+  }
+  grid.PhantomSize = p.Number("size", grid.PhantomSize);
+  Require(std::isfinite(grid.PhantomSize) && grid.PhantomSize > 0, p.Child("size"), "must be > 0");
+  if (const json* n = p.Find("supersampling"))
+  {
+    grid.PhantomSupersampling = WholeNumber(*n, p.Child("supersampling"), 1, 8);
+  }
+  p.Finish();
+}
+
+// A transfer function's points: [[scalar, v...], ...] with `width` numbers each, scalars
+// strictly increasing, values in [0, 1].
+template <size_t Width>
+std::vector<std::array<double, Width>> ParsePoints(const json& value, const std::string& path)
+{
+  Require(value.is_array() && !value.empty(), path,
+          "expected a non-empty list of [scalar" + std::string(Width == 2 ? ", opacity" : ", r, g, b") + "] points");
+  std::vector<std::array<double, Width>> points;
+  for (size_t i = 0; i < value.size(); ++i)
+  {
+    const std::string child = path + "[" + std::to_string(i) + "]";
+    Require(value[i].is_array() && value[i].size() == Width, child, "expected " + std::to_string(Width) + " numbers");
+    std::array<double, Width> point{};
+    for (size_t c = 0; c < Width; ++c)
+    {
+      point[c] = ObjectReader::AsNumber(value[i][c], child + "[" + std::to_string(c) + "]");
+      Require(c == 0 || (point[c] >= 0 && point[c] <= 1), child + "[" + std::to_string(c) + "]", "must be from 0 to 1");
+    }
+    if (!points.empty() && !(point[0] > points.back()[0]))
+    {
+      throw SceneError{
+        child, "scalars must increase: " + std::to_string(point[0]) + " follows " + std::to_string(points.back()[0])
+      };
+    }
+    points.push_back(point);
+  }
+  return points;
+}
+
+void ParseVolume(ObjectReader& r, vtkShadeKitSceneDescription::Volume& volume)
+{
+  volume.Mode = r.Choice("mode", volume.Mode);
+  const json* colour = r.Find("colour");
+  const json* opacity = r.Find("opacity");
+  Require(opacity != nullptr, r.Child("opacity"), "missing: a volume needs its opacity transfer function");
+  volume.Opacity = ParsePoints<2>(*opacity, r.Child("opacity"));
+  if (colour)
+  {
+    volume.Colour = ParsePoints<4>(*colour, r.Child("colour"));
+  }
+  else
+  {
+    // White by default: the shading and the opacity alone show the data.
+    volume.Colour = { { { volume.Opacity.front()[0], 1, 1, 1 } } };
+  }
+  volume.OpacityUnitDistance = r.Number("opacity_unit_distance", volume.OpacityUnitDistance);
+  Require(std::isfinite(volume.OpacityUnitDistance) && volume.OpacityUnitDistance > 0, r.Child("opacity_unit_distance"),
+          "must be > 0");
+  volume.SampleDistance = r.Number("sample_distance", volume.SampleDistance);
+  Require(std::isfinite(volume.SampleDistance) && volume.SampleDistance >= 0, r.Child("sample_distance"),
+          "must be >= 0 (0: half the smallest voxel spacing)");
+  volume.Interpolation = r.Choice("interpolation", volume.Interpolation);
+  volume.Shade = r.Boolean("shade", volume.Shade);
+  const json* iso = r.Find("iso_value");
+  Require((iso != nullptr) == (volume.Mode == vtkShadeKitSceneDescription::VolumeMode::Isosurface),
+          r.Child("iso_value"), "is given exactly when the mode is 'isosurface'");
+  if (iso)
+  {
+    volume.IsoValue = ObjectReader::AsNumber(*iso, r.Child("iso_value"));
+  }
+  volume.Jitter = r.Boolean("jitter", volume.Jitter);
+  volume.PreIntegrated = r.Boolean("pre_integrated", volume.PreIntegrated);
+  volume.Shadows = r.Boolean("shadows", volume.Shadows);
+  if (const json* scattering = r.Find("scattering"))
+  {
+    ObjectReader s(*scattering, r.Child("scattering"));
+    volume.ScatteringBlend = s.Number("blend", 0.5);
+    Require(volume.ScatteringBlend >= 0 && volume.ScatteringBlend <= 1, s.Child("blend"), "must be from 0 to 1");
+    volume.Anisotropy = s.Number("anisotropy", volume.Anisotropy);
+    Require(volume.Anisotropy > -1 && volume.Anisotropy < 1, s.Child("anisotropy"), "must be in (-1, 1)");
+    s.Finish();
+  }
+}
+
+void ParseIsosurface(ObjectReader& r, vtkShadeKitSceneDescription::Isosurface& extraction)
+{
+  const json* iso = r.Find("iso_value");
+  const json* labels = r.Find("labels");
+  Require((iso != nullptr) != (labels != nullptr), r.Child("iso_value"),
+          "needs exactly one of 'iso_value' or 'labels' (a label map's labels, or \"all\")");
+  if (iso)
+  {
+    extraction.IsoValue = ObjectReader::AsNumber(*iso, r.Child("iso_value"));
+  }
+  else
+  {
+    extraction.ByLabel = true;
+    const std::string child = r.Child("labels");
+    if (!(labels->is_string() && labels->get<std::string>() == "all"))
+    {
+      Require(labels->is_array() && !labels->empty(), child, "expected \"all\" or a non-empty list of labels");
+      for (size_t i = 0; i < labels->size(); ++i)
+      {
+        extraction.Labels.push_back(WholeNumber((*labels)[i], child + "[" + std::to_string(i) + "]", 1, 65535));
+      }
+    }
+  }
+  extraction.Method = r.Choice("method", extraction.Method);
+  if (const json* smoothing = r.Find("smoothing"))
+  {
+    extraction.SmoothingIterations = WholeNumber(*smoothing, r.Child("smoothing"), 0, 1000);
+  }
+  extraction.Normals = r.Choice("normals", extraction.Normals);
+}
+
 vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::string& path,
                                                 const std::string& baseDirectory, vtkShadeKitPathPolicy& files)
 {
@@ -493,39 +684,15 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   }
   const json* mesh = r.Find("mesh");
   const json* source = r.Find("source");
-  Require((mesh != nullptr) != (source != nullptr), path, "needs exactly one of 'mesh' or 'source'");
+  const json* volume = r.Find("volume");
+  const json* isosurface = r.Find("isosurface");
+  Require((mesh != nullptr) + (source != nullptr) + (volume != nullptr) + (isosurface != nullptr) == 1, path,
+          "needs exactly one of 'mesh', 'source', 'volume' or 'isosurface'");
   if (mesh)
   {
     Require(mesh->is_string(), r.Child("mesh"), "expected a file path, got " + TypeName(*mesh));
-    std::string reference = mesh->get<std::string>();
-    if (!reference.empty() && reference[0] == '@')
-    {
-      // A data root: "@cgal/fandisk.off" is <external data>/cgal/fandisk.off, and naming it lets
-      // the scene read under <external data>/cgal.
-      const size_t slash = reference.find('/');
-      const std::string root = reference.substr(1, slash == std::string::npos ? std::string::npos : slash - 1);
-      Require(!root.empty() && slash != std::string::npos && root != "." && root != "..", r.Child("mesh"),
-              "'" + reference + "': expected @root/file");
-      const std::string folder = vtkShadeKitSceneParser::ExternalDataDirectory() + "/" + root;
-      if (vtkShadeKitPathPolicy::Canonical(folder).empty())
-      {
-        std::string known;
-        for (const std::string& name : DataRoots())
-        {
-          known += (known.empty() ? "@" : ", @") + name;
-        }
-        throw SceneError{ r.Child("mesh"),
-                          "'" + reference + "': unknown data root @" + root + " (the data roots are " +
-                            (known.empty()
-                               ? std::string("none: ") + vtkShadeKitSceneParser::ExternalDataDirectory() + " is empty"
-                               : known) +
-                            ")" };
-      }
-      files.AddRoot(folder, "@" + root);
-      reference = folder + reference.substr(slash);
-    }
-    std::string file, problem;
-    Require(files.Resolve(reference, baseDirectory, file, problem), r.Child("mesh"), problem);
+    const std::string file = ResolveDataFile(mesh->get<std::string>(), r.Child("mesh"), baseDirectory, files);
+    std::string problem;
     Require(vtkShadeKitMeshFileReader::CheckReadable(file, problem), r.Child("mesh"), problem);
     object.Mesh = file;
     if (object.Name.empty())
@@ -533,12 +700,43 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
       object.Name = file.substr(file.find_last_of('/') + 1);
     }
   }
-  else
+  else if (source)
   {
     ParseSource(*source, r.Child("source"), object);
     if (object.Name.empty())
     {
       object.Name = object.SourceType;
+    }
+  }
+  else
+  {
+    const bool isVolume = volume != nullptr;
+    const std::string key = isVolume ? "volume" : "isosurface";
+    object.Kind =
+      isVolume ? vtkShadeKitSceneDescription::ObjectKind::Volume : vtkShadeKitSceneDescription::ObjectKind::Isosurface;
+    ObjectReader g(isVolume ? *volume : *isosurface, r.Child(key));
+    ParseGrid(g, baseDirectory, files, object.Data);
+    if (isVolume)
+    {
+      ParseVolume(g, object.VolumeStyle);
+    }
+    else
+    {
+      ParseIsosurface(g, object.Extraction);
+    }
+    g.Finish();
+    if (object.Name.empty())
+    {
+      object.Name =
+        object.Data.File.empty() ? "phantom" : object.Data.File.substr(object.Data.File.find_last_of('/') + 1);
+    }
+  }
+  if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
+  {
+    // A ray-cast volume has no polygons: the surface keys would be silently ignored.
+    for (const char* key : { "shading", "error_budget", "flat_rule", "normals", "interpolation" })
+    {
+      Require(!value.contains(key), r.Child(key), "does not apply to a volume (it has no surface)");
     }
   }
   if (const json* material = r.Find("material"))

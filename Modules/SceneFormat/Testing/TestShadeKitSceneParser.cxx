@@ -248,7 +248,7 @@ TEST(SceneParser, MissingMeshNamesTheFile)
   EXPECT_NE(error.find("no/such/mesh.obj"), std::string::npos) << error;
   EXPECT_NE(error.find("No such file"), std::string::npos) << error;
   EXPECT_NE(ErrorOf(R"({"objects": [{"mesh": "x.obj", "source": {"type": "cube"}}]})")
-              .find("needs exactly one of 'mesh' or 'source'"),
+              .find("needs exactly one of 'mesh', 'source', 'volume' or 'isosurface'"),
             std::string::npos);
 }
 
@@ -357,4 +357,111 @@ TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
   D::Shading unknown = D::Shading::Phong;
   EXPECT_FALSE(vtkShadeKitSceneValue("Phong", unknown)) << "names are case-sensitive, as the file format says";
   EXPECT_EQ(unknown, D::Shading::Phong);
+}
+
+TEST(SceneParser, ReadsVolumesAndIsosurfaces)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [
+      {"volume": {"phantom": {"dimensions": [32, 48, 20], "size": 200, "supersampling": 2},
+                  "mode": "isosurface", "iso_value": 0.5, "opacity": [[0, 0], [1, 0.5]],
+                  "colour": [[0, 1, 0, 0], [1, 0, 0, 1]], "sample_distance": 0.25, "interpolation": "tricubic",
+                  "shade": false, "jitter": true, "shadows": true, "scattering": {"anisotropy": 0.4}}},
+      {"isosurface": {"phantom": {}, "labels": [1, 3], "method": "cgal-mesher", "smoothing": 10,
+                      "normals": "gradient"}, "shading": "phong"}]})",
+                    scene, error))
+    << error;
+  using D = vtkShadeKitSceneDescription;
+  ASSERT_EQ(scene.Objects.size(), 2u);
+  const auto& volume = scene.Objects[0];
+  EXPECT_EQ(volume.Kind, D::ObjectKind::Volume);
+  EXPECT_TRUE(volume.Data.File.empty());
+  EXPECT_EQ(volume.Data.PhantomDimensions, (std::array<int, 3>{ { 32, 48, 20 } }));
+  EXPECT_EQ(volume.Data.PhantomSize, 200);
+  EXPECT_EQ(volume.Data.PhantomSupersampling, 2);
+  EXPECT_EQ(volume.VolumeStyle.Mode, D::VolumeMode::Isosurface);
+  EXPECT_EQ(volume.VolumeStyle.IsoValue, 0.5);
+  ASSERT_EQ(volume.VolumeStyle.Opacity.size(), 2u);
+  EXPECT_EQ(volume.VolumeStyle.Opacity[1][1], 0.5);
+  ASSERT_EQ(volume.VolumeStyle.Colour.size(), 2u);
+  EXPECT_EQ(volume.VolumeStyle.Colour[1][3], 1);
+  EXPECT_EQ(volume.VolumeStyle.SampleDistance, 0.25);
+  EXPECT_EQ(volume.VolumeStyle.Interpolation, D::VolumeInterpolation::Tricubic);
+  EXPECT_FALSE(volume.VolumeStyle.Shade);
+  EXPECT_TRUE(volume.VolumeStyle.Jitter);
+  EXPECT_TRUE(volume.VolumeStyle.Shadows);
+  EXPECT_EQ(volume.VolumeStyle.ScatteringBlend, 0.5); // the blend's default once scattering is given
+  EXPECT_EQ(volume.VolumeStyle.Anisotropy, 0.4);
+  const auto& surface = scene.Objects[1];
+  EXPECT_EQ(surface.Kind, D::ObjectKind::Isosurface);
+  EXPECT_EQ(surface.Data.PhantomDimensions, (std::array<int, 3>{ { 64, 64, 64 } }));
+  EXPECT_TRUE(surface.Extraction.ByLabel);
+  EXPECT_EQ(surface.Extraction.Labels, (std::vector<int>{ 1, 3 }));
+  EXPECT_EQ(surface.Extraction.Method, D::IsosurfaceMethod::CGALMesher);
+  EXPECT_EQ(surface.Extraction.SmoothingIterations, 10);
+  EXPECT_EQ(surface.Extraction.Normals, D::IsosurfaceNormals::Gradient);
+  EXPECT_EQ(surface.Shading, D::Shading::Phong);
+}
+
+TEST(SceneParser, RejectsBadTransferFunctionsAndGrids)
+{
+  const auto volumeWith = [](const std::string& keys)
+  { return R"({"objects": [{"name": "v", "volume": {"phantom": {}, )" + keys + "}}]}"; };
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [])")).find("objects[0].volume.opacity: expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("colour": [[0, 1, 1, 1]])")).find("objects[0].volume.opacity: missing"),
+            std::string::npos);
+  EXPECT_NE(
+    ErrorOf(volumeWith(R"("opacity": [[1, 0], [0.5, 1]])")).find("objects[0].volume.opacity[1]: scalars must increase"),
+    std::string::npos);
+  EXPECT_NE(
+    ErrorOf(volumeWith(R"("opacity": [[0, 0], [0, 1]])")).find("objects[0].volume.opacity[1]: scalars must increase"),
+    std::string::npos);
+  EXPECT_NE(
+    ErrorOf(volumeWith(R"("opacity": [[0, 1.5]])")).find("objects[0].volume.opacity[0][1]: must be from 0 to 1"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [[0, 0, 0]])")).find("objects[0].volume.opacity[0]: expected 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [[0, 1]], "colour": [[0, 1, 2, 1]])"))
+              .find("objects[0].volume.colour[0][2]: must be from 0 to 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [[0, 1]], "mode": "isosurface")"))
+              .find("objects[0].volume.iso_value: is given exactly when the mode is 'isosurface'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [[0, 1]], "iso_value": 1)"))
+              .find("objects[0].volume.iso_value: is given exactly when the mode is 'isosurface'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [[0, 1]], "sample_distance": -1)"))
+              .find("objects[0].volume.sample_distance: must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(volumeWith(R"("opacity": [[0, 1]], "opacity_unit_distance": 0)"))
+              .find("objects[0].volume.opacity_unit_distance: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {"dimensions": 1}, "opacity": [[0, 1]]}}]})")
+              .find("objects[0].volume.phantom.dimensions: must be a whole number from 2 to 1024"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {"dimensions": 1024}, "opacity": [[0, 1]]}}]})")
+              .find("objects[0].volume.phantom.dimensions: more than 512^3 voxels"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"opacity": [[0, 1]]}}]})").find("needs exactly one of 'file'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {}, "opacity": [[0, 1]]}, "shading": "phong"}]})")
+              .find("objects[0].shading: does not apply to a volume"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"isosurface": {"phantom": {}}}]})")
+              .find("objects[0].isosurface.iso_value: needs exactly one of 'iso_value' or 'labels'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"isosurface": {"phantom": {}, "labels": []}}]})")
+              .find("objects[0].isosurface.labels: expected \"all\" or a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"isosurface": {"phantom": {}, "iso_value": 1, "method": "dual"}}]})")
+              .find("objects[0].isosurface.method: 'dual' is not one of"),
+            std::string::npos);
+  const std::string outside = ErrorOf(R"({"objects": [{"isosurface": {"file": "../outside.nii", "iso_value": 1}}]})");
+  EXPECT_NE(outside.find("objects[0].isosurface.file: "), std::string::npos) << outside;
+  EXPECT_NE(outside.find("outside.nii: refused"), std::string::npos) << outside;
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "volume": {"phantom": {}}}]})")
+              .find("needs exactly one of 'mesh', 'source', 'volume' or 'isosurface'"),
+            std::string::npos);
 }
