@@ -1,4 +1,6 @@
 vtk_module_add_module(ShadeKit::RenderingVolume
+  CLASSES
+    vtkShadeKitVolumeRayCastMapper
   HEADERS
     vtkShadeKitVolumeRayCaster.h
   SOURCES
