@@ -3,5 +3,7 @@ vtk_module_add_module(ShadeKit::RenderingVolume
     vtkShadeKitVolumeRayCastMapper
   HEADERS
     vtkShadeKitVolumeRayCaster.h
+    vtkShadeKitVolumeSampling.h
   SOURCES
-    vtkShadeKitVolumeRayCaster.cxx)
+    vtkShadeKitVolumeRayCaster.cxx
+    vtkShadeKitVolumeSampling.cxx)

@@ -90,6 +90,8 @@ struct vtkShadeKitVolumeRayCastMapper::Internals
 
   caster::Image Image;
   caster::Counts Counts;
+  vtkShadeKitVolumeSampling::Choice Choice;
+  vtkMTimeType ChoiceTime = 0; // the newest of input, property and mapper when it was made
 
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkNew<vtkTextureObject> ColourTexture;
@@ -114,9 +116,21 @@ void vtkShadeKitVolumeRayCastMapper::SetReflection(vtkShadeKitMaterial::Reflecti
   }
 }
 
+void vtkShadeKitVolumeRayCastMapper::SetLightingModel(const vtkShadeKitLightingModel& model)
+{
+  this->LightingModel = model;
+  this->HasLightingModel = true;
+  this->Modified();
+}
+
 const vtkShadeKitVolumeRayCaster::Image& vtkShadeKitVolumeRayCastMapper::GetLastImage() const
 {
   return this->Internal->Image;
+}
+
+const vtkShadeKitVolumeSampling::Choice& vtkShadeKitVolumeRayCastMapper::GetLastChoice() const
+{
+  return this->Internal->Choice;
 }
 
 const vtkShadeKitVolumeRayCaster::Counts& vtkShadeKitVolumeRayCastMapper::GetLastCounts() const
@@ -294,7 +308,7 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   view.Depth = depth;
 
   caster::Lighting lighting;
-  lighting.Model = vtkShadeKitVTKAdapter::LightingModelOf(ren);
+  lighting.Model = this->HasLightingModel ? this->LightingModel : vtkShadeKitVTKAdapter::LightingModelOf(ren);
   lighting.Lights = vtkShadeKitVTKAdapter::LightsOf(ren);
   lighting.Material.Ambient = vtkShadeKitMaterial::vec3(property->GetAmbient(0));
   lighting.Material.Diffuse = vtkShadeKitMaterial::vec3(property->GetDiffuse(0));
@@ -306,6 +320,25 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   if (!problem.empty())
   {
     return fail(problem);
+  }
+  if (this->AutomaticSampling)
+  {
+    const vtkMTimeType changed =
+      std::max({ this->GetMTime(), property->GetMTime(), scalars->GetMTime(), opacity->GetMTime(), input->GetMTime() });
+    if (in.ChoiceTime < changed || in.Choice.Estimates.empty())
+    {
+      // The smallest voxel side in the frame (the volume's matrix may scale it).
+      double voxel = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a)
+      {
+        const double* m = grid.IndexToFrame.data();
+        voxel = std::min(voxel, std::sqrt(m[a] * m[a] + m[4 + a] * m[4 + a] + m[8 + a] * m[8 + a]));
+      }
+      in.Choice = vtkShadeKitVolumeSampling::Choose(grid, transfer, settings, view, lighting, voxel, this->ErrorBudget);
+      in.ChoiceTime = changed;
+    }
+    settings.SampleDistance = in.Choice.Chosen.SampleDistance;
+    settings.Interpolation = in.Choice.Chosen.Interpolation;
   }
   const auto start = std::chrono::steady_clock::now();
   in.Counts = caster::Counts{};

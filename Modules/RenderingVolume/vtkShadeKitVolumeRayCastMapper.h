@@ -25,8 +25,10 @@
 #define vtkShadeKitVolumeRayCastMapper_h
 
 #include "ShadeKitRenderingVolumeModule.h" // for the export macro
+#include "vtkShadeKitLightingModel.h"      // for the light model
 #include "vtkShadeKitMaterial.h"           // for the reflection model
 #include "vtkShadeKitVolumeRayCaster.h"    // for the image and counts of the last render
+#include "vtkShadeKitVolumeSampling.h"     // for the automatic choice
 #include "vtkVolumeMapper.h"
 
 #include <memory>
@@ -43,6 +45,18 @@ public:
    * smallest voxel spacing. */
   vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SampleDistance, double);
+
+  /** The automatic choice: the sample distance and interpolation that meet ErrorBudget (an RMSE
+   * of the premultiplied colour over the volume's footprint) at the least cost, chosen from
+   * previews (vtkShadeKitVolumeSampling) when the input, the property or the mapper change;
+   * SampleDistance and Tricubic are then ignored. */
+  vtkSetMacro(AutomaticSampling, bool);
+  vtkGetMacro(AutomaticSampling, bool);
+  vtkBooleanMacro(AutomaticSampling, bool);
+  vtkSetClampMacro(ErrorBudget, double, 1e-6, 1.0);
+  vtkGetMacro(ErrorBudget, double);
+  /** What the last automatic choice measured and picked. */
+  const vtkShadeKitVolumeSampling::Choice& GetLastChoice() const;
 
   /** Tricubic interpolation instead of the property's nearest or linear. */
   vtkSetMacro(Tricubic, bool);
@@ -85,6 +99,11 @@ public:
   void SetReflection(vtkShadeKitMaterial::Reflection model);
   vtkShadeKitMaterial::Reflection GetReflection() const { return this->Reflection; }
 
+  /** The light model (global ambient, local viewer, two-sided, attenuation convention); without
+   * one, the renderer's ambient and two-sided lighting with OpenGL's defaults, as
+   * vtkShadeKitVTKAdapter::LightingModelOf reads them. */
+  void SetLightingModel(const vtkShadeKitLightingModel& model);
+
   /** Empty after a successful render, else why nothing was drawn. */
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
@@ -110,6 +129,8 @@ private:
   void operator=(const vtkShadeKitVolumeRayCastMapper&) = delete;
 
   double SampleDistance = 0.0;
+  bool AutomaticSampling = false;
+  double ErrorBudget = 0.01;
   bool Tricubic = false;
   bool PreIntegrated = false;
   bool Jitter = false;
@@ -120,6 +141,8 @@ private:
   double ScatteringBlend = 0.0;
   double Anisotropy = 0.0;
   vtkShadeKitMaterial::Reflection Reflection = vtkShadeKitMaterial::Reflection::Blinn;
+  bool HasLightingModel = false;
+  vtkShadeKitLightingModel LightingModel;
   std::string ErrorMessage;
   double LastRayCastSeconds = 0.0;
 
