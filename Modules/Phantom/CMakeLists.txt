@@ -1,0 +1,4 @@
+vtk_module_add_module(ShadeKit::Phantom
+  CLASSES
+    vtkShadeKitSheppLoganPhantom
+    vtkShadeKitSheppLoganSource)
