@@ -607,14 +607,38 @@ Vec3 Phantom::SurfaceNormal(int i, const Vec3& p) const
   return n;
 }
 
+std::vector<Vec3> Phantom::SurfaceSamples(int i, int samples) const
+{
+  samples = std::max(samples, 1);
+  const Placed& e = this->Physical[i];
+  const auto& R = e.Rotation;
+  std::vector<Vec3> points;
+  points.reserve(static_cast<std::size_t>(samples + 1) * 2 * samples);
+  for (int u = 0; u <= samples; ++u)
+  {
+    const double polar = Pi * u / samples;
+    for (int v = 0; v < 2 * samples; ++v)
+    {
+      const double azimuth = Pi * v / samples;
+      const Vec3 l{ { e.SemiAxes[0] * std::sin(polar) * std::cos(azimuth),
+                      e.SemiAxes[1] * std::sin(polar) * std::sin(azimuth), e.SemiAxes[2] * std::cos(polar) } };
+      Vec3 p;
+      for (int r = 0; r < 3; ++r)
+      {
+        p[r] = e.Centre[r] + R[3 * r] * l[0] + R[3 * r + 1] * l[1] + R[3 * r + 2] * l[2];
+      }
+      points.push_back(p);
+    }
+  }
+  return points;
+}
+
 bool Phantom::NestedOrDisjoint(int samples) const
 {
-  samples = std::max(samples, 4);
   const int count = this->GetNumberOfEllipsoids();
   for (int i = 0; i < count; ++i)
   {
-    const Placed& e = this->Physical[i];
-    const auto& R = e.Rotation;
+    const std::vector<Vec3> surface = this->SurfaceSamples(i, std::max(samples, 4));
     for (int j = 0; j < count; ++j)
     {
       if (j == i)
@@ -622,24 +646,12 @@ bool Phantom::NestedOrDisjoint(int samples) const
         continue;
       }
       bool in = false, out = false;
-      for (int u = 0; u <= samples; ++u)
+      for (const Vec3& p : surface)
       {
-        const double polar = Pi * u / samples;
-        for (int v = 0; v < 2 * samples; ++v)
+        (this->Inside(j, p) ? in : out) = true;
+        if (in && out)
         {
-          const double azimuth = Pi * v / samples;
-          const Vec3 l{ { e.SemiAxes[0] * std::sin(polar) * std::cos(azimuth),
-                          e.SemiAxes[1] * std::sin(polar) * std::sin(azimuth), e.SemiAxes[2] * std::cos(polar) } };
-          Vec3 p;
-          for (int r = 0; r < 3; ++r)
-          {
-            p[r] = e.Centre[r] + R[3 * r] * l[0] + R[3 * r + 1] * l[1] + R[3 * r + 2] * l[2];
-          }
-          (this->Inside(j, p) ? in : out) = true;
-          if (in && out)
-          {
-            return false;
-          }
+          return false;
         }
       }
     }
@@ -647,7 +659,7 @@ bool Phantom::NestedOrDisjoint(int samples) const
   return true;
 }
 
-double Phantom::DensityOutside(int i) const
+std::vector<char> Phantom::OthersAtSurface(int i) const
 {
   const Placed& e = this->Physical[i];
   Vec3 p;
@@ -660,7 +672,12 @@ double Phantom::DensityOutside(int i) const
   {
     inside[j] = j != i && this->Inside(j, p);
   }
-  return this->Sum(inside);
+  return inside;
+}
+
+double Phantom::DensityOutside(int i) const
+{
+  return this->Sum(this->OthersAtSurface(i));
 }
 
 std::vector<int> Phantom::LevelSetSurfaces(double iso) const
@@ -668,17 +685,8 @@ std::vector<int> Phantom::LevelSetSurfaces(double iso) const
   std::vector<int> rows;
   for (int i = 0; i < this->GetNumberOfEllipsoids(); ++i)
   {
-    std::vector<char> inside(this->Physical.size());
-    const Placed& e = this->Physical[i];
-    Vec3 p;
-    for (int r = 0; r < 3; ++r)
-    {
-      p[r] = e.Centre[r] + e.Rotation[3 * r] * e.SemiAxes[0];
-    }
-    for (int j = 0; j < this->GetNumberOfEllipsoids(); ++j)
-    {
-      inside[j] = j != i && this->Inside(j, p);
-    }
+    // The levels on both sides, summed as Density() sums (no rounding of outside + A).
+    std::vector<char> inside = this->OthersAtSurface(i);
     const double outside = this->Sum(inside);
     inside[i] = 1;
     const double within = this->Sum(inside);

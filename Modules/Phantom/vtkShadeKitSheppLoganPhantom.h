@@ -34,13 +34,17 @@
  * normal (the true normal an isosurface or a gradient-shaded volume should approximate).
  *
  * Isosurfaces: the boundary of {density >= iso} is made of ellipsoid surfaces. When the
- * surfaces neither cross nor touch one another (NestedOrDisjoint()), the density just inside and
- * just outside each surface is the same all over it, and LevelSetSurfaces(iso) lists exactly the
- * surfaces that make up the boundary; IsoSurfaceDistance() is then the exact distance to it.
- * For the Modified amplitudes: iso in (0.3, 0.4] ... see LevelSetSurfaces(); the outer skull
- * surface alone is the boundary for KakSlaney at any iso in (0, 1] (e.g. 0.5), and for
- * Modified no isovalue gives it alone (iso in (0, 0.2] adds the ventricles, (0.2, 1] the inner
- * skull surface).
+ * surfaces neither cross nor touch one another (NestedOrDisjoint(); the built-in table passes),
+ * the density just inside and just outside each surface is the same all over it, and
+ * LevelSetSurfaces(iso) lists exactly the surfaces whose union is that boundary;
+ * IsoSurfaceDistance() is then the exact distance to it (for an extracted mesh's distance to the
+ * true isosurface; SurfaceSamples() gives points on it for the other direction of a Hausdorff
+ * distance). The rows (0-based) for each isovalue:
+ *   Modified:  (0, 0.2]: 0, 2, 3 (head and ventricles); (0.2, 0.3]: 0, 1, 4-9 (head, inner
+ *              skull, features); (0.3, 1]: 0, 1 (the skull shell); else none.
+ *   KakSlaney: (0, 1]: 0 alone (the head's outer surface, e.g. at 0.5); (1, 1.02]: 0, 2, 3;
+ *              (1.02, 1.03]: 0, 1, 4-9; (1.03, 2]: 0, 1; else none.
+ * So the outer surface alone is an isosurface only with the KakSlaney amplitudes.
  */
 #ifndef vtkShadeKitSheppLoganPhantom_h
 #define vtkShadeKitSheppLoganPhantom_h
@@ -177,6 +181,9 @@ public:
   double Minimum(const Ray& ray, const Box& box) const { return this->Minimum(Clip(ray, box)); }
   /** LineIntegral() over the length; the point's density for T0 == T1; NaN for an empty ray. */
   double Mean(const Ray& ray) const;
+  /** LineIntegral() and Mean() over the part of the ray inside `box` (0 and NaN when it misses). */
+  double LineIntegral(const Ray& ray, const Box& box) const { return this->LineIntegral(Clip(ray, box)); }
+  double Mean(const Ray& ray, const Box& box) const { return this->Mean(Clip(ray, box)); }
   /**
    * The smallest t in [T0, T1] from which the density is >= iso (Rising) or <= iso (Falling):
    * the start of the first piece of the profile at that level, T0 when the ray starts at it;
@@ -194,6 +201,9 @@ public:
    * surface point in `closest` when given.
    */
   double SignedDistance(int i, const Vec3& p, Vec3* closest = nullptr) const;
+  /** Points on the surface of ellipsoid i, physical: the images of (sin u cos v, sin u sin v,
+   * cos u) for u = pi m / samples (m = 0..samples) and v = pi l / samples (l < 2 samples). */
+  std::vector<Vec3> SurfaceSamples(int i, int samples) const;
   /** The outward unit normal of the level surface of ellipsoid i's quadric through p (on the
    * surface: the surface's normal); (0, 0, 0) at the centre. */
   Vec3 SurfaceNormal(int i, const Vec3& p) const;
@@ -211,7 +221,7 @@ public:
    * The rows whose surface separates density >= iso from density < iso: those where iso lies in
    * (min, max] of DensityOutside(i) and DensityOutside(i) + A_i. When NestedOrDisjoint() their
    * union is the boundary of {density >= iso}. Modified: iso in (0, 0.2]: rows 0, 2, 3 (head and
-   * ventricles); (0.2, 0.3]: 0, 1... (the test prints the whole list).
+   * ventricles); (0.2, 0.3]: 0, 1, 4-9; (0.3, 1]: 0, 1 (the table at the top of this file).
    */
   std::vector<int> LevelSetSurfaces(double iso) const;
   /** The distance from p to the union of LevelSetSurfaces(iso); +inf when it is empty. */
@@ -247,6 +257,8 @@ private:
   Vec3 Local(int i, const Vec3& p) const; // R^T (p - c)
   // The sum of the amplitudes of the rows flagged in `inside`, exactly as Density() sums.
   double Sum(const std::vector<char>& inside) const;
+  // The other rows holding the end of row i's first semi-axis (a point of its surface).
+  std::vector<char> OthersAtSurface(int i) const;
 
   std::vector<Ellipsoid> Unit;
   std::vector<Placed> Physical;

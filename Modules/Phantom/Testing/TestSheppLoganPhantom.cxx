@@ -271,6 +271,7 @@ TEST(SheppLoganPhantom, ExtremaInsideABox)
   // The left ventricle, turned by phi + psi = 28 degrees, reaches the y axis near y = -0.3.
   EXPECT_EQ(phantom.Minimum(ray, brain), 0.0);
   EXPECT_EQ(phantom.Density({ { 0, -0.3, 0 } }), 0.0);
+  const Phantom::Box away{ { { 2, 2, 2 } }, { { 3, 3, 3 } } };
   // Along z through the centre: the brain alone inside that box.
   Phantom::Ray alongZ;
   alongZ.Origin = { { 0, 0, -2 } };
@@ -279,7 +280,10 @@ TEST(SheppLoganPhantom, ExtremaInsideABox)
   EXPECT_EQ(phantom.Minimum(alongZ, brain), 0.2);
   EXPECT_EQ(phantom.Maximum(alongZ, cube), 1.0);
   EXPECT_EQ(phantom.Minimum(alongZ, cube), 0.0);
-  const Phantom::Box away{ { { 2, 2, 2 } }, { { 3, 3, 3 } } };
+  EXPECT_NEAR(phantom.LineIntegral(alongZ, brain), 0.2 * 1.4, 1e-15);
+  EXPECT_NEAR(phantom.Mean(alongZ, brain), 0.2, 1e-15);
+  EXPECT_EQ(phantom.LineIntegral(alongZ, away), 0.0);
+  EXPECT_TRUE(std::isnan(phantom.Mean(alongZ, away)));
   EXPECT_TRUE(std::isnan(phantom.Maximum(ray, away)));
   EXPECT_TRUE(std::isnan(phantom.Minimum(ray, away)));
   const Phantom::Ray clipped = Phantom::Clip(ray, brain);
@@ -614,6 +618,24 @@ TEST(SheppLoganPhantom, LevelSets)
   EXPECT_EQ(modified.LevelSetSurfaces(0.25), (std::vector<int>{ 0, 1, 4, 5, 6, 7, 8, 9 }));
   EXPECT_EQ(modified.LevelSetSurfaces(0.5), (std::vector<int>{ 0, 1 }));
   EXPECT_TRUE(modified.LevelSetSurfaces(1.5).empty());
+  EXPECT_TRUE(modified.LevelSetSurfaces(0.0).empty());
+  EXPECT_EQ(kak.LevelSetSurfaces(1.0), std::vector<int>{ 0 });
+  EXPECT_EQ(kak.LevelSetSurfaces(1.01), (std::vector<int>{ 0, 2, 3 }));
+  EXPECT_EQ(kak.LevelSetSurfaces(1.025), (std::vector<int>{ 0, 1, 4, 5, 6, 7, 8, 9 }));
+  EXPECT_EQ(kak.LevelSetSurfaces(2.0), (std::vector<int>{ 0, 1 }));
+  // The levels just outside each surface: nothing, the skull, the brain.
+  EXPECT_EQ(modified.DensityOutside(0), 0.0);
+  EXPECT_EQ(modified.DensityOutside(1), 1.0);
+  for (int i = 2; i < 10; ++i)
+  {
+    EXPECT_EQ(modified.DensityOutside(i), 0.2) << i;
+  }
+  // Surface samples lie on their surface, and the head's surface is at distance 0.
+  for (const Vec3& q : modified.SurfaceSamples(3, 20))
+  {
+    EXPECT_NEAR(modified.SignedDistance(3, q), 0.0, 1e-13);
+    EXPECT_NEAR(modified.IsoSurfaceDistance(q, 0.1), 0.0, 1e-13);
+  }
   for (double iso : { 0.05, 0.1, 0.2, 0.25, 0.3, 0.35, 0.5, 1.0 })
   {
     std::cout << "Modified iso " << iso << ":";
