@@ -251,6 +251,8 @@ Phantom::vtkShadeKitSheppLoganPhantom(std::vector<Ellipsoid> table, double halfS
       p.Centre[k] = centre[k] + halfSize * e.Centre[k];
       p.SemiAxes[k] = halfSize * e.SemiAxes[k];
     }
+    const double longest = std::max({ p.SemiAxes[0], p.SemiAxes[1], p.SemiAxes[2] });
+    p.Reach = longest * longest * (1.0 + 1e-12);
     p.Rotation = Multiply(Multiply(RotationZ(e.Angles[0]), RotationY(e.Angles[1])), RotationZ(e.Angles[2]));
     this->Physical.push_back(p);
   }
@@ -278,8 +280,16 @@ Vec3 Phantom::Local(int i, const Vec3& p) const
 
 bool Phantom::Inside(int i, const Vec3& p) const
 {
+  // Beyond the longest semi-axis is outside: most points leave most ellipsoids here. Every
+  // caller (Density(), the level sets, the source) goes through this one test, so they agree.
+  const Placed& e = this->Physical[i];
+  const Vec3 d{ { p[0] - e.Centre[0], p[1] - e.Centre[1], p[2] - e.Centre[2] } };
+  if (Dot(d, d) > e.Reach)
+  {
+    return false;
+  }
   const Vec3 q = this->Local(i, p);
-  const Vec3& a = this->Physical[i].SemiAxes;
+  const Vec3& a = e.SemiAxes;
   const double u = q[0] / a[0], v = q[1] / a[1], w = q[2] / a[2];
   return u * u + v * v + w * w <= 1.0;
 }

@@ -253,6 +253,7 @@ private:
     Vec3 Centre{};
     Vec3 SemiAxes{};
     std::array<double, 9> Rotation{};
+    double Reach = 0.0; // the longest semi-axis squared, a hair over: a quick outside test
   };
   Vec3 Local(int i, const Vec3& p) const; // R^T (p - c)
   // The sum of the amplitudes of the rows flagged in `inside`, exactly as Density() sums.
