@@ -352,7 +352,8 @@ bool Phantom::Interval(int i, const Ray& ray, double& tIn, double& tOut) const
     return false;
   }
   // A quarter of the discriminant, (m.n)^2 - |n|^2 (|m|^2 - 1) = |n|^2 - |m x n|^2 (Lagrange's
-  // identity): no cancellation of the two large products near a tangent.
+  // identity): |m x n| does not grow with the origin's distance along the ray, as (m.n)^2 and
+  // |n|^2 |m|^2 do, so a far origin loses no digits near a tangent.
   const Vec3 mxn = Cross(m, n);
   const double quarter = nn - Dot(mxn, mxn);
   if (!(quarter > 0.0))

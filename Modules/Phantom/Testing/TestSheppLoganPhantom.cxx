@@ -394,13 +394,17 @@ TEST(SheppLoganPhantom, RayExtremes)
   EXPECT_TRUE(sphere.Crossings(ray).empty());
   EXPECT_EQ(sphere.LineIntegral(ray), 0.0);
   EXPECT_EQ(sphere.Maximum(ray), 0.0);
-  // Nearly tangent: the chord 2 sqrt((r - y)(r + y)) to a relative 1e-7 (Lagrange's identity in
-  // the discriminant; the naive form loses every digit here).
+  // Nearly tangent, from an origin far along the ray: the chord 2 sqrt((r - y)(r + y)) to a
+  // relative 1e-3 at a gap of 1e-12 (the discriminant by Lagrange's identity; the textbook form
+  // (m.n)^2 - |n|^2 (|m|^2 - 1) cancels 1e10-sized terms here and loses every digit).
   for (double gap : { 1e-6, 1e-9, 1e-12 })
   {
-    ray.Origin = { { 0, 0.5 - gap, 0 } };
+    Phantom::Ray far = ray;
+    far.Origin = { { -1e5, 0.5 - gap, 0 } };
+    far.T0 = 0;
+    far.T1 = 2e5;
     const double chord = 2.0 * std::sqrt(gap * (1.0 - gap));
-    EXPECT_NEAR(sphere.LineIntegral(ray), chord, 1e-3 * chord) << gap;
+    EXPECT_NEAR(sphere.LineIntegral(far), chord, 1e-3 * chord) << gap;
   }
   // Along an axis, through the centre.
   ray.Origin = { { 0, 0, -1 } };
