@@ -58,11 +58,14 @@ bool Finite(const Vec3& v)
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-// The root of the decreasing F(t) = sum_i (e_i y_i / (t + e_i^2))^2 - 1 in [lo, hi], by
-// bisection down to adjacent doubles (F(lo) >= 0 >= F(hi)).
-double RootOfMultiplier(const double* e, const double* y, int n, double lo, double hi)
+// Lagrange's multiplier t of the closest point, shifted: u = t + e_min^2 > 0, the root of the
+// decreasing F(u) = sum_i (e_i y_i / (u + d_i))^2 - 1 with d_i = e_i^2 - e_min^2 >= 0, by
+// bisection down to adjacent doubles (F(lo) >= 0 >= F(hi)). Solving for u rather than t keeps
+// its relative precision where it is tiny (a point near the plane of the larger axes, inside),
+// and x_i = e_i^2 y_i / (u + d_i) with it.
+double ShiftedMultiplier(const double* e, const double* y, const double* d, int n, double lo, double hi)
 {
-  for (int iteration = 0; iteration < 400; ++iteration)
+  for (int iteration = 0; iteration < 2200; ++iteration)
   {
     const double mid = 0.5 * (lo + hi);
     if (!(mid > lo && mid < hi))
@@ -72,7 +75,7 @@ double RootOfMultiplier(const double* e, const double* y, int n, double lo, doub
     double f = -1.0;
     for (int i = 0; i < n; ++i)
     {
-      const double r = e[i] * y[i] / (mid + e[i] * e[i]);
+      const double r = e[i] * y[i] / (mid + d[i]);
       f += r * r;
     }
     (f > 0.0 ? lo : hi) = mid;
@@ -80,17 +83,24 @@ double RootOfMultiplier(const double* e, const double* y, int n, double lo, doub
   return 0.5 * (lo + hi);
 }
 
+// e_i^2 - e_j^2 without the cancellation of the squares.
+double SquareGap(double ei, double ej)
+{
+  return (ei - ej) * (ei + ej);
+}
+
 // The closest point of the ellipse with semi-axes e0 >= e1 > 0 to (y0, y1) >= 0.
 void ClosestOnEllipse(double e0, double e1, double y0, double y1, double& x0, double& x1)
 {
-  if (y1 > 0.0)
+  // (e1 y1 underflowing to 0 is on the axis, to rounding.)
+  if (y1 > 0.0 && e1 * y1 > 0.0)
   {
     if (y0 > 0.0)
     {
-      const double e[2] = { e0, e1 }, y[2] = { y0, y1 };
-      const double t = RootOfMultiplier(e, y, 2, -e1 * e1 + e1 * y1, -e1 * e1 + e0 * std::hypot(y0, y1));
-      x0 = e0 * e0 * y0 / (t + e0 * e0);
-      x1 = e1 * e1 * y1 / (t + e1 * e1);
+      const double e[2] = { e0, e1 }, y[2] = { y0, y1 }, d[2] = { SquareGap(e0, e1), 0.0 };
+      const double u = ShiftedMultiplier(e, y, d, 2, e1 * y1, e0 * std::hypot(y0, y1));
+      x0 = e0 * e0 * y0 / (u + d[0]);
+      x1 = e1 * e1 * y1 / u;
     }
     else
     {
@@ -101,9 +111,10 @@ void ClosestOnEllipse(double e0, double e1, double y0, double y1, double& x0, do
     return;
   }
   // On the major axis: inside the evolute the closest points are off the axis.
-  if (e0 > e1 && y0 < (e0 * e0 - e1 * e1) / e0)
+  const double gap = SquareGap(e0, e1);
+  if (gap > 0.0 && y0 < gap / e0)
   {
-    x0 = e0 * e0 * y0 / (e0 * e0 - e1 * e1);
+    x0 = e0 * e0 * y0 / gap;
     const double r = x0 / e0;
     x1 = e1 * std::sqrt(std::max(0.0, 1.0 - r * r));
   }
@@ -117,26 +128,26 @@ void ClosestOnEllipse(double e0, double e1, double y0, double y1, double& x0, do
 // The closest point of the ellipsoid with semi-axes e0 >= e1 >= e2 > 0 to y >= 0 (Eberly's cases).
 void ClosestOnEllipsoid(const double e[3], const double y[3], double x[3])
 {
-  if (y[2] > 0.0)
+  if (y[2] > 0.0 && e[2] * y[2] > 0.0)
   {
     // Components that are 0 stay 0 (their multiplier would have to be -e_i^2 < -e2^2).
-    double ee[3], yy[3];
+    double ee[3], yy[3], dd[3];
     int n = 0;
     for (int i = 0; i < 3; ++i)
     {
-      x[i] = 0.0;
       if (y[i] > 0.0)
       {
         ee[n] = e[i];
         yy[n] = y[i];
+        dd[n] = SquareGap(e[i], e[2]);
         ++n;
       }
     }
-    const double t = RootOfMultiplier(ee, yy, n, -e[2] * e[2] + e[2] * y[2],
-                                      -e[2] * e[2] + e[0] * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]));
+    const double u =
+      ShiftedMultiplier(ee, yy, dd, n, e[2] * y[2], e[0] * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]));
     for (int i = 0; i < 3; ++i)
     {
-      x[i] = y[i] > 0.0 ? e[i] * e[i] * y[i] / (t + e[i] * e[i]) : 0.0;
+      x[i] = y[i] > 0.0 ? e[i] * e[i] * y[i] / (u + SquareGap(e[i], e[2])) : 0.0;
     }
     return;
   }
@@ -148,7 +159,7 @@ void ClosestOnEllipsoid(const double e[3], const double y[3], double x[3])
   {
     if (y[i] > 0.0)
     {
-      const double d = e[i] * e[i] - e[2] * e[2];
+      const double d = SquareGap(e[i], e[2]);
       if (!(d > 0.0))
       {
         offPlane = false;

@@ -584,6 +584,30 @@ TEST(SheppLoganPhantom, DistanceExtremes)
   // On the minor axis inside, on the major axis beyond the evolute.
   EXPECT_NEAR(Phantom::DistanceToAxisEllipsoid(axes, { { 0, 0, 0.2 } }), 0.1, 1e-15);
   EXPECT_NEAR(Phantom::DistanceToAxisEllipsoid(axes, { { 0.85, 0, 0 } }), 0.05, 1e-15);
+  // Near a coordinate plane or an axis, inside: the distance is 1-Lipschitz, so it is within
+  // the nudge of the in-plane one, and the closest point stays on the surface (the multiplier is
+  // solved for t + e_min^2, which keeps its digits when tiny).
+  for (const Vec3& q : std::vector<Vec3>{ { { 0.3, 0.1, 0 } }, { { 0.3, 0, 0 } }, { { 0, 0.2, 0 } } })
+  {
+    const double inPlane = Phantom::DistanceToAxisEllipsoid(axes, q);
+    for (double nudge : { 1e-300, 1e-200, 1e-30, 1e-16, 1e-12, 1e-8, 1e-4 })
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (q[k] != 0.0)
+        {
+          continue;
+        }
+        Vec3 nudged = q;
+        nudged[k] = nudge;
+        Vec3 at;
+        const double d = Phantom::DistanceToAxisEllipsoid(axes, nudged, &at);
+        EXPECT_NEAR(d, inPlane, nudge + 1e-15) << q[0] << " " << q[1] << " " << q[2] << " " << k << " " << nudge;
+        const double level = std::pow(at[0] / axes[0], 2) + std::pow(at[1] / axes[1], 2) + std::pow(at[2] / axes[2], 2);
+        EXPECT_NEAR(level, 1.0, 1e-14) << k << " " << nudge;
+      }
+    }
+  }
   // A sphere and a spheroid on its axis of symmetry.
   EXPECT_NEAR(Phantom::DistanceToAxisEllipsoid({ { 2, 2, 2 } }, { { 0.3, -0.4, 1.2 } }), 2 - 1.3, 1e-15);
   EXPECT_NEAR(Phantom::DistanceToAxisEllipsoid({ { 2, 2, 2 } }, { { 0, 0, 0 } }), 2.0, 1e-15);
