@@ -415,6 +415,22 @@ Phantom::Ray Phantom::Clip(const Ray& ray, const Box& box)
   return clipped;
 }
 
+Phantom::Ray Phantom::Clip(const Ray& ray, const Box& box, const std::array<double, 12>& toFrame)
+{
+  Ray framed = ray;
+  for (int r = 0; r < 3; ++r)
+  {
+    const double* m = &toFrame[4 * r];
+    framed.Origin[r] = m[0] * ray.Origin[0] + m[1] * ray.Origin[1] + m[2] * ray.Origin[2] + m[3];
+    framed.Direction[r] = m[0] * ray.Direction[0] + m[1] * ray.Direction[1] + m[2] * ray.Direction[2];
+  }
+  const Ray clipped = Clip(framed, box);
+  Ray result = ray;
+  result.T0 = clipped.T0;
+  result.T1 = clipped.T1;
+  return result;
+}
+
 std::vector<Phantom::Crossing> Phantom::Crossings(const Ray& ray) const
 {
   std::vector<Crossing> crossings;

@@ -14,20 +14,22 @@
  * Ry(w) = [cos w, 0, sin w; 0, 1, 0; -sin w, 0, cos w]. R turns the ellipsoid's own axes about
  * its own centre (the centre does not rotate): the columns of R are the directions of the a, b
  * and c axes. A point p is inside when q = R^T (p - c) has (q_x/a)^2 + (q_y/b)^2 + (q_z/c)^2 <= 1.
- * Theta is 0 throughout Toft's table, so the two ventricles (rows 3 and 4) are turned about z by
- * phi + psi = -8 and 28 degrees.
+ * Rows are numbered from 0 below. Theta is 0 throughout Toft's table, so the two ventricles
+ * (rows 2 and 3) are turned about z by phi + psi = -8 and 28 degrees; the second reaches the y
+ * axis (the ray along y through the centre crosses it near y = -0.3).
  *
  * The density at p is the sum of the amplitudes A of the ellipsoids holding p. Two sets of
  * amplitudes on the same ellipsoids:
  *   - Modified (Toft; Yu, Ye and Wang): 1, -0.8, -0.2, -0.2, 0.1 x 6. Levels: outside 0, skull
- *     1, brain 0.2, ventricles 0, small features 0.3.
+ *     1, brain 0.2, ventricles 0 (as outside: a minimum intensity projection sees both), small
+ *     features 0.3.
  *   - KakSlaney (Shepp and Logan's grey levels as Kak and Slaney list them): 2, -0.98, -0.02,
  *     -0.02, 0.01 x 6. Levels: outside 0, skull 2, brain 1.02, ventricles 1, features 1.03.
  * Sums are taken exactly, as integers of hundredths, when every amplitude is a whole number of
  * hundredths (both built-in sets), so that the levels are the correctly rounded decimals (the
  * ventricles are exactly 0, not 1 - 0.8 - 0.2 = -5.6e-17 of double arithmetic); otherwise in
- * double precision in table order. A segment of a ray's profile and Density() at a point inside
- * that segment give the same value bit for bit.
+ * double precision in table order. A piece of a ray's profile and Density() at a point inside it
+ * (farther from its ends than rounding) give the same value bit for bit.
  *
  * Gradient: the density is piecewise constant, so its gradient is zero everywhere except on the
  * ellipsoids' surfaces, where it is a surface delta along the normal. SurfaceNormal() gives that
@@ -161,6 +163,14 @@ public:
   bool Interval(int i, const Ray& ray, double& tIn, double& tOut) const;
   /** The ray clipped to `box` (slab method); T1 < T0 when it misses the box. */
   static Ray Clip(const Ray& ray, const Box& box);
+  /**
+   * The ray clipped to an oriented box: `box` in the frame that the affine map `toFrame` (row-major
+   * 3 x 4, frame point = toFrame * (x, y, z, 1)) takes physical points to. For a grid with a
+   * direction matrix: the first three rows of vtkImageData's PhysicalToIndexMatrix and the box
+   * of its extent in index space. An affine map keeps the ray's parameter, so the clipped T0 and
+   * T1 are those of the physical ray.
+   */
+  static Ray Clip(const Ray& ray, const Box& box, const std::array<double, 12>& toFrame);
   /** Every entry and exit inside [T0, T1], sorted by t (ties by row, exits first). */
   std::vector<Crossing> Crossings(const Ray& ray) const;
   /**
@@ -172,8 +182,9 @@ public:
    * ellipsoids of A times the chord inside [T0, T1]; 0 for an empty ray. */
   double LineIntegral(const Ray& ray) const;
   /** The largest and smallest density on the ray (over pieces of positive length; the point's
-   * density for T0 == T1); NaN for an empty ray. Outside the head (the first ellipsoid) the
-   * density is 0: a ray whose range leaves the head has a minimum of 0 at most. */
+   * density for T0 == T1); NaN for an empty ray. Outside the head (row 0) the density is 0, so
+   * the minimum over a range that leaves the head is at most 0: exactly 0 for both built-in
+   * amplitude sets, whose densities are never negative (the Modified ventricles are 0 too). */
   double Maximum(const Ray& ray) const;
   double Minimum(const Ray& ray) const;
   /** The same over the part of the ray inside `box` (a grid's bounds); NaN when it misses. */

@@ -292,6 +292,76 @@ TEST(SheppLoganPhantom, ExtremaInsideABox)
   EXPECT_NEAR(phantom.Mean(clipped), phantom.LineIntegral(clipped) / 1.4, 1e-15);
 }
 
+TEST(SheppLoganPhantom, ClipToAnOrientedBox)
+{
+  // A box turned by 30 degrees about z and shifted: frame = R^T (p - c). A ray along x through
+  // its centre leaves it where the frame's coordinates reach the box.
+  const double w = 30 * Pi / 180, c = std::cos(w), s = std::sin(w);
+  const Vec3 centre{ { 5, -2, 1 } };
+  std::array<double, 12> toFrame{ { c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0 } };
+  for (int r = 0; r < 3; ++r)
+  {
+    toFrame[4 * r + 3] =
+      -(toFrame[4 * r] * centre[0] + toFrame[4 * r + 1] * centre[1] + toFrame[4 * r + 2] * centre[2]);
+  }
+  const Phantom::Box box{ { { -4, -1, -1 } }, { { 4, 1, 1 } } };
+  Phantom::Ray ray;
+  ray.Origin = { { -15, -2, 1 } };
+  ray.Direction = { { 1, 0, 0 } };
+  ray.T1 = 40;
+  const Phantom::Ray clipped = Phantom::Clip(ray, box, toFrame);
+  // Along x the frame point moves by (c, -s): the y slab |-s t'| <= 1 binds, t' = 1 / s = 2.
+  EXPECT_NEAR(clipped.T0, 20 - 2, 1e-12);
+  EXPECT_NEAR(clipped.T1, 20 + 2, 1e-12);
+  EXPECT_EQ(clipped.Origin[0], -15.0); // the physical ray, clipped
+  // Random rays: the clipped ends lie on the box's faces in the frame, the middle inside.
+  std::mt19937 random(29);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  int hits = 0;
+  for (int k = 0; k < 200; ++k)
+  {
+    Phantom::Ray r;
+    r.Origin = { { centre[0] + 10 * uniform(random), centre[1] + 10 * uniform(random),
+                   centre[2] + 3 * uniform(random) } };
+    r.Direction = { { uniform(random), uniform(random), uniform(random) } };
+    r.T0 = -50;
+    r.T1 = 50;
+    const Phantom::Ray q = Phantom::Clip(r, box, toFrame);
+    if (q.T1 < q.T0)
+    {
+      continue;
+    }
+    ++hits;
+    const auto frame = [&](double t)
+    {
+      const Vec3 p = At(r, t);
+      Vec3 f;
+      for (int i = 0; i < 3; ++i)
+      {
+        f[i] = toFrame[4 * i] * p[0] + toFrame[4 * i + 1] * p[1] + toFrame[4 * i + 2] * p[2] + toFrame[4 * i + 3];
+      }
+      return f;
+    };
+    for (double t : { q.T0, q.T1 })
+    {
+      const Vec3 f = frame(t);
+      double outside = -1e300; // the largest signed distance to a face: 0 on the surface
+      for (int i = 0; i < 3; ++i)
+      {
+        outside = std::max({ outside, f[i] - box.Max[i], box.Min[i] - f[i] });
+      }
+      EXPECT_NEAR(outside, 0.0, 1e-12);
+    }
+    const Vec3 m = frame(0.5 * (q.T0 + q.T1));
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_LE(m[i], box.Max[i] + 1e-12);
+      EXPECT_GE(m[i], box.Min[i] - 1e-12);
+    }
+  }
+  EXPECT_GT(hits, 20);
+}
+
 TEST(SheppLoganPhantom, FirstCrossing)
 {
   const Phantom phantom(Phantom::Amplitudes::Modified, 100.0, { { 0, 0, 0 } });
