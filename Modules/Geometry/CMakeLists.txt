@@ -8,12 +8,15 @@ vtk_module_add_module(ShadeKit::Geometry
     vtkShadeKitParametricSurface
     vtkShadeKitImplicitNormals
     vtkShadeKitTriangleRasterizer
+    vtkShadeKitImageIsosurface
   HEADERS
     vtkShadeKitNormalFormulas.h
     vtkShadeKitVector3.h
   PRIVATE_HEADERS
     vtkShadeKitCGALMesh.h
+    vtkShadeKitCGALIsosurface.h
   SOURCES
+    vtkShadeKitCGALIsosurface.cxx
     vtkShadeKitCGALMesh.cxx)
 # CGAL is header-only here (exact predicates, Surface_mesh, subdivision, remeshing, ImageIO with
 # zlib for .inr.gz); GMP and MPFR come with it.

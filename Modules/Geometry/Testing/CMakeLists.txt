@@ -17,3 +17,10 @@ target_compile_definitions(ShadeKitGeometryCGALTests PRIVATE
 shadekit_add_gtest(ShadeKitNormalsCoreTests
   SOURCES TestNormalsCore.cxx
   LIBRARIES ShadeKit::Geometry)
+
+# Isosurfaces of sampled spheres, spheroids and labelled balls against the analytic surfaces
+# (volume, area, distance, normals, convergence as the voxels halve) for flying edges, marching
+# cubes and CGAL's mesher; the direction matrix, smoothing, gradient normals and bad input.
+shadekit_add_gtest(ShadeKitImageIsosurfaceTests
+  SOURCES TestImageIsosurface.cxx
+  LIBRARIES ShadeKit::Geometry VTK::CommonDataModel VTK::CommonCore)
