@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -253,15 +254,18 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
 
   // The surfaces to extract: the grey level, or each label's region.
   std::vector<int> labels = this->Labels;
-  if (this->LabelMode && labels.empty())
+  std::set<int> present;
+  if (this->LabelMode)
   {
-    std::set<int> present;
     for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
     {
       present.insert(static_cast<int>(scalars->GetComponent(i, 0)));
     }
     present.erase(0);
-    labels.assign(present.begin(), present.end());
+    if (labels.empty())
+    {
+      labels.assign(present.begin(), present.end());
+    }
   }
   const std::size_t count = this->LabelMode ? labels.size() : 1;
   std::vector<vtkSmartPointer<vtkImageData>> fields(count);
@@ -273,6 +277,10 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
   }
 
   const std::size_t nodes = static_cast<std::size_t>(image->GetNumberOfPoints());
+  for (auto& surface : surfaces)
+  {
+    surface = vtkSmartPointer<vtkPolyData>::New();
+  }
   if (this->Method == CGAL_MESHER && count > 0)
   {
     const double h = std::min({ spacing[0], spacing[1], spacing[2] });
@@ -290,14 +298,21 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
         const int v = static_cast<int>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
         values[i] = std::find(labels.begin(), labels.end(), v) != labels.end() ? v : 0;
       }
+      // Only the labels present: CGAL is not asked to mesh an empty domain.
+      std::vector<int> wanted;
+      std::copy_if(labels.begin(), labels.end(), std::back_inserter(wanted),
+                   [&](int label) { return present.count(label) > 0; });
       std::vector<Iso::Surface> meshed;
-      if (!Iso::MeshLabels(values.data(), dims, spacing, labels, criteria, meshed, why))
+      if (!wanted.empty() && !Iso::MeshLabels(values.data(), dims, spacing, wanted, criteria, meshed, why))
       {
         return fail(why);
       }
-      for (std::size_t s = 0; s < count; ++s)
+      for (std::size_t s = 0, w = 0; s < count; ++s)
       {
-        surfaces[s] = ToPolyData(meshed[s]);
+        if (w < wanted.size() && wanted[w] == labels[s])
+        {
+          surfaces[s] = ToPolyData(meshed[w++]);
+        }
       }
     }
     else
@@ -308,7 +323,7 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
         values[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
       }
       Iso::Surface meshed;
-      if (!Iso::MeshGray(values.data(), dims, spacing, this->IsoValue, criteria, meshed, why))
+      if (hi > this->IsoValue && !Iso::MeshGray(values.data(), dims, spacing, this->IsoValue, criteria, meshed, why))
       {
         return fail(why);
       }

@@ -157,13 +157,22 @@ Vec Point(vtkPoints* points, vtkIdType i)
   return p;
 }
 
-Vec Sub(const Vec& a, const Vec& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
+Vec Sub(const Vec& a, const Vec& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
 Vec Cross(const Vec& a, const Vec& b)
 {
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
-double Dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double Norm(const Vec& a) { return std::sqrt(Dot(a, a)); }
+double Dot(const Vec& a, const Vec& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double Norm(const Vec& a)
+{
+  return std::sqrt(Dot(a, a));
+}
 
 // Volume by the divergence theorem (triangles oriented outwards), area, distance, normals;
 // only the triangles with cell data "Label" == label when label > 0.
@@ -355,7 +364,7 @@ TEST(ImageIsosurface, MarchingCubesAndFlyingEdgesConvergeAtSecondOrder)
 // every error falls as h halves, and its triangles keep the 30-degree angle bound.
 TEST(ImageIsosurface, CGALMesherErrorsFallAsVoxelsHalve)
 {
-  const std::vector<int> cells = { 16, 32, 64 };
+  const std::vector<int> cells = { 16, 32, 64, 128 };
   for (const Ellipsoid* e : { &Sphere, &Spheroid })
   {
     const Study s = Converge(*e, vtkShadeKitImageIsosurface::CGAL_MESHER, cells, 1);
@@ -370,6 +379,312 @@ TEST(ImageIsosurface, CGALMesherErrorsFallAsVoxelsHalve)
     for (const double a : s.MinAngle)
     {
       EXPECT_GT(a, 29.0);
+    }
+  }
+}
+
+// At the coarsest grid, the field's gradient at the vertices is a better normal than the
+// average of marching cubes' (or the mesher's) triangle normals.
+TEST(ImageIsosurface, GradientNormalsBeatMeshNormalsOnCoarseGrids)
+{
+  for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES,
+                            vtkShadeKitImageIsosurface::CGAL_MESHER })
+  {
+    for (const int zThick : { 1, 2 })
+    {
+      for (const Ellipsoid* e : { &Sphere, &Spheroid })
+      {
+        const Study s = Converge(*e, method, { 16 }, zThick);
+        std::cout << MethodNames[method] << (e == &Sphere ? ", sphere" : ", spheroid") << ", z spacing " << zThick
+                  << "h, h = 0.125: mean normal error, mesh " << s.Angle[0] << " deg, gradient " << s.GradientAngle[0]
+                  << " deg\n";
+        EXPECT_LT(s.GradientAngle[0], s.Angle[0]);
+      }
+    }
+  }
+}
+
+// A rotated, shifted, anisotropic grid sampling a world-aligned ellipsoid gives the world
+// ellipsoid back: points by origin + D (index * spacing), normals turned with them. Ignoring the
+// direction puts the surface elsewhere, which the same measure sees.
+TEST(ImageIsosurface, DirectionMatrixPlacesTheSurface)
+{
+  const Ellipsoid e{ { 0.45, 0.6, 0.8 }, { 0.3, -0.2, 0.1 } };
+  const double a = vtkMath::RadiansFromDegrees(30.0), b = vtkMath::RadiansFromDegrees(25.0);
+  // Rz(a) Rx(b), row-major.
+  const double rz[3][3] = { { std::cos(a), -std::sin(a), 0 }, { std::sin(a), std::cos(a), 0 }, { 0, 0, 1 } };
+  const double rx[3][3] = { { 1, 0, 0 }, { 0, std::cos(b), -std::sin(b) }, { 0, std::sin(b), std::cos(b) } };
+  double r[3][3];
+  vtkMath::Multiply3x3(rz, rx, r);
+  const double direction[9] = { r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2] };
+  const double h = 2.2 / 48;
+  const double spacing[3] = { h, 1.1 * h, 1.5 * h };
+  const int dims[3] = { 49, 45, 33 };
+  // The grid's centre on the ellipsoid's centre.
+  const double half[3] = { 0.5 * (dims[0] - 1) * spacing[0], 0.5 * (dims[1] - 1) * spacing[1],
+                           0.5 * (dims[2] - 1) * spacing[2] };
+  double turned[3];
+  vtkMath::Multiply3x3(r, half, turned);
+  const double origin[3] = { e.Centre[0] - turned[0], e.Centre[1] - turned[1], e.Centre[2] - turned[2] };
+  const auto image = Sample([&](const Vec& p) { return e.Field(p); }, dims, spacing, origin, direction);
+  for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES,
+                            vtkShadeKitImageIsosurface::CGAL_MESHER })
+  {
+    Options o;
+    o.Method = method;
+    const Errors m = Measure(Extract(image, o), e);
+    o.Normals = vtkShadeKitImageIsosurface::GRADIENT_NORMALS;
+    const Errors g = Measure(Extract(image, o), e);
+    std::cout << MethodNames[method] << " on the rotated grid: volume " << m.Volume << ", distance " << m.Distance
+              << ", normals mesh " << m.MeanAngle << " deg, gradient " << g.MeanAngle << " deg\n";
+    EXPECT_LT(std::abs(m.Volume), 0.05) << MethodNames[method];
+    EXPECT_LT(m.Distance, 0.1 * h) << MethodNames[method];
+    EXPECT_LT(m.MeanAngle, 3.0) << MethodNames[method];
+    EXPECT_LT(g.MeanAngle, 1.0) << MethodNames[method];
+  }
+  image->SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  const Errors ignored = Measure(Extract(image, Options()), e);
+  std::cout << "the same grid without its direction: distance " << ignored.Distance << "\n";
+  EXPECT_GT(ignored.Distance, 0.1);
+}
+
+namespace
+{
+// Two labelled balls (1 and 2) in a uint8 segmentation of [-1, 1]^3, 64 voxels a side.
+const Ellipsoid BallOne{ { 0.38, 0.38, 0.38 }, { -0.45, 0.02, 0.01 } };
+const Ellipsoid BallTwo{ { 0.33, 0.33, 0.33 }, { 0.47, -0.03, 0.02 } };
+
+vtkSmartPointer<vtkImageData> TwoBalls(int cells, int zThick)
+{
+  const auto grey = SampleBox(
+    [](const Vec& p) { return BallOne.Field(p) > 0 ? 1.0
+                         : BallTwo.Field(p) > 0    ? 2.0
+                                                   : 0.0; }, cells, zThick);
+  vtkNew<vtkUnsignedCharArray> labels;
+  labels->SetName("labels");
+  vtkDataArray* values = grey->GetPointData()->GetScalars();
+  labels->SetNumberOfTuples(values->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    labels->SetValue(i, static_cast<unsigned char>(values->GetComponent(i, 0)));
+  }
+  grey->GetPointData()->SetScalars(labels);
+  return grey;
+}
+} // namespace
+
+// A label map gives one closed surface per label, each near its ball's volume; smoothing takes
+// the staircase of the binary voxels away (area and normals closer to the ball's).
+TEST(ImageIsosurface, LabelMapsGiveOneSurfacePerLabel)
+{
+  for (const int zThick : { 1, 2 })
+  {
+    const auto image = TwoBalls(64, zThick);
+    std::cout << "\nLabel map, 64 voxels a side, z spacing " << zThick << "h\n";
+    std::cout << "| method | smoothing | normals | label | volume | area | max distance | normals (deg) |\n";
+    std::cout << "|---|---|---|---|---|---|---|---|\n";
+    for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES,
+                              vtkShadeKitImageIsosurface::CGAL_MESHER })
+    {
+      Errors plain[2], smooth[2];
+      for (const bool smoothing : { false, true })
+      {
+        for (const int normals :
+             { vtkShadeKitImageIsosurface::MESH_NORMALS, vtkShadeKitImageIsosurface::GRADIENT_NORMALS })
+        {
+          Options o;
+          o.Method = method;
+          o.Labels = true;
+          o.Smoothing = smoothing;
+          o.Normals = normals;
+          const auto mesh = Extract(image, o);
+          vtkDataArray* labels = mesh->GetCellData()->GetArray("Label");
+          ASSERT_NE(labels, nullptr);
+          std::set<int> seen;
+          for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
+          {
+            seen.insert(static_cast<int>(labels->GetComponent(c, 0)));
+          }
+          EXPECT_EQ(seen, (std::set<int>{ 1, 2 })) << MethodNames[method];
+          for (int l = 1; l <= 2; ++l)
+          {
+            const Errors m = Measure(mesh, l == 1 ? BallOne : BallTwo, l);
+            std::cout << "| " << MethodNames[method] << " | " << (smoothing ? "on" : "off") << " | "
+                      << (normals ? "gradient" : "mesh") << " | " << l << std::setprecision(3) << " | " << m.Volume
+                      << " | " << m.Area << " | " << m.Distance << " | " << m.MeanAngle << " |\n";
+            EXPECT_LT(std::abs(m.Volume), 0.05) << MethodNames[method] << " label " << l;
+            if (normals == vtkShadeKitImageIsosurface::MESH_NORMALS)
+            {
+              (smoothing ? smooth : plain)[l - 1] = m;
+            }
+          }
+        }
+      }
+      // What smoothing improves here: the area and the mesh normals. Not the volume (the
+      // binary voxels' volume is already within 1 %, and the filter shrinks it a little), nor the
+      // largest distance on thick slices.
+      for (int l = 0; l < 2; ++l)
+      {
+        EXPECT_LT(std::abs(smooth[l].Area), 0.25 * std::abs(plain[l].Area)) << MethodNames[method];
+        EXPECT_LT(smooth[l].MeanAngle, 0.5 * plain[l].MeanAngle) << MethodNames[method];
+      }
+    }
+  }
+}
+
+namespace
+{
+// The update's error message, with the output checked empty.
+std::string ErrorOf(vtkImageData* image, bool labels = false, double iso = 0.0)
+{
+  vtkNew<vtkShadeKitImageIsosurface> iso_;
+  iso_->SetInputData(image);
+  iso_->SetLabelMode(labels);
+  iso_->SetIsoValue(iso);
+  vtkObject::GlobalWarningDisplayOff();
+  iso_->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_EQ(iso_->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(iso_->GetOutput()->GetNumberOfCells(), 0);
+  return iso_->GetErrorMessage();
+}
+
+vtkSmartPointer<vtkImageData> SmallSphere()
+{
+  return SampleBox([](const Vec& p) { return Sphere.Field(p); }, 16);
+}
+} // namespace
+
+TEST(ImageIsosurface, BadInputIsNamed)
+{
+  {
+    auto image = SmallSphere();
+    image->GetPointData()->SetScalars(nullptr);
+    EXPECT_NE(ErrorOf(image).find("no point scalars"), std::string::npos);
+  }
+  {
+    auto image = SmallSphere();
+    vtkNew<vtkFloatArray> vectors;
+    vectors->SetName("v");
+    vectors->SetNumberOfComponents(3);
+    vectors->SetNumberOfTuples(image->GetNumberOfPoints());
+    vectors->Fill(0.0);
+    image->GetPointData()->SetScalars(vectors);
+    EXPECT_NE(ErrorOf(image).find("'v' have 3 components"), std::string::npos);
+  }
+  for (const double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    auto image = SmallSphere();
+    image->GetPointData()->GetScalars()->SetComponent(100, 0, bad);
+    EXPECT_NE(ErrorOf(image).find("point 100 is NaN or infinite"), std::string::npos);
+  }
+  {
+    const int dims[3] = { 17, 17, 1 };
+    const double spacing[3] = { 0.1, 0.1, 0.1 }, origin[3] = { -1, -1, 0 };
+    auto image = Sample([](const Vec& p) { return Sphere.Field(p); }, dims, spacing, origin);
+    EXPECT_NE(ErrorOf(image).find("17 x 17 x 1 points"), std::string::npos);
+  }
+  for (const double s : { 0.0, -0.1, std::numeric_limits<double>::quiet_NaN() })
+  {
+    auto image = SmallSphere();
+    image->SetSpacing(0.125, s, 0.125);
+    EXPECT_NE(ErrorOf(image).find("spacing must be positive"), std::string::npos) << s;
+  }
+  {
+    auto image = SmallSphere();
+    image->SetDirectionMatrix(1, 0, 0, 1, 0, 0, 0, 0, 1);
+    EXPECT_NE(ErrorOf(image).find("direction matrix is singular"), std::string::npos);
+  }
+  {
+    auto image = SmallSphere();
+    image->SetDimensions(40, 40, 40); // more points than values
+    EXPECT_NE(ErrorOf(image).find("values for 64000 points"), std::string::npos);
+  }
+  EXPECT_NE(ErrorOf(SmallSphere(), false, std::numeric_limits<double>::quiet_NaN()).find("iso value is NaN"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(SmallSphere(), true).find("integer labels"), std::string::npos);
+  {
+    vtkNew<vtkShadeKitImageIsosurface> iso;
+    vtkObject::GlobalWarningDisplayOff();
+    iso->Update(); // no input: the pipeline refuses before RequestData
+    vtkObject::GlobalWarningDisplayOn();
+    EXPECT_EQ(iso->GetOutput()->GetNumberOfPoints(), 0);
+  }
+}
+
+// An iso value outside the field's range, or a label that is not there, is an empty surface,
+// not an error; the filter says why.
+TEST(ImageIsosurface, EmptySurfacesAreSaid)
+{
+  for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES,
+                            vtkShadeKitImageIsosurface::CGAL_MESHER })
+  {
+    for (const double level : { 5.0, -50.0 })
+    {
+      vtkNew<vtkShadeKitImageIsosurface> iso;
+      iso->SetInputData(SmallSphere());
+      iso->SetMethod(method);
+      iso->SetIsoValue(level);
+      iso->Update();
+      const bool above = level > 1.0;
+      if (above || method != vtkShadeKitImageIsosurface::CGAL_MESHER)
+      {
+        EXPECT_EQ(iso->GetErrorMessage(), "");
+        EXPECT_TRUE(iso->GetEmptyOutput()) << MethodNames[method] << " " << level;
+        EXPECT_NE(iso->GetEmptyMessage().find("gives no surface"), std::string::npos) << iso->GetEmptyMessage();
+        EXPECT_EQ(iso->GetOutput()->GetNumberOfCells(), 0);
+      }
+      else
+      {
+        // Everything above the level: the mesher closes the region at the grid's box.
+        EXPECT_FALSE(iso->GetEmptyOutput()) << iso->GetEmptyMessage();
+        EXPECT_GT(iso->GetOutput()->GetNumberOfCells(), 0);
+      }
+    }
+    auto labels = TwoBalls(16, 1);
+    vtkNew<vtkShadeKitImageIsosurface> iso;
+    iso->SetInputData(labels);
+    iso->SetMethod(method);
+    iso->LabelModeOn();
+    iso->AddLabel(7);
+    iso->Update();
+    EXPECT_EQ(iso->GetErrorMessage(), "");
+    EXPECT_TRUE(iso->GetEmptyOutput());
+    EXPECT_NE(iso->GetEmptyMessage().find("labels 7"), std::string::npos) << iso->GetEmptyMessage();
+    iso->AddLabel(2);
+    iso->Update();
+    EXPECT_FALSE(iso->GetEmptyOutput());
+    EXPECT_GT(iso->GetOutput()->GetNumberOfCells(), 0);
+    EXPECT_NE(iso->GetEmptyMessage().find("labels 7"), std::string::npos) << iso->GetEmptyMessage();
+    labels->GetPointData()->GetScalars()->Fill(0.0);
+    labels->Modified();
+    iso->RemoveAllLabels();
+    iso->Update();
+    EXPECT_TRUE(iso->GetEmptyOutput());
+    EXPECT_NE(iso->GetEmptyMessage().find("no non-zero label"), std::string::npos) << iso->GetEmptyMessage();
+  }
+}
+
+// The field's scale does not move the surface, from 1e-30 to 1e30 (the mesher works in float).
+TEST(ImageIsosurface, FieldScaleDoesNotMatter)
+{
+  for (const double scale : { 1e-30, 1.0, 1e30 })
+  {
+    const auto image = SampleBox([&](const Vec& p) { return scale * Sphere.Field(p); }, 32);
+    for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES,
+                              vtkShadeKitImageIsosurface::CGAL_MESHER })
+    {
+      for (const int normals :
+           { vtkShadeKitImageIsosurface::MESH_NORMALS, vtkShadeKitImageIsosurface::GRADIENT_NORMALS })
+      {
+        Options o;
+        o.Method = method;
+        o.Normals = normals;
+        const Errors m = Measure(Extract(image, o), Sphere);
+        EXPECT_LT(std::abs(m.Volume), 0.05) << MethodNames[method] << " " << scale;
+        EXPECT_LT(m.Distance, 0.005) << MethodNames[method] << " " << scale;
+        EXPECT_LT(m.MeanAngle, 2.0) << MethodNames[method] << " " << scale;
+      }
     }
   }
 }
