@@ -21,3 +21,5 @@ vtk_module_add_module(ShadeKit::Geometry
 # CGAL is header-only here (exact predicates, Surface_mesh, subdivision, remeshing, ImageIO with
 # zlib for .inr.gz); GMP and MPFR come with it.
 vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
+# vtkShadeKitCGALIsosurface.cxx holds all of Mesh_3 (image domains, refinement): about a minute
+# and 3 GB to compile, once; nothing else includes it.

@@ -688,3 +688,60 @@ TEST(ImageIsosurface, FieldScaleDoesNotMatter)
     }
   }
 }
+
+// Where the field's gradient vanishes (f = 0, 1, 0, 1, ... along x: every interior central
+// difference is zero) a vertex keeps its mesh normal, counted, never NaN.
+TEST(ImageIsosurface, ZeroGradientsFallBackToMeshNormals)
+{
+  const int dims[3] = { 8, 4, 4 };
+  const double spacing[3] = { 0.5, 0.5, 0.5 }, origin[3] = { 0, 0, 0 };
+  const auto image =
+    Sample([](const Vec& p) { return static_cast<int>(std::lround(2 * p[0])) % 2; }, dims, spacing, origin);
+  for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES })
+  {
+    vtkNew<vtkShadeKitImageIsosurface> iso;
+    iso->SetInputData(image);
+    iso->SetMethod(method);
+    iso->SetIsoValue(0.5);
+    iso->SetNormalMethod(vtkShadeKitImageIsosurface::GRADIENT_NORMALS);
+    iso->Update();
+    ASSERT_EQ(iso->GetErrorMessage(), "");
+    vtkPolyData* out = iso->GetOutput();
+    ASSERT_GT(out->GetNumberOfPoints(), 0);
+    EXPECT_GT(iso->GetZeroGradients(), 0) << MethodNames[method];
+    EXPECT_LT(iso->GetZeroGradients(), out->GetNumberOfPoints()); // not at the grid's first and last planes
+    vtkDataArray* normals = out->GetPointData()->GetNormals();
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      Vec n;
+      normals->GetTuple(i, n.data());
+      // Planes x = const: mesh and gradient normals are both +-x.
+      EXPECT_NEAR(std::abs(n[0]), 1.0, 1e-6) << i;
+    }
+  }
+}
+
+// A failed update's message does not outlive the next, good, input.
+TEST(ImageIsosurface, MessagesAreResetByTheNextUpdate)
+{
+  vtkNew<vtkShadeKitImageIsosurface> iso;
+  auto image = SmallSphere();
+  image->GetPointData()->GetScalars()->SetComponent(7, 0, std::numeric_limits<double>::quiet_NaN());
+  iso->SetInputData(image);
+  vtkObject::GlobalWarningDisplayOff();
+  iso->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_NE(iso->GetErrorMessage(), "");
+  iso->SetInputData(SmallSphere());
+  iso->Update();
+  EXPECT_EQ(iso->GetErrorMessage(), "");
+  EXPECT_FALSE(iso->GetEmptyOutput());
+  EXPECT_GT(iso->GetOutput()->GetNumberOfCells(), 0);
+  iso->SetIsoValue(3.0);
+  iso->Update();
+  EXPECT_TRUE(iso->GetEmptyOutput());
+  iso->SetIsoValue(0.0);
+  iso->Update();
+  EXPECT_FALSE(iso->GetEmptyOutput());
+  EXPECT_EQ(iso->GetEmptyMessage(), "");
+}
