@@ -22,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkReverseSense.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
@@ -231,6 +232,8 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
     return fail("the image's direction matrix is singular or not finite");
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::set<int> present; // the labels, in label mode
+  double last = 0.0;     // runs of one label are inserted once
   for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
   {
     const double v = scalars->GetComponent(i, 0);
@@ -244,6 +247,11 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
       s << "label mode needs integer labels; point " << i << " has " << v;
       return fail(s.str());
     }
+    if (this->LabelMode && (i == 0 || v != last))
+    {
+      present.insert(static_cast<int>(v));
+      last = v;
+    }
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
@@ -254,18 +262,10 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
 
   // The surfaces to extract: the grey level, or each label's region.
   std::vector<int> labels = this->Labels;
-  std::set<int> present;
-  if (this->LabelMode)
+  present.erase(0);
+  if (this->LabelMode && labels.empty())
   {
-    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
-    {
-      present.insert(static_cast<int>(scalars->GetComponent(i, 0)));
-    }
-    present.erase(0);
-    if (labels.empty())
-    {
-      labels.assign(present.begin(), present.end());
-    }
+    labels.assign(present.begin(), present.end());
   }
   const std::size_t count = this->LabelMode ? labels.size() : 1;
   std::vector<vtkSmartPointer<vtkImageData>> fields(count);
@@ -424,6 +424,17 @@ int vtkShadeKitImageIsosurface::RequestData(vtkInformation*, vtkInformationVecto
   }
   append->Update();
   output->ShallowCopy(append->GetOutput());
+  if (vtkMath::Determinant3x3(direction) < 0.0)
+  {
+    // A reflecting direction turns the triangles inside out: turn them back, so that their
+    // winding still agrees with the normals (which D^-T keeps right).
+    vtkNew<vtkReverseSense> reverse;
+    reverse->SetInputData(append->GetOutput());
+    reverse->ReverseCellsOn();
+    reverse->ReverseNormalsOff();
+    reverse->Update();
+    output->ShallowCopy(reverse->GetOutput());
+  }
 
   // To the physical frame: p = origin + D p', normals by D^-T.
   vtkPoints* points = output->GetPoints();

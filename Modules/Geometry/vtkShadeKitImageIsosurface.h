@@ -35,7 +35,8 @@
  *
  * The image's origin, spacing and direction matrix are all honoured: the surface is extracted
  * on the grid at index * spacing and then mapped by p = origin + D p', its normals by D^-T
- * (renormalised), since VTK 9.1's contour filters ignore the direction.
+ * (renormalised), since VTK 9.1's contour filters ignore the direction; a reflecting D
+ * (negative determinant) also has the triangles' winding reversed, to stay outward.
  *
  * Errors (no input, no scalars, several components, NaN or infinite scalars, a dimension below
  * 2, non-positive or non-finite spacing, a singular or non-finite direction, a NaN iso value,

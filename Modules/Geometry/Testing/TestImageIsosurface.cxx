@@ -442,6 +442,25 @@ TEST(ImageIsosurface, DirectionMatrixPlacesTheSurface)
     EXPECT_LT(m.MeanAngle, 3.0) << MethodNames[method];
     EXPECT_LT(g.MeanAngle, 1.0) << MethodNames[method];
   }
+  // A reflection (x mirrored, then rotated): the same checks, and the winding stays outward (the
+  // volume's sign).
+  const double mirrored[9] = { -r[0][0], r[0][1], r[0][2], -r[1][0], r[1][1], r[1][2], -r[2][0], r[2][1], r[2][2] };
+  double shifted[3];
+  const double flip[3] = { -half[0], half[1], half[2] };
+  vtkMath::Multiply3x3(r, flip, shifted);
+  const double mirrorOrigin[3] = { e.Centre[0] - shifted[0], e.Centre[1] - shifted[1], e.Centre[2] - shifted[2] };
+  const auto reflected = Sample([&](const Vec& p) { return e.Field(p); }, dims, spacing, mirrorOrigin, mirrored);
+  for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::CGAL_MESHER })
+  {
+    Options o;
+    o.Method = method;
+    const Errors m = Measure(Extract(reflected, o), e);
+    std::cout << MethodNames[method] << " on the reflected grid: volume " << m.Volume << ", distance " << m.Distance
+              << ", normals " << m.MeanAngle << " deg\n";
+    EXPECT_LT(std::abs(m.Volume), 0.05) << MethodNames[method];
+    EXPECT_LT(m.Distance, 0.1 * h) << MethodNames[method];
+    EXPECT_LT(m.MeanAngle, 3.0) << MethodNames[method];
+  }
   image->SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1);
   const Errors ignored = Measure(Extract(image, Options()), e);
   std::cout << "the same grid without its direction: distance " << ignored.Distance << "\n";
