@@ -31,7 +31,10 @@
  * (central differences divided by each axis' spacing, one-sided at the grid's faces),
  * interpolated trilinearly at the vertex; where that gradient is zero (a plateau) the vertex
  * keeps its mesh normal (GetZeroGradients() counts them). In label mode the field is the
- * label's indicator. The triangles are oriented the same way (out of the region above).
+ * label's indicator, itself a staircase: there the mesh normals of the smoothed surface are the
+ * better ones (balls of 64 voxels: about 4 degrees from the analytic normal, against 13 for
+ * the gradient), while on a smooth grey field the gradient wins (0.2 against 1.5 degrees on a
+ * sphere of 11 voxels' radius). The triangles are oriented as the normals.
  *
  * The image's origin, spacing and direction matrix are all honoured: the surface is extracted
  * on the grid at index * spacing and then mapped by p = origin + D p', its normals by D^-T

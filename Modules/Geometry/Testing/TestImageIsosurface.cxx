@@ -8,6 +8,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -27,8 +28,10 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -547,6 +550,69 @@ TEST(ImageIsosurface, LabelMapsGiveOneSurfacePerLabel)
         EXPECT_LT(std::abs(smooth[l].Area), 0.25 * std::abs(plain[l].Area)) << MethodNames[method];
         EXPECT_LT(smooth[l].MeanAngle, 0.5 * plain[l].MeanAngle) << MethodNames[method];
       }
+    }
+  }
+}
+
+namespace
+{
+// Edges not shared by exactly two of the label's triangles, in opposite directions: 0 for a
+// closed, consistently oriented surface.
+vtkIdType OpenEdges(vtkPolyData* mesh, int label)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges; // +1 for a -> b, -1 for b -> a (a < b)
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("Label");
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  polys->InitTraversal();
+  for (vtkIdType c = 0; polys->GetNextCell(ids); ++c)
+  {
+    if (labels->GetComponent(c, 0) != label)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 3);
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      edges[key] += a < b ? 1 : -1;
+      ++uses[key];
+    }
+  }
+  vtkIdType open = 0;
+  for (const auto& e : edges)
+  {
+    open += e.second != 0 || uses[e.first] != 2;
+  }
+  return open;
+}
+} // namespace
+
+// A ball cut in two labels (1 left of x = 0.05, 2 right): two closed surfaces sharing the cut,
+// each with its part's volume.
+TEST(ImageIsosurface, TouchingLabelsAreEachClosed)
+{
+  const Ellipsoid ball{ { 0.6, 0.6, 0.6 }, { 0.01, 0.02, -0.015 } };
+  const double cut = 0.05;
+  const auto grey = SampleBox([&](const Vec& p) { return ball.Field(p) > 0 ? (p[0] < cut ? 1.0 : 2.0) : 0.0; }, 64);
+  const double height = ball.Axes[0] - (cut - ball.Centre[0]); // of the right cap
+  const double right = vtkMath::Pi() * height * height * (3 * ball.Axes[0] - height) / 3;
+  const double expected[2] = { ball.Volume() - right, right };
+  for (const int method : { vtkShadeKitImageIsosurface::FLYING_EDGES, vtkShadeKitImageIsosurface::MARCHING_CUBES,
+                            vtkShadeKitImageIsosurface::CGAL_MESHER })
+  {
+    Options o;
+    o.Method = method;
+    o.Labels = true;
+    const auto mesh = Extract(grey, o);
+    for (int l = 1; l <= 2; ++l)
+    {
+      const double volume = (Measure(mesh, ball, l).Volume + 1) * ball.Volume();
+      std::cout << MethodNames[method] << ", label " << l << ": volume " << volume << " of " << expected[l - 1]
+                << ", open edges " << OpenEdges(mesh, l) << "\n";
+      EXPECT_NEAR(volume, expected[l - 1], 0.05 * expected[l - 1]) << MethodNames[method] << " label " << l;
+      EXPECT_EQ(OpenEdges(mesh, l), 0) << MethodNames[method] << " label " << l;
     }
   }
 }
