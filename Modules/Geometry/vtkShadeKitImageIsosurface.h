@@ -34,7 +34,7 @@
  * label's indicator, itself a staircase: there the mesh normals of the smoothed surface are the
  * better ones (balls of 64 voxels: about 4 degrees from the analytic normal, against 13 for
  * the gradient), while on a smooth grey field the gradient wins (0.2 against 1.5 degrees on a
- * sphere of 11 voxels' radius). The triangles are oriented as the normals.
+ * sphere 5.6 voxels in radius). The triangles are oriented as the normals.
  *
  * The image's origin, spacing and direction matrix are all honoured: the surface is extracted
  * on the grid at index * spacing and then mapped by p = origin + D p', its normals by D^-T
