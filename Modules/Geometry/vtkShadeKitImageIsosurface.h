@@ -32,7 +32,7 @@
  * interpolated trilinearly at the vertex; where that gradient is zero (a plateau) the vertex
  * keeps its mesh normal (GetZeroGradients() counts them). In label mode the field is the
  * label's indicator, itself a staircase: there the mesh normals of the smoothed surface are the
- * better ones (balls of 64 voxels: about 4 degrees from the analytic normal, against 13 for
+ * better ones (balls 10 to 12 voxels in radius: about 4 degrees from the analytic normal, against 13 for
  * the gradient), while on a smooth grey field the gradient wins (0.2 against 1.5 degrees on a
  * sphere 5.6 voxels in radius). The triangles are oriented as the normals.
  *
