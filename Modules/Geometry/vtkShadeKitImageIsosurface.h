@@ -32,9 +32,9 @@
  * interpolated trilinearly at the vertex; where that gradient is zero (a plateau) the vertex
  * keeps its mesh normal (GetZeroGradients() counts them). In label mode the field is the
  * label's indicator, itself a staircase: there the mesh normals of the smoothed surface are the
- * better ones (balls 10 to 12 voxels in radius: about 4 degrees from the analytic normal, against 13 for
- * the gradient), while on a smooth grey field the gradient wins (0.2 against 1.5 degrees on a
- * sphere 5.6 voxels in radius). The triangles are oriented as the normals.
+ * better ones (balls 10 to 12 voxels in radius: about 4 degrees from the analytic normal,
+ * against 13 for the gradient), while on a smooth grey field the gradient wins (0.2 against 1.5
+ * degrees on a sphere 5.6 voxels in radius). The triangles are oriented as the normals.
  *
  * The image's origin, spacing and direction matrix are all honoured: the surface is extracted
  * on the grid at index * spacing and then mapped by p = origin + D p', its normals by D^-T
