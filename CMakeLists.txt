@@ -116,7 +116,8 @@ if (SHADEKIT_FUZZ)
   set(shadekit_requested ShadeKit::IOCore ShadeKit::IOGeometry ShadeKit::Lighting ShadeKit::SceneFormat)
 else ()
   set(shadekit_requested ShadeKit::IOCore ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL
-    ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::Geometry ShadeKit::SceneFormat ShadeKit::Scene)
+    ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::Geometry ShadeKit::SceneFormat ShadeKit::Scene
+    ShadeKit::RenderingVolume)
 endif ()
 vtk_module_scan(
   MODULE_FILES      ${shadekit_module_files}

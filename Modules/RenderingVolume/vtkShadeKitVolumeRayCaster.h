@@ -20,6 +20,7 @@
 
 #include "ShadeKitRenderingVolumeModule.h" // for the export macro
 #include "vtkShadeKitLight.h"
+#include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingModel.h"
 #include "vtkShadeKitMaterial.h"
 
@@ -44,7 +45,9 @@ struct Grid
  * Range[0] and the last at Range[1]; a scalar outside the range takes the nearest end (as
  * vtkColorTransferFunction and vtkPiecewiseFunction clamp). Opacity is the opacity of a slab
  * UnitDistance thick (vtkVolumeProperty's ScalarOpacityUnitDistance), so that a sample
- * SampleDistance long has opacity 1 - (1 - a)^(SampleDistance / UnitDistance).
+ * SampleDistance long has opacity 1 - (1 - a)^(SampleDistance / UnitDistance). Between entries
+ * the tables are interpolated linearly (the corrected opacity table is corrected per entry, then
+ * interpolated). Range[0] < Range[1], both finite.
  */
 struct TransferFunction
 {
@@ -56,18 +59,19 @@ struct TransferFunction
 
 enum class Mode
 {
-  Composite,  // emission-absorption, front to back
-  Maximum,    // maximum intensity projection
-  Minimum,    // minimum intensity projection
-  Average,    // the mean along the ray inside the grid (X-ray); Value() is the line integral
-  Isosurface  // the first crossing of IsoValue by the interpolated field, refined to the crossing
+  Composite, // emission-absorption, front to back
+  Maximum,   // maximum intensity projection
+  Minimum,   // minimum intensity projection
+  Average,   // the mean along the ray inside the grid (X-ray); Value() is the line integral
+  Isosurface // the first crossing of IsoValue by the interpolated field, refined to the crossing;
+             // opaque (alpha 1), coloured by the transfer function's colour at IsoValue
 };
 
 enum class Interpolation
 {
   Nearest,
   Trilinear,
-  Tricubic // a cubic kernel over 4 x 4 x 4 voxels (the .cxx says which, and why)
+  Tricubic // Catmull-Rom over 4 x 4 x 4 voxels: interpolating, no prefilter (the .cxx says why)
 };
 
 /** How the rays march; every member is a speed/accuracy knob or an exact acceleration. */
@@ -108,12 +112,20 @@ struct View
   const float* Depth = nullptr;
 };
 
-/** The lights, material and lighting model of the lighting core, in the frame. */
+/**
+ * The lights, material and lighting model of the lighting core, in the frame. A sample of
+ * transfer-function colour c is lit as vtkShadeKitLightingEquation::Evaluate lights a surface of
+ * material Material with Ambient and Diffuse multiplied by c (Specular, Emission and the rest
+ * kept), normal minus the gradient, at the sample's point, seen from Viewer. Material.Opacity
+ * is not used (the transfer function's opacity is).
+ */
 struct Lighting
 {
   vtkShadeKitLightingModel Model;
   std::vector<vtkShadeKitLight> Lights;
-  vtkShadeKitMaterial Material; // its colours scale the transfer function's colour (see the .cxx)
+  vtkShadeKitMaterial Material;
+  // The frame is the camera's: the eye at its origin, looking down -z.
+  vtkShadeKitLightingEquation::Viewer Viewer{ { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 1.0 } };
 };
 
 /** One rendered image; row 0 at the bottom. */
@@ -123,6 +135,7 @@ struct Image
   std::vector<float> RGBA;  // premultiplied by alpha, 4 per pixel, front-to-back composited
   std::vector<float> Value; // per pixel: the mode's scalar (maximum, minimum, line integral,
                             // the iso crossing's value) or NaN where the ray missed the grid
+                            // (or the surface); always NaN in Composite
   std::vector<float> Depth; // window depth of the first opaque-enough point (Isosurface hit, or
                             // where Composite's opacity passed TerminationOpacity), else 1
 };
@@ -130,10 +143,10 @@ struct Image
 /** What a render did, for the bench and the tests of the exact accelerations. */
 struct Counts
 {
-  std::int64_t Rays = 0;             // rays that met the grid
-  std::int64_t Samples = 0;          // samples classified
-  std::int64_t SkippedSamples = 0;   // samples not taken by empty-space skipping
-  std::int64_t TerminatedRays = 0;   // rays stopped by early termination
+  std::int64_t Rays = 0;           // rays that met the grid
+  std::int64_t Samples = 0;        // samples classified
+  std::int64_t SkippedSamples = 0; // samples not taken by empty-space skipping
+  std::int64_t TerminatedRays = 0; // rays stopped by early termination
   std::int64_t ShadowSamples = 0;
 };
 
@@ -147,8 +160,42 @@ SHADEKITRENDERINGVOLUME_EXPORT std::string Check(const Grid& grid, const Transfe
 
 /** Renders; Check() must have returned an empty string. */
 SHADEKITRENDERINGVOLUME_EXPORT Image Render(const Grid& grid, const TransferFunction& transfer,
-                                            const Settings& settings, const View& view,
-                                            const Lighting& lighting, Counts* counts = nullptr);
+                                            const Settings& settings, const View& view, const Lighting& lighting,
+                                            Counts* counts = nullptr);
+
+// The pieces of Render's shading, exposed so that the tests compare them with the lighting core
+// and with their analytic values.
+
+/**
+ * The colour Render gives a sample of transfer-function colour `colour` at frame point `point`
+ * with frame gradient `gradient`, through the same per-render hoisted invariants; `transmittance`
+ * (one per light, or null for 1) scales each light's diffuse, specular and scattering terms, and
+ * settings.ScatteringBlend / Anisotropy mix in the phase function. With no transmittance and no
+ * blend it equals vtkShadeKitLightingEquation::Evaluate(...).Total() as Lighting's comment says.
+ */
+SHADEKITRENDERINGVOLUME_EXPORT std::array<double, 3> ShadeSample(const Lighting& lighting, const Settings& settings,
+                                                                 const std::array<double, 3>& colour,
+                                                                 const std::array<double, 3>& point,
+                                                                 const std::array<double, 3>& gradient,
+                                                                 const double* transmittance = nullptr);
+
+/**
+ * The Henyey-Greenstein phase function (1 - g^2) / (4 pi (1 + g^2 - 2 g cos)^1.5), per steradian:
+ * it integrates to 1 over the sphere, and its mean cosine is g. The scattering term of a light is
+ * 4 pi times it times the light's diffuse colour times the (coloured) material diffuse colour, so
+ * that g = 0 is as bright as a Lambertian surface lit head-on; cos is the angle between the
+ * light's travel direction and the direction to the viewer (g > 0 is bright looking at the light).
+ */
+SHADEKITRENDERINGVOLUME_EXPORT double HenyeyGreenstein(double cosTheta, double g);
+
+/**
+ * The transmittance exp(-integral sigma) from frame point `point` to `light` through the grid,
+ * sampled every ShadowSampleDistance (or SampleDistance) with settings' interpolation, with
+ * sigma = -ln(1 - a) / UnitDistance from the uncorrected opacity table (a capped below 1).
+ */
+SHADEKITRENDERINGVOLUME_EXPORT double Transmittance(const Grid& grid, const TransferFunction& transfer,
+                                                    const Settings& settings, const vtkShadeKitLight& light,
+                                                    const std::array<double, 3>& point);
 } // namespace vtkShadeKitVolumeRayCaster
 
 #endif

@@ -1,0 +1,1388 @@
+#include "vtkShadeKitVolumeRayCaster.h"
+
+#include "vtkShadeKitLightingFormulas.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+// Choices the header leaves to this file:
+// - Tricubic is Catmull-Rom: it interpolates the voxels (a B-spline would blur them unless the
+//   grid were prefiltered, which costs a copy of the grid per render). Its negative lobes can
+//   overshoot the voxels by up to half their range, which the empty-space blocks allow for.
+// - Gradients are central differences of the interpolated field one index step either side of
+//   the sample (one-sided where the step leaves the grid), taken in index space and carried to
+//   the frame by the inverse transpose of IndexToFrame's 3x3: computed on the fly, only for the
+//   samples that are shaded, so that no gradient volume is stored.
+// - Samples lie on the lattice t = (k + jitter) SampleDistance from the near plane along each
+//   ray: fixed per ray, so skipping a block lands on the very samples a full march takes.
+// - Average integrates by the trapezoid rule over the ray's entry point, its samples and its
+//   exit point (second order in SampleDistance), and colours by the transfer function of the mean.
+
+namespace vtkShadeKitVolumeRayCaster
+{
+namespace
+{
+using vtkShadeKitGLSL::vec3;
+using Mat4 = std::array<double, 16>;
+
+constexpr int BlockCells = 8;                   // cells per empty-space block along each axis
+constexpr double SigmaCap = 27.631021115928547; // -ln(1e-12): an opacity of 1 made finite
+constexpr double ShadowTauStop = 30.0;          // transmittance below 1e-13: no light
+
+bool Invert4(const Mat4& m, Mat4& out)
+{
+  // Cofactor expansion; enough for the few matrices of a render.
+  const double* a = m.data();
+  Mat4 inv;
+  inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15] + a[9] * a[7] * a[14] +
+    a[13] * a[6] * a[11] - a[13] * a[7] * a[10];
+  inv[4] = -a[4] * a[10] * a[15] + a[4] * a[11] * a[14] + a[8] * a[6] * a[15] - a[8] * a[7] * a[14] -
+    a[12] * a[6] * a[11] + a[12] * a[7] * a[10];
+  inv[8] = a[4] * a[9] * a[15] - a[4] * a[11] * a[13] - a[8] * a[5] * a[15] + a[8] * a[7] * a[13] +
+    a[12] * a[5] * a[11] - a[12] * a[7] * a[9];
+  inv[12] = -a[4] * a[9] * a[14] + a[4] * a[10] * a[13] + a[8] * a[5] * a[14] - a[8] * a[6] * a[13] -
+    a[12] * a[5] * a[10] + a[12] * a[6] * a[9];
+  inv[1] = -a[1] * a[10] * a[15] + a[1] * a[11] * a[14] + a[9] * a[2] * a[15] - a[9] * a[3] * a[14] -
+    a[13] * a[2] * a[11] + a[13] * a[3] * a[10];
+  inv[5] = a[0] * a[10] * a[15] - a[0] * a[11] * a[14] - a[8] * a[2] * a[15] + a[8] * a[3] * a[14] +
+    a[12] * a[2] * a[11] - a[12] * a[3] * a[10];
+  inv[9] = -a[0] * a[9] * a[15] + a[0] * a[11] * a[13] + a[8] * a[1] * a[15] - a[8] * a[3] * a[13] -
+    a[12] * a[1] * a[11] + a[12] * a[3] * a[9];
+  inv[13] = a[0] * a[9] * a[14] - a[0] * a[10] * a[13] - a[8] * a[1] * a[14] + a[8] * a[2] * a[13] +
+    a[12] * a[1] * a[10] - a[12] * a[2] * a[9];
+  inv[2] = a[1] * a[6] * a[15] - a[1] * a[7] * a[14] - a[5] * a[2] * a[15] + a[5] * a[3] * a[14] + a[13] * a[2] * a[7] -
+    a[13] * a[3] * a[6];
+  inv[6] = -a[0] * a[6] * a[15] + a[0] * a[7] * a[14] + a[4] * a[2] * a[15] - a[4] * a[3] * a[14] -
+    a[12] * a[2] * a[7] + a[12] * a[3] * a[6];
+  inv[10] = a[0] * a[5] * a[15] - a[0] * a[7] * a[13] - a[4] * a[1] * a[15] + a[4] * a[3] * a[13] +
+    a[12] * a[1] * a[7] - a[12] * a[3] * a[5];
+  inv[14] = -a[0] * a[5] * a[14] + a[0] * a[6] * a[13] + a[4] * a[1] * a[14] - a[4] * a[2] * a[13] -
+    a[12] * a[1] * a[6] + a[12] * a[2] * a[5];
+  inv[3] = -a[1] * a[6] * a[11] + a[1] * a[7] * a[10] + a[5] * a[2] * a[11] - a[5] * a[3] * a[10] - a[9] * a[2] * a[7] +
+    a[9] * a[3] * a[6];
+  inv[7] = a[0] * a[6] * a[11] - a[0] * a[7] * a[10] - a[4] * a[2] * a[11] + a[4] * a[3] * a[10] + a[8] * a[2] * a[7] -
+    a[8] * a[3] * a[6];
+  inv[11] = -a[0] * a[5] * a[11] + a[0] * a[7] * a[9] + a[4] * a[1] * a[11] - a[4] * a[3] * a[9] - a[8] * a[1] * a[7] +
+    a[8] * a[3] * a[5];
+  inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10] + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] -
+    a[8] * a[2] * a[5];
+  const double det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
+  double scale = 0.0;
+  for (double v : m)
+  {
+    scale = std::max(scale, std::fabs(v));
+  }
+  if (!std::isfinite(det) || !(std::fabs(det) > 1e-12 * scale * scale * scale * scale))
+  {
+    return false;
+  }
+  for (int i = 0; i < 16; ++i)
+  {
+    out[i] = inv[i] / det;
+  }
+  return true;
+}
+
+// The point m * (p, 1), divided by w.
+vec3 Project(const Mat4& m, double x, double y, double z)
+{
+  const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
+  return vec3(m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
+              m[8] * x + m[9] * y + m[10] * z + m[11]) *
+    (1.0 / w);
+}
+
+// The 3x3 part of an affine row-major 4x4 times v.
+vec3 Linear(const Mat4& m, const vec3& v)
+{
+  return { m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
+           m[8] * v.x + m[9] * v.y + m[10] * v.z };
+}
+
+// Its transpose times v.
+vec3 LinearTransposed(const Mat4& m, const vec3& v)
+{
+  return { m[0] * v.x + m[4] * v.y + m[8] * v.z, m[1] * v.x + m[5] * v.y + m[9] * v.z,
+           m[2] * v.x + m[6] * v.y + m[10] * v.z };
+}
+
+// The interval of t where o + t d lies in the box [lo, hi], intersected with [t0, t1].
+bool Slab(const vec3& o, const vec3& d, const vec3& lo, const vec3& hi, double& t0, double& t1)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] == 0.0)
+    {
+      if (o[a] < lo[a] || o[a] > hi[a])
+      {
+        return false;
+      }
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a];
+    double tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
+// A deterministic value in [0, 1) per pixel and seed (a murmur3 finaliser).
+double Hash01(int x, int y, std::uint32_t seed)
+{
+  std::uint32_t h = (seed * 0x9E3779B1u) ^ (static_cast<std::uint32_t>(x) * 0x85EBCA77u) ^
+    (static_cast<std::uint32_t>(y) * 0xC2B2AE3Du);
+  h ^= h >> 16;
+  h *= 0x85EBCA6Bu;
+  h ^= h >> 13;
+  h *= 0xC2B2AE35u;
+  h ^= h >> 16;
+  return static_cast<double>(h >> 8) * (1.0 / 16777216.0);
+}
+
+//------------------------------------------------------------------------------
+// Reconstruction of the field at a point in index coordinates (clamped to the grid).
+struct Field
+{
+  const float* S = nullptr;
+  int D[3] = { 1, 1, 1 };
+  std::ptrdiff_t Stride[3] = { 1, 1, 1 };
+  double Hi[3] = { 0, 0, 0 }; // D - 1
+
+  explicit Field(const Grid& grid)
+  {
+    this->S = grid.Scalars;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->D[a] = grid.Dimensions[a];
+      this->Hi[a] = grid.Dimensions[a] - 1.0;
+    }
+    this->Stride[0] = 1;
+    this->Stride[1] = this->D[0];
+    this->Stride[2] = static_cast<std::ptrdiff_t>(this->D[0]) * this->D[1];
+  }
+
+  double Clamp(double x, int a) const { return x < 0.0 ? 0.0 : (x > this->Hi[a] ? this->Hi[a] : x); }
+
+  double Nearest(const vec3& p) const
+  {
+    std::ptrdiff_t offset = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      offset += static_cast<std::ptrdiff_t>(this->Clamp(p[a], a) + 0.5) * this->Stride[a];
+    }
+    return this->S[offset];
+  }
+
+  double Trilinear(const vec3& p) const
+  {
+    std::ptrdiff_t offset = 0, step[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = this->Clamp(p[a], a);
+      int i = static_cast<int>(x);
+      if (i > this->D[a] - 2)
+      {
+        i = std::max(this->D[a] - 2, 0);
+      }
+      f[a] = x - i;
+      offset += i * this->Stride[a];
+      step[a] = this->D[a] > 1 ? this->Stride[a] : 0;
+    }
+    const float* s = this->S + offset;
+    const double c00 = s[0] + f[0] * (s[step[0]] - s[0]);
+    const double c10 = s[step[1]] + f[0] * (s[step[1] + step[0]] - s[step[1]]);
+    const double c01 = s[step[2]] + f[0] * (s[step[2] + step[0]] - s[step[2]]);
+    const double c11 = s[step[2] + step[1]] + f[0] * (s[step[2] + step[1] + step[0]] - s[step[2] + step[1]]);
+    const double c0 = c00 + f[1] * (c10 - c00);
+    const double c1 = c01 + f[1] * (c11 - c01);
+    return c0 + f[2] * (c1 - c0);
+  }
+
+  double Tricubic(const vec3& p) const
+  {
+    std::ptrdiff_t off[3][4];
+    double w[3][4];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = this->Clamp(p[a], a);
+      int i = static_cast<int>(x);
+      if (i > this->D[a] - 2)
+      {
+        i = std::max(this->D[a] - 2, 0);
+      }
+      const double t = x - i;
+      // Catmull-Rom weights of voxels i - 1 .. i + 2.
+      w[a][0] = 0.5 * ((-t + 2.0) * t - 1.0) * t;
+      w[a][1] = 0.5 * ((3.0 * t - 5.0) * t * t + 2.0);
+      w[a][2] = 0.5 * ((-3.0 * t + 4.0) * t + 1.0) * t;
+      w[a][3] = 0.5 * (t - 1.0) * t * t;
+      for (int n = 0; n < 4; ++n)
+      {
+        const int j = std::min(std::max(i - 1 + n, 0), this->D[a] - 1);
+        off[a][n] = j * this->Stride[a];
+      }
+    }
+    double sum = 0.0;
+    for (int kz = 0; kz < 4; ++kz)
+    {
+      double sy = 0.0;
+      for (int ky = 0; ky < 4; ++ky)
+      {
+        const float* row = this->S + off[2][kz] + off[1][ky];
+        const double sx =
+          w[0][0] * row[off[0][0]] + w[0][1] * row[off[0][1]] + w[0][2] * row[off[0][2]] + w[0][3] * row[off[0][3]];
+        sy += w[1][ky] * sx;
+      }
+      sum += w[2][kz] * sy;
+    }
+    return sum;
+  }
+};
+
+struct NearestTag
+{
+  static double Sample(const Field& f, const vec3& p) { return f.Nearest(p); }
+};
+struct TrilinearTag
+{
+  static double Sample(const Field& f, const vec3& p) { return f.Trilinear(p); }
+};
+struct TricubicTag
+{
+  static double Sample(const Field& f, const vec3& p) { return f.Tricubic(p); }
+};
+
+// The index-space gradient: central differences of the interpolated field, one index step.
+template <class Interp>
+vec3 IndexGradient(const Field& f, const vec3& p)
+{
+  vec3 g;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (f.D[a] < 2)
+    {
+      continue;
+    }
+    const double x = f.Clamp(p[a], a);
+    vec3 lo = p, hi = p;
+    lo[a] = std::max(x - 1.0, 0.0);
+    hi[a] = std::min(x + 1.0, f.Hi[a]);
+    g[a] = (Interp::Sample(f, hi) - Interp::Sample(f, lo)) / (hi[a] - lo[a]);
+  }
+  return g;
+}
+
+//------------------------------------------------------------------------------
+// A table over [r0, r1], linearly interpolated.
+struct Table
+{
+  double R0 = 0.0, Scale = 1.0;
+  int N = 2;
+  explicit Table(const TransferFunction& tf, std::size_t n)
+    : R0(tf.Range[0])
+    , Scale((static_cast<double>(n) - 1.0) / (tf.Range[1] - tf.Range[0]))
+    , N(static_cast<int>(n))
+  {
+  }
+  // The entry below the value and the fraction towards the next.
+  int Locate(double v, double& frac) const
+  {
+    double u = (v - this->R0) * this->Scale;
+    u = u < 0.0 ? 0.0 : (u > this->N - 1.0 ? this->N - 1.0 : u);
+    int i = static_cast<int>(u);
+    if (i > this->N - 2)
+    {
+      i = this->N - 2;
+    }
+    frac = u - i;
+    return i;
+  }
+  double Position(double v) const
+  {
+    const double u = (v - this->R0) * this->Scale;
+    return u < 0.0 ? 0.0 : (u > this->N - 1.0 ? this->N - 1.0 : u);
+  }
+};
+
+// The pre-integrated table of one transfer function and one segment length.
+struct PreIntegrated
+{
+  TransferFunction Key; // what it was built for
+  double Length = 0.0;
+  int P = 0;
+  std::vector<std::array<float, 4>> RGBA; // P x P, [front * P + back], premultiplied
+};
+
+//------------------------------------------------------------------------------
+// The lighting core's equation with the invariants of a render hoisted; see Lighting's comment.
+class Shader
+{
+public:
+  Shader(const Lighting& lighting, const Settings& settings)
+    : L(lighting)
+    , Blend(settings.ScatteringBlend)
+    , G(settings.Anisotropy)
+  {
+    this->TowardsViewer = vtkShadeKitGLSL::sk_normalize_or(lighting.Viewer.Direction, vec3(0.0, 0.0, 1.0));
+    for (const vtkShadeKitLight& light : lighting.Lights)
+    {
+      Hoisted h;
+      h.CosCutoff = vtkShadeKitLightingEquation::CosCutoff(light);
+      if (!light.IsPositional())
+      {
+        const double len = vtkShadeKitGLSL::length(light.Direction);
+        h.ConstantL = len > vtkShadeKitGLSL::SK_TINY_LENGTH;
+        if (h.ConstantL)
+        {
+          h.L = -light.Direction * (1.0 / len);
+          if (!lighting.Model.LocalViewer)
+          {
+            h.ConstantH = true;
+            h.H = vtkShadeKitGLSL::sk_normalize_or(h.L + this->TowardsViewer, vec3(0.0, 0.0, 0.0));
+          }
+        }
+      }
+      this->Lights.push_back(h);
+    }
+  }
+
+  std::size_t LightCount() const { return this->Lights.size(); }
+
+  // The unit vector to light i from p, and its distance (0 for directional).
+  vec3 DirectionToLight(std::size_t i, const vec3& p, const vec3& N, double& distance) const
+  {
+    const vtkShadeKitLight& light = this->L.Lights[i];
+    if (!light.IsPositional())
+    {
+      distance = 0.0;
+      return this->Lights[i].ConstantL ? this->Lights[i].L : N;
+    }
+    const vec3 toLight = light.Position - p;
+    distance = vtkShadeKitGLSL::length(toLight);
+    return vtkShadeKitGLSL::sk_normalize_or(toLight, N);
+  }
+
+  vec3 Viewer(const vec3& p) const
+  {
+    return this->L.Model.LocalViewer
+      ? vtkShadeKitGLSL::sk_normalize_or(this->L.Viewer.Position - p, this->TowardsViewer)
+      : this->TowardsViewer;
+  }
+
+  // Light i's scale (attenuation times spot) at p, with L towards it.
+  double Scale(std::size_t i, const vec3& Ldir, double distance) const
+  {
+    const vtkShadeKitLight& light = this->L.Lights[i];
+    double scale = 1.0;
+    if (light.IsPositional())
+    {
+      scale = vtkShadeKitGLSL::sk_attenuation(light.Attenuation, distance);
+    }
+    if (light.Kind == vtkShadeKitLight::Type::Spot)
+    {
+      scale *= vtkShadeKitGLSL::sk_spot(Ldir, vtkShadeKitGLSL::sk_normalize_or(light.Direction, -Ldir),
+                                        this->Lights[i].CosCutoff, light.SpotExponent);
+    }
+    return scale;
+  }
+
+  // `transmittance(i, Ldir, distance)` gives light i's transmittance; it is asked only for
+  // lights that reach the sample.
+  template <class TransmittanceFn>
+  vec3 Shade(const vec3& colour, const vec3& p, const vec3& gradient, TransmittanceFn&& transmittance) const
+  {
+    using namespace vtkShadeKitGLSL;
+    const vtkShadeKitMaterial& mat = this->L.Material;
+    const vec3 V = this->Viewer(p);
+    vec3 N = sk_normalize_or(-gradient, V);
+    if (this->L.Model.TwoSided && dot(N, V) < 0.0)
+    {
+      N = -N;
+    }
+    const vec3 ambientColour = mat.Ambient * colour;
+    const vec3 diffuseColour = mat.Diffuse * colour;
+    vec3 total = mat.Emission + ambientColour * this->L.Model.GlobalAmbient;
+    const bool attenuateAmbient = this->L.Model.AttenuationConvention == vtkShadeKitLightingModel::Attenuation::OpenGL;
+    for (std::size_t i = 0; i < this->Lights.size(); ++i)
+    {
+      const vtkShadeKitLight& light = this->L.Lights[i];
+      const Hoisted& h = this->Lights[i];
+      double distance = 0.0;
+      const vec3 Ldir = this->DirectionToLight(i, p, N, distance);
+      const double scale = this->Scale(i, Ldir, distance);
+      const vec3 ambient = ambientColour * light.Ambient;
+      total += attenuateAmbient ? ambient * scale : ambient;
+      if (scale == 0.0)
+      {
+        continue;
+      }
+
+      vec3 diffuse = diffuseColour * light.Diffuse * sk_lambert(N, Ldir);
+      vec3 specular;
+      const vec3 highlight = mat.Specular * light.Specular;
+      switch (mat.Model)
+      {
+        case vtkShadeKitMaterial::Reflection::Lambert:
+          break;
+        case vtkShadeKitMaterial::Reflection::Phong:
+          specular = highlight * sk_phong_specular(N, Ldir, V, mat.Shininess);
+          break;
+        case vtkShadeKitMaterial::Reflection::Blinn:
+          if (h.ConstantH)
+          {
+            // sk_blinn_specular with its half vector computed once per render.
+            specular = dot(N, Ldir) <= 0.0 ? vec3() : highlight * sk_power(dot(N, h.H), mat.Shininess);
+          }
+          else
+          {
+            specular = highlight * sk_blinn_specular(N, Ldir, V, mat.Shininess);
+          }
+          break;
+        case vtkShadeKitMaterial::Reflection::CookTorrance:
+        {
+          const double cosH = dot(sk_normalize_or(Ldir + V, N), V);
+          const double dielectric = mat.FresnelModel == vtkShadeKitMaterial::Fresnel::Exact
+            ? sk_fresnel_exact(cosH, mat.IndexOfRefraction)
+            : sk_fresnel_schlick(cosH, mat.IndexOfRefraction);
+          const vec3 metal = sk_fresnel_schlick_f0(cosH, diffuseColour);
+          const vec3 F = mix(vec3(dielectric), metal, mat.Metallic);
+          specular = highlight * F * sk_cook_torrance_specular(N, Ldir, V, mat.Roughness);
+          diffuse = diffuse * (vec3(1.0) - F) * (1.0 - mat.Metallic);
+          break;
+        }
+      }
+      vec3 lit = (diffuse + specular) * scale;
+      if (this->Blend > 0.0)
+      {
+        const double phase = 4.0 * SK_PI * HenyeyGreenstein(-dot(Ldir, V), this->G);
+        lit = lit * (1.0 - this->Blend) + diffuseColour * light.Diffuse * (this->Blend * phase * scale);
+      }
+      const double T = transmittance(i, Ldir, distance);
+      total += T == 1.0 ? lit : lit * T;
+    }
+    return total;
+  }
+
+private:
+  struct Hoisted
+  {
+    bool ConstantL = false, ConstantH = false;
+    vec3 L, H;
+    double CosCutoff = -1.0;
+  };
+  const Lighting& L;
+  double Blend, G;
+  vec3 TowardsViewer;
+  std::vector<Hoisted> Lights;
+};
+
+//------------------------------------------------------------------------------
+// Everything a render shares between its rays.
+struct Context
+{
+  const Grid& G;
+  const TransferFunction& TF;
+  const Settings& S;
+  Field F;
+  Mat4 FrameToIndex;
+  Table ColourTable, OpacityTable;
+  std::vector<float> Corrected; // opacity of one step
+  std::vector<float> Sigma;     // extinction per frame unit
+  std::vector<int> OpacitySum;  // OpacitySum[i] = entries < i with non-zero opacity
+  double Dt = 1.0;
+  double ShadowDt = 1.0;
+  std::shared_ptr<const PreIntegrated> Pre;
+  // Empty-space blocks.
+  int NB[3] = { 1, 1, 1 };
+  std::vector<float> BlockMin, BlockMax;
+  std::vector<unsigned char> BlockEmpty; // Composite: zero opacity; Isosurface: no crossing
+
+  Context(const Grid& grid, const TransferFunction& tf, const Settings& settings)
+    : G(grid)
+    , TF(tf)
+    , S(settings)
+    , F(grid)
+    , ColourTable(tf, tf.Colour.size())
+    , OpacityTable(tf, tf.Opacity.size())
+  {
+    Invert4(grid.IndexToFrame, this->FrameToIndex);
+    this->Dt = settings.SampleDistance;
+    this->ShadowDt = settings.ShadowSampleDistance > 0.0 ? settings.ShadowSampleDistance : settings.SampleDistance;
+    const std::size_t n = tf.Opacity.size();
+    this->Corrected.resize(n);
+    this->Sigma.resize(n);
+    this->OpacitySum.assign(n + 1, 0);
+    const double exponent = this->Dt / tf.UnitDistance;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double a = std::min(std::max(static_cast<double>(tf.Opacity[i]), 0.0), 1.0);
+      this->Corrected[i] = static_cast<float>(1.0 - std::pow(1.0 - a, exponent));
+      this->Sigma[i] = static_cast<float>(std::min(-std::log1p(-a), SigmaCap) / tf.UnitDistance);
+      this->OpacitySum[i + 1] = this->OpacitySum[i] + (a > 0.0 ? 1 : 0);
+    }
+  }
+
+  vec3 Colour(double v) const
+  {
+    double f;
+    const int i = this->ColourTable.Locate(v, f);
+    const std::array<float, 3>& a = this->TF.Colour[i];
+    const std::array<float, 3>& b = this->TF.Colour[i + 1];
+    return { a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]) };
+  }
+  static double Lerp(const std::vector<float>& t, int i, double f) { return t[i] + f * (t[i + 1] - t[i]); }
+  double CorrectedOpacity(double v) const
+  {
+    double f;
+    const int i = this->OpacityTable.Locate(v, f);
+    return Lerp(this->Corrected, i, f);
+  }
+  double RawOpacity(double v) const
+  {
+    double f;
+    const int i = this->OpacityTable.Locate(v, f);
+    return Lerp(this->TF.Opacity, i, f);
+  }
+  double SigmaOf(double v) const
+  {
+    double f;
+    const int i = this->OpacityTable.Locate(v, f);
+    return Lerp(this->Sigma, i, f);
+  }
+  // Whether the interpolated opacity is zero for every value in [lo, hi].
+  bool OpacityZeroOver(double lo, double hi) const
+  {
+    const int n = this->OpacityTable.N;
+    const int i0 = static_cast<int>(std::floor(this->OpacityTable.Position(lo)));
+    const int i1 = std::min(static_cast<int>(std::ceil(this->OpacityTable.Position(hi))), n - 1);
+    return this->OpacitySum[i1 + 1] - this->OpacitySum[i0] == 0;
+  }
+
+  std::array<float, 4> PreLookup(double front, double back) const
+  {
+    const PreIntegrated& pre = *this->Pre;
+    const double scale = (pre.P - 1.0) / (this->TF.Range[1] - this->TF.Range[0]);
+    auto locate = [&](double v, double& f)
+    {
+      double u = (v - this->TF.Range[0]) * scale;
+      u = u < 0.0 ? 0.0 : (u > pre.P - 1.0 ? pre.P - 1.0 : u);
+      int i = std::min(static_cast<int>(u), pre.P - 2);
+      f = u - i;
+      return i;
+    };
+    double fa, fb;
+    const int ia = locate(front, fa), ib = locate(back, fb);
+    const std::array<float, 4>* r0 = &pre.RGBA[static_cast<std::size_t>(ia) * pre.P + ib];
+    const std::array<float, 4>* r1 = r0 + pre.P;
+    std::array<float, 4> out;
+    for (int c = 0; c < 4; ++c)
+    {
+      const double lo = r0[0][c] + fb * (r0[1][c] - r0[0][c]);
+      const double hi = r1[0][c] + fb * (r1[1][c] - r1[0][c]);
+      out[c] = static_cast<float>(lo + fa * (hi - lo));
+    }
+    return out;
+  }
+
+  void BuildBlocks(int apron, bool cubic)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->NB[a] = std::max(1, (this->F.D[a] - 2) / BlockCells + 1);
+    }
+    const std::size_t count = static_cast<std::size_t>(this->NB[0]) * this->NB[1] * this->NB[2];
+    this->BlockMin.assign(count, 0.0f);
+    this->BlockMax.assign(count, 0.0f);
+    vtkSMPTools::For(0, this->NB[2],
+                     [&](vtkIdType bz0, vtkIdType bz1)
+                     {
+                       for (vtkIdType bz = bz0; bz < bz1; ++bz)
+                       {
+                         for (int by = 0; by < this->NB[1]; ++by)
+                         {
+                           for (int bx = 0; bx < this->NB[0]; ++bx)
+                           {
+                             const int b[3] = { bx, by, static_cast<int>(bz) };
+                             int lo[3], hi[3];
+                             for (int a = 0; a < 3; ++a)
+                             {
+                               lo[a] = std::max(b[a] * BlockCells - apron, 0);
+                               hi[a] = std::min((b[a] + 1) * BlockCells + apron, this->F.D[a] - 1);
+                             }
+                             float mn = std::numeric_limits<float>::infinity(), mx = -mn;
+                             for (int k = lo[2]; k <= hi[2]; ++k)
+                             {
+                               for (int j = lo[1]; j <= hi[1]; ++j)
+                               {
+                                 const float* row = this->F.S + k * this->F.Stride[2] + j * this->F.Stride[1];
+                                 for (int i = lo[0]; i <= hi[0]; ++i)
+                                 {
+                                   mn = std::min(mn, row[i]);
+                                   mx = std::max(mx, row[i]);
+                                 }
+                               }
+                             }
+                             if (cubic)
+                             {
+                               // Catmull-Rom's positive weights sum to at most 1.48 in 3-D: it overshoots the
+                               // voxels by less than half their range.
+                               const float extra = 0.5f * (mx - mn);
+                               mn -= extra;
+                               mx += extra;
+                             }
+                             const std::size_t id =
+                               (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
+                             this->BlockMin[id] = mn;
+                             this->BlockMax[id] = mx;
+                           }
+                         }
+                       }
+                     });
+    this->BlockEmpty.assign(count, 0);
+    for (std::size_t id = 0; id < count; ++id)
+    {
+      if (this->S.Mode == Mode::Composite)
+      {
+        this->BlockEmpty[id] = this->OpacityZeroOver(this->BlockMin[id], this->BlockMax[id]);
+      }
+      else if (this->S.Mode == Mode::Isosurface)
+      {
+        this->BlockEmpty[id] = this->S.IsoValue < this->BlockMin[id] || this->S.IsoValue > this->BlockMax[id];
+      }
+    }
+  }
+
+  // The block of an index point, and the t where the ray leaves it.
+  std::size_t BlockOf(const vec3& p, int b[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const int cell = static_cast<int>(this->F.Clamp(p[a], a));
+      b[a] = std::min(cell / BlockCells, this->NB[a] - 1);
+    }
+    return (static_cast<std::size_t>(b[2]) * this->NB[1] + b[1]) * this->NB[0] + b[0];
+  }
+  double BlockExit(const int b[3], const vec3& o, const vec3& d) const
+  {
+    double t = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+    {
+      if (d[a] > 0.0)
+      {
+        t = std::min(t, (std::min((b[a] + 1.0) * BlockCells, this->F.Hi[a]) - o[a]) / d[a]);
+      }
+      else if (d[a] < 0.0)
+      {
+        t = std::min(t, (b[a] * static_cast<double>(BlockCells) - o[a]) / d[a]);
+      }
+    }
+    return t;
+  }
+
+  // Transmittance from frame point p along unit direction dir, for at most maxT.
+  template <class Interp>
+  double Transmittance(const vec3& p, const vec3& dir, double maxT, std::int64_t& samples) const
+  {
+    const vec3 o =
+      Linear(this->FrameToIndex, p) + vec3(this->FrameToIndex[3], this->FrameToIndex[7], this->FrameToIndex[11]);
+    const vec3 d = Linear(this->FrameToIndex, dir);
+    double t0 = 0.0, t1 = maxT;
+    if (!Slab(o, d, vec3(0.0), vec3(this->F.Hi[0], this->F.Hi[1], this->F.Hi[2]), t0, t1))
+    {
+      return 1.0;
+    }
+    double tau = 0.0;
+    // Samples at j ShadowDt, j >= 1: the sample's own step is its own opacity, not its shadow.
+    const double jStart = std::max(1.0, std::ceil(t0 / this->ShadowDt));
+    for (double j = jStart; j * this->ShadowDt <= t1; j += 1.0)
+    {
+      const double s = Interp::Sample(this->F, o + d * (j * this->ShadowDt));
+      ++samples;
+      tau += this->SigmaOf(s) * this->ShadowDt;
+      if (tau > ShadowTauStop)
+      {
+        return 0.0;
+      }
+    }
+    return std::exp(-tau);
+  }
+};
+
+std::shared_ptr<const PreIntegrated> PreIntegratedTable(const TransferFunction& tf, double dt)
+{
+  // One table cached: renders of the same transfer function and step reuse it.
+  static std::mutex mutex;
+  static std::shared_ptr<const PreIntegrated> cached;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (cached && cached->Length == dt && cached->Key.Range == tf.Range &&
+        cached->Key.UnitDistance == tf.UnitDistance && cached->Key.Colour == tf.Colour &&
+        cached->Key.Opacity == tf.Opacity)
+    {
+      return cached;
+    }
+  }
+  auto pre = std::make_shared<PreIntegrated>();
+  pre->Key = tf;
+  pre->Length = dt;
+  const std::size_t nmax = std::max(tf.Colour.size(), tf.Opacity.size());
+  pre->P = static_cast<int>(std::min<std::size_t>(nmax, 256));
+  const int P = pre->P;
+  const int q = static_cast<int>(std::ceil((nmax - 1.0) / (P - 1.0)));
+  pre->RGBA.resize(static_cast<std::size_t>(P) * P);
+  Settings settings;
+  settings.SampleDistance = dt;
+  const Grid noGrid;
+  const Context context(noGrid, tf, settings);
+  const double r0 = tf.Range[0], width = tf.Range[1] - tf.Range[0];
+  vtkSMPTools::For(
+    0, P,
+    [&](vtkIdType i0, vtkIdType i1)
+    {
+      for (vtkIdType i = i0; i < i1; ++i)
+      {
+        const double front = r0 + width * i / (P - 1.0);
+        for (int j = 0; j < P; ++j)
+        {
+          const double back = r0 + width * j / (P - 1.0);
+          // The segment's scalar runs linearly from front to back: composite it finely, at the
+          // transfer function's own resolution or finer.
+          const int n = std::max(1, 2 * std::abs(static_cast<int>(i) - j) * q);
+          const double h = dt / n;
+          double A = 0.0;
+          vec3 C;
+          for (int m = 0; m < n; ++m)
+          {
+            const double v = front + (back - front) * (m + 0.5) / n;
+            const double alpha = -std::expm1(-context.SigmaOf(v) * h);
+            C += context.Colour(v) * ((1.0 - A) * alpha);
+            A += (1.0 - A) * alpha;
+          }
+          pre->RGBA[static_cast<std::size_t>(i) * P + j] = { { static_cast<float>(C.x), static_cast<float>(C.y),
+                                                               static_cast<float>(C.z), static_cast<float>(A) } };
+        }
+      }
+    });
+  std::lock_guard<std::mutex> lock(mutex);
+  cached = pre;
+  return pre;
+}
+
+//------------------------------------------------------------------------------
+struct Pixel
+{
+  float RGBA[4] = { 0, 0, 0, 0 };
+  float Value = std::numeric_limits<float>::quiet_NaN();
+  float Depth = 1.0f;
+};
+
+struct Renderer
+{
+  const Context& C;
+  const View& V;
+  const Shader& Sh;
+  Mat4 FrameToDevice;
+
+  double WindowDepth(const vec3& p) const
+  {
+    const vec3 q = Project(this->FrameToDevice, p.x, p.y, p.z);
+    return std::min(std::max(0.5 * (q.z + 1.0), 0.0), 1.0);
+  }
+
+  template <class Interp>
+  vec3 Lit(const vec3& colour, const vec3& framePoint, const vec3& indexPoint, Counts& counts) const
+  {
+    const vec3 g = LinearTransposed(this->C.FrameToIndex, IndexGradient<Interp>(this->C.F, indexPoint));
+    if (!this->C.S.Shadows)
+    {
+      return this->Sh.Shade(colour, framePoint, g, [](std::size_t, const vec3&, double) { return 1.0; });
+    }
+    return this->Sh.Shade(colour, framePoint, g,
+                          [&](std::size_t, const vec3& Ldir, double distance)
+                          {
+                            const double maxT = distance > 0.0 ? distance : std::numeric_limits<double>::infinity();
+                            return this->C.template Transmittance<Interp>(framePoint, Ldir, maxT, counts.ShadowSamples);
+                          });
+  }
+
+  template <class Interp>
+  void Ray(int x, int y, Pixel& out, Counts& counts) const
+  {
+    const Settings& S = this->C.S;
+    const double nx = 2.0 * (x + 0.5) / this->V.Width - 1.0;
+    const double ny = 2.0 * (y + 0.5) / this->V.Height - 1.0;
+    const vec3 nearP = Project(this->V.DeviceToFrame, nx, ny, -1.0);
+    const vec3 farP = Project(this->V.DeviceToFrame, nx, ny, 1.0);
+    vec3 dir = farP - nearP;
+    const double len = vtkShadeKitGLSL::length(dir);
+    if (!(len > 0.0) || !std::isfinite(len))
+    {
+      return;
+    }
+    dir = dir * (1.0 / len);
+    double tEnd = len;
+    if (this->V.Depth)
+    {
+      const double d = this->V.Depth[static_cast<std::size_t>(y) * this->V.Width + x];
+      if (d < 1.0)
+      {
+        const vec3 hit = Project(this->V.DeviceToFrame, nx, ny, 2.0 * d - 1.0);
+        tEnd = std::min(tEnd, vtkShadeKitGLSL::dot(hit - nearP, dir));
+      }
+    }
+    const Mat4& M = this->C.FrameToIndex;
+    const vec3 o = Linear(M, nearP) + vec3(M[3], M[7], M[11]);
+    const vec3 d = Linear(M, dir);
+    double t0 = 0.0, t1 = tEnd;
+    if (!Slab(o, d, vec3(0.0), vec3(this->C.F.Hi[0], this->C.F.Hi[1], this->C.F.Hi[2]), t0, t1))
+    {
+      return;
+    }
+    ++counts.Rays;
+    const double dt = this->C.Dt;
+    const double jitter = S.Jitter ? Hash01(x, y, S.Seed) : 0.0;
+    const double kFirst = std::ceil(t0 / dt - jitter);
+    const double kLast = std::floor(t1 / dt - jitter);
+    auto indexAt = [&](double t) { return o + d * t; };
+    auto frameAt = [&](double t) { return nearP + dir * t; };
+    const bool skip = S.EmptySpaceSkipping && S.Mode != Mode::Average;
+    // After the sample at k, in a block it may skip: the last sample k' still in that block.
+    auto skipTo = [&](double k, const vec3& p, double extreme, bool& can)
+    {
+      int b[3];
+      const std::size_t id = this->C.BlockOf(p, b);
+      double last = k;
+      if (S.Mode == Mode::Composite || S.Mode == Mode::Isosurface)
+      {
+        can = this->C.BlockEmpty[id] != 0;
+      }
+      else if (S.Mode == Mode::Maximum)
+      {
+        can = this->C.BlockMax[id] <= extreme;
+      }
+      else
+      {
+        can = this->C.BlockMin[id] >= extreme;
+      }
+      if (can)
+      {
+        last = std::min(std::floor(this->C.BlockExit(b, o, d) / dt - jitter), kLast);
+      }
+      can = can && last > k + 1.0;
+      return last;
+    };
+
+    switch (S.Mode)
+    {
+      case Mode::Composite:
+      {
+        double A = 0.0;
+        vec3 Csum;
+        double previous = 0.0;
+        bool first = true;
+        for (double k = kFirst; k <= kLast; k += 1.0)
+        {
+          const double t = (k + jitter) * dt;
+          const vec3 p = indexAt(t);
+          const double s = Interp::Sample(this->C.F, p);
+          ++counts.Samples;
+          double a;
+          vec3 colour;
+          if (S.PreIntegrated)
+          {
+            const std::array<float, 4> seg = this->C.PreLookup(first ? s : previous, s);
+            a = seg[3];
+            colour = a > 0.0 ? vec3(seg[0], seg[1], seg[2]) * (1.0 / a) : vec3();
+          }
+          else
+          {
+            a = this->C.CorrectedOpacity(s);
+            colour = a > 0.0 ? this->C.Colour(s) : vec3();
+          }
+          previous = s;
+          first = false;
+          if (a > 0.0)
+          {
+            if (S.Shade)
+            {
+              colour = this->Lit<Interp>(colour, frameAt(t), p, counts);
+            }
+            Csum += colour * ((1.0 - A) * a);
+            A += (1.0 - A) * a;
+            if (A >= S.TerminationOpacity)
+            {
+              if (out.Depth == 1.0f)
+              {
+                out.Depth = static_cast<float>(this->WindowDepth(frameAt(t)));
+              }
+              if (S.EarlyTermination)
+              {
+                ++counts.TerminatedRays;
+                break;
+              }
+            }
+          }
+          else if (skip)
+          {
+            bool can = false;
+            const double last = skipTo(k, p, 0.0, can);
+            if (can)
+            {
+              // Every sample up to `last` has zero opacity (its segments too): only the last
+              // one's scalar is needed, as the front of the next pre-integrated segment.
+              counts.SkippedSamples += static_cast<std::int64_t>(last - k - 1.0);
+              k = last;
+              if (S.PreIntegrated)
+              {
+                previous = Interp::Sample(this->C.F, indexAt((k + jitter) * dt));
+                ++counts.Samples;
+              }
+              else
+              {
+                ++counts.SkippedSamples;
+              }
+            }
+          }
+        }
+        out.RGBA[0] = static_cast<float>(Csum.x);
+        out.RGBA[1] = static_cast<float>(Csum.y);
+        out.RGBA[2] = static_cast<float>(Csum.z);
+        out.RGBA[3] = static_cast<float>(A);
+        break;
+      }
+      case Mode::Maximum:
+      case Mode::Minimum:
+      {
+        const bool isMax = S.Mode == Mode::Maximum;
+        double best = isMax ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+        bool any = false;
+        for (double k = kFirst; k <= kLast; k += 1.0)
+        {
+          const vec3 p = indexAt((k + jitter) * dt);
+          const double s = Interp::Sample(this->C.F, p);
+          ++counts.Samples;
+          best = isMax ? std::max(best, s) : std::min(best, s);
+          any = true;
+          if (skip)
+          {
+            bool can = false;
+            const double last = skipTo(k, p, best, can);
+            if (can)
+            {
+              // The block cannot beat the extreme so far: none of its samples changes it.
+              counts.SkippedSamples += static_cast<std::int64_t>(last - k);
+              k = last;
+            }
+          }
+        }
+        if (any)
+        {
+          out.Value = static_cast<float>(best);
+          const vec3 c = this->C.Colour(best);
+          const double a = this->C.RawOpacity(best);
+          out.RGBA[0] = static_cast<float>(c.x * a);
+          out.RGBA[1] = static_cast<float>(c.y * a);
+          out.RGBA[2] = static_cast<float>(c.z * a);
+          out.RGBA[3] = static_cast<float>(a);
+        }
+        break;
+      }
+      case Mode::Average:
+      {
+        // Trapezoids over entry, samples and exit.
+        double tPrev = t0;
+        double fPrev = Interp::Sample(this->C.F, indexAt(t0));
+        double integral = 0.0;
+        for (double k = kFirst; k <= kLast; k += 1.0)
+        {
+          const double t = (k + jitter) * dt;
+          const double s = Interp::Sample(this->C.F, indexAt(t));
+          ++counts.Samples;
+          integral += 0.5 * (t - tPrev) * (s + fPrev);
+          tPrev = t;
+          fPrev = s;
+        }
+        const double fEnd = Interp::Sample(this->C.F, indexAt(t1));
+        integral += 0.5 * (t1 - tPrev) * (fEnd + fPrev);
+        const double mean = t1 > t0 ? integral / (t1 - t0) : fEnd;
+        out.Value = static_cast<float>(integral);
+        const vec3 c = this->C.Colour(mean);
+        const double a = this->C.RawOpacity(mean);
+        out.RGBA[0] = static_cast<float>(c.x * a);
+        out.RGBA[1] = static_cast<float>(c.y * a);
+        out.RGBA[2] = static_cast<float>(c.z * a);
+        out.RGBA[3] = static_cast<float>(a);
+        break;
+      }
+      case Mode::Isosurface:
+      {
+        const double iso = S.IsoValue;
+        bool havePrevious = false;
+        double previous = 0.0, tPrevious = 0.0;
+        for (double k = kFirst; k <= kLast; k += 1.0)
+        {
+          const double t = (k + jitter) * dt;
+          const vec3 p = indexAt(t);
+          const double s = Interp::Sample(this->C.F, p);
+          ++counts.Samples;
+          if (havePrevious && ((previous < iso) != (s < iso)))
+          {
+            // Bisection on the interpolated field to 1e-6 of a step.
+            double ta = tPrevious, tb = t, fa = previous - iso;
+            while (tb - ta > 1e-6 * dt)
+            {
+              const double tm = 0.5 * (ta + tb);
+              const double fm = Interp::Sample(this->C.F, indexAt(tm)) - iso;
+              if ((fm < 0.0) == (fa < 0.0))
+              {
+                ta = tm;
+                fa = fm;
+              }
+              else
+              {
+                tb = tm;
+              }
+            }
+            const double th = 0.5 * (ta + tb);
+            const vec3 ph = indexAt(th);
+            const vec3 fp = frameAt(th);
+            vec3 colour = this->C.Colour(iso);
+            if (S.Shade)
+            {
+              colour = this->Lit<Interp>(colour, fp, ph, counts);
+            }
+            out.RGBA[0] = static_cast<float>(colour.x);
+            out.RGBA[1] = static_cast<float>(colour.y);
+            out.RGBA[2] = static_cast<float>(colour.z);
+            out.RGBA[3] = 1.0f;
+            out.Value = static_cast<float>(Interp::Sample(this->C.F, ph));
+            out.Depth = static_cast<float>(this->WindowDepth(fp));
+            return;
+          }
+          havePrevious = true;
+          previous = s;
+          tPrevious = t;
+          if (skip)
+          {
+            bool can = false;
+            const double last = skipTo(k, p, 0.0, can);
+            if (can)
+            {
+              // No sample of the block reaches the iso value: all lie on this sample's side.
+              counts.SkippedSamples += static_cast<std::int64_t>(last - k - 1.0);
+              k = last;
+              tPrevious = (k + jitter) * dt;
+              previous = Interp::Sample(this->C.F, indexAt(tPrevious));
+              ++counts.Samples;
+            }
+          }
+        }
+        break;
+      }
+    }
+  }
+};
+
+template <class Interp>
+void RenderRows(const Renderer& r, Image& image, std::vector<Counts>& rowCounts)
+{
+  auto rows = [&](vtkIdType y0, vtkIdType y1)
+  {
+    for (vtkIdType y = y0; y < y1; ++y)
+    {
+      Counts& counts = rowCounts[y];
+      for (int x = 0; x < image.Width; ++x)
+      {
+        Pixel pixel;
+        r.Ray<Interp>(x, static_cast<int>(y), pixel, counts);
+        const std::size_t id = static_cast<std::size_t>(y) * image.Width + x;
+        std::copy(pixel.RGBA, pixel.RGBA + 4, &image.RGBA[4 * id]);
+        image.Value[id] = pixel.Value;
+        image.Depth[id] = pixel.Depth;
+      }
+    }
+  };
+  vtkSMPTools::For(0, image.Height, 1, rows);
+}
+
+bool AllFinite(const double* v, std::size_t n)
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(v[i]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::string Check(const Grid& grid, const TransferFunction& transfer, const Settings& settings, const View& view)
+{
+  std::ostringstream err;
+  const std::array<int, 3>& D = grid.Dimensions;
+  if (D[0] < 1 || D[1] < 1 || D[2] < 1)
+  {
+    err << "grid: dimensions " << D[0] << " x " << D[1] << " x " << D[2] << " must each be at least 1";
+    return err.str();
+  }
+  const double voxels = static_cast<double>(D[0]) * D[1] * D[2];
+  if (voxels > 8.0e9 || D[0] > (1 << 20) || D[1] > (1 << 20) || D[2] > (1 << 20))
+  {
+    err << "grid: dimensions " << D[0] << " x " << D[1] << " x " << D[2] << " are absurdly large";
+    return err.str();
+  }
+  if (!grid.Scalars)
+  {
+    return "grid: no scalars";
+  }
+  const std::array<double, 16>& M = grid.IndexToFrame;
+  if (!AllFinite(M.data(), 16))
+  {
+    return "grid: IndexToFrame holds a NaN or infinite entry";
+  }
+  if (M[12] != 0.0 || M[13] != 0.0 || M[14] != 0.0 || M[15] != 1.0)
+  {
+    return "grid: IndexToFrame is not affine (its last row must be 0 0 0 1)";
+  }
+  Mat4 inverse;
+  if (!Invert4(M, inverse))
+  {
+    return "grid: IndexToFrame is singular (a zero spacing or a degenerate direction matrix)";
+  }
+
+  if (!std::isfinite(transfer.Range[0]) || !std::isfinite(transfer.Range[1]) ||
+      !(transfer.Range[0] < transfer.Range[1]))
+  {
+    err << "transfer function: range [" << transfer.Range[0] << ", " << transfer.Range[1]
+        << "] must be finite and increasing";
+    return err.str();
+  }
+  if (transfer.Colour.size() < 2 || transfer.Opacity.size() < 2)
+  {
+    err << "transfer function: the colour table (" << transfer.Colour.size() << " entries) and the opacity table ("
+        << transfer.Opacity.size() << " entries) need at least 2 entries each";
+    return err.str();
+  }
+  if (transfer.Colour.size() > (1u << 24) || transfer.Opacity.size() > (1u << 24))
+  {
+    return "transfer function: tables longer than 2^24 entries are absurd";
+  }
+  for (std::size_t i = 0; i < transfer.Colour.size(); ++i)
+  {
+    for (float c : transfer.Colour[i])
+    {
+      if (!std::isfinite(c))
+      {
+        err << "transfer function: colour entry " << i << " is NaN or infinite";
+        return err.str();
+      }
+    }
+  }
+  for (std::size_t i = 0; i < transfer.Opacity.size(); ++i)
+  {
+    const float a = transfer.Opacity[i];
+    if (!(a >= 0.0f && a <= 1.0f))
+    {
+      err << "transfer function: opacity entry " << i << " is " << a << ", not in [0, 1]";
+      return err.str();
+    }
+  }
+  if (!std::isfinite(transfer.UnitDistance) || !(transfer.UnitDistance > 0.0))
+  {
+    err << "transfer function: unit distance " << transfer.UnitDistance << " must be a positive finite number";
+    return err.str();
+  }
+
+  if (!std::isfinite(settings.SampleDistance) || !(settings.SampleDistance > 0.0))
+  {
+    err << "settings: sample distance " << settings.SampleDistance << " must be a positive finite number";
+    return err.str();
+  }
+  if (!std::isfinite(settings.ShadowSampleDistance))
+  {
+    return "settings: shadow sample distance is NaN or infinite";
+  }
+  // No chord of the grid is longer than the sum of its edges in the frame.
+  double diagonal = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    vtkShadeKitGLSL::vec3 edge;
+    edge[a] = D[a] - 1.0;
+    diagonal += vtkShadeKitGLSL::length(Linear(M, edge));
+  }
+  const double shadowDt = settings.ShadowSampleDistance > 0.0 ? settings.ShadowSampleDistance : settings.SampleDistance;
+  if (diagonal / settings.SampleDistance > 1.0e7 || (settings.Shadows && diagonal / shadowDt > 1.0e7))
+  {
+    err << "settings: sample distance " << std::min(settings.SampleDistance, shadowDt)
+        << " is absurdly small for a grid about " << diagonal << " across (over 1e7 samples per ray)";
+    return err.str();
+  }
+  if (!std::isfinite(settings.IsoValue))
+  {
+    return "settings: iso value is NaN or infinite";
+  }
+  if (!(settings.TerminationOpacity > 0.0 && settings.TerminationOpacity <= 1.0))
+  {
+    err << "settings: termination opacity " << settings.TerminationOpacity << " must be in (0, 1]";
+    return err.str();
+  }
+  if (!(settings.ScatteringBlend >= 0.0 && settings.ScatteringBlend <= 1.0))
+  {
+    err << "settings: scattering blend " << settings.ScatteringBlend << " must be in [0, 1]";
+    return err.str();
+  }
+  if (!(settings.Anisotropy > -1.0 && settings.Anisotropy < 1.0))
+  {
+    err << "settings: anisotropy " << settings.Anisotropy << " must be in (-1, 1)";
+    return err.str();
+  }
+
+  if (view.Width < 1 || view.Height < 1)
+  {
+    err << "view: size " << view.Width << " x " << view.Height << " is empty";
+    return err.str();
+  }
+  if (view.Width > 65536 || view.Height > 65536 || static_cast<double>(view.Width) * view.Height > 1.0e9)
+  {
+    err << "view: size " << view.Width << " x " << view.Height << " is absurdly large";
+    return err.str();
+  }
+  if (!AllFinite(view.DeviceToFrame.data(), 16))
+  {
+    return "view: DeviceToFrame holds a NaN or infinite entry";
+  }
+  if (!Invert4(view.DeviceToFrame, inverse))
+  {
+    return "view: DeviceToFrame is singular";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+Image Render(const Grid& grid, const TransferFunction& transfer, const Settings& settings, const View& view,
+             const Lighting& lighting, Counts* counts)
+{
+  Image image;
+  image.Width = view.Width;
+  image.Height = view.Height;
+  const std::size_t pixels = static_cast<std::size_t>(view.Width) * view.Height;
+  image.RGBA.assign(4 * pixels, 0.0f);
+  image.Value.assign(pixels, std::numeric_limits<float>::quiet_NaN());
+  image.Depth.assign(pixels, 1.0f);
+
+  Context context(grid, transfer, settings);
+  if (settings.Mode == Mode::Composite && settings.PreIntegrated)
+  {
+    context.Pre = PreIntegratedTable(transfer, settings.SampleDistance);
+  }
+  const bool cubic = settings.Interpolation == Interpolation::Tricubic;
+  if (settings.EmptySpaceSkipping && settings.Mode != Mode::Average)
+  {
+    // The apron covers the reconstruction's support (and a voxel of rounding more).
+    context.BuildBlocks(cubic ? 3 : 2, cubic);
+  }
+  const Shader shader(lighting, settings);
+  Renderer renderer{ context, view, shader, {} };
+  Invert4(view.DeviceToFrame, renderer.FrameToDevice);
+
+  std::vector<Counts> rowCounts(static_cast<std::size_t>(view.Height));
+  switch (settings.Interpolation)
+  {
+    case Interpolation::Nearest:
+      RenderRows<NearestTag>(renderer, image, rowCounts);
+      break;
+    case Interpolation::Trilinear:
+      RenderRows<TrilinearTag>(renderer, image, rowCounts);
+      break;
+    case Interpolation::Tricubic:
+      RenderRows<TricubicTag>(renderer, image, rowCounts);
+      break;
+  }
+  if (counts)
+  {
+    *counts = Counts();
+    for (const Counts& c : rowCounts)
+    {
+      counts->Rays += c.Rays;
+      counts->Samples += c.Samples;
+      counts->SkippedSamples += c.SkippedSamples;
+      counts->TerminatedRays += c.TerminatedRays;
+      counts->ShadowSamples += c.ShadowSamples;
+    }
+  }
+  return image;
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> ShadeSample(const Lighting& lighting, const Settings& settings,
+                                  const std::array<double, 3>& colour, const std::array<double, 3>& point,
+                                  const std::array<double, 3>& gradient, const double* transmittance)
+{
+  const Shader shader(lighting, settings);
+  const vec3 c =
+    shader.Shade(vec3(colour[0], colour[1], colour[2]), vec3(point[0], point[1], point[2]),
+                 vec3(gradient[0], gradient[1], gradient[2]),
+                 [&](std::size_t i, const vec3&, double) { return transmittance ? transmittance[i] : 1.0; });
+  return { { c.x, c.y, c.z } };
+}
+
+//------------------------------------------------------------------------------
+double HenyeyGreenstein(double cosTheta, double g)
+{
+  const double denominator = 1.0 + g * g - 2.0 * g * cosTheta;
+  return (1.0 - g * g) / (4.0 * vtkShadeKitGLSL::SK_PI * denominator * std::sqrt(denominator));
+}
+
+//------------------------------------------------------------------------------
+double Transmittance(const Grid& grid, const TransferFunction& transfer, const Settings& settings,
+                     const vtkShadeKitLight& light, const std::array<double, 3>& point)
+{
+  const Context context(grid, transfer, settings);
+  const vec3 p(point[0], point[1], point[2]);
+  vec3 dir;
+  double maxT = std::numeric_limits<double>::infinity();
+  if (light.IsPositional())
+  {
+    const vec3 toLight = light.Position - p;
+    maxT = vtkShadeKitGLSL::length(toLight);
+    if (!(maxT > 0.0))
+    {
+      return 1.0;
+    }
+    dir = toLight * (1.0 / maxT);
+  }
+  else
+  {
+    dir = vtkShadeKitGLSL::sk_normalize_or(-light.Direction, vec3());
+    if (vtkShadeKitGLSL::dot(dir, dir) == 0.0)
+    {
+      return 1.0;
+    }
+  }
+  std::int64_t samples = 0;
+  switch (settings.Interpolation)
+  {
+    case Interpolation::Nearest:
+      return context.Transmittance<NearestTag>(p, dir, maxT, samples);
+    case Interpolation::Tricubic:
+      return context.Transmittance<TricubicTag>(p, dir, maxT, samples);
+    default:
+      return context.Transmittance<TrilinearTag>(p, dir, maxT, samples);
+  }
+}
+} // namespace vtkShadeKitVolumeRayCaster
