@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <type_traits>
 
 // Choices the header leaves to this file:
 // - Tricubic is Catmull-Rom: it interpolates the voxels (a B-spline would blur them unless the
@@ -23,6 +24,13 @@
 //   ray: fixed per ray, so skipping a block lands on the very samples a full march takes.
 // - Average integrates by the trapezoid rule over the ray's entry point, its samples and its
 //   exit point (second order in SampleDistance), and colours by the transfer function of the mean.
+
+// The per-sample reconstruction must be inlined into the march (it is called from many places).
+#if defined(__GNUC__)
+#define SK_HOT inline __attribute__((always_inline))
+#else
+#define SK_HOT inline
+#endif
 
 namespace vtkShadeKitVolumeRayCaster
 {
@@ -184,7 +192,7 @@ struct Field
     return this->S[offset];
   }
 
-  double Trilinear(const vec3& p) const
+  SK_HOT double Trilinear(const vec3& p) const
   {
     std::ptrdiff_t offset = 0, step[3];
     double f[3];
@@ -257,7 +265,7 @@ struct NearestTag
 };
 struct TrilinearTag
 {
-  static double Sample(const Field& f, const vec3& p) { return f.Trilinear(p); }
+  static SK_HOT double Sample(const Field& f, const vec3& p) { return f.Trilinear(p); }
 };
 struct TricubicTag
 {
@@ -269,6 +277,27 @@ template <class Interp>
 vec3 IndexGradient(const Field& f, const vec3& p)
 {
   vec3 g;
+  if (std::is_same<Interp, TrilinearTag>::value && f.D[0] > 3 && f.D[1] > 3 && f.D[2] > 3 && p.x >= 1.0 && p.y >= 1.0 &&
+      p.z >= 1.0 && p.x < f.Hi[0] - 1.0 && p.y < f.Hi[1] - 1.0 && p.z < f.Hi[2] - 1.0)
+  {
+    // Away from the faces the same differences, gathered at once: the trilinear interpolation of
+    // the voxels' central differences over the sample's cell (48 reads instead of six samples).
+    const int i = static_cast<int>(p.x), j = static_cast<int>(p.y), k = static_cast<int>(p.z);
+    const double fr[3] = { p.x - i, p.y - j, p.z - k };
+    const std::ptrdiff_t* st = f.Stride;
+    const float* base = f.S + i + j * st[1] + k * st[2];
+    for (int a = 0; a < 3; ++a)
+    {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      const std::ptrdiff_t s = st[a];
+      auto diff = [&](const float* v) { return (1.0 - fr[a]) * (v[s] - v[-s]) + fr[a] * (v[2 * s] - v[0]); };
+      const double d00 = diff(base), d10 = diff(base + st[b]), d01 = diff(base + st[c]),
+                   d11 = diff(base + st[b] + st[c]);
+      const double d0 = d00 + fr[b] * (d10 - d00), d1 = d01 + fr[b] * (d11 - d01);
+      g[a] = 0.5 * (d0 + fr[c] * (d1 - d0));
+    }
+    return g;
+  }
   for (int a = 0; a < 3; ++a)
   {
     if (f.D[a] < 2)
@@ -603,53 +632,90 @@ struct Context
       this->NB[a] = std::max(1, (this->F.D[a] - 2) / BlockCells + 1);
     }
     const std::size_t count = static_cast<std::size_t>(this->NB[0]) * this->NB[1] * this->NB[2];
-    this->BlockMin.assign(count, 0.0f);
-    this->BlockMax.assign(count, 0.0f);
-    vtkSMPTools::For(0, this->NB[2],
-                     [&](vtkIdType bz0, vtkIdType bz1)
+    // Separable: the range over each block's window along x, then y, then z, so that each voxel
+    // is read once however wide the apron.
+    const int* D = this->F.D;
+    auto window = [&](int b, int a, int& lo, int& hi)
+    {
+      lo = std::max(b * BlockCells - apron, 0);
+      hi = std::min((b + 1) * BlockCells + apron, D[a] - 1);
+    };
+    const std::size_t rows = static_cast<std::size_t>(D[1]) * D[2];
+    std::vector<float> xMin(rows * this->NB[0]), xMax(rows * this->NB[0]);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(rows),
+                     [&](vtkIdType r0, vtkIdType r1)
                      {
-                       for (vtkIdType bz = bz0; bz < bz1; ++bz)
+                       for (vtkIdType r = r0; r < r1; ++r)
+                       {
+                         const float* row = this->F.S + r * this->F.Stride[1];
+                         for (int bx = 0; bx < this->NB[0]; ++bx)
+                         {
+                           int lo, hi;
+                           window(bx, 0, lo, hi);
+                           float mn = row[lo], mx = row[lo];
+                           for (int i = lo + 1; i <= hi; ++i)
+                           {
+                             mn = std::min(mn, row[i]);
+                             mx = std::max(mx, row[i]);
+                           }
+                           xMin[r * this->NB[0] + bx] = mn;
+                           xMax[r * this->NB[0] + bx] = mx;
+                         }
+                       }
+                     });
+    // Along y: per slice k, per block (bx, by).
+    const std::size_t slice = static_cast<std::size_t>(this->NB[0]) * this->NB[1];
+    std::vector<float> yMin(slice * D[2]), yMax(slice * D[2]);
+    vtkSMPTools::For(0, D[2],
+                     [&](vtkIdType k0, vtkIdType k1)
+                     {
+                       for (vtkIdType k = k0; k < k1; ++k)
                        {
                          for (int by = 0; by < this->NB[1]; ++by)
                          {
+                           int lo, hi;
+                           window(by, 1, lo, hi);
                            for (int bx = 0; bx < this->NB[0]; ++bx)
                            {
-                             const int b[3] = { bx, by, static_cast<int>(bz) };
-                             int lo[3], hi[3];
-                             for (int a = 0; a < 3; ++a)
-                             {
-                               lo[a] = std::max(b[a] * BlockCells - apron, 0);
-                               hi[a] = std::min((b[a] + 1) * BlockCells + apron, this->F.D[a] - 1);
-                             }
                              float mn = std::numeric_limits<float>::infinity(), mx = -mn;
-                             for (int k = lo[2]; k <= hi[2]; ++k)
+                             for (int j = lo; j <= hi; ++j)
                              {
-                               for (int j = lo[1]; j <= hi[1]; ++j)
-                               {
-                                 const float* row = this->F.S + k * this->F.Stride[2] + j * this->F.Stride[1];
-                                 for (int i = lo[0]; i <= hi[0]; ++i)
-                                 {
-                                   mn = std::min(mn, row[i]);
-                                   mx = std::max(mx, row[i]);
-                                 }
-                               }
+                               const std::size_t id = (static_cast<std::size_t>(k) * D[1] + j) * this->NB[0] + bx;
+                               mn = std::min(mn, xMin[id]);
+                               mx = std::max(mx, xMax[id]);
                              }
-                             if (cubic)
-                             {
-                               // Catmull-Rom's positive weights sum to at most 1.48 in 3-D: it overshoots the
-                               // voxels by less than half their range.
-                               const float extra = 0.5f * (mx - mn);
-                               mn -= extra;
-                               mx += extra;
-                             }
-                             const std::size_t id =
-                               (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
-                             this->BlockMin[id] = mn;
-                             this->BlockMax[id] = mx;
+                             yMin[k * slice + by * this->NB[0] + bx] = mn;
+                             yMax[k * slice + by * this->NB[0] + bx] = mx;
                            }
                          }
                        }
                      });
+    this->BlockMin.assign(count, 0.0f);
+    this->BlockMax.assign(count, 0.0f);
+    for (int bz = 0; bz < this->NB[2]; ++bz)
+    {
+      int lo, hi;
+      window(bz, 2, lo, hi);
+      for (std::size_t b = 0; b < slice; ++b)
+      {
+        float mn = std::numeric_limits<float>::infinity(), mx = -mn;
+        for (int k = lo; k <= hi; ++k)
+        {
+          mn = std::min(mn, yMin[k * slice + b]);
+          mx = std::max(mx, yMax[k * slice + b]);
+        }
+        if (cubic)
+        {
+          // Catmull-Rom's positive weights sum to at most 1.48 in 3-D: it overshoots the voxels
+          // by less than half their range.
+          const float extra = 0.5f * (mx - mn);
+          mn -= extra;
+          mx += extra;
+        }
+        this->BlockMin[bz * slice + b] = mn;
+        this->BlockMax[bz * slice + b] = mx;
+      }
+    }
     this->BlockEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
