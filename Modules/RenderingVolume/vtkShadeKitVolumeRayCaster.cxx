@@ -917,6 +917,16 @@ struct Renderer
       return;
     }
     ++counts.Rays;
+    // Locals, not members: the compiler then knows that the counts' and the pixel's stores do not
+    // change them, and keeps them in registers through the march.
+    const Field field = this->C.F;
+    std::int64_t samples = 0;
+    struct AddOnExit
+    {
+      std::int64_t& To;
+      const std::int64_t& From;
+      ~AddOnExit() { this->To += this->From; }
+    } addSamples{ counts.Samples, samples };
     const double dt = this->C.Dt;
     const double jitter = S.Jitter ? Hash01(x, y, S.Seed) : 0.0;
     const double kFirst = std::ceil(t0 / dt - jitter);
@@ -962,8 +972,8 @@ struct Renderer
         {
           const double t = (k + jitter) * dt;
           const vec3 p = indexAt(t);
-          const double s = Interp::Sample(this->C.F, p);
-          ++counts.Samples;
+          const double s = Interp::Sample(field, p);
+          ++samples;
           double a;
           vec3 colour;
           if (S.PreIntegrated)
@@ -1012,8 +1022,8 @@ struct Renderer
               k = last;
               if (S.PreIntegrated)
               {
-                previous = Interp::Sample(this->C.F, indexAt((k + jitter) * dt));
-                ++counts.Samples;
+                previous = Interp::Sample(field, indexAt((k + jitter) * dt));
+                ++samples;
               }
               else
               {
@@ -1037,8 +1047,8 @@ struct Renderer
         for (double k = kFirst; k <= kLast; k += 1.0)
         {
           const vec3 p = indexAt((k + jitter) * dt);
-          const double s = Interp::Sample(this->C.F, p);
-          ++counts.Samples;
+          const double s = Interp::Sample(field, p);
+          ++samples;
           best = isMax ? std::max(best, s) : std::min(best, s);
           any = true;
           if (skip)
@@ -1069,18 +1079,18 @@ struct Renderer
       {
         // Trapezoids over entry, samples and exit.
         double tPrev = t0;
-        double fPrev = Interp::Sample(this->C.F, indexAt(t0));
+        double fPrev = Interp::Sample(field, indexAt(t0));
         double integral = 0.0;
         for (double k = kFirst; k <= kLast; k += 1.0)
         {
           const double t = (k + jitter) * dt;
-          const double s = Interp::Sample(this->C.F, indexAt(t));
-          ++counts.Samples;
+          const double s = Interp::Sample(field, indexAt(t));
+          ++samples;
           integral += 0.5 * (t - tPrev) * (s + fPrev);
           tPrev = t;
           fPrev = s;
         }
-        const double fEnd = Interp::Sample(this->C.F, indexAt(t1));
+        const double fEnd = Interp::Sample(field, indexAt(t1));
         integral += 0.5 * (t1 - tPrev) * (fEnd + fPrev);
         const double mean = t1 > t0 ? integral / (t1 - t0) : fEnd;
         out.Value = static_cast<float>(integral);
@@ -1101,8 +1111,8 @@ struct Renderer
         {
           const double t = (k + jitter) * dt;
           const vec3 p = indexAt(t);
-          const double s = Interp::Sample(this->C.F, p);
-          ++counts.Samples;
+          const double s = Interp::Sample(field, p);
+          ++samples;
           if (havePrevious && ((previous < iso) != (s < iso)))
           {
             // Bisection on the interpolated field to 1e-6 of a step.
@@ -1110,7 +1120,7 @@ struct Renderer
             while (tb - ta > 1e-6 * dt)
             {
               const double tm = 0.5 * (ta + tb);
-              const double fm = Interp::Sample(this->C.F, indexAt(tm)) - iso;
+              const double fm = Interp::Sample(field, indexAt(tm)) - iso;
               if ((fm < 0.0) == (fa < 0.0))
               {
                 ta = tm;
@@ -1133,7 +1143,7 @@ struct Renderer
             out.RGBA[1] = static_cast<float>(colour.y);
             out.RGBA[2] = static_cast<float>(colour.z);
             out.RGBA[3] = 1.0f;
-            out.Value = static_cast<float>(Interp::Sample(this->C.F, ph));
+            out.Value = static_cast<float>(Interp::Sample(field, ph));
             out.Depth = static_cast<float>(this->WindowDepth(fp));
             return;
           }
@@ -1150,8 +1160,8 @@ struct Renderer
               counts.SkippedSamples += static_cast<std::int64_t>(last - k - 1.0);
               k = last;
               tPrevious = (k + jitter) * dt;
-              previous = Interp::Sample(this->C.F, indexAt(tPrevious));
-              ++counts.Samples;
+              previous = Interp::Sample(field, indexAt(tPrevious));
+              ++samples;
             }
           }
         }
