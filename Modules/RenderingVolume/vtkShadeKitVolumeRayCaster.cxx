@@ -165,7 +165,9 @@ struct Field
   const float* S = nullptr;
   int D[3] = { 1, 1, 1 };
   std::ptrdiff_t Stride[3] = { 1, 1, 1 };
-  double Hi[3] = { 0, 0, 0 }; // D - 1
+  double Hi[3] = { 0, 0, 0 };           // D - 1
+  std::ptrdiff_t Step[3] = { 0, 0, 0 }; // to the cell's far corner: Stride, or 0 for one voxel
+  int MaxCell[3] = { 0, 0, 0 };         // the last cell's lower corner
 
   explicit Field(const Grid& grid)
   {
@@ -178,9 +180,14 @@ struct Field
     this->Stride[0] = 1;
     this->Stride[1] = this->D[0];
     this->Stride[2] = static_cast<std::ptrdiff_t>(this->D[0]) * this->D[1];
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Step[a] = this->D[a] > 1 ? this->Stride[a] : 0;
+      this->MaxCell[a] = std::max(this->D[a] - 2, 0);
+    }
   }
 
-  double Clamp(double x, int a) const { return x < 0.0 ? 0.0 : (x > this->Hi[a] ? this->Hi[a] : x); }
+  double Clamp(double x, int a) const { return std::min(std::max(x, 0.0), this->Hi[a]); }
 
   double Nearest(const vec3& p) const
   {
@@ -194,20 +201,16 @@ struct Field
 
   SK_HOT double Trilinear(const vec3& p) const
   {
-    std::ptrdiff_t offset = 0, step[3];
+    std::ptrdiff_t offset = 0;
     double f[3];
     for (int a = 0; a < 3; ++a)
     {
       const double x = this->Clamp(p[a], a);
-      int i = static_cast<int>(x);
-      if (i > this->D[a] - 2)
-      {
-        i = std::max(this->D[a] - 2, 0);
-      }
+      const int i = std::min(static_cast<int>(x), this->MaxCell[a]);
       f[a] = x - i;
       offset += i * this->Stride[a];
-      step[a] = this->D[a] > 1 ? this->Stride[a] : 0;
     }
+    const std::ptrdiff_t* step = this->Step;
     const float* s = this->S + offset;
     const double c00 = s[0] + f[0] * (s[step[0]] - s[0]);
     const double c10 = s[step[1]] + f[0] * (s[step[1] + step[0]] - s[step[1]]);
@@ -527,9 +530,10 @@ struct Context
   Field F;
   Mat4 FrameToIndex;
   Table ColourTable, OpacityTable;
-  std::vector<float> Corrected; // opacity of one step
-  std::vector<float> Sigma;     // extinction per frame unit
-  std::vector<int> OpacitySum;  // OpacitySum[i] = entries < i with non-zero opacity
+  std::vector<float> Corrected;               // opacity of one step
+  std::vector<float> Sigma;                   // extinction per frame unit
+  std::vector<int> OpacitySum;                // OpacitySum[i] = entries < i with non-zero opacity
+  std::vector<std::array<float, 4>> Combined; // colour and Corrected, when the tables match
   double Dt = 1.0;
   double ShadowDt = 1.0;
   std::shared_ptr<const PreIntegrated> Pre;
@@ -561,6 +565,35 @@ struct Context
       this->Sigma[i] = static_cast<float>(std::min(-std::log1p(-a), SigmaCap) / tf.UnitDistance);
       this->OpacitySum[i + 1] = this->OpacitySum[i] + (a > 0.0 ? 1 : 0);
     }
+    if (tf.Colour.size() == n)
+    {
+      this->Combined.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        this->Combined[i] = { { tf.Colour[i][0], tf.Colour[i][1], tf.Colour[i][2], this->Corrected[i] } };
+      }
+    }
+  }
+
+  // Colour and step opacity at once: one search when the two tables have the same size.
+  SK_HOT double Classify(double v, vec3& colour) const
+  {
+    if (this->Combined.empty())
+    {
+      const double a = this->CorrectedOpacity(v);
+      colour = a > 0.0 ? this->Colour(v) : vec3();
+      return a;
+    }
+    double f;
+    const int i = this->OpacityTable.Locate(v, f);
+    const std::array<float, 4>& lo = this->Combined[i];
+    const std::array<float, 4>& hi = this->Combined[i + 1];
+    const double a = lo[3] + f * (hi[3] - lo[3]);
+    if (a > 0.0)
+    {
+      colour = vec3(lo[0] + f * (hi[0] - lo[0]), lo[1] + f * (hi[1] - lo[1]), lo[2] + f * (hi[2] - lo[2]));
+    }
+    return a;
   }
 
   vec3 Colour(double v) const
@@ -625,7 +658,54 @@ struct Context
     return out;
   }
 
+  // The block ranges of the last grid that had a Version, for the renders that follow it.
+  struct BlockCache
+  {
+    const float* Scalars = nullptr;
+    std::array<int, 3> Dimensions{ { 0, 0, 0 } };
+    std::uint64_t Version = 0;
+    int Apron = 0;
+    bool Cubic = false;
+    std::vector<float> Min, Max;
+  };
+
   void BuildBlocks(int apron, bool cubic)
+  {
+    static std::mutex mutex;
+    static BlockCache cache;
+    const bool reusable = this->G.Version != 0;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (cache.Scalars == this->G.Scalars && cache.Dimensions == this->G.Dimensions &&
+          cache.Version == this->G.Version && cache.Apron == apron && cache.Cubic == cubic)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          this->NB[a] = std::max(1, (this->F.D[a] - 2) / BlockCells + 1);
+        }
+        this->BlockMin = cache.Min;
+        this->BlockMax = cache.Max;
+        this->ClassifyBlocks();
+        return;
+      }
+    }
+    this->ComputeBlockRanges(apron, cubic);
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cache.Scalars = this->G.Scalars;
+      cache.Dimensions = this->G.Dimensions;
+      cache.Version = this->G.Version;
+      cache.Apron = apron;
+      cache.Cubic = cubic;
+      cache.Min = this->BlockMin;
+      cache.Max = this->BlockMax;
+    }
+    this->ClassifyBlocks();
+  }
+
+  void ComputeBlockRanges(int apron, bool cubic)
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -716,6 +796,12 @@ struct Context
         this->BlockMax[bz * slice + b] = mx;
       }
     }
+  }
+
+  // Which blocks the mode may skip whatever the ray has met so far.
+  void ClassifyBlocks()
+  {
+    const std::size_t count = this->BlockMin.size();
     this->BlockEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
@@ -984,8 +1070,7 @@ struct Renderer
           }
           else
           {
-            a = this->C.CorrectedOpacity(s);
-            colour = a > 0.0 ? this->C.Colour(s) : vec3();
+            a = this->C.Classify(s, colour);
           }
           previous = s;
           first = false;

@@ -1035,3 +1035,33 @@ TEST(VolumeRayCaster, DegenerateGridsAndDepthBuffer)
   const rc::Image shown = RenderChecked(cube.Grid, PhantomTF(), settings, far, OneLight());
   EXPECT_GT(*std::max_element(shown.RGBA.begin(), shown.RGBA.end()), 0.1f);
 }
+
+//------------------------------------------------------------------------------
+// A grid with a Version reuses its block ranges: the same image as without, and a new Version
+// after the values change gives the image of the new values.
+TEST(VolumeRayCaster, VersionedGridReusesBlocksExactly)
+{
+  TestGrid g = Phantom(32);
+  const rc::View view = Ortho(32, 18.0, 1.0, 200.0);
+  rc::Settings settings;
+  settings.EarlyTermination = false;
+  const rc::Image fresh = RenderChecked(g.Grid, PhantomTF(), settings, view);
+  g.Grid.Version = 7;
+  rc::Counts first, second;
+  const rc::Image a = RenderChecked(g.Grid, PhantomTF(), settings, view, rc::Lighting(), &first);
+  const rc::Image b = RenderChecked(g.Grid, PhantomTF(), settings, view, rc::Lighting(), &second);
+  EXPECT_TRUE(BitwiseEqual(fresh, a));
+  EXPECT_TRUE(BitwiseEqual(a, b));
+  EXPECT_GT(second.SkippedSamples, 0);
+  // New values where the blocks were empty: a new Version, the new image.
+  for (std::size_t i = 0; i < g.Scalars.size(); i += 97)
+  {
+    g.Scalars[i] = 0.9f;
+  }
+  g.Grid.Version = 8;
+  const rc::Image changed = RenderChecked(g.Grid, PhantomTF(), settings, view);
+  g.Grid.Version = 0;
+  const rc::Image changedFresh = RenderChecked(g.Grid, PhantomTF(), settings, view);
+  EXPECT_TRUE(BitwiseEqual(changed, changedFresh));
+  EXPECT_FALSE(BitwiseEqual(changed, a));
+}
