@@ -540,7 +540,8 @@ struct Context
   // Empty-space blocks.
   int NB[3] = { 1, 1, 1 };
   std::vector<float> BlockMin, BlockMax;
-  std::vector<unsigned char> BlockEmpty; // Composite: zero opacity; Isosurface: no crossing
+  std::vector<unsigned char> BlockEmpty;   // Composite: zero opacity; Isosurface: no crossing
+  std::vector<unsigned char> OpacityEmpty; // zero opacity: shadow rays skip it too
 
   Context(const Grid& grid, const TransferFunction& tf, const Settings& settings)
     : G(grid)
@@ -802,6 +803,11 @@ struct Context
   void ClassifyBlocks()
   {
     const std::size_t count = this->BlockMin.size();
+    this->OpacityEmpty.assign(count, 0);
+    for (std::size_t id = 0; id < count; ++id)
+    {
+      this->OpacityEmpty[id] = this->OpacityZeroOver(this->BlockMin[id], this->BlockMax[id]);
+    }
     this->BlockEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
@@ -858,14 +864,26 @@ struct Context
     double tau = 0.0;
     // Samples at j ShadowDt, j >= 1: the sample's own step is its own opacity, not its shadow.
     const double jStart = std::max(1.0, std::ceil(t0 / this->ShadowDt));
+    const bool skip = !this->OpacityEmpty.empty();
     for (double j = jStart; j * this->ShadowDt <= t1; j += 1.0)
     {
-      const double s = Interp::Sample(this->F, o + d * (j * this->ShadowDt));
+      const vec3 q = o + d * (j * this->ShadowDt);
+      const double s = Interp::Sample(this->F, q);
       ++samples;
-      tau += this->SigmaOf(s) * this->ShadowDt;
+      const double sigma = this->SigmaOf(s);
+      tau += sigma * this->ShadowDt;
       if (tau > ShadowTauStop)
       {
         return 0.0;
+      }
+      if (sigma == 0.0 && skip)
+      {
+        // The rest of an empty block adds exactly nothing to the optical depth.
+        int b[3];
+        if (this->OpacityEmpty[this->BlockOf(q, b)])
+        {
+          j = std::max(j, std::floor(this->BlockExit(b, o, d) / this->ShadowDt));
+        }
       }
     }
     return std::exp(-tau);

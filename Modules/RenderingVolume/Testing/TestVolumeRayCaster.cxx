@@ -497,6 +497,19 @@ TEST(VolumeRayCaster, AccelerationsAreExact)
           EXPECT_LT(skipped.Samples, 0.8 * plain.Samples) << what;
         }
         EXPECT_EQ(plain.SkippedSamples, 0);
+        if (mode == rc::Mode::Composite || mode == rc::Mode::Isosurface)
+        {
+          // Shadow rays skip the empty blocks too.
+          rc::Settings shadowed = settings;
+          shadowed.Shadows = true;
+          shadowed.ShadowSampleDistance = 1.3;
+          rc::Counts withSkip, without;
+          const rc::Image c = RenderChecked(g.Grid, tf, shadowed, view, lighting, &withSkip);
+          shadowed.EmptySpaceSkipping = false;
+          const rc::Image d = RenderChecked(g.Grid, tf, shadowed, view, lighting, &without);
+          EXPECT_TRUE(BitwiseEqual(c, d)) << what << " shadows: " << MaxDifference(c.RGBA, d.RGBA);
+          EXPECT_LT(withSkip.ShadowSamples, without.ShadowSamples) << what;
+        }
         if (mode == rc::Mode::Composite)
         {
           settings.EarlyTermination = true;
