@@ -1472,8 +1472,9 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
   const bool cubic = settings.Interpolation == Interpolation::Tricubic;
   if (settings.EmptySpaceSkipping && settings.Mode != Mode::Average)
   {
-    // The apron covers the reconstruction's support (and a voxel of rounding more).
-    context.BuildBlocks(cubic ? 3 : 2, cubic);
+    // A sample in block b lies in cells 8b .. 8b + 8 (a rounding beyond the face included):
+    // trilinear and nearest read voxels 8b - 1 .. 8b + 9 at most, Catmull-Rom one more each side.
+    context.BuildBlocks(cubic ? 2 : 1, cubic);
   }
   const Shader shader(lighting, settings);
   Renderer renderer{ context, view, shader, {} };
