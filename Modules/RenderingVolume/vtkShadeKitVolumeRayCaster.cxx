@@ -24,6 +24,23 @@
 //   ray: fixed per ray, so skipping a block lands on the very samples a full march takes.
 // - Average integrates by the trapezoid rule over the ray's entry point, its samples and its
 //   exit point (second order in SampleDistance), and colours by the transfer function of the mean.
+//   Maximum, Minimum and Average colour by the transfer function with its uncorrected opacity.
+// - Isosurface: the first sign change of f - IsoValue between two samples is bisected on the
+//   interpolated field to 1e-6 of a step; the hit is opaque (alpha 1), coloured by the transfer
+//   function's colour at IsoValue (lit when Shade); a ray that starts inside the surface (the
+//   box's face cuts it) shows nothing there.
+// - Pre-integration (Engel, Kraus, Ertl 2001): a table over (front, back) scalars, at most 256
+//   per side, each entry the exact front-to-back composite of the linear ramp between them in
+//   sub-steps no coarser than the transfer function's entries, so that a constant segment gives
+//   the plain sample's corrected opacity. Lit segments use the segment's mean colour (colour over
+//   alpha) as the transfer-function colour. Cached for the last transfer function and step.
+// - Empty-space skipping: blocks of 8^3 cells whose voxel range (over the reconstruction's
+//   apron) gives zero opacity (Composite), cannot reach IsoValue (Isosurface) or cannot beat the
+//   extreme so far (Maximum, Minimum) are crossed without sampling; shadow rays skip the blocks
+//   of zero opacity. The zero test uses a summed table of the opacity entries: exact.
+// - Shadows: each light's diffuse, specular and scattering terms (never its ambient term) are
+//   scaled by the transmittance towards it; directional lights cast along -Direction through the
+//   whole grid, positional ones up to their position.
 
 // The per-sample reconstruction must be inlined into the march (it is called from many places).
 #if defined(__GNUC__)
