@@ -360,6 +360,32 @@ TEST(VolumeRayCaster, SlabOpacityIsIndependentOfTheSampleDistance)
 }
 
 //------------------------------------------------------------------------------
+// Opaque geometry half-way through the slab: the rays end there (window depth -> NDC z -> frame
+// point -> t), so the slab is 4 thick instead of 8.
+TEST(VolumeRayCaster, DepthBufferEndsTheRays)
+{
+  const Mat4 m = { { 1, 0, 0, -1.5, 0, 1, 0, -1.5, 0, 0, -1, -11.3, 0, 0, 0, 1 } };
+  const TestGrid g = MakeGrid({ { 4, 4, 9 } }, m, [](const vec3&) { return 0.5; });
+  rc::View view = Ortho(4, 1.0, 1.0, 30.0);
+  // Frame z = -15.3 (t = 14.3 from the near plane at z = -1) as a window depth.
+  const double ndc = (2.0 * 15.3 - 31.0) / 29.0;
+  std::vector<float> depth(16, static_cast<float>(0.5 * (ndc + 1.0)));
+  view.Depth = depth.data();
+  const rc::TransferFunction tf = Ramp(0.0, 1.0, 0.3f, 0.3f);
+  const double expected = 1.0 - std::pow(1.0 - 0.3, 4.0);
+  for (double dt : { 1.0, 0.5, 0.25, 0.2 })
+  {
+    rc::Settings settings;
+    settings.SampleDistance = dt;
+    const rc::Image image = RenderChecked(g.Grid, tf, settings, view);
+    for (int p = 0; p < 16; ++p)
+    {
+      EXPECT_NEAR(image.RGBA[4 * p + 3], expected, 2e-5) << "dt " << dt;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // The same physical field on an isotropic grid and on an anisotropic one, both rotated: the same
 // image, shading included (a linear field is exact under trilinear interpolation and its
 // central differences, so any difference is a wrong spacing or a wrong gradient transform).
