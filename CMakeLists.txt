@@ -40,7 +40,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms CommonComputationalGeometry
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersTexture
   IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
-  RenderingCore RenderingOpenGL2 RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
   RenderingUI RenderingFreeType RenderingAnnotation
   TestingRendering)
 # OpenImageIO through pkg-config: Debian's CMake package for it names OpenCV's headers and OIIO's

@@ -299,6 +299,7 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   input->GetDimensions(dimensions);
   grid.Dimensions = { { dimensions[0], dimensions[1], dimensions[2] } };
   grid.Scalars = in.Scalars.data();
+  grid.Version = static_cast<std::uint64_t>(in.ScalarTime); // the float copy changes with it
   grid.IndexToFrame = RowMajor(indexToFrame);
 
   caster::View view;

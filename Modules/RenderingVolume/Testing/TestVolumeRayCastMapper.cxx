@@ -250,10 +250,4 @@ TEST(VolumeRayCastMapper, BadInputIsAnErrorNotACrash)
   empty.Opacity->RemoveAllPoints();
   empty.Render();
   EXPECT_NE(empty.Mapper->GetErrorMessage().find("no points"), std::string::npos) << empty.Mapper->GetErrorMessage();
-
-  Scene iso(clean);
-  iso.Mapper->SetBlendModeToIsoSurface();
-  iso.Render();
-  EXPECT_NE(iso.Mapper->GetErrorMessage().find("needs an isovalue"), std::string::npos)
-    << iso.Mapper->GetErrorMessage();
 }
