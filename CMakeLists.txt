@@ -103,6 +103,21 @@ if (shadekit_cgal_missing)
   file(REMOVE_RECURSE "${PROJECT_BINARY_DIR}/cgal-data")
 endif ()
 
+# Real medical volumes from two more packages, copied as they are: scenes name them "@itk/<file>"
+# (insighttoolkit5-examples: a T1 MRI) and "@mricron/<file>" (mricron-data: the ch2 brain template).
+foreach (shadekit_volume
+    "itk|insighttoolkit5-examples|/usr/share/doc/insighttoolkit5-examples/examples/Data/KmeansTest_T1UCharRaw.nii.gz"
+    "mricron|mricron-data|/usr/share/mricron/templates/ch2.nii.gz")
+  string(REPLACE "|" ";" shadekit_volume "${shadekit_volume}")
+  list(GET shadekit_volume 0 root)
+  list(GET shadekit_volume 1 package)
+  list(GET shadekit_volume 2 source)
+  if (NOT EXISTS "${source}")
+    message(FATAL_ERROR "${source} is missing: install ${package} (scripts/setup-debian.sh)")
+  endif ()
+  file(COPY "${source}" DESTINATION "${SHADEKIT_EXTERNAL_DATA_DIR}/${root}")
+endforeach ()
+
 # ShadeKit's own small meshes, one per format, are a data root too: scenes name them "@meshes/...".
 file(MAKE_DIRECTORY "${SHADEKIT_EXTERNAL_DATA_DIR}")
 if (NOT IS_SYMLINK "${SHADEKIT_EXTERNAL_DATA_DIR}/meshes")
@@ -116,7 +131,7 @@ if (SHADEKIT_FUZZ)
   set(shadekit_requested ShadeKit::IOCore ShadeKit::IOGeometry ShadeKit::Lighting ShadeKit::SceneFormat)
 else ()
   set(shadekit_requested ShadeKit::IOCore ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL
-    ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::Geometry ShadeKit::SceneFormat ShadeKit::Scene)
+    ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::IOVolume ShadeKit::Geometry ShadeKit::SceneFormat ShadeKit::Scene)
 endif ()
 vtk_module_scan(
   MODULE_FILES      ${shadekit_module_files}

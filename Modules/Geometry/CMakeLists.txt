@@ -2,7 +2,6 @@ vtk_module_add_module(ShadeKit::Geometry
   CLASSES
     vtkShadeKitPolyDataNormals
     vtkShadeKitNormalsCore
-    vtkShadeKitINRReader
     vtkShadeKitLoopSubdivision
     vtkShadeKitIsotropicRemeshing
     vtkShadeKitParametricSurface
@@ -15,6 +14,6 @@ vtk_module_add_module(ShadeKit::Geometry
     vtkShadeKitCGALMesh.h
   SOURCES
     vtkShadeKitCGALMesh.cxx)
-# CGAL is header-only here (exact predicates, Surface_mesh, subdivision, remeshing, ImageIO with
-# zlib for .inr.gz); GMP and MPFR come with it.
-vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
+# CGAL is header-only here (exact predicates, Surface_mesh, subdivision, remeshing); GMP and MPFR
+# come with it. (INR images are read by ShadeKit::IOVolume.)
+vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL)

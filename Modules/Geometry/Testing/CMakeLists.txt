@@ -4,7 +4,7 @@ shadekit_add_gtest(ShadeKitGeometryTests
   SOURCES TestPolyDataNormals.cxx
   LIBRARIES ShadeKit::Geometry VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
-# CGAL: INR reading and the real OFF meshes (the data extracted from libcgal-demo), Loop
+# CGAL: the real OFF meshes (the data extracted from libcgal-demo), Loop
 # subdivision and isotropic remeshing, and their fallbacks when CGAL rejects a mesh.
 shadekit_add_gtest(ShadeKitGeometryCGALTests
   SOURCES TestCGALGeometry.cxx

@@ -1,14 +1,12 @@
-// CGAL in ShadeKit::Geometry: reading INR images, Loop subdivision and isotropic remeshing, on
+// CGAL in ShadeKit::Geometry: Loop subdivision and isotropic remeshing, on
 // the real data that libcgal-demo ships (extracted by the build; its OFF meshes read by
 // ShadeKit's own reader), and meshes CGAL rejects.
-#include "vtkShadeKitINRReader.h"
 #include "vtkShadeKitIsotropicRemeshing.h"
 #include "vtkShadeKitLoopSubdivision.h"
 #include "vtkShadeKitMeshFileReader.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -19,7 +17,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <string>
 
 namespace
@@ -93,52 +90,6 @@ TEST(CGALGeometry, ReadsTheRealOFFMeshes)
     auto mesh = ReadOFF(Cgal + m.File);
     EXPECT_EQ(mesh->GetNumberOfPoints(), m.Points) << m.File;
     EXPECT_EQ(mesh->GetNumberOfPolys(), m.Faces) << m.File;
-  }
-}
-
-TEST(CGALGeometry, ReadsINRImagesWithTheirSpacing)
-{
-  // docs/lighting.md, section 6: the skull is 64^3 float at 3.94 x 3.94 x 3.65; the liver a 438 x
-  // 353 x 165 label map of bytes at 0.617 x 0.617 x 1.333 mm (gzip-compressed).
-  const struct
-  {
-    const char* File;
-    int Dimensions[3];
-    double Spacing[3];
-    int Type;
-  } images[] = { { "skull_2.9.inr", { 64, 64, 64 }, { 3.94, 3.94, 3.65 }, VTK_FLOAT },
-                 { "liver.inr.gz", { 438, 353, 165 }, { 0.617, 0.617, 1.333 }, VTK_UNSIGNED_CHAR } };
-  for (const auto& i : images)
-  {
-    vtkNew<vtkShadeKitINRReader> reader;
-    reader->SetFileName((Cgal + i.File).c_str());
-    reader->Update();
-    ASSERT_EQ(reader->GetErrorMessage(), "");
-    vtkImageData* image = reader->GetOutput();
-    int dims[3];
-    image->GetDimensions(dims);
-    for (int k = 0; k < 3; ++k)
-    {
-      EXPECT_EQ(dims[k], i.Dimensions[k]) << i.File;
-      EXPECT_NEAR(image->GetSpacing()[k], i.Spacing[k], 0.01) << i.File;
-    }
-    EXPECT_EQ(image->GetScalarType(), i.Type) << i.File;
-    double range[2];
-    image->GetPointData()->GetScalars()->GetRange(range);
-    EXPECT_LT(range[0], range[1]) << i.File << ": the voxels were read";
-  }
-}
-
-TEST(CGALGeometry, INRErrors)
-{
-  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/not_an_image.inr";
-  std::ofstream(path) << "#INRIMAGE-4#{\nXDIM=abc\n";
-  for (const std::string& file : { std::string("/no/such/image.inr"), path })
-  {
-    vtkNew<vtkShadeKitINRReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    EXPECT_EQ(reader->GetErrorMessage().rfind(file + ": ", 0), 0u) << reader->GetErrorMessage();
   }
 }
 

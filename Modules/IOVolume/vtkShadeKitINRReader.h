@@ -10,13 +10,13 @@
 #ifndef vtkShadeKitINRReader_h
 #define vtkShadeKitINRReader_h
 
-#include "ShadeKitGeometryModule.h" // for the export macro
+#include "ShadeKitIOVolumeModule.h" // for the export macro
 #include "vtkImageAlgorithm.h"
 
 #include <memory>
 #include <string>
 
-class SHADEKITGEOMETRY_EXPORT vtkShadeKitINRReader : public vtkImageAlgorithm
+class SHADEKITIOVOLUME_EXPORT vtkShadeKitINRReader : public vtkImageAlgorithm
 {
 public:
   static vtkShadeKitINRReader* New();

@@ -1,0 +1,594 @@
+#include "vtkShadeKitVolumeHeader.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+std::string Lower(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool EndsWith(const std::string& text, const std::string& end)
+{
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+bool Multiply(std::uint64_t a, std::uint64_t b, std::uint64_t& product)
+{
+  if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a)
+  {
+    return false;
+  }
+  product = a * b;
+  return true;
+}
+
+// A NIfTI-1 header's fields, in the byte order the file has.
+struct NIfTIFields
+{
+  const unsigned char* Bytes;
+  bool Swap;
+
+  template <typename T>
+  T Get(size_t offset) const
+  {
+    unsigned char raw[sizeof(T)];
+    std::memcpy(raw, this->Bytes + offset, sizeof(T));
+    if (this->Swap)
+    {
+      std::reverse(raw, raw + sizeof(T));
+    }
+    T value;
+    std::memcpy(&value, raw, sizeof(T));
+    return value;
+  }
+};
+
+std::string Trim(const std::string& text)
+{
+  const size_t begin = text.find_first_not_of(" \t\r");
+  if (begin == std::string::npos)
+  {
+    return "";
+  }
+  const size_t end = text.find_last_not_of(" \t\r");
+  return text.substr(begin, end - begin + 1);
+}
+
+// "64" -> 64; false unless the whole text is one non-negative integer within `limit`.
+bool ParseCount(const std::string& text, std::uint64_t limit, std::uint64_t& value)
+{
+  const std::string t = Trim(text);
+  if (t.empty() || t.size() > 19 || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); }))
+  {
+    return false;
+  }
+  value = std::stoull(t);
+  return value <= limit;
+}
+
+// Whitespace-separated numbers, all finite.
+bool ParseNumbers(const std::string& text, std::vector<double>& values)
+{
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  values.clear();
+  std::string word;
+  while (in >> word)
+  {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    if (end == word.c_str() || *end != '\0')
+    {
+      return false;
+    }
+    values.push_back(v);
+  }
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+const char* vtkShadeKitVolumeHeader::FormatName(Format format)
+{
+  switch (format)
+  {
+    case NIfTI:
+      return "NIfTI-1";
+    case MetaImage:
+      return "MetaImage";
+    case INR:
+      return "INR";
+    case VTI:
+      return "VTK XML image";
+    case DICOM:
+      return "DICOM";
+    default:
+      return "unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkShadeKitVolumeHeader::Format vtkShadeKitVolumeHeader::Detect(const unsigned char* head, size_t size)
+{
+  if (size >= 348)
+  {
+    std::int32_t length;
+    std::memcpy(&length, head, 4);
+    const std::int32_t swapped = static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(length)));
+    if ((length == 348 || swapped == 348) &&
+        (std::memcmp(head + 344, "n+1\0", 4) == 0 || std::memcmp(head + 344, "ni1\0", 4) == 0))
+    {
+      return NIfTI;
+    }
+    if (length == 540 || swapped == 540) // NIfTI-2: recognised, to be refused by name
+    {
+      return NIfTI;
+    }
+  }
+  const std::string text(reinterpret_cast<const char*>(head), std::min<size_t>(size, 512));
+  if (text.rfind("#INRIMAGE-4#{", 0) == 0)
+  {
+    return INR;
+  }
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos &&
+      (text.compare(first, 10, "ObjectType") == 0 || text.compare(first, 5, "NDims") == 0))
+  {
+    return MetaImage;
+  }
+  if (text.find("<VTKFile") != std::string::npos)
+  {
+    return VTI;
+  }
+  if (size >= 132 && std::memcmp(head + 128, "DICM", 4) == 0)
+  {
+    return DICOM;
+  }
+  return Unknown;
+}
+
+//------------------------------------------------------------------------------
+vtkShadeKitVolumeHeader::Format vtkShadeKitVolumeHeader::FromExtension(const std::string& fileName)
+{
+  const std::string name = Lower(fileName);
+  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
+    return NIfTI;
+  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+    return MetaImage;
+  if (EndsWith(name, ".inr") || EndsWith(name, ".inr.gz"))
+    return INR;
+  if (EndsWith(name, ".vti"))
+    return VTI;
+  if (EndsWith(name, ".dcm") || EndsWith(name, ".dicom"))
+    return DICOM;
+  return Unknown;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::ReadHead(const std::string& path, size_t limit, std::string& head, bool& gzip,
+                                       std::string& problem)
+{
+  head.clear();
+  gzip = false;
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file)
+  {
+    problem = "cannot open it";
+    return false;
+  }
+  head.resize(limit);
+  const int got = gzread(file, &head[0], static_cast<unsigned>(limit));
+  gzip = gzdirect(file) == 0; // reliable once something was read
+  int code = Z_OK;
+  gzerror(file, &code);
+  gzclose(file);
+  if (got < 0 || (code != Z_OK && code != Z_BUF_ERROR))
+  {
+    problem = "it is not a readable gzip stream";
+    return false;
+  }
+  head.resize(static_cast<size_t>(got));
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::GzipLength(const std::string& path, std::uint64_t atMost, std::uint64_t& length,
+                                         std::string& problem)
+{
+  length = 0;
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file)
+  {
+    problem = "cannot open it";
+    return false;
+  }
+  std::vector<char> buffer(1 << 16);
+  while (length < atMost)
+  {
+    const unsigned want = static_cast<unsigned>(std::min<std::uint64_t>(buffer.size(), atMost - length));
+    const int got = gzread(file, buffer.data(), want);
+    if (got <= 0)
+    {
+      break;
+    }
+    length += static_cast<std::uint64_t>(got);
+  }
+  int code = Z_OK;
+  const char* message = gzerror(file, &code);
+  const bool stopped = length >= atMost;
+  gzclose(file);
+  if (code != Z_OK && !(stopped && code == Z_BUF_ERROR))
+  {
+    problem = std::string("its gzip stream is corrupt or cut short (") + (message ? message : "zlib error") +
+      ") after " + std::to_string(length) + " bytes";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::Sizes::DataBytes(std::uint64_t& bytes) const
+{
+  std::uint64_t n = this->Components;
+  return Multiply(n, this->ComponentBytes, n) && Multiply(n, this->Dimensions[0], n) &&
+    Multiply(n, this->Dimensions[1], n) && Multiply(n, this->Dimensions[2], bytes);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::CheckSpacing(const double spacing[3], std::string& problem)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!std::isfinite(spacing[k]) || !(spacing[k] > 0.0))
+    {
+      std::ostringstream text;
+      text << "its voxel spacing along "
+           << "xyz"[k] << " is " << spacing[k] << " (it must be a positive number)";
+      problem = text.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::ParseNIfTI(const unsigned char* head, size_t size, Sizes& sizes, std::string& problem)
+{
+  sizes = Sizes();
+  if (size < 348)
+  {
+    problem = "its NIfTI header is cut short (" + std::to_string(size) + " of 348 bytes)";
+    return false;
+  }
+  std::int32_t length;
+  std::memcpy(&length, head, 4);
+  const bool swap = length != 348 && length != 540;
+  const NIfTIFields h{ head, swap };
+  length = h.Get<std::int32_t>(0);
+  if (length == 540)
+  {
+    problem = "NIfTI-2 files are not supported (only NIfTI-1)";
+    return false;
+  }
+  if (length != 348)
+  {
+    problem = "it is not a NIfTI-1 file (its header size is " + std::to_string(length) + ", not 348)";
+    return false;
+  }
+  if (std::memcmp(head + 344, "ni1\0", 4) == 0)
+  {
+    problem = "NIfTI header and image pairs (.hdr/.img) are not supported (only single .nii files)";
+    return false;
+  }
+  if (std::memcmp(head + 344, "n+1\0", 4) != 0)
+  {
+    problem = "it is not a NIfTI-1 file (no \"n+1\" magic; Analyze 7.5 is not read)";
+    return false;
+  }
+  const int rank = h.Get<std::int16_t>(40);
+  if (rank < 1 || rank > 7)
+  {
+    problem = "its NIfTI dimension count dim[0] is " + std::to_string(rank) + " (expected 1 to 7)";
+    return false;
+  }
+  std::int64_t dims[8] = { 1, 1, 1, 1, 1, 1, 1, 1 };
+  for (int k = 1; k <= rank; ++k)
+  {
+    dims[k] = h.Get<std::int16_t>(40 + 2 * k);
+    if (dims[k] < 1)
+    {
+      problem = "its NIfTI size dim[" + std::to_string(k) + "] is " + std::to_string(dims[k]) + " (must be at least 1)";
+      return false;
+    }
+  }
+  if (dims[4] > 1 || dims[6] > 1 || dims[7] > 1)
+  {
+    problem = "it holds a series of volumes (dim[4] = " + std::to_string(dims[4]) +
+      "): only one 3-D volume (with vector components in dim[5]) is read";
+    return false;
+  }
+  const int bitpix = h.Get<std::int16_t>(72);
+  if (bitpix <= 0 || bitpix % 8 != 0 || bitpix > 256)
+  {
+    problem = "its NIfTI bits per voxel (bitpix) is " + std::to_string(bitpix);
+    return false;
+  }
+  const float offset = h.Get<float>(108);
+  if (!std::isfinite(offset) || offset < 348 || offset > 1e9f)
+  {
+    problem = "its NIfTI data offset (vox_offset) is " + std::to_string(offset);
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    sizes.Dimensions[k] = static_cast<std::uint64_t>(dims[k + 1]);
+    sizes.Spacing[k] = h.Get<float>(76 + 4 * (k + 1));
+  }
+  sizes.Components = static_cast<std::uint64_t>(dims[5]);
+  sizes.ComponentBytes = static_cast<std::uint64_t>(bitpix / 8);
+  sizes.DataOffset = static_cast<std::uint64_t>(offset);
+  // A 2-D image has no slice thickness to check.
+  double spacing[3] = { sizes.Spacing[0], rank >= 2 ? sizes.Spacing[1] : 1.0, rank >= 3 ? sizes.Spacing[2] : 1.0 };
+  return CheckSpacing(spacing, problem);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::ParseINR(const char* head, size_t size, Sizes& sizes, std::string& problem)
+{
+  sizes = Sizes();
+  const std::string text(head, size);
+  if (text.rfind("#INRIMAGE-4#{", 0) != 0)
+  {
+    problem = "it is not an INR image (no #INRIMAGE-4#{ header)";
+    return false;
+  }
+  const size_t end = text.find("##}\n");
+  if (end == std::string::npos)
+  {
+    problem = "its INR header has no end (##})";
+    return false;
+  }
+  sizes.DataOffset = end + 4;
+  std::istringstream lines(text.substr(0, end));
+  std::string line, type;
+  std::uint64_t bits = 0;
+  bool haveX = false, haveY = false;
+  while (std::getline(lines, line))
+  {
+    const size_t equals = line.find('=');
+    if (line.empty() || line[0] == '#' || equals == std::string::npos)
+    {
+      continue;
+    }
+    const std::string key = Trim(line.substr(0, equals)), value = Trim(line.substr(equals + 1));
+    std::uint64_t count = 0;
+    const auto count_of = [&](const char* what, std::uint64_t& target)
+    {
+      if (!ParseCount(value, 1ull << 40, count) || count == 0)
+      {
+        problem = std::string("its INR header's ") + what + " is '" + value + "' (expected a positive count)";
+        return false;
+      }
+      target = count;
+      return true;
+    };
+    if (key == "XDIM" && !(haveX = count_of("XDIM", sizes.Dimensions[0])))
+      return false;
+    if (key == "YDIM" && !(haveY = count_of("YDIM", sizes.Dimensions[1])))
+      return false;
+    if (key == "ZDIM" && !count_of("ZDIM", sizes.Dimensions[2]))
+      return false;
+    if (key == "VDIM" && !count_of("VDIM", sizes.Components))
+      return false;
+    if (key == "PIXSIZE")
+    {
+      // "32 bits"
+      if (!ParseCount(value.substr(0, value.find(' ')), 64, bits) || bits == 0 || bits % 8 != 0)
+      {
+        problem = "its INR header's PIXSIZE is '" + value + "'";
+        return false;
+      }
+    }
+    if (key == "TYPE")
+    {
+      type = value;
+    }
+    if (key == "VX" || key == "VY" || key == "VZ")
+    {
+      std::vector<double> v;
+      if (!ParseNumbers(value, v) || v.size() != 1)
+      {
+        problem = "its INR header's " + key + " is '" + value + "' (expected a number)";
+        return false;
+      }
+      sizes.Spacing[key[1] - 'X'] = v[0];
+    }
+  }
+  if (!haveX || !haveY)
+  {
+    problem = "its INR header does not give XDIM and YDIM";
+    return false;
+  }
+  if (bits == 0)
+  {
+    bits = type == "float" ? 32 : 8;
+  }
+  sizes.ComponentBytes = bits / 8;
+  return CheckSpacing(sizes.Spacing, problem);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::ParseMetaImage(const char* head, size_t size, Sizes& sizes, std::string& problem)
+{
+  sizes = Sizes();
+  const std::string text(head, size);
+  size_t position = 0;
+  std::uint64_t rank = 0;
+  bool haveDims = false, haveType = false, haveFile = false;
+  std::vector<double> dims;
+  while (position < text.size() && !haveFile)
+  {
+    size_t newline = text.find('\n', position);
+    if (newline == std::string::npos)
+    {
+      newline = text.size();
+    }
+    const std::string line = text.substr(position, newline - position);
+    position = std::min(text.size(), newline + 1);
+    const size_t equals = line.find('=');
+    if (Trim(line).empty())
+    {
+      continue;
+    }
+    if (equals == std::string::npos)
+    {
+      problem = "its MetaImage header has a line without '=': '" + Trim(line).substr(0, 60) + "'";
+      return false;
+    }
+    const std::string key = Trim(line.substr(0, equals)), value = Trim(line.substr(equals + 1));
+    std::vector<double> numbers;
+    const bool numeric = ParseNumbers(value, numbers);
+    if (key == "NDims")
+    {
+      if (!ParseCount(value, 100, rank) || rank < 1 || rank > 3)
+      {
+        problem = "its MetaImage NDims is '" + value + "' (only 1 to 3 dimensions are read)";
+        return false;
+      }
+    }
+    else if (key == "DimSize")
+    {
+      if (!numeric || numbers.empty() || numbers.size() > 3)
+      {
+        problem = "its MetaImage DimSize is '" + value + "'";
+        return false;
+      }
+      dims = numbers;
+      haveDims = true;
+    }
+    else if (key == "ElementSpacing" || key == "ElementSize")
+    {
+      if (!numeric || numbers.empty() || numbers.size() > 3)
+      {
+        problem = "its MetaImage " + key + " is '" + value + "'";
+        return false;
+      }
+      if (key == "ElementSpacing" || sizes.Spacing[0] == 1.0) // ElementSpacing wins
+      {
+        std::copy(numbers.begin(), numbers.end(), sizes.Spacing);
+      }
+    }
+    else if (key == "TransformMatrix" || key == "Rotation" || key == "Orientation")
+    {
+      if (!numeric || (numbers.size() != 9 && numbers.size() != rank * rank))
+      {
+        problem = "its MetaImage " + key + " is '" + value + "' (expected NDims x NDims numbers)";
+        return false;
+      }
+      if (numbers.size() == 9)
+      {
+        // MetaIO lists the direction of axis 0 first (ITK's convention): a column-major matrix.
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c)
+            sizes.Direction[3 * r + c] = numbers[static_cast<size_t>(3 * c + r)];
+        sizes.HasDirection = true;
+      }
+    }
+    else if (key == "ElementNumberOfChannels")
+    {
+      if (!ParseCount(value, 4096, sizes.Components) || sizes.Components == 0)
+      {
+        problem = "its MetaImage ElementNumberOfChannels is '" + value + "'";
+        return false;
+      }
+    }
+    else if (key == "ElementType")
+    {
+      const struct
+      {
+        const char* Name;
+        std::uint64_t Bytes;
+      } types[] = { { "MET_CHAR", 1 },  { "MET_UCHAR", 1 },  { "MET_SHORT", 2 },     { "MET_USHORT", 2 },
+                    { "MET_INT", 4 },   { "MET_UINT", 4 },   { "MET_LONG", 4 },      { "MET_ULONG", 4 },
+                    { "MET_FLOAT", 4 }, { "MET_DOUBLE", 8 }, { "MET_LONG_LONG", 8 }, { "MET_ULONG_LONG", 8 } };
+      haveType = false;
+      for (const auto& t : types)
+      {
+        if (value == t.Name)
+        {
+          sizes.ComponentBytes = t.Bytes;
+          haveType = true;
+        }
+      }
+      if (!haveType)
+      {
+        problem = "its MetaImage ElementType '" + value + "' is not supported";
+        return false;
+      }
+    }
+    else if (key == "CompressedData")
+    {
+      sizes.Compressed = Lower(value) == "true";
+    }
+    else if (key == "HeaderSize")
+    {
+      std::uint64_t skip = 0;
+      if (ParseCount(value, 1ull << 40, skip))
+      {
+        sizes.DataOffset = skip;
+      }
+    }
+    else if (key == "ElementDataFile")
+    {
+      haveFile = true;
+      if (value != "LOCAL" && value != "Local" && value != "local")
+      {
+        if (value.empty() || value.find('/') != std::string::npos || value == "LIST" || value == "." || value == ".." ||
+            value.find('%') != std::string::npos || value.find(' ') != std::string::npos)
+        {
+          problem = "its MetaImage ElementDataFile '" + value +
+            "' is not supported (LOCAL, or one file name in the header's folder)";
+          return false;
+        }
+        sizes.DataFile = value;
+      }
+      else
+      {
+        sizes.DataOffset = position;
+      }
+    }
+  }
+  if (!haveFile)
+  {
+    problem = "its MetaImage header has no ElementDataFile line (it must end the header)";
+    return false;
+  }
+  if (!haveDims || !haveType || rank == 0 || dims.size() != rank)
+  {
+    problem = "its MetaImage header does not give NDims, DimSize (one per dimension) and ElementType";
+    return false;
+  }
+  for (size_t k = 0; k < dims.size(); ++k)
+  {
+    if (!(dims[k] >= 1) || dims[k] > 1e12 || dims[k] != std::floor(dims[k]))
+    {
+      problem = "its MetaImage DimSize along " + std::string(1, "xyz"[k]) + " is not a positive whole number";
+      return false;
+    }
+    sizes.Dimensions[k] = static_cast<std::uint64_t>(dims[k]);
+  }
+  double spacing[3] = { sizes.Spacing[0], rank >= 2 ? sizes.Spacing[1] : 1.0, rank >= 3 ? sizes.Spacing[2] : 1.0 };
+  return CheckSpacing(spacing, problem);
+}
