@@ -121,6 +121,41 @@ shadekit_add_cli_test(InfoNoEGL 3 COMMAND ${sk} info
   ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
   STDERR "no EGL context; tried:.*device.*surfaceless.*default")
 
+# info VOLUME: the real volumes, a DICOM file, and volumes written here that must be refused
+set(ext "${SHADEKIT_EXTERNAL_DATA_DIR}")
+shadekit_add_cli_test(Info.Volume.NIfTI 0 COMMAND ${sk} info "${ext}/itk/KmeansTest_T1UCharRaw.nii.gz"
+  STDOUT "^format NIfTI-1\ndimensions 128 128 62\nspacing 2 2 3\norigin [-0-9.e]+ [-0-9.e]+ [-0-9.e]+\ndirection [-0-9. e]+\nfile_scalar_type short\nscalar_type short\ncomponents 1\nrange 0 255\n$")
+shadekit_add_cli_test(Info.Volume.Template 0 COMMAND ${sk} info "${ext}/mricron/ch2.nii.gz"
+  STDOUT "dimensions 181 217 181\nspacing 1 1 1\n.*direction -1 0 0  0 -1 0  0 0 1\n")
+shadekit_add_cli_test(Info.Volume.INR 0 COMMAND ${sk} info "${ext}/cgal/liver.inr.gz"
+  STDOUT "format INR\ndimensions 438 353 165\nspacing 0.61718[0-9]* 0.61718[0-9]* 1.3333[0-9]*\n.*scalar_type unsigned char\n")
+shadekit_add_cli_test(Info.Volume.DICOM 0
+  COMMAND ${sk} info /usr/lib/python3/dist-packages/pydicom/data/test_files/CT_small.dcm
+  STDOUT "format DICOM\ndimensions 128 128 1\n.*origin -158.1358 -179.0358 -75.[67][0-9]*\n.*file_scalar_type short\n")
+set(volume_header "ObjectType = Image\nNDims = 3\nElementType = MET_FLOAT\nBinaryData = True\n")
+file(WRITE "${cli_out}/zero_spacing.mha"
+  "${volume_header}DimSize = 2 2 2\nElementSpacing = 1 0 1\nElementDataFile = LOCAL\n01234567012345670123456701234567")
+file(WRITE "${cli_out}/truncated.mha"
+  "${volume_header}DimSize = 4 4 4\nElementSpacing = 1 1 1\nElementDataFile = LOCAL\n0123456789")
+file(WRITE "${cli_out}/huge.mha"
+  "${volume_header}DimSize = 16000 16000 16000\nElementSpacing = 1 1 1\nElementDataFile = LOCAL\n")
+file(WRITE "${cli_out}/not_a_volume.nii" "plain text, not a NIfTI header")
+shadekit_add_cli_test(Info.Volume.ZeroSpacing 2 COMMAND ${sk} info "${cli_out}/zero_spacing.mha"
+  STDERR "^shadekit info: [^\n]*zero_spacing.mha: its voxel spacing along y is 0 \\(it must be a positive number\\)\n$")
+shadekit_add_cli_test(Info.Volume.Truncated 2 COMMAND ${sk} info "${cli_out}/truncated.mha"
+  STDERR "^shadekit info: [^\n]*truncated.mha: it is truncated: its header declares 256 bytes")
+shadekit_add_cli_test(Info.Volume.Huge 2 COMMAND ${sk} info "${cli_out}/huge.mha"
+  STDERR "^shadekit info: [^\n]*huge.mha: its header declares 16000 x 16000 x 16000 voxels of 4 bytes, more than the limit")
+shadekit_add_cli_test(Info.Volume.NotAVolume 2 COMMAND ${sk} info "${cli_out}/not_a_volume.nii"
+  STDERR "^shadekit info: [^\n]*not_a_volume.nii: its NIfTI header is cut short")
+shadekit_add_cli_test(Info.Volume.Missing 2 COMMAND ${sk} info "${cli_out}/no_such_volume.nii"
+  STDERR "^shadekit info: [^\n]*no_such_volume.nii: ")
+file(MAKE_DIRECTORY "${cli_out}/no_dicom_here")
+shadekit_add_cli_test(Info.Volume.EmptyFolder 2 COMMAND ${sk} info "${cli_out}/no_dicom_here"
+  STDERR "no DICOM image series")
+shadekit_add_cli_test(Info.Volume.WithEnv 2 COMMAND ${sk} info --env "${cli_out}/huge.mha"
+  STDERR "--env takes no VOLUME")
+
 # render: each output format, a mesh alone, --size
 foreach (format png exr tif jpg)
   shadekit_add_cli_test("Render.${format}" 0

@@ -16,7 +16,7 @@ add_executable(shadekit
   bench/shadekitBenchReport.cxx
   bench/shadekitBenchPlot.cxx)
 target_link_libraries(shadekit PRIVATE
-  ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
+  ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::IOVolume ShadeKit::RenderingEGL ShadeKit::RenderingShading
   ShadeKit::Lighting ShadeKit::Geometry VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
   VTK::CommonComputationalGeometry VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::CommonDataModel CLI11::CLI11)
