@@ -23,6 +23,7 @@
 #include "vtkShadeKitVolumeHeader.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkVariant.h"
 #include "vtkXMLImageDataReader.h"
 
 #include "vtkDICOMDictHash.h"
@@ -65,8 +66,14 @@ struct ErrorCatcher
         {
           std::string text = static_cast<const char*>(message);
           // VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the text.
-          const size_t cut = text.find("): ");
-          catcher->First = cut == std::string::npos ? text : text.substr(cut + 3);
+          // A message passed on from a helper object (vtkDICOMParser) carries its own prefix.
+          size_t cut = text.find("): ");
+          while (cut != std::string::npos && (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0))
+          {
+            text = text.substr(cut + 3);
+            cut = text.find("): ");
+          }
+          catcher->First = text;
           std::replace(catcher->First.begin(), catcher->First.end(), '\n', ' ');
           while (!catcher->First.empty() && std::isspace(static_cast<unsigned char>(catcher->First.back())))
           {
@@ -216,6 +223,34 @@ bool ApplyPatientMatrix(vtkImageData* image, vtkMatrix4x4* matrix, bool ras, std
   return true;
 }
 
+// NIfTI's scl_slope and scl_inter (a slope of 0 means none): the voxels become the values they
+// stand for, as floats (doubles for 32-bit and wider integers), like DICOM's rescale.
+bool ApplyNIfTIRescale(vtkImageData* image, double slope, double intercept, std::string& problem)
+{
+  if (slope == 0.0 || (slope == 1.0 && intercept == 0.0))
+  {
+    return true;
+  }
+  if (!std::isfinite(slope) || !std::isfinite(intercept))
+  {
+    problem = "its NIfTI rescale (scl_slope " + Number(slope) + ", scl_inter " + Number(intercept) + ") is not finite";
+    return false;
+  }
+  vtkDataArray* in = image->GetPointData()->GetScalars();
+  const int type = in->GetDataTypeSize() <= 2 || in->GetDataType() == VTK_FLOAT ? VTK_FLOAT : VTK_DOUBLE;
+  vtkSmartPointer<vtkDataArray> out = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+  out->SetNumberOfComponents(in->GetNumberOfComponents());
+  out->SetNumberOfTuples(in->GetNumberOfTuples());
+  out->SetName(in->GetName());
+  const vtkIdType values = in->GetNumberOfValues();
+  for (vtkIdType v = 0; v < values; ++v)
+  {
+    out->SetVariantValue(v, vtkVariant(in->GetVariantValue(v).ToDouble() * slope + intercept));
+  }
+  image->GetPointData()->SetScalars(out);
+  return true;
+}
+
 // The sizes of NIfTI, INR and MetaImage headers against the limits and the file's length.
 bool CheckDeclaredSizes(const std::string& path, const Header::Sizes& sizes, bool gzip, std::uint64_t memoryLimit,
                         std::string& problem)
@@ -238,13 +273,18 @@ bool CheckDeclaredSizes(const std::string& path, const Header::Sizes& sizes, boo
       vtkShadeKitInputFile::DescribeSize(memoryLimit);
     return false;
   }
-  if (sizes.Compressed)
-  {
-    return true; // MetaImage's zlib data: VTK's reader checks the stream
-  }
   const std::uint64_t needed = sizes.DataOffset + bytes;
   std::uint64_t have = 0;
-  if (gzip)
+  if (sizes.Compressed)
+  {
+    // MetaImage's zlib data: VTK 9.1's reader leaves what a cut stream lacks as it was.
+    if (!Header::ZlibLength(path, sizes.DataOffset, bytes, have, problem))
+    {
+      return false;
+    }
+    have += sizes.DataOffset;
+  }
+  else if (gzip)
   {
     if (!Header::GzipLength(path, needed, have, problem))
     {
@@ -567,6 +607,8 @@ bool vtkShadeKitVolumeFileReader::ReadVolume(std::string& problem)
         if (!RunReader(reader, this->MemoryLimit, image, problem))
           return false;
         this->FileScalarType = image->GetScalarType();
+        if (!ApplyNIfTIRescale(image, reader->GetRescaleSlope(), reader->GetRescaleIntercept(), problem))
+          return false;
         // sform when its code is above 0, else qform, else none: VTK's matrices already hold its
         // slice reversal (QFac), relative to its own data coordinates.
         vtkNIFTIImageHeader* nifti = reader->GetNIFTIHeader();

@@ -20,6 +20,10 @@
  * has no orientation (identity); .vti keeps what VTK 9.1 reads of it. A scale in a NIfTI sform
  * is moved into the spacing, so the direction's columns have unit length.
  *
+ * Values. DICOM's rescale slope and intercept and NIfTI's scl_slope and scl_inter are applied
+ * (vtk-dicom's AutoRescale; here for NIfTI): the voxels hold the values they stand for (HU for
+ * CT), as floats where the scaling is not integral.
+ *
  * Checks, each an error naming the file (GetErrorMessage(), empty output): the file must be a
  * regular file within vtkShadeKitInputFile::MeshLimit (or a folder, for DICOM); a header whose
  * sizes exceed MaximumDimension a side or MemoryLimit bytes is refused before anything is

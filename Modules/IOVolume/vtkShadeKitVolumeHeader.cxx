@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -226,13 +227,61 @@ bool vtkShadeKitVolumeHeader::GzipLength(const std::string& path, std::uint64_t 
     length += static_cast<std::uint64_t>(got);
   }
   int code = Z_OK;
-  const char* message = gzerror(file, &code);
+  const char* text = gzerror(file, &code);
+  const std::string message = text && *text ? text : "zlib error"; // gzclose frees it
   const bool stopped = length >= atMost;
   gzclose(file);
   if (code != Z_OK && !(stopped && code == Z_BUF_ERROR))
   {
-    problem = std::string("its gzip stream is corrupt or cut short (") + (message ? message : "zlib error") +
-      ") after " + std::to_string(length) + " bytes";
+    problem = "its gzip stream is corrupt or cut short (" + message + ") after " + std::to_string(length) +
+      " decompressed bytes";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::ZlibLength(const std::string& path, std::uint64_t offset, std::uint64_t atMost,
+                                         std::uint64_t& length, std::string& problem)
+{
+  length = 0;
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(offset));
+  if (!in)
+  {
+    problem = "cannot read its compressed data";
+    return false;
+  }
+  z_stream stream{};
+  if (inflateInit(&stream) != Z_OK)
+  {
+    problem = "zlib cannot start";
+    return false;
+  }
+  std::vector<char> input(1 << 16), output(1 << 16);
+  int code = Z_OK;
+  while (code == Z_OK && length < atMost)
+  {
+    if (stream.avail_in == 0)
+    {
+      in.read(input.data(), static_cast<std::streamsize>(input.size()));
+      stream.next_in = reinterpret_cast<Bytef*>(input.data());
+      stream.avail_in = static_cast<uInt>(in.gcount());
+      if (stream.avail_in == 0)
+      {
+        break; // the file ended before the stream did
+      }
+    }
+    stream.next_out = reinterpret_cast<Bytef*>(output.data());
+    stream.avail_out = static_cast<uInt>(output.size());
+    code = inflate(&stream, Z_NO_FLUSH);
+    length += output.size() - stream.avail_out;
+  }
+  inflateEnd(&stream);
+  if (length < atMost && code != Z_STREAM_END)
+  {
+    problem =
+      "its zlib-compressed data is corrupt or cut short after " + std::to_string(length) + " decompressed bytes";
     return false;
   }
   return true;

@@ -49,6 +49,13 @@ public:
    */
   static bool GzipLength(const std::string& path, std::uint64_t atMost, std::uint64_t& length, std::string& problem);
 
+  /**
+   * The same for a zlib stream that starts `offset` bytes into `path` (MetaImage's
+   * CompressedData): counted up to `atMost` decompressed bytes.
+   */
+  static bool ZlibLength(const std::string& path, std::uint64_t offset, std::uint64_t atMost, std::uint64_t& length,
+                         std::string& problem);
+
   /** The sizes a header declares. */
   struct Sizes
   {
@@ -57,8 +64,8 @@ public:
     std::uint64_t ComponentBytes = 1; // per component
     std::uint64_t DataOffset = 0;     // where the voxels start (in the decompressed stream)
     double Spacing[3] = { 1, 1, 1 };
-    bool Compressed = false; // the voxels are compressed (MetaImage CompressedData), size unknown
-    std::string DataFile;    // MetaImage: the separate data file (.mhd), empty when LOCAL
+    bool Compressed = false;                             // the voxels are a zlib stream (MetaImage CompressedData)
+    std::string DataFile;                                // MetaImage: the separate data file (.mhd), empty when LOCAL
     double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // MetaImage: TransformMatrix, row-major
     bool HasDirection = false;
 

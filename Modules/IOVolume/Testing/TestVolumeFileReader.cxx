@@ -11,6 +11,7 @@
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMetaImageWriter.h"
 #include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -166,6 +167,7 @@ struct NIfTI
   short Bitpix = 32;
   float PixDim[4] = { 1, 1.5f, 2.0f, 2.5f }; // pixdim[0] is qfac
   short QFormCode = 0, SFormCode = 0;
+  float SclSlope = 1, SclInter = 0;
   float Quatern[3] = { 0, 0, 0 }, QOffset[3] = { 0, 0, 0 };
   float SRow[3][4] = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 } };
 
@@ -189,7 +191,8 @@ struct NIfTI
     for (int k = 0; k < 4; ++k)
       Put<float>(b, 76 + 4 * k, this->PixDim[k]);
     Put<float>(b, 108, 352.0f);
-    Put<float>(b, 112, 1.0f); // scl_slope
+    Put<float>(b, 112, this->SclSlope);
+    Put<float>(b, 116, this->SclInter);
     Put<std::int16_t>(b, 252, this->QFormCode);
     Put<std::int16_t>(b, 254, this->SFormCode);
     for (int k = 0; k < 3; ++k)
@@ -376,6 +379,23 @@ TEST(VolumeFileReader, NIfTIRoundTripThroughVTKsWriter)
     const int dims[3] = { 4, 3, 5 };
     ExpectVoxelsWhereTheMatrixSays(reader->GetOutput(), dims, expected, RasToLps, 1e-3);
   }
+}
+
+TEST(VolumeFileReader, NIfTIRescaleIsApplied)
+{
+  NIfTI n;
+  n.SclSlope = 2;
+  n.SclInter = -5;
+  Write(Temp + "rescaled.nii", n.Bytes());
+  auto reader = Read(Temp + "rescaled.nii");
+  ASSERT_EQ(reader->GetErrorMessage(), "");
+  double range[2];
+  reader->GetOutput()->GetPointData()->GetScalars()->GetRange(range);
+  EXPECT_EQ(range[0], 2 * Code(0, 0, 0) - 5);
+  EXPECT_EQ(range[1], 2 * Code(3, 2, 4) - 5);
+  n.SclSlope = std::numeric_limits<float>::infinity();
+  Write(Temp + "rescale_inf.nii", n.Bytes());
+  EXPECT_ERROR(Temp + "rescale_inf.nii", "rescale");
 }
 
 // --- MetaImage --------------------------------------------------------------------------------
@@ -629,6 +649,9 @@ TEST(VolumeFileReader, PydicomTestFiles)
   // An RT dose grid: 15 frames placed by GridFrameOffsetVector, which vtk-dicom 0.8 does not
   // read (it returns them as 15 components of one slice): refused, not misread.
   EXPECT_ERROR(dir + "rtdose.dcm", "could not place its frames as slices");
+  // pydicom's cut file: vtk-dicom's message, without its prefixes.
+  const std::string cut = ErrorOf(dir + "MR_truncated.dcm");
+  EXPECT_EQ(cut, dir + "MR_truncated.dcm: Premature end of file while reading PixelData.");
 }
 
 // --- Legal extremes ---------------------------------------------------------------------------
@@ -714,9 +737,33 @@ TEST(VolumeFileReader, TruncatedFiles)
   const std::string liver = Slurp(External + "cgal/liver.inr.gz");
   Write(Temp + "truncated.inr.gz", liver.substr(0, liver.size() / 2));
   EXPECT_ERROR(Temp + "truncated.inr.gz", "cut short");
-  // MetaImage: fewer bytes than DimSize says
+  // MetaImage: fewer bytes than DimSize says; a compressed one cut short
   Write(Temp + "truncated.mha", MetaImageHeader("LOCAL") + FloatCodes().substr(0, 100));
   EXPECT_ERROR(Temp + "truncated.mha", "truncated");
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(40, 30, 20);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* values = static_cast<float*>(image->GetScalarPointer());
+  for (int v = 0; v < 40 * 30 * 20; ++v)
+    values[v] = static_cast<float>(std::sin(v * 0.37) * 1000);
+  vtkNew<vtkMetaImageWriter> mha;
+  mha->SetInputData(image);
+  mha->SetFileName((Temp + "compressed.mha").c_str());
+  mha->SetCompression(true);
+  mha->Write();
+  ASSERT_EQ(Read(Temp + "compressed.mha")->GetErrorMessage(), "");
+  const std::string compressed = Slurp(Temp + "compressed.mha");
+  Write(Temp + "compressed_cut.mha", compressed.substr(0, compressed.size() * 2 / 3));
+  EXPECT_ERROR(Temp + "compressed_cut.mha", "zlib-compressed data is corrupt or cut short");
+  // .vti with its appended data cut
+  vtkNew<vtkXMLImageDataWriter> vti;
+  vti->SetInputData(image);
+  vti->SetFileName((Temp + "whole.vti").c_str());
+  vti->Write();
+  ASSERT_EQ(Read(Temp + "whole.vti")->GetErrorMessage(), "");
+  const std::string xml = Slurp(Temp + "whole.vti");
+  Write(Temp + "cut.vti", xml.substr(0, xml.size() * 2 / 3));
+  EXPECT_ERROR(Temp + "cut.vti", "Error reading extent");
   // DICOM: a written slice cut in half
   const std::string folder = Temp + "dicom_cut";
   vtkNew<vtkMatrix4x4> identity;
