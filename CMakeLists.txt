@@ -128,7 +128,7 @@ endif ()
 set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")
 vtk_module_find_modules(shadekit_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 if (SHADEKIT_FUZZ)
-  set(shadekit_requested ShadeKit::IOCore ShadeKit::IOGeometry ShadeKit::Lighting ShadeKit::SceneFormat)
+  set(shadekit_requested ShadeKit::IOCore ShadeKit::IOGeometry ShadeKit::IOVolume ShadeKit::Lighting ShadeKit::SceneFormat)
 else ()
   set(shadekit_requested ShadeKit::IOCore ShadeKit::Lighting ShadeKit::RenderingShading ShadeKit::RenderingEGL
     ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::IOVolume ShadeKit::Geometry ShadeKit::SceneFormat ShadeKit::Scene)
