@@ -20,9 +20,15 @@
  * has no orientation (identity); .vti keeps what VTK 9.1 reads of it. A scale in a NIfTI sform
  * is moved into the spacing, so the direction's columns have unit length.
  *
- * Values. DICOM's rescale slope and intercept and NIfTI's scl_slope and scl_inter are applied
- * (vtk-dicom's AutoRescale; here for NIfTI): the voxels hold the values they stand for (HU for
- * CT), as floats where the scaling is not integral.
+ * Values. DICOM's rescale slope and intercept (vtk-dicom's AutoRescale: floats where they are
+ * not integers) and NIfTI's scl_slope and scl_inter (here: floats, doubles for 32-bit and wider
+ * integers) are applied: the voxels hold the values they stand for (HU for CT).
+ *
+ * DICOM. A folder must hold one series; a file in it that looks like DICOM (its "DICM" preamble
+ * or a .dcm name) but that vtk-dicom leaves out of the series (corrupt, cut short) is an error,
+ * not a gap in the volume. Frames vtk-dicom cannot place as slices (an RT dose grid's
+ * GridFrameOffsetVector, which vtk-dicom 0.8 does not read) are refused, not returned as
+ * components.
  *
  * Checks, each an error naming the file (GetErrorMessage(), empty output): the file must be a
  * regular file within vtkShadeKitInputFile::MeshLimit (or a folder, for DICOM); a header whose
@@ -104,7 +110,6 @@ private:
   std::string Format;
   int FileScalarType = 0;
   vtkSmartPointer<vtkImageData> Image; // read by RequestInformation, handed out by RequestData
-  vtkMTimeType ReadTime = 0;
 };
 
 #endif

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -368,10 +369,26 @@ bool vtkShadeKitVolumeHeader::ParseNIfTI(const unsigned char* head, size_t size,
       "): only one 3-D volume (with vector components in dim[5]) is read";
     return false;
   }
+  // The voxel types VTK's reader handles, each with its size; anything else (VTK 9.1's reader
+  // would go on with no scalar type) is refused here, and bitpix must agree.
+  const int datatype = h.Get<std::int16_t>(70);
   const int bitpix = h.Get<std::int16_t>(72);
-  if (bitpix <= 0 || bitpix % 8 != 0 || bitpix > 256)
+  const struct
   {
-    problem = "its NIfTI bits per voxel (bitpix) is " + std::to_string(bitpix);
+    int Code, Bits;
+  } types[] = { { 2, 8 },    { 4, 16 },   { 8, 32 },    { 16, 32 },   { 64, 64 },  { 256, 8 },
+                { 512, 16 }, { 768, 32 }, { 1024, 64 }, { 1280, 64 }, { 128, 24 }, { 2304, 32 } };
+  const auto type = std::find_if(std::begin(types), std::end(types), [&](const auto& t) { return t.Code == datatype; });
+  if (type == std::end(types))
+  {
+    problem = "its NIfTI datatype " + std::to_string(datatype) +
+      " is not supported (integers, float32, float64, RGB24, RGBA32)";
+    return false;
+  }
+  if (bitpix != type->Bits)
+  {
+    problem = "its NIfTI bitpix " + std::to_string(bitpix) + " does not match its datatype " +
+      std::to_string(datatype) + " (" + std::to_string(type->Bits) + " bits)";
     return false;
   }
   const float offset = h.Get<float>(108);
@@ -410,18 +427,31 @@ bool vtkShadeKitVolumeHeader::ParseINR(const char* head, size_t size, Sizes& siz
     return false;
   }
   sizes.DataOffset = end + 4;
+  // Read as CGAL's ImageIO reads it, so that only headers it accepts reach it (it leaks its list
+  // of comment lines when it rejects a header after them): fields up to the first empty or '#'
+  // line (the first line is the magic), keys exactly as written, lines of at most 256 bytes.
   std::istringstream lines(text.substr(0, end));
-  std::string line, type;
+  std::string line, type, cpu;
   std::uint64_t bits = 0;
   bool haveX = false, haveY = false;
+  std::getline(lines, line); // #INRIMAGE-4#{
   while (std::getline(lines, line))
   {
+    if (line.size() > 256)
+    {
+      problem = "its INR header has a line longer than 256 bytes";
+      return false;
+    }
+    if (line.empty() || line[0] == '#')
+    {
+      break;
+    }
     const size_t equals = line.find('=');
-    if (line.empty() || line[0] == '#' || equals == std::string::npos)
+    if (equals == std::string::npos)
     {
       continue;
     }
-    const std::string key = Trim(line.substr(0, equals)), value = Trim(line.substr(equals + 1));
+    const std::string key = line.substr(0, equals), value = Trim(line.substr(equals + 1));
     std::uint64_t count = 0;
     const auto count_of = [&](const char* what, std::uint64_t& target)
     {
@@ -444,7 +474,8 @@ bool vtkShadeKitVolumeHeader::ParseINR(const char* head, size_t size, Sizes& siz
     if (key == "PIXSIZE")
     {
       // "32 bits"
-      if (!ParseCount(value.substr(0, value.find(' ')), 64, bits) || bits == 0 || bits % 8 != 0)
+      if (!ParseCount(value.substr(0, value.find(' ')), 64, bits) ||
+          (bits != 8 && bits != 16 && bits != 32 && bits != 64) || value != std::to_string(bits) + " bits")
       {
         problem = "its INR header's PIXSIZE is '" + value + "'";
         return false;
@@ -453,6 +484,10 @@ bool vtkShadeKitVolumeHeader::ParseINR(const char* head, size_t size, Sizes& siz
     if (key == "TYPE")
     {
       type = value;
+    }
+    if (key == "CPU")
+    {
+      cpu = value;
     }
     if (key == "VX" || key == "VY" || key == "VZ")
     {
@@ -468,6 +503,16 @@ bool vtkShadeKitVolumeHeader::ParseINR(const char* head, size_t size, Sizes& siz
   if (!haveX || !haveY)
   {
     problem = "its INR header does not give XDIM and YDIM";
+    return false;
+  }
+  if (type != "float" && type != "signed fixed" && type != "unsigned fixed")
+  {
+    problem = "its INR header's TYPE is '" + type + "' (float, signed fixed or unsigned fixed)";
+    return false;
+  }
+  if (cpu != "decm" && cpu != "alpha" && cpu != "pc" && cpu != "sun" && cpu != "sgi")
+  {
+    problem = "its INR header's CPU (byte order) is '" + cpu + "' (decm, alpha, pc, sun or sgi)";
     return false;
   }
   if (bits == 0)

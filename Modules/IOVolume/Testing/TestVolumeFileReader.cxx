@@ -203,7 +203,9 @@ struct NIfTI
         Put<float>(b, 280 + 16 * k + 4 * c, this->SRow[k][c]);
     }
     std::memcpy(&b[344], "n+1\0", 4);
-    const int n = this->Dims[0] * this->Dims[1] * this->Dims[2];
+    // Absurd sizes get no voxels: their tests cut the file after the header anyway.
+    const std::int64_t declared = std::int64_t(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+    const int n = declared > (1 << 20) || declared < 0 ? 0 : static_cast<int>(declared);
     for (int v = 0; v < n; ++v)
     {
       const int i = v % this->Dims[0], j = (v / this->Dims[0]) % this->Dims[1], k = v / (this->Dims[0] * this->Dims[1]);
@@ -772,6 +774,20 @@ TEST(VolumeFileReader, TruncatedFiles)
   Write(folder + "/IM-0001.dcm", slice.substr(0, slice.size() / 2));
   ErrorOf(folder + "/IM-0001.dcm");
   EXPECT_ERROR(folder, "1 of the folder's DICOM files cannot be read as part of its series (IM-0001.dcm");
+}
+
+TEST(VolumeFileReader, NIfTIVoxelTypesAreChecked)
+{
+  // Found by the fuzz target: a datatype VTK's reader does not know crashed it.
+  NIfTI unknown;
+  unknown.Datatype = 10;
+  unknown.Bitpix = 8;
+  Write(Temp + "datatype_10.nii", unknown.Bytes());
+  EXPECT_ERROR(Temp + "datatype_10.nii", "datatype 10 is not supported");
+  NIfTI mismatch;
+  mismatch.Bitpix = 16; // float32 declared with 16 bits
+  Write(Temp + "bitpix_mismatch.nii", mismatch.Bytes());
+  EXPECT_ERROR(Temp + "bitpix_mismatch.nii", "bitpix 16 does not match its datatype 16");
 }
 
 TEST(VolumeFileReader, NaNVoxelsAreCounted)
