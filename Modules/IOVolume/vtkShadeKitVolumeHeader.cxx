@@ -420,13 +420,16 @@ bool vtkShadeKitVolumeHeader::ParseINR(const char* head, size_t size, Sizes& siz
     problem = "it is not an INR image (no #INRIMAGE-4#{ header)";
     return false;
   }
-  const size_t end = text.find("##}\n");
-  if (end == std::string::npos)
+  // The header ends with the first line that starts with "##}"; the voxels follow that line.
+  const size_t mark = text.find("\n##}");
+  const size_t newline = mark == std::string::npos ? mark : text.find('\n', mark + 1);
+  if (newline == std::string::npos)
   {
-    problem = "its INR header has no end (##})";
+    problem = "its INR header has no end (a line starting with ##})";
     return false;
   }
-  sizes.DataOffset = end + 4;
+  const size_t end = mark + 1;
+  sizes.DataOffset = newline + 1;
   // Read as CGAL's ImageIO reads it, so that only headers it accepts reach it (it leaks its list
   // of comment lines when it rejects a header after them): fields up to the first empty or '#'
   // line (the first line is the magic), keys exactly as written, lines of at most 256 bytes.
