@@ -503,6 +503,28 @@ TEST(VolumeFileReader, INRReaderErrors)
     EXPECT_EQ(reader->GetErrorMessage().rfind(file + ": ", 0), 0u) << reader->GetErrorMessage();
   }
   EXPECT_ERROR(path, "INR header");
+
+  // Headers CGAL's ImageIO would reject after reading its comment lines (it leaks them then) are
+  // refused before it sees them: found by the fuzz target.
+  const auto inr = [](const std::string& fields)
+  {
+    std::string header = "#INRIMAGE-4#{\n" + fields + "#a comment\n";
+    header += std::string(252 - header.size(), '\n') + "##}\n";
+    return header + std::string(12, 'x');
+  };
+  const std::string good = "XDIM=3\nYDIM=2\nZDIM=2\nVDIM=1\nTYPE=unsigned fixed\nPIXSIZE=8 bits\nCPU=decm\n";
+  Write(Temp + "good.inr", inr(good));
+  EXPECT_EQ(Read(Temp + "good.inr")->GetErrorMessage(), "");
+  Write(Temp + "no_cpu.inr", inr("XDIM=3\nYDIM=2\nZDIM=2\nTYPE=unsigned fixed\nPIXSIZE=8 bits\n"));
+  EXPECT_ERROR(Temp + "no_cpu.inr", "CPU");
+  Write(Temp + "bad_type.inr", inr("XDIM=3\nYDIM=2\nZDIM=2\nTYPE=complex\nPIXSIZE=8 bits\nCPU=decm\n"));
+  EXPECT_ERROR(Temp + "bad_type.inr", "TYPE is 'complex'");
+  Write(Temp + "bad_pixsize.inr", inr("XDIM=3\nYDIM=2\nZDIM=2\nTYPE=float\nPIXSIZE=24 bits\nCPU=decm\n"));
+  EXPECT_ERROR(Temp + "bad_pixsize.inr", "PIXSIZE");
+  std::string inline_end = inr(good);
+  inline_end.replace(inline_end.find("\n##}"), 4, "x##}"); // "##}" inside a line ends nothing
+  Write(Temp + "inline_end.inr", inline_end);
+  EXPECT_ERROR(Temp + "inline_end.inr", "no end");
 }
 
 // --- The real volumes -------------------------------------------------------------------------
