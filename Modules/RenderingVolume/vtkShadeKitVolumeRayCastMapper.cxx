@@ -362,9 +362,30 @@ void vtkShadeKitVolumeRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  // The depth of the opaque geometry drawn before the volume: rays end there.
+  // The depth of the opaque geometry drawn before the volume: rays end there. It is read from
+  // the framebuffer being drawn (a render pass's own, or the window's), in the viewport.
   std::vector<float> depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 1.0f);
-  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, depth.data());
+  {
+    vtkOpenGLState* state = window->GetState();
+    GLint viewport[4] = { x0, y0, width, height };
+    GLint drawFramebuffer = 0, sampleBuffers = 0;
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+    if (sampleBuffers > 0)
+    {
+      // A multisampled target cannot be read directly: VTK resolves it.
+      window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, depth.data());
+    }
+    else
+    {
+      state->PushReadFramebufferBinding();
+      state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(drawFramebuffer));
+      state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadPixels(viewport[0], viewport[1], width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+      state->PopReadFramebufferBinding();
+    }
+  }
   if (!this->RenderImage(ren, vol, depth.data()))
   {
     vtkWarningMacro(<< this->ErrorMessage);

@@ -2,26 +2,36 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitImageIsosurface.h"
 #include "vtkShadeKitMeshFileReader.h"
 #include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
+#include "vtkShadeKitSheppLoganSource.h"
+#include "vtkShadeKitVolumeFileReader.h"
+#include "vtkShadeKitVolumeRayCastMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTriangleFilter.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <vector>
 
@@ -207,6 +217,18 @@ vtkSmartPointer<vtkLight> MakeLight(const vtkShadeKitSceneDescription::Light& l)
   return light;
 }
 
+// The object's "transform": scale, then rotate, then translate.
+vtkSmartPointer<vtkTransform> PlacementOf(const vtkShadeKitSceneDescription::Object& object)
+{
+  const auto& placement = object.Placement;
+  auto transform = vtkSmartPointer<vtkTransform>::New();
+  transform->PostMultiply();
+  transform->Scale(placement.Scale.data());
+  transform->RotateWXYZ(placement.RotateAngle, placement.RotateAxis.data());
+  transform->Translate(placement.Translate.data());
+  return transform;
+}
+
 // The actor of one object: ShadeKit's mapper with the object's shading, reflection and material,
 // and its placement.
 vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& object, vtkPolyData* geometry,
@@ -256,13 +278,7 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   }
   mapper->SetPerspectiveCorrectInterpolation(object.Interpolation ==
                                              vtkShadeKitSceneDescription::Interpolation::Perspective);
-  const auto& placement = object.Placement;
-  vtkNew<vtkTransform> transform;
-  transform->PostMultiply(); // scale, then rotate, then translate
-  transform->Scale(placement.Scale.data());
-  transform->RotateWXYZ(placement.RotateAngle, placement.RotateAxis.data());
-  transform->Translate(placement.Translate.data());
-  actor->SetUserTransform(transform);
+  actor->SetUserTransform(PlacementOf(object));
   return actor;
 }
 } // namespace
@@ -311,14 +327,44 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   lightingModel.AttenuationConvention = scene.Model.Attenuation;
   lightingModel.TwoSided = false; // OpenGL's default (GL_LIGHT_MODEL_TWO_SIDE)
 
-  // Read every mesh first: a scene with one bad mesh adds nothing.
+  // Read every mesh and grid first: a scene with one bad file adds nothing.
   std::vector<vtkSmartPointer<vtkActor>> actors;
+  std::vector<vtkSmartPointer<vtkVolume>> volumes;
   for (size_t index = 0; index < scene.Objects.size(); ++index)
   {
     const auto& object = scene.Objects[index];
     vtkSmartPointer<vtkPolyData> geometry;
     vtkShadeKitSceneDescription::Material material = object.Surface;
-    if (!this->ReadGeometry(index, geometry, material) || !this->GiveNormals(index, geometry))
+    if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Surface)
+    {
+      if (!this->ReadGeometry(index, geometry, material))
+      {
+        return false;
+      }
+    }
+    else
+    {
+      vtkSmartPointer<vtkImageData> grid;
+      if (!this->ReadGrid(index, grid))
+      {
+        return false;
+      }
+      if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
+      {
+        vtkSmartPointer<vtkVolume> volume;
+        if (!this->MakeVolume(index, grid, lightingModel, volume))
+        {
+          return false;
+        }
+        volumes.push_back(volume);
+        continue;
+      }
+      if (!this->ExtractIsosurface(index, grid, geometry))
+      {
+        return false;
+      }
+    }
+    if (!this->GiveNormals(index, geometry))
     {
       return false;
     }
@@ -331,6 +377,10 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   for (const auto& actor : actors)
   {
     renderer->AddActor(actor);
+  }
+  for (const auto& volume : volumes)
+  {
+    renderer->AddVolume(volume);
   }
   this->AddLights(renderer);
   this->PlaceCamera(renderer);
@@ -416,6 +466,164 @@ bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& g
     this->Warnings.push_back(scene.FileName + ": objects[" + std::to_string(index) + "] (" + object.Name +
                              "): normals: " + report);
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::ReadGrid(size_t index, vtkSmartPointer<vtkImageData>& grid)
+{
+  const vtkShadeKitSceneDescription& scene = this->Description;
+  const auto& object = scene.Objects[index];
+  const std::string where = scene.FileName + ": objects[" + std::to_string(index) + "]: ";
+  if (!object.Data.File.empty())
+  {
+    vtkNew<vtkShadeKitVolumeFileReader> reader;
+    reader->SetFileName(object.Data.File);
+    reader->Update();
+    if (!reader->GetErrorMessage().empty())
+    {
+      this->ErrorMessage = where + reader->GetErrorMessage();
+      return false;
+    }
+    grid = reader->GetOutput();
+    return true;
+  }
+  // The phantom's [-1, 1]^3 box, `size` wide and centred at the origin, cut into voxels whose
+  // centres are the samples.
+  const auto& dims = object.Data.PhantomDimensions;
+  const double size = object.Data.PhantomSize;
+  vtkNew<vtkShadeKitSheppLoganSource> phantom;
+  phantom->SetDimensions(dims[0], dims[1], dims[2]);
+  phantom->SetSpacing(size / dims[0], size / dims[1], size / dims[2]);
+  phantom->CenterGridOn();
+  phantom->SetHalfSize(0.5 * size);
+  phantom->SetSupersampling(object.Data.PhantomSupersampling);
+  phantom->Update();
+  if (!phantom->GetErrorMessage().empty())
+  {
+    this->ErrorMessage = where + "phantom: " + phantom->GetErrorMessage();
+    return false;
+  }
+  grid = phantom->GetOutput();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::ExtractIsosurface(size_t index, vtkImageData* grid, vtkSmartPointer<vtkPolyData>& geometry)
+{
+  using D = vtkShadeKitSceneDescription;
+  const vtkShadeKitSceneDescription& scene = this->Description;
+  const auto& extraction = scene.Objects[index].Extraction;
+  vtkNew<vtkShadeKitImageIsosurface> isosurface;
+  isosurface->SetInputData(grid);
+  isosurface->SetMethod(extraction.Method == D::IsosurfaceMethod::FlyingEdges ? vtkShadeKitImageIsosurface::FLYING_EDGES
+                          : extraction.Method == D::IsosurfaceMethod::MarchingCubes
+                          ? vtkShadeKitImageIsosurface::MARCHING_CUBES
+                          : vtkShadeKitImageIsosurface::CGAL_MESHER);
+  if (extraction.ByLabel)
+  {
+    isosurface->LabelModeOn();
+    for (int label : extraction.Labels)
+    {
+      isosurface->AddLabel(label);
+    }
+  }
+  else
+  {
+    isosurface->SetIsoValue(extraction.IsoValue);
+  }
+  if (extraction.SmoothingIterations > 0)
+  {
+    isosurface->SmoothingOn();
+    isosurface->SetSmoothingIterations(extraction.SmoothingIterations);
+  }
+  isosurface->SetNormalMethod(extraction.Normals == D::IsosurfaceNormals::Gradient
+                                ? vtkShadeKitImageIsosurface::GRADIENT_NORMALS
+                                : vtkShadeKitImageIsosurface::MESH_NORMALS);
+  isosurface->Update();
+  const std::string where = scene.FileName + ": objects[" + std::to_string(index) + "].isosurface: ";
+  if (!isosurface->GetErrorMessage().empty())
+  {
+    this->ErrorMessage = where + isosurface->GetErrorMessage();
+    return false;
+  }
+  geometry = isosurface->GetOutput();
+  if (geometry->GetNumberOfCells() == 0)
+  {
+    this->ErrorMessage = where + "the surface is empty (the isovalue or labels miss the data's values)";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::MakeVolume(size_t index, vtkImageData* grid, const vtkShadeKitLightingModel& model,
+                                  vtkSmartPointer<vtkVolume>& volume)
+{
+  using D = vtkShadeKitSceneDescription;
+  const auto& object = this->Description.Objects[index];
+  const auto& style = object.VolumeStyle;
+  vtkNew<vtkColorTransferFunction> colour;
+  for (const auto& p : style.Colour)
+  {
+    colour->AddRGBPoint(p[0], p[1], p[2], p[3]);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (const auto& p : style.Opacity)
+  {
+    opacity->AddPoint(p[0], p[1]);
+  }
+  vtkNew<vtkVolumeProperty> property;
+  property->SetColor(colour);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(style.OpacityUnitDistance);
+  property->SetInterpolationType(style.Interpolation == D::VolumeInterpolation::Nearest ? VTK_NEAREST_INTERPOLATION
+                                                                                        : VTK_LINEAR_INTERPOLATION);
+  property->SetShade(style.Shade ? 1 : 0);
+  const auto& m = object.Surface;
+  property->SetAmbient(m.Ambient[0]);
+  property->SetDiffuse(m.Diffuse[0]);
+  property->SetSpecular(m.Specular[0]);
+  property->SetSpecularPower(m.Shininess);
+  if (style.Mode == D::VolumeMode::Isosurface)
+  {
+    property->GetIsoSurfaceValues()->SetValue(0, style.IsoValue);
+  }
+
+  vtkNew<vtkShadeKitVolumeRayCastMapper> mapper;
+  mapper->SetInputData(grid);
+  switch (style.Mode)
+  {
+    case D::VolumeMode::Composite:
+      mapper->SetBlendModeToComposite();
+      break;
+    case D::VolumeMode::Maximum:
+      mapper->SetBlendModeToMaximumIntensity();
+      break;
+    case D::VolumeMode::Minimum:
+      mapper->SetBlendModeToMinimumIntensity();
+      break;
+    case D::VolumeMode::Average:
+      mapper->SetBlendModeToAverageIntensity();
+      break;
+    case D::VolumeMode::Isosurface:
+      mapper->SetBlendModeToIsoSurface();
+      break;
+  }
+  mapper->SetSampleDistance(style.SampleDistance);
+  mapper->SetTricubic(style.Interpolation == D::VolumeInterpolation::Tricubic);
+  mapper->SetJitter(style.Jitter);
+  mapper->SetPreIntegrated(style.PreIntegrated);
+  mapper->SetShadows(style.Shadows);
+  mapper->SetScatteringBlend(style.ScatteringBlend);
+  mapper->SetAnisotropy(style.Anisotropy);
+  mapper->SetReflection(object.Reflection);
+  mapper->SetLightingModel(model); // the scene's local viewer and attenuation convention too
+
+  volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  volume->SetUserTransform(PlacementOf(object));
   return true;
 }
 

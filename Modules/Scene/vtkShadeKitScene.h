@@ -7,20 +7,26 @@
  * its source, given normals as its "normals" key says, and drawn by vtkShadeKitPolyDataMapper
  * with its shading, reflection model and material (emission, shininess without VTK's clamp,
  * Cook-Torrance's parameters) and the scene's light model; then the lights and the camera.
+ * A volume object's grid (a volume file read by vtkShadeKitVolumeFileReader, or the Shepp-Logan
+ * phantom) is ray cast by vtkShadeKitVolumeRayCastMapper with the same lights and reflection
+ * model; an isosurface object's is extracted by vtkShadeKitImageIsosurface and drawn as a mesh.
  */
 #ifndef vtkShadeKitScene_h
 #define vtkShadeKitScene_h
 
 #include "ShadeKitSceneModule.h" // for the export macro
 #include "vtkObject.h"
+#include "vtkShadeKitLightingModel.h"    // for the volumes' light model
 #include "vtkShadeKitSceneDescription.h" // for the description
 #include "vtkSmartPointer.h"             // for the phases' meshes
 
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkPolyData;
 class vtkRenderer;
+class vtkVolume;
 
 class SHADEKITSCENE_EXPORT vtkShadeKitScene : public vtkObject
 {
@@ -71,8 +77,12 @@ private:
   bool ReadGeometry(size_t index, vtkSmartPointer<vtkPolyData>& geometry,
                     vtkShadeKitSceneDescription::Material& material); // the mesh and its file's material, or the source
   bool GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& geometry); // the "normals" key's, or defaults
-  void AddLights(vtkRenderer* renderer) const;                            // the scene's, or OpenGL's default headlight
-  void PlaceCamera(vtkRenderer* renderer) const;                          // the scene's camera, or VTK's framing
+  bool ReadGrid(size_t index, vtkSmartPointer<vtkImageData>& grid);       // a volume file, or the phantom
+  bool ExtractIsosurface(size_t index, vtkImageData* grid, vtkSmartPointer<vtkPolyData>& geometry);
+  bool MakeVolume(size_t index, vtkImageData* grid, const vtkShadeKitLightingModel& model,
+                  vtkSmartPointer<vtkVolume>& volume); // ray cast by vtkShadeKitVolumeRayCastMapper
+  void AddLights(vtkRenderer* renderer) const;         // the scene's, or OpenGL's default headlight
+  void PlaceCamera(vtkRenderer* renderer) const;       // the scene's camera, or VTK's framing
 
   vtkShadeKitSceneDescription Description;
   bool AllowAnyPath = false;
