@@ -10,11 +10,13 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMapper.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkVolumeCollection.h"
 
 #include <gtest/gtest.h>
 
@@ -210,4 +212,78 @@ TEST(ShadeKitSceneRenderer, GouraudClampsEachVertexAsOpenGLDoes)
   EXPECT_FLOAT_EQ(centre[0], 1.0);
   EXPECT_FLOAT_EQ(centre[1], 1.0);
   EXPECT_FLOAT_EQ(centre[2], 0.5);
+}
+
+TEST(ShadeKitScene, VolumesAndIsosurfacesOfThePhantom)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"objects": [
+      {"volume": {"phantom": {"dimensions": 24, "size": 2}, "mode": "maximum", "opacity": [[0, 1], [1, 1]]}},
+      {"isosurface": {"phantom": {"dimensions": 24, "size": 2}, "iso_value": 0.5}, "shading": "phong"}]})"));
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
+  EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 1);
+  ASSERT_EQ(renderer->GetActors()->GetNumberOfItems(), 1);
+  // The isosurface is the phantom's skull, a closed surface of the 2-unit box's scale.
+  vtkActorCollection* actors = renderer->GetActors(); // (each call refills the collection)
+  actors->InitTraversal();
+  double bounds[6];
+  actors->GetNextActor()->GetMapper()->GetInputAsDataSet()->GetBounds(bounds);
+  EXPECT_NEAR(bounds[1] - bounds[0], 2 * 0.69, 0.1); // the skull's semi-axes, a voxel (0.083) close
+  EXPECT_NEAR(bounds[3] - bounds[2], 2 * 0.92, 0.1);
+  EXPECT_NEAR(bounds[5] - bounds[4], 2 * 0.81, 0.1);
+}
+
+TEST(ShadeKitSceneRenderer, DrawsAVolumeBehindAndInFrontOfAMesh)
+{
+  // A maximum-intensity phantom, white where its density is 1, and a red cube in front of its
+  // centre: the cube's pixels stay red, the volume's show around it.
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"image": {"width": 48, "height": 48},
+    "camera": {"position": [0, 0, 8], "focal_point": [0, 0, 0], "projection": "parallel", "parallel_scale": 1.1},
+    "objects": [
+      {"volume": {"phantom": {"dimensions": 24, "size": 2}, "mode": "maximum", "shade": false,
+                  "colour": [[0, 0, 0, 0], [1, 1, 1, 1]], "opacity": [[0, 1], [1, 1]]}},
+      {"source": {"type": "cube", "x_length": 0.4, "y_length": 0.4, "z_length": 0.4, "center": [0, 0, 1.5]},
+       "shading": "constant", "material": {"ambient": 0, "diffuse": [1, 0, 0]}}]})"));
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+  const auto centre = Pixel(renderer->GetImage(), 24, 24);
+  EXPECT_NEAR(centre[0], 1.0, 1.0 / 255);
+  EXPECT_NEAR(centre[1], 0.0, 1.0 / 255);
+  // Beside the cube, inside the skull's outline, the volume shows (the brain's 0.2 at least; the
+  // shell is thinner than a voxel there); outside it, the black background.
+  const auto side = Pixel(renderer->GetImage(), 24, 10);
+  EXPECT_GT(side[1], 0.15);
+  EXPECT_NEAR(side[0], side[1], 1.0 / 255); // grey, not the cube's red
+  const auto corner = Pixel(renderer->GetImage(), 1, 1);
+  EXPECT_LT(corner[0] + corner[1] + corner[2], 1.0 / 255);
+}
+
+TEST(ShadeKitScene, UnreadableVolumeAddsNothing)
+{
+  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-broken.nii";
+  std::ofstream(path) << "not a NIfTI header";
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene,
+                   R"({"objects": [{"source": {"type": "cube"}},
+    {"volume": {"file": ")" +
+                     path + R"(", "opacity": [[0, 1]]}}]})",
+                   true));
+  vtkNew<vtkRenderer> renderer;
+  EXPECT_FALSE(scene->Populate(renderer));
+  EXPECT_NE(scene->GetErrorMessage().find(path), std::string::npos) << scene->GetErrorMessage();
+  EXPECT_NE(scene->GetErrorMessage().find("objects[1]"), std::string::npos) << scene->GetErrorMessage();
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 0);
+  EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 0);
+}
+
+TEST(ShadeKitScene, AnIsovalueOutsideTheDataIsAnError)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"isosurface": {"phantom": {"dimensions": 16}, "iso_value": 5}}]})"));
+  vtkNew<vtkRenderer> renderer;
+  EXPECT_FALSE(scene->Populate(renderer));
+  EXPECT_NE(scene->GetErrorMessage().find("objects[0].isosurface: the surface is empty"), std::string::npos)
+    << scene->GetErrorMessage();
 }
