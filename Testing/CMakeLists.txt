@@ -42,6 +42,12 @@ shadekit_add_image_test(lecture_attenuation_lecture)
 shadekit_add_image_test(lecture_gouraud_highlight)
 shadekit_add_image_test(lecture_interpolation)
 shadekit_add_image_test(flat_rules)
+# Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
+# phantom's projections and isosurface, a volume around a mesh.
+shadekit_add_image_test(volume_skull)
+shadekit_add_image_test(volume_liver_labels)
+shadekit_add_image_test(volume_phantom)
+shadekit_add_image_test(volume_and_mesh)
 shadekit_add_image_test(fandisk_normals)
 shadekit_add_image_test(real_meshes)
 shadekit_add_image_test(auto_shading)
@@ -197,6 +203,12 @@ shadekit_add_cli_test(Bench.Quick 0
   FILE_MATCHES "${bench_out}/results.csv|^scene,method,chose,triangles,width,height,samples,ms_median,ms_min,ms_max,build_ms,gpu_bytes,rmse,max_error,highlight_error,baseline"
   THEN ${sk} compare "${bench_out}/plots/sphere64_n10_l1_blinn_256.png" "${bench_out}/plots/sphere64_n10_l1_blinn_256.png"
   THEN_STDOUT "of 268800 ")
+# The volume part, quick, on the skull: its files and columns, VTK's two ray casters as rows, and
+# the automatic choice within the budget (against ShadeKit's own fine reference).
+shadekit_add_cli_test(Bench.QuickVolumes 0
+  COMMAND ${sk} bench --quick --scenes skull --out "${bench_out}-volumes"
+  STDOUT "volumes auto: budget met on 1 of 1 volumes"
+  FILE_MATCHES "${bench_out}-volumes/volumes.csv|^volume,method,interpolation,sample_distance_voxels,chose,width,height,ms_median,ms_min,ms_max,first_ms,heap_bytes,rmse,max_error,baseline.skull_composite_128,vtk-fixed-point,trilinear,1,,128,128.*skull_composite_128,vtk-gpu,")
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
   STDERR "--budget '2': expected a number in \\(0, 1\\]")
 

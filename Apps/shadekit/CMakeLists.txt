@@ -14,14 +14,16 @@ add_executable(shadekit
   bench/shadekitBenchReference.cxx
   bench/shadekitBenchRun.cxx
   bench/shadekitBenchReport.cxx
-  bench/shadekitBenchPlot.cxx)
+  bench/shadekitBenchPlot.cxx
+  bench/shadekitBenchVolume.cxx)
 target_link_libraries(shadekit PRIVATE
-  ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::IOVolume ShadeKit::RenderingEGL ShadeKit::RenderingShading
-  ShadeKit::Lighting ShadeKit::Geometry VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
+  ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
+  ShadeKit::Lighting ShadeKit::Geometry ShadeKit::RenderingVolume ShadeKit::IOVolume ShadeKit::Phantom
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
   VTK::CommonComputationalGeometry VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::CommonDataModel CLI11::CLI11)
 target_compile_options(shadekit PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit MODULES
-  ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)
+  ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingVolumeOpenGL2)
 install(TARGETS shadekit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 target_compile_definitions(shadekit PRIVATE SHADEKIT_VERSION="${PROJECT_VERSION}")

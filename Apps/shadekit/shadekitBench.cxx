@@ -8,6 +8,7 @@
 //   bench/shadekitBenchRun         one method on one scene: times and errors
 //   bench/shadekitBenchReport      results.csv, results.md, how the automatic choice did
 //   bench/shadekitBenchPlot        error against time, with the Pareto front
+//   bench/shadekitBenchVolume      the volumes: ray casters, sample distances, the choice, the mesh
 #include "shadekitArguments.h"
 
 #include "bench/shadekitBenchMatrix.h"
@@ -16,6 +17,9 @@
 #include "bench/shadekitBenchReport.h"
 #include "bench/shadekitBenchRun.h"
 #include "bench/shadekitBenchShapes.h"
+#include "bench/shadekitBenchVolume.h"
+
+#include "vtkShadeKitSceneParser.h"
 
 #include "vtkPolyData.h"
 
@@ -34,7 +38,11 @@ choice), and measures each: median, minimum and maximum frame time over warm fra
 read back, so the GPU has finished), shader build time, GPU buffer bytes, and the error against
 the lighting core evaluated per pixel on the exact surface (RMSE, maximum, at the brightest
 highlight). Writes DIR/results.csv, DIR/results.md and DIR/plots/<scene>.png (error against time,
-the Pareto front drawn), then prints how the automatic choice did as its last two lines.)";
+the Pareto front drawn), then prints how the automatic choice did as its last two lines.
+Volumes first: the Shepp-Logan phantom and CGAL's skull and liver, each by ShadeKit's ray caster
+at several sample distances and interpolations, by VTK's fixed-point and GPU ray casters, by the
+automatic choice and (isosurfaces) as a mesh; their times, heap and error against the phantom's
+closed form or a fine reference in DIR/volumes.csv, DIR/volumes.md and DIR/plots/<volume>.png.)";
 
 struct Options
 {
@@ -53,14 +61,18 @@ int Run(const CLI::App& command, const Options& o)
     return Fail("bench", shadekit::UnknownOption("bench", unexpected.front()));
   }
   std::vector<SceneSpec> scenes = Matrix(o.Quick);
+  std::vector<VolumeSpec> volumes = VolumeMatrix(o.Quick);
   if (!o.Only.empty())
   {
     scenes.erase(std::remove_if(scenes.begin(), scenes.end(),
                                 [&](const SceneSpec& spec) { return spec.Name().find(o.Only) == std::string::npos; }),
                  scenes.end());
-    if (scenes.empty())
+    volumes.erase(std::remove_if(volumes.begin(), volumes.end(),
+                                 [&](const VolumeSpec& spec) { return spec.Name.find(o.Only) == std::string::npos; }),
+                  volumes.end());
+    if (scenes.empty() && volumes.empty())
     {
-      return Fail("bench", "--scenes '" + o.Only + "': no scene's name contains it");
+      return Fail("bench", "--scenes '" + o.Only + "': no scene's or volume's name contains it");
     }
   }
   // Folders only now that every argument is known to be good: a refused run leaves nothing.
@@ -70,6 +82,47 @@ int Run(const CLI::App& command, const Options& o)
     return Fail("bench", error);
   }
   const int frames = WarmFrames(o.Quick);
+  VolumeReport volumeReport(frames, o.Budget);
+  for (const VolumeSpec& spec : volumes)
+  {
+    std::vector<VolumeRow> rows =
+      MeasureVolume(spec, vtkShadeKitSceneParser::ExternalDataDirectory(), o.Budget, frames, error);
+    if (rows.empty())
+    {
+      return Fail("bench", spec.Name + ": " + error);
+    }
+    volumeReport.Add(rows);
+    std::vector<Row> points; // the plot's: one point a row
+    for (const VolumeRow& r : rows)
+    {
+      Row point;
+      point.Scene = r.Volume;
+      point.Method = r.Method + (r.Interpolation == "-" || r.Method == "auto" ? "" : " " + r.Interpolation) +
+        (r.SampleDistance > 0 && r.Method != "auto" ? " " + std::to_string(r.SampleDistance).substr(0, 4) : "");
+      point.Chose = r.Chose;
+      point.Median = r.Median;
+      point.Rmse = r.Rmse;
+      points.push_back(point);
+    }
+    const std::string plot = o.Out + "/plots/" + spec.Name + ".png";
+    if (!Plot(points, plot))
+    {
+      return Fail("bench", plot + ": cannot write the plot");
+    }
+    std::cout << spec.Name << ": auto chose " << rows.back().Chose << " (RMSE " << rows.back().Rmse << ")\n";
+  }
+  if (!volumes.empty() && !volumeReport.Write(o.Out, error))
+  {
+    return Fail("bench", error);
+  }
+  if (!volumes.empty())
+  {
+    volumeReport.PrintSummary(std::cout, o.Out);
+  }
+  if (scenes.empty())
+  {
+    return shadekit::Success;
+  }
   Report report(o.Quick, frames, o.Budget);
   for (const SceneSpec& spec : scenes)
   {
