@@ -34,8 +34,11 @@ namespace
 namespace caster = vtkShadeKitVolumeRayCaster;
 
 // Entries of the sampled transfer functions: fine enough that a step in a table is far below
-// an 8-bit level for any transfer function a user draws by hand.
+// an 8-bit level for any transfer function a user draws by hand. Pre-integration tabulates every
+// pair of entries, up to 256 x 256 (vtkShadeKitVolumeRayCaster), composited through every entry
+// between them: more entries only cost time there (4096 took 5.5 s a table on the skull).
 constexpr int TableSize = 4096;
+constexpr int PreIntegratedTableSize = 256;
 
 // Draws the ray caster's image over the viewport: premultiplied colour blended over what is
 // there, and the hit depth (isosurface mode) written in a second pass.
@@ -247,14 +250,17 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   {
     return fail("the scalar opacity function has no points");
   }
-  transfer.Opacity.resize(TableSize);
-  opacity->GetTable(transfer.Range[0], transfer.Range[1], TableSize, transfer.Opacity.data());
-  transfer.Colour.resize(TableSize);
+  const int entries = this->PreIntegrated && this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND
+    ? PreIntegratedTableSize
+    : TableSize;
+  transfer.Opacity.resize(entries);
+  opacity->GetTable(transfer.Range[0], transfer.Range[1], entries, transfer.Opacity.data());
+  transfer.Colour.resize(entries);
   if (property->GetColorChannels() == 1)
   {
-    std::vector<float> grey(TableSize);
-    property->GetGrayTransferFunction(0)->GetTable(transfer.Range[0], transfer.Range[1], TableSize, grey.data());
-    for (int i = 0; i < TableSize; ++i)
+    std::vector<float> grey(entries);
+    property->GetGrayTransferFunction(0)->GetTable(transfer.Range[0], transfer.Range[1], entries, grey.data());
+    for (int i = 0; i < entries; ++i)
     {
       transfer.Colour[i] = { { grey[i], grey[i], grey[i] } };
     }
@@ -266,7 +272,7 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
     {
       return fail("the colour transfer function has no points");
     }
-    colour->GetTable(transfer.Range[0], transfer.Range[1], TableSize, transfer.Colour.front().data());
+    colour->GetTable(transfer.Range[0], transfer.Range[1], entries, transfer.Colour.front().data());
   }
 
   // Everything in eye coordinates: the lights' frame (vtkShadeKitVTKAdapter::LightsOf).

@@ -269,7 +269,7 @@ bad_special(OutputIntoMissingFolder 2 TIMEOUT 10 COMMAND ${bad_sk} render "${cub
 # bench: a filter that matches nothing creates no output folder; --out needs a value.
 bad_special(BenchNoMatchCreatesNothing 2 COMMAND ${bad_sk} bench --scenes NOMATCH --out bench-out
   DEFINES -DCLEAN=bench-out -DEXPECT_NO_FILE=bench-out
-  TOOL bench NAMES NOMATCH STDERR "--scenes 'NOMATCH': no scene's name contains it")
+  TOOL bench NAMES NOMATCH STDERR "--scenes 'NOMATCH': no scene's or volume's name contains it")
 bad_special(BenchOutNeedsAValue 2 TIMEOUT 10 COMMAND ${bad_sk} bench --out
   TOOL bench NAMES --out STDERR "--out needs a value")
 

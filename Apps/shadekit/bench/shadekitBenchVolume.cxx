@@ -360,6 +360,7 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
       mapper->SetSampleDistance(distance * voxel);
       mapper->SetTricubic(interpolation == "tricubic");
       mapper->SetPreIntegrated(preIntegrated);
+      mapper->SetShadows(spec.Shadows);
       property->SetInterpolationType(interpolation == "nearest" ? VTK_NEAREST_INTERPOLATION : VTK_LINEAR_INTERPOLATION);
       auto volume = vtkSmartPointer<vtkVolume>::New();
       volume->SetMapper(mapper);
@@ -427,7 +428,7 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
   {
     shadekit("tricubic", d, false);
   }
-  if (spec.Mode == "composite")
+  if (spec.Mode == "composite" && !spec.Shadows)
   {
     for (double d : quick ? std::vector<double>{ 2.0 } : std::vector<double>{ 2.0, 1.0 })
     {
@@ -479,6 +480,7 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
     mapper->SetBlendMode(BlendModeOf(spec.Mode));
     mapper->AutomaticSamplingOn();
     mapper->SetErrorBudget(budget);
+    mapper->SetShadows(spec.Shadows);
     property->SetInterpolationTypeToLinear();
     auto volume = vtkSmartPointer<vtkVolume>::New();
     volume->SetMapper(mapper);
@@ -502,6 +504,7 @@ std::vector<VolumeSpec> VolumeMatrix(bool quick)
            { "phantom128_average_512", "", 128, "average", false, 512 },
            { "phantom128_isosurface_512", "", 128, "isosurface", true, 512 },
            { "skull_composite_512", "cgal/skull_2.9.inr", 0, "composite", true, 512 },
+           { "skull_shadows_256", "cgal/skull_2.9.inr", 0, "composite", true, 256, true },
            { "liver_composite_512", "cgal/liver.inr.gz", 0, "composite", false, 512 } };
 }
 
@@ -542,6 +545,7 @@ std::vector<VolumeRow> MeasureVolume(const VolumeSpec& spec, const std::string& 
       mapper->SetBlendMode(BlendModeOf(spec.Mode));
       mapper->SetSampleDistance(voxel / 8.0);
       mapper->TricubicOn();
+      mapper->SetShadows(spec.Shadows);
       vtkNew<vtkVolume> volume;
       volume->SetMapper(mapper);
       volume->SetProperty(property);

@@ -22,7 +22,8 @@ struct VolumeSpec
   int PhantomSide = 64;
   std::string Mode; // composite, maximum, average, isosurface
   bool Shade = false;
-  int Size = 256; // the image is Size x Size pixels
+  int Size = 256;       // the image is Size x Size pixels
+  bool Shadows = false; // ShadeKit's rows and the reference cast shadow rays (VTK 9.1's cannot)
 };
 
 // The volumes of the study; `quick`: the subset for make demo and the tests.
