@@ -159,6 +159,27 @@ shadekit_add_cli_test(Info.Volume.Missing 2 COMMAND ${sk} info "${cli_out}/no_su
 file(MAKE_DIRECTORY "${cli_out}/no_dicom_here")
 shadekit_add_cli_test(Info.Volume.EmptyFolder 2 COMMAND ${sk} info "${cli_out}/no_dicom_here"
   STDERR "no DICOM image series")
+# render: a constant volume and a one-voxel-thick one are legal (an image, no NaN); a volume
+# whose spacing is 0 is refused with the file named and nothing written.
+file(WRITE "${cli_out}/constant.mha"
+  "${volume_header}DimSize = 2 2 2\nElementSpacing = 1 1 1\nElementDataFile = LOCAL\n00000000000000000000000000000000")
+file(WRITE "${cli_out}/thin.mha"
+  "${volume_header}DimSize = 4 4 1\nElementSpacing = 1 1 1\nElementDataFile = LOCAL\n0000111122223333000011112222333300001111222233330000111122223333")
+foreach (grid constant thin zero_spacing)
+  file(WRITE "${cli_out}/volume_${grid}.json" "{ \"image\": { \"width\": 32, \"height\": 32 }, \"objects\": [
+    { \"volume\": { \"file\": \"${grid}.mha\", \"opacity\": [[0, 0.5]], \"colour\": [[0, 1, 1, 1]] } },
+    { \"source\": { \"type\": \"sphere\", \"radius\": 0.2 } } ] }")
+endforeach ()
+shadekit_add_cli_test(Render.Volume.Constant 0
+  COMMAND ${sk} render "${cli_out}/volume_constant.json" -o "${cli_out}/volume_constant.png"
+  FILE "${cli_out}/volume_constant.png" STDERR_NOT "NaN|ERR|Warning")
+shadekit_add_cli_test(Render.Volume.OneVoxelThick 0
+  COMMAND ${sk} render "${cli_out}/volume_thin.json" -o "${cli_out}/volume_thin.png"
+  FILE "${cli_out}/volume_thin.png" STDERR_NOT "NaN|ERR|Warning")
+shadekit_add_cli_test(Render.Volume.ZeroSpacing 2
+  COMMAND ${sk} render "${cli_out}/volume_zero_spacing.json" -o "${never}"
+  STDERR "volume_zero_spacing.json: objects\\[0\\]: [^\n]*zero_spacing.mha: its voxel spacing along y is 0"
+  NO_FILE "${never}")
 shadekit_add_cli_test(Info.Volume.WithEnv 2 COMMAND ${sk} info --env "${cli_out}/huge.mha"
   STDERR "--env takes no VOLUME")
 

@@ -16,7 +16,10 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitScene.h"
+#include "vtkShadeKitVolumeRayCastMapper.h"
 #include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -95,7 +98,7 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
   }
   this->Window = window;
   this->Renderer = renderer;
-  if (!this->RenderAgain() || !this->CheckFinite(scene))
+  if (!this->RenderAgain() || !this->CheckVolumes(scene) || !this->CheckFinite(scene))
   {
     this->Image = nullptr;
     return false;
@@ -119,6 +122,40 @@ long long vtkShadeKitSceneRenderer::CountNonFinite(vtkImageData* image)
     bad += std::isfinite(p[i]) ? 0 : 1;
   }
   return bad;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitSceneRenderer::CheckVolumes(vtkShadeKitScene* scene)
+{
+  // The k-th vtkVolume is the k-th volume object of the description (vtkShadeKitScene adds them
+  // in order).
+  const auto& description = scene->GetDescription();
+  std::vector<size_t> objects;
+  for (size_t i = 0; i < description.Objects.size(); ++i)
+  {
+    if (description.Objects[i].Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
+    {
+      objects.push_back(i);
+    }
+  }
+  vtkVolumeCollection* volumes = this->Renderer->GetVolumes();
+  vtkCollectionSimpleIterator it;
+  volumes->InitTraversal(it);
+  size_t k = 0;
+  while (vtkVolume* volume = volumes->GetNextVolume(it))
+  {
+    auto* mapper = vtkShadeKitVolumeRayCastMapper::SafeDownCast(volume->GetMapper());
+    if (mapper && !mapper->GetErrorMessage().empty())
+    {
+      const std::string which = k < objects.size()
+        ? "objects[" + std::to_string(objects[k]) + "] (" + description.Objects[objects[k]].Name + ")"
+        : std::string("a volume");
+      this->ErrorMessage = description.FileName + ": " + which + ": " + mapper->GetErrorMessage();
+      return false;
+    }
+    ++k;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -71,6 +71,7 @@ private:
   bool ReadBack();
   static long long CountNonFinite(vtkImageData* image);
   bool CheckFinite(vtkShadeKitScene* scene);
+  bool CheckVolumes(vtkShadeKitScene* scene); // a volume its mapper could not draw is an error
 
   int Size[2] = { 0, 0 };
   vtkSmartPointer<vtkRenderWindow> Window;
