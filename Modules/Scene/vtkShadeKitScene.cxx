@@ -494,8 +494,19 @@ bool vtkShadeKitScene::ReadGrid(size_t index, vtkSmartPointer<vtkImageData>& gri
   const double size = object.Data.PhantomSize;
   vtkNew<vtkShadeKitSheppLoganSource> phantom;
   phantom->SetDimensions(dims[0], dims[1], dims[2]);
-  phantom->SetSpacing(size / dims[0], size / dims[1], size / dims[2]);
-  phantom->CenterGridOn();
+  const double slab = size / dims[0]; // a slice's thickness: one voxel of x
+  phantom->SetSpacing(size / dims[0], size / dims[1], object.Data.PhantomSlice ? slab : size / dims[2]);
+  if (object.Data.PhantomSlice)
+  {
+    // Two layers of voxel centres half a voxel either side of the slice's height.
+    phantom->CenterGridOff();
+    phantom->SetOrigin(0.5 * size * (1.0 / dims[0] - 1.0), 0.5 * size * (1.0 / dims[1] - 1.0),
+                       0.5 * size * object.Data.PhantomSliceZ - 0.5 * slab);
+  }
+  else
+  {
+    phantom->CenterGridOn();
+  }
   phantom->SetHalfSize(0.5 * size);
   phantom->SetSupersampling(object.Data.PhantomSupersampling);
   phantom->Update();

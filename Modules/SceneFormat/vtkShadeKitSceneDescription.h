@@ -149,6 +149,8 @@ struct vtkShadeKitSceneDescription
     std::array<int, 3> PhantomDimensions{ { 64, 64, 64 } }; // voxels along x, y, z
     double PhantomSize = 2.0;                               // the phantom's [-1, 1]^3 box, this wide
     int PhantomSupersampling = 1;                           // n^3 point samples averaged per voxel
+    bool PhantomSlice = false;                              // one voxel thick, at PhantomSliceZ: an axial slice
+    double PhantomSliceZ = 0.0;                             // in the phantom's [-1, 1] units
   };
 
   enum class VolumeMode

@@ -526,7 +526,7 @@ int WholeNumber(const json& v, const std::string& path, int lo, int hi)
 
 // "file" or "phantom": where a volume's or an isosurface's grid comes from.
 void ParseGrid(ObjectReader& r, const std::string& baseDirectory, vtkShadeKitPathPolicy& files,
-               vtkShadeKitSceneDescription::Grid& grid)
+               vtkShadeKitSceneDescription::Grid& grid, bool sliceAllowed)
 {
   const json* file = r.Find("file");
   const json* phantom = r.Find("phantom");
@@ -563,6 +563,16 @@ void ParseGrid(ObjectReader& r, const std::string& baseDirectory, vtkShadeKitPat
   if (const json* n = p.Find("supersampling"))
   {
     grid.PhantomSupersampling = WholeNumber(*n, p.Child("supersampling"), 1, 8);
+  }
+  if (const json* z = sliceAllowed ? p.Find("slice") : nullptr)
+  {
+    // One voxel thick: two layers of voxel centres straddling z (a ray caster's box of one layer
+    // would be flat), drawn by a volume's maximum (or any) projection.
+    grid.PhantomSlice = true;
+    grid.PhantomSliceZ = ObjectReader::AsNumber(*z, p.Child("slice"));
+    Require(grid.PhantomSliceZ >= -1 && grid.PhantomSliceZ <= 1, p.Child("slice"),
+            "must be from -1 to 1 (the phantom's own units)");
+    grid.PhantomDimensions[2] = 2;
   }
   p.Finish();
 }
@@ -715,7 +725,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
     object.Kind =
       isVolume ? vtkShadeKitSceneDescription::ObjectKind::Volume : vtkShadeKitSceneDescription::ObjectKind::Isosurface;
     ObjectReader g(isVolume ? *volume : *isosurface, r.Child(key));
-    ParseGrid(g, baseDirectory, files, object.Data);
+    ParseGrid(g, baseDirectory, files, object.Data, isVolume); // (a slice has no isosurface)
     if (isVolume)
     {
       ParseVolume(g, object.VolumeStyle);

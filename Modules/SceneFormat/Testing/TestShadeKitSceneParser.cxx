@@ -402,6 +402,14 @@ TEST(SceneParser, ReadsVolumesAndIsosurfaces)
   EXPECT_EQ(surface.Extraction.SmoothingIterations, 10);
   EXPECT_EQ(surface.Extraction.Normals, D::IsosurfaceNormals::Gradient);
   EXPECT_EQ(surface.Shading, D::Shading::Phong);
+
+  ASSERT_TRUE(Parse(R"({"objects": [{"volume": {"phantom": {"dimensions": 40, "slice": -0.25},
+                                                 "opacity": [[0, 1]]}}]})",
+                    scene, error))
+    << error;
+  EXPECT_TRUE(scene.Objects[0].Data.PhantomSlice);
+  EXPECT_EQ(scene.Objects[0].Data.PhantomSliceZ, -0.25);
+  EXPECT_EQ(scene.Objects[0].Data.PhantomDimensions, (std::array<int, 3>{ { 40, 40, 2 } })); // two layers
 }
 
 TEST(SceneParser, RejectsBadTransferFunctionsAndGrids)
@@ -443,6 +451,9 @@ TEST(SceneParser, RejectsBadTransferFunctionsAndGrids)
             std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {"dimensions": 1024}, "opacity": [[0, 1]]}}]})")
               .find("objects[0].volume.phantom.dimensions: more than 512^3 voxels"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {"slice": 1.5}, "opacity": [[0, 1]]}}]})")
+              .find("objects[0].volume.phantom.slice: must be from -1 to 1"),
             std::string::npos);
   EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"opacity": [[0, 1]]}}]})").find("needs exactly one of 'file'"),
             std::string::npos);
