@@ -405,9 +405,9 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
     };
     methods.push_back(m);
   };
-  if (!iso)
+  if (!iso && spec.Mode != "average")
   {
-    // VTK's fixed-point mapper has no isosurface mode.
+    // VTK 9.1's fixed-point mapper has no isosurface mode, and draws nothing in average mode.
     for (double d : quick ? std::vector<double>{ 1.0 } : std::vector<double>{ 2.0, 1.0, 0.5 })
     {
       vtkMapper("vtk-fixed-point", d);
