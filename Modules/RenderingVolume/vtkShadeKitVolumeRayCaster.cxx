@@ -98,12 +98,22 @@ bool Invert4(const Mat4& m, Mat4& out)
   inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10] + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] -
     a[8] * a[2] * a[5];
   const double det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
-  double scale = 0.0;
-  for (double v : m)
+  // Singular relative to Hadamard's bound (|det| is at most the product of the row lengths, and of
+  // the column lengths): unlike a bound from the largest entry it ignores how far a translation
+  // reaches, so that a grid far from the eye (a view matrix's large offset) stays invertible.
+  double rows = 1.0, columns = 1.0;
+  for (int i = 0; i < 4; ++i)
   {
-    scale = std::max(scale, std::fabs(v));
+    double r = 0.0, c = 0.0;
+    for (int j = 0; j < 4; ++j)
+    {
+      r += a[4 * i + j] * a[4 * i + j];
+      c += a[4 * j + i] * a[4 * j + i];
+    }
+    rows *= std::sqrt(r);
+    columns *= std::sqrt(c);
   }
-  if (!std::isfinite(det) || !(std::fabs(det) > 1e-12 * scale * scale * scale * scale))
+  if (!std::isfinite(det) || !(std::fabs(det) > 1e-12 * std::min(rows, columns)))
   {
     return false;
   }
