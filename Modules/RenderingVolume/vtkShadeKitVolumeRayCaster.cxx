@@ -1014,6 +1014,116 @@ struct Renderer
                           });
   }
 
+  // What a ray's march needs: its line in index space and in the frame, and its sample lattice.
+  struct March
+  {
+    vec3 O, D;         // index space: o + t d
+    vec3 Near, Dir;    // the frame: near + t dir
+    double Dt, Jitter; // samples at t = (k + jitter) dt
+    double KFirst, KLast;
+    bool Skip;
+  };
+
+  // Composite's march, on its own (not inlined into Ray) so that the compiler keeps its few
+  // values in registers instead of spilling the other modes'.
+  template <class Interp, bool Pre>
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void
+  Composite(const March& m, Pixel& out, Counts& counts, std::int64_t& sampleCount) const
+  {
+    const Settings& S = this->C.S;
+    const Field field = this->C.F;
+    const vec3 o = m.O, d = m.D;
+    const double dt = m.Dt, jitter = m.Jitter, kLast = m.KLast;
+    const bool skip = m.Skip, shade = S.Shade, early = S.EarlyTermination;
+    const double stop = S.TerminationOpacity;
+    std::int64_t samples = 0, skipped = 0;
+    double A = 0.0;
+    vec3 Csum;
+    double previous = 0.0;
+    bool first = true;
+    // Samples up to kChecked lie in a block already found not skippable: no need to ask again.
+    double kChecked = -std::numeric_limits<double>::infinity();
+    for (double k = m.KFirst; k <= kLast; k += 1.0)
+    {
+      const double t = (k + jitter) * dt;
+      const vec3 p = o + d * t;
+      const double s = Interp::Sample(field, p);
+      ++samples;
+      double a;
+      vec3 colour;
+      if (Pre)
+      {
+        const std::array<float, 4> seg = this->C.PreLookup(first ? s : previous, s);
+        a = seg[3];
+        colour = a > 0.0 ? vec3(seg[0], seg[1], seg[2]) * (1.0 / a) : vec3();
+        previous = s;
+        first = false;
+      }
+      else
+      {
+        a = this->C.Classify(s, colour);
+      }
+      if (a > 0.0)
+      {
+        if (shade)
+        {
+          colour = this->Lit<Interp>(colour, m.Near + m.Dir * t, p, counts);
+        }
+        Csum += colour * ((1.0 - A) * a);
+        A += (1.0 - A) * a;
+        if (A >= stop)
+        {
+          if (out.Depth == 1.0f)
+          {
+            out.Depth = static_cast<float>(this->WindowDepth(m.Near + m.Dir * t));
+          }
+          if (early)
+          {
+            ++counts.TerminatedRays;
+            break;
+          }
+        }
+      }
+      else if (skip && k > kChecked)
+      {
+        // The last sample k' still in this sample's block.
+        int b[3];
+        const std::size_t id = this->C.BlockOf(p, b);
+        const double last = std::min(std::floor(this->C.BlockExit(b, o, d) / dt - jitter), kLast);
+        if (this->C.BlockEmpty[id] != 0 && last > k + 1.0)
+        {
+          // Every sample up to `last` has zero opacity (its segments too): only the last
+          // one's scalar is needed, as the front of the next pre-integrated segment.
+          skipped += static_cast<std::int64_t>(last - k - 1.0);
+          k = last;
+          if (Pre)
+          {
+            previous = Interp::Sample(field, o + d * ((k + jitter) * dt));
+            ++samples;
+          }
+          else
+          {
+            ++skipped;
+          }
+        }
+        else
+        {
+          // Not skippable up to the block's last sample; that one may round into the next block.
+          kChecked = last - 1.0;
+        }
+      }
+    }
+    sampleCount += samples;
+    counts.SkippedSamples += skipped;
+    out.RGBA[0] = static_cast<float>(Csum.x);
+    out.RGBA[1] = static_cast<float>(Csum.y);
+    out.RGBA[2] = static_cast<float>(Csum.z);
+    out.RGBA[3] = static_cast<float>(A);
+  }
+
   template <class Interp>
   void Ray(int x, int y, Pixel& out, Counts& counts) const
   {
@@ -1094,80 +1204,15 @@ struct Renderer
     switch (S.Mode)
     {
       case Mode::Composite:
-      {
-        double A = 0.0;
-        vec3 Csum;
-        double previous = 0.0;
-        bool first = true;
-        for (double k = kFirst; k <= kLast; k += 1.0)
+        if (S.PreIntegrated)
         {
-          const double t = (k + jitter) * dt;
-          const vec3 p = indexAt(t);
-          const double s = Interp::Sample(field, p);
-          ++samples;
-          double a;
-          vec3 colour;
-          if (S.PreIntegrated)
-          {
-            const std::array<float, 4> seg = this->C.PreLookup(first ? s : previous, s);
-            a = seg[3];
-            colour = a > 0.0 ? vec3(seg[0], seg[1], seg[2]) * (1.0 / a) : vec3();
-          }
-          else
-          {
-            a = this->C.Classify(s, colour);
-          }
-          previous = s;
-          first = false;
-          if (a > 0.0)
-          {
-            if (S.Shade)
-            {
-              colour = this->Lit<Interp>(colour, frameAt(t), p, counts);
-            }
-            Csum += colour * ((1.0 - A) * a);
-            A += (1.0 - A) * a;
-            if (A >= S.TerminationOpacity)
-            {
-              if (out.Depth == 1.0f)
-              {
-                out.Depth = static_cast<float>(this->WindowDepth(frameAt(t)));
-              }
-              if (S.EarlyTermination)
-              {
-                ++counts.TerminatedRays;
-                break;
-              }
-            }
-          }
-          else if (skip)
-          {
-            bool can = false;
-            const double last = skipTo(k, p, 0.0, can);
-            if (can)
-            {
-              // Every sample up to `last` has zero opacity (its segments too): only the last
-              // one's scalar is needed, as the front of the next pre-integrated segment.
-              counts.SkippedSamples += static_cast<std::int64_t>(last - k - 1.0);
-              k = last;
-              if (S.PreIntegrated)
-              {
-                previous = Interp::Sample(field, indexAt((k + jitter) * dt));
-                ++samples;
-              }
-              else
-              {
-                ++counts.SkippedSamples;
-              }
-            }
-          }
+          this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
         }
-        out.RGBA[0] = static_cast<float>(Csum.x);
-        out.RGBA[1] = static_cast<float>(Csum.y);
-        out.RGBA[2] = static_cast<float>(Csum.z);
-        out.RGBA[3] = static_cast<float>(A);
+        else
+        {
+          this->Composite<Interp, false>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
+        }
         break;
-      }
       case Mode::Maximum:
       case Mode::Minimum:
       {
