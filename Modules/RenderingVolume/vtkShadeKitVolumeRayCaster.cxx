@@ -1124,6 +1124,117 @@ struct Renderer
     out.RGBA[3] = static_cast<float>(A);
   }
 
+  // Composite, trilinear, plain tables of one size (what the mapper gives): Composite<> with
+  // Field::Trilinear and Context::Classify written out over local copies of what they read, the
+  // same arithmetic in the same order (the same image), in a third of the instructions: nothing in
+  // the loop is read through a pointer that a store might change.
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void CompositeTrilinear(const March& m, Pixel& out, Counts& counts, std::int64_t& sampleCount) const
+  {
+    const Settings& S = this->C.S;
+    const Field& F = this->C.F;
+    const float* const scalars = F.S;
+    const std::ptrdiff_t sy = F.Stride[1], sz = F.Stride[2];
+    const std::ptrdiff_t ex = F.Step[0], ey = F.Step[1], ez = F.Step[2];
+    const double hx = F.Hi[0], hy = F.Hi[1], hz = F.Hi[2];
+    const int mx = F.MaxCell[0], my = F.MaxCell[1], mz = F.MaxCell[2];
+    const float* const table = this->C.Combined.front().data();
+    const double r0 = this->C.OpacityTable.R0, scale = this->C.OpacityTable.Scale;
+    const double uMax = this->C.OpacityTable.N - 1.0;
+    const int eMax = this->C.OpacityTable.N - 2;
+    const unsigned char* const empty = this->C.BlockEmpty.empty() ? nullptr : this->C.BlockEmpty.data();
+    const double ox = m.O.x, oy = m.O.y, oz = m.O.z, dx = m.D.x, dy = m.D.y, dz = m.D.z;
+    const double dt = m.Dt, jitter = m.Jitter, kLast = m.KLast;
+    const bool skip = m.Skip && empty, shade = S.Shade, early = S.EarlyTermination;
+    const double stop = S.TerminationOpacity;
+    std::int64_t samples = 0, skipped = 0;
+    double A = 0.0, cr = 0.0, cg = 0.0, cb = 0.0;
+    float depth = 1.0f;
+    bool terminated = false;
+    double kChecked = -std::numeric_limits<double>::infinity();
+    for (double k = m.KFirst; k <= kLast; k += 1.0)
+    {
+      const double t = (k + jitter) * dt;
+      const double px = ox + dx * t, py = oy + dy * t, pz = oz + dz * t;
+      const double x = std::min(std::max(px, 0.0), hx);
+      const double y = std::min(std::max(py, 0.0), hy);
+      const double z = std::min(std::max(pz, 0.0), hz);
+      const int i = std::min(static_cast<int>(x), mx);
+      const int j = std::min(static_cast<int>(y), my);
+      const int l = std::min(static_cast<int>(z), mz);
+      const double fx = x - i, fy = y - j, fz = z - l;
+      const float* c = scalars + (i + j * sy + l * sz);
+      const double c00 = c[0] + fx * (c[ex] - c[0]);
+      const double c10 = c[ey] + fx * (c[ey + ex] - c[ey]);
+      const double c01 = c[ez] + fx * (c[ez + ex] - c[ez]);
+      const double c11 = c[ez + ey] + fx * (c[ez + ey + ex] - c[ez + ey]);
+      const double c0 = c00 + fy * (c10 - c00);
+      const double c1 = c01 + fy * (c11 - c01);
+      const double s = c0 + fz * (c1 - c0);
+      ++samples;
+      double u = (s - r0) * scale;
+      u = u < 0.0 ? 0.0 : (u > uMax ? uMax : u);
+      int e = static_cast<int>(u);
+      e = e > eMax ? eMax : e;
+      const double f = u - e;
+      const float* lo = table + 4 * e;
+      const double a = lo[3] + f * (lo[7] - lo[3]);
+      if (a > 0.0)
+      {
+        vec3 colour(lo[0] + f * (lo[4] - lo[0]), lo[1] + f * (lo[5] - lo[1]), lo[2] + f * (lo[6] - lo[2]));
+        if (shade)
+        {
+          colour = this->Lit<TrilinearTag>(colour, m.Near + m.Dir * t, vec3(px, py, pz), counts);
+        }
+        const double w = (1.0 - A) * a;
+        cr += colour.x * w;
+        cg += colour.y * w;
+        cb += colour.z * w;
+        A += w;
+        if (A >= stop)
+        {
+          if (depth == 1.0f && out.Depth == 1.0f)
+          {
+            depth = static_cast<float>(this->WindowDepth(m.Near + m.Dir * t));
+          }
+          if (early)
+          {
+            terminated = true;
+            break;
+          }
+        }
+      }
+      else if (skip && k > kChecked)
+      {
+        int b[3];
+        const std::size_t id = this->C.BlockOf(vec3(px, py, pz), b);
+        const double last = std::min(std::floor(this->C.BlockExit(b, m.O, m.D) / dt - jitter), kLast);
+        if (empty[id] != 0 && last > k + 1.0)
+        {
+          skipped += static_cast<std::int64_t>(last - k);
+          k = last;
+        }
+        else
+        {
+          kChecked = last - 1.0;
+        }
+      }
+    }
+    sampleCount += samples;
+    counts.SkippedSamples += skipped;
+    counts.TerminatedRays += terminated ? 1 : 0;
+    if (depth != 1.0f)
+    {
+      out.Depth = depth;
+    }
+    out.RGBA[0] = static_cast<float>(cr);
+    out.RGBA[1] = static_cast<float>(cg);
+    out.RGBA[2] = static_cast<float>(cb);
+    out.RGBA[3] = static_cast<float>(A);
+  }
+
   template <class Interp>
   void Ray(int x, int y, Pixel& out, Counts& counts) const
   {
@@ -1207,6 +1318,10 @@ struct Renderer
         if (S.PreIntegrated)
         {
           this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
+        }
+        else if (std::is_same<Interp, TrilinearTag>::value && !this->C.Combined.empty())
+        {
+          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
         }
         else
         {
