@@ -1024,6 +1024,34 @@ struct Renderer
     bool Skip;
   };
 
+  // After sample k (of zero opacity, at index point p): the last sample up to which every sample
+  // lies in a block of zero opacity, crossing consecutive empty blocks without sampling them (k
+  // itself when the block of p may not be skipped). kChecked becomes the last sample known to lie
+  // in a block that may not be skipped, so that its samples need not ask again.
+  double CrossEmpty(const March& m, double k, vec3 p, double& kChecked) const
+  {
+    const unsigned char* empty = this->C.BlockEmpty.data();
+    double from = k;
+    for (;;)
+    {
+      int b[3];
+      const std::size_t id = this->C.BlockOf(p, b);
+      const double last = std::min(std::floor(this->C.BlockExit(b, m.O, m.D) / m.Dt - m.Jitter), m.KLast);
+      if (empty[id] == 0 || !(last > from))
+      {
+        // Its last sample may round into the next block: that one asks again.
+        kChecked = last - 1.0;
+        return from;
+      }
+      from = last;
+      if (from >= m.KLast)
+      {
+        return from;
+      }
+      p = m.O + m.D * ((from + 1.0 + m.Jitter) * m.Dt);
+    }
+  }
+
   // Composite's march, on its own (not inlined into Ray) so that the compiler keeps its few
   // values in registers instead of spilling the other modes'.
   template <class Interp, bool Pre>
@@ -1089,30 +1117,19 @@ struct Renderer
       }
       else if (skip && k > kChecked)
       {
-        // The last sample k' still in this sample's block.
-        int b[3];
-        const std::size_t id = this->C.BlockOf(p, b);
-        const double last = std::min(std::floor(this->C.BlockExit(b, o, d) / dt - jitter), kLast);
-        if (this->C.BlockEmpty[id] != 0 && last > k + 1.0)
+        const double last = this->CrossEmpty(m, k, p, kChecked);
+        if (last > k)
         {
-          // Every sample up to `last` has zero opacity (its segments too): only the last
-          // one's scalar is needed, as the front of the next pre-integrated segment.
-          skipped += static_cast<std::int64_t>(last - k - 1.0);
+          // Every sample up to `last` has zero opacity (its segments too): only the last one's
+          // scalar is needed, as the front of the next pre-integrated segment.
+          skipped += static_cast<std::int64_t>(last - k);
           k = last;
           if (Pre)
           {
             previous = Interp::Sample(field, o + d * ((k + jitter) * dt));
             ++samples;
+            --skipped;
           }
-          else
-          {
-            ++skipped;
-          }
-        }
-        else
-        {
-          // Not skippable up to the block's last sample; that one may round into the next block.
-          kChecked = last - 1.0;
         }
       }
     }
@@ -1208,18 +1225,9 @@ struct Renderer
       }
       else if (skip && k > kChecked)
       {
-        int b[3];
-        const std::size_t id = this->C.BlockOf(vec3(px, py, pz), b);
-        const double last = std::min(std::floor(this->C.BlockExit(b, m.O, m.D) / dt - jitter), kLast);
-        if (empty[id] != 0 && last > k + 1.0)
-        {
-          skipped += static_cast<std::int64_t>(last - k);
-          k = last;
-        }
-        else
-        {
-          kChecked = last - 1.0;
-        }
+        const double last = this->CrossEmpty(m, k, vec3(px, py, pz), kChecked);
+        skipped += static_cast<std::int64_t>(last - k);
+        k = last;
       }
     }
     sampleCount += samples;
