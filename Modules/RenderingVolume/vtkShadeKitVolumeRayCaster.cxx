@@ -1028,27 +1028,56 @@ struct Renderer
   // lies in a block of zero opacity, crossing consecutive empty blocks without sampling them (k
   // itself when the block of p may not be skipped). kChecked becomes the last sample known to lie
   // in a block that may not be skipped, so that its samples need not ask again.
-  double CrossEmpty(const March& m, double k, vec3 p, double& kChecked) const
+  double CrossEmpty(const March& m, double k, const vec3& p, double& kChecked) const
   {
+    // A walk from block to block along the ray (Amanatides and Woo): each step is the nearest of
+    // the three next faces. A sample within a rounding of a face may be taken for either side:
+    // the blocks' aprons cover the voxels it reads from both.
     const unsigned char* empty = this->C.BlockEmpty.data();
+    const int* NB = this->C.NB;
+    int b[3];
+    std::size_t id = this->C.BlockOf(p, b);
+    const std::ptrdiff_t stride[3] = { 1, NB[0], static_cast<std::ptrdiff_t>(NB[0]) * NB[1] };
+    double tNext[3], tDelta[3];
+    int step[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = m.D[a];
+      step[a] = d > 0.0 ? 1 : -1;
+      if (d > 0.0)
+      {
+        tNext[a] = (std::min((b[a] + 1.0) * BlockCells, this->C.F.Hi[a]) - m.O[a]) / d;
+        tDelta[a] = BlockCells / d;
+      }
+      else if (d < 0.0)
+      {
+        tNext[a] = (b[a] * static_cast<double>(BlockCells) - m.O[a]) / d;
+        tDelta[a] = -BlockCells / d;
+      }
+      else
+      {
+        tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+      }
+    }
     double from = k;
     for (;;)
     {
-      int b[3];
-      const std::size_t id = this->C.BlockOf(p, b);
-      const double last = std::min(std::floor(this->C.BlockExit(b, m.O, m.D) / m.Dt - m.Jitter), m.KLast);
-      if (empty[id] == 0 || !(last > from))
+      const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+      const double last = std::min(std::floor(tNext[a] / m.Dt - m.Jitter), m.KLast);
+      if (empty[id] == 0)
       {
         // Its last sample may round into the next block: that one asks again.
         kChecked = last - 1.0;
         return from;
       }
-      from = last;
-      if (from >= m.KLast)
+      from = std::max(from, last);
+      b[a] += step[a];
+      if (from >= m.KLast || b[a] < 0 || b[a] >= NB[a])
       {
         return from;
       }
-      p = m.O + m.D * ((from + 1.0 + m.Jitter) * m.Dt);
+      id += step[a] * stride[a];
+      tNext[a] += tDelta[a];
     }
   }
 
