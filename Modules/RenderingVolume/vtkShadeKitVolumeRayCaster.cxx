@@ -56,7 +56,7 @@ namespace
 using vtkShadeKitGLSL::vec3;
 using Mat4 = std::array<double, 16>;
 
-constexpr int BlockCells = 8;                   // cells per empty-space block along each axis
+constexpr int BlockCells = 4;                   // cells per empty-space block along each axis
 constexpr double SigmaCap = 27.631021115928547; // -ln(1e-12): an opacity of 1 made finite
 constexpr double ShadowTauStop = 30.0;          // transmittance below 1e-13: no light
 
@@ -1059,26 +1059,30 @@ struct Renderer
         tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
       }
     }
-    double from = k;
+    // Only the exit of the last empty block crossed matters: the samples up to it are skipped.
+    const double tStop = (m.KLast + m.Jitter) * m.Dt;
+    double tEmpty = -std::numeric_limits<double>::infinity();
     for (;;)
     {
       const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-      const double last = std::min(std::floor(tNext[a] / m.Dt - m.Jitter), m.KLast);
       if (empty[id] == 0)
       {
         // Its last sample may round into the next block: that one asks again.
-        kChecked = last - 1.0;
-        return from;
+        kChecked = std::min(std::floor(tNext[a] / m.Dt - m.Jitter), m.KLast) - 1.0;
+        break;
       }
-      from = std::max(from, last);
+      tEmpty = tNext[a];
       b[a] += step[a];
-      if (from >= m.KLast || b[a] < 0 || b[a] >= NB[a])
+      if (tEmpty >= tStop || b[a] < 0 || b[a] >= NB[a])
       {
-        return from;
+        break;
       }
       id += step[a] * stride[a];
       tNext[a] += tDelta[a];
     }
+    return tEmpty == -std::numeric_limits<double>::infinity()
+      ? k
+      : std::max(k, std::min(std::floor(tEmpty / m.Dt - m.Jitter), m.KLast));
   }
 
   // Composite's march, on its own (not inlined into Ray) so that the compiler keeps its few
