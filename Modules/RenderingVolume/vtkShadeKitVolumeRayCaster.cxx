@@ -395,6 +395,11 @@ public:
     , G(settings.Anisotropy)
   {
     this->TowardsViewer = vtkShadeKitGLSL::sk_normalize_or(lighting.Viewer.Direction, vec3(0.0, 0.0, 1.0));
+    const double shininess = lighting.Material.Shininess;
+    if (shininess >= 1.0 && shininess <= 1024.0 && shininess == std::floor(shininess))
+    {
+      this->WholeShininess = static_cast<int>(shininess);
+    }
     for (const vtkShadeKitLight& light : lighting.Lights)
     {
       Hoisted h;
@@ -418,6 +423,30 @@ public:
   }
 
   std::size_t LightCount() const { return this->Lights.size(); }
+
+  // sk_power(x, Shininess); a whole exponent (VTK's SpecularPower usually is) by squarings, a
+  // few roundings from pow's result at a tenth of its cost.
+  double Power(double x) const
+  {
+    if (this->WholeShininess <= 0)
+    {
+      return vtkShadeKitGLSL::sk_power(x, this->L.Material.Shininess);
+    }
+    if (x <= 0.0)
+    {
+      return 0.0;
+    }
+    double base = std::min(x, 1.0), result = 1.0;
+    for (int e = this->WholeShininess; e > 0; e >>= 1)
+    {
+      if (e & 1)
+      {
+        result *= base;
+      }
+      base *= base;
+    }
+    return result;
+  }
 
   // The unit vector to light i from p, and its distance (0 for directional).
   vec3 DirectionToLight(std::size_t i, const vec3& p, const vec3& N, double& distance) const
@@ -502,7 +531,7 @@ public:
           if (h.ConstantH)
           {
             // sk_blinn_specular with its half vector computed once per render.
-            specular = dot(N, Ldir) <= 0.0 ? vec3() : highlight * sk_power(dot(N, h.H), mat.Shininess);
+            specular = dot(N, Ldir) <= 0.0 ? vec3() : highlight * this->Power(dot(N, h.H));
           }
           else
           {
@@ -542,6 +571,7 @@ private:
     double CosCutoff = -1.0;
   };
   const Lighting& L;
+  int WholeShininess = 0; // Shininess when a whole number in [1, 1024], else 0
   double Blend, G;
   vec3 TowardsViewer;
   std::vector<Hoisted> Lights;
