@@ -1052,6 +1052,8 @@ struct Renderer
     double Dt, Jitter; // samples at t = (k + jitter) dt
     double KFirst, KLast;
     bool Skip;
+    vec3 InvD;    // 1 / D per axis (0 where D is 0), for the block walk
+    double InvDt; // 1 / Dt
   };
 
   // After sample k (of zero opacity, at index point p): the last sample up to which every sample
@@ -1067,27 +1069,28 @@ struct Renderer
     const int* NB = this->C.NB;
     int b[3];
     std::size_t id = this->C.BlockOf(p, b);
-    const std::ptrdiff_t stride[3] = { 1, NB[0], static_cast<std::ptrdiff_t>(NB[0]) * NB[1] };
-    double tNext[3], tDelta[3];
-    int step[3];
+    // The block's exit, and the first question, before anything else.
+    double tNext[3];
     for (int a = 0; a < 3; ++a)
     {
       const double d = m.D[a];
-      step[a] = d > 0.0 ? 1 : -1;
-      if (d > 0.0)
-      {
-        tNext[a] = (std::min((b[a] + 1.0) * BlockCells, this->C.F.Hi[a]) - m.O[a]) / d;
-        tDelta[a] = BlockCells / d;
-      }
-      else if (d < 0.0)
-      {
-        tNext[a] = (b[a] * static_cast<double>(BlockCells) - m.O[a]) / d;
-        tDelta[a] = -BlockCells / d;
-      }
-      else
-      {
-        tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
-      }
+      tNext[a] = d > 0.0 ? (std::min((b[a] + 1.0) * BlockCells, this->C.F.Hi[a]) - m.O[a]) * m.InvD[a]
+        : d < 0.0        ? (b[a] * static_cast<double>(BlockCells) - m.O[a]) * m.InvD[a]
+                         : std::numeric_limits<double>::infinity();
+    }
+    if (empty[id] == 0)
+    {
+      const double tExit = std::min(std::min(tNext[0], tNext[1]), tNext[2]);
+      kChecked = std::min(std::floor(tExit * m.InvDt - m.Jitter), m.KLast) - 1.0;
+      return k;
+    }
+    const std::ptrdiff_t stride[3] = { 1, NB[0], static_cast<std::ptrdiff_t>(NB[0]) * NB[1] };
+    double tDelta[3];
+    int step[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      step[a] = m.D[a] > 0.0 ? 1 : -1;
+      tDelta[a] = m.D[a] != 0.0 ? BlockCells * std::fabs(m.InvD[a]) : std::numeric_limits<double>::infinity();
     }
     // Only the exit of the last empty block crossed matters: the samples up to it are skipped.
     const double tStop = (m.KLast + m.Jitter) * m.Dt;
@@ -1098,7 +1101,7 @@ struct Renderer
       if (empty[id] == 0)
       {
         // Its last sample may round into the next block: that one asks again.
-        kChecked = std::min(std::floor(tNext[a] / m.Dt - m.Jitter), m.KLast) - 1.0;
+        kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast) - 1.0;
         break;
       }
       tEmpty = tNext[a];
@@ -1112,7 +1115,7 @@ struct Renderer
     }
     return tEmpty == -std::numeric_limits<double>::infinity()
       ? k
-      : std::max(k, std::min(std::floor(tEmpty / m.Dt - m.Jitter), m.KLast));
+      : std::max(k, std::min(std::floor(tEmpty * m.InvDt - m.Jitter), m.KLast));
   }
 
   // Composite's march, on its own (not inlined into Ray) so that the compiler keeps its few
@@ -1357,6 +1360,7 @@ struct Renderer
     auto indexAt = [&](double t) { return o + d * t; };
     auto frameAt = [&](double t) { return nearP + dir * t; };
     const bool skip = S.EmptySpaceSkipping && S.Mode != Mode::Average;
+    const vec3 invD(d.x != 0.0 ? 1.0 / d.x : 0.0, d.y != 0.0 ? 1.0 / d.y : 0.0, d.z != 0.0 ? 1.0 / d.z : 0.0);
     // After the sample at k, in a block it may skip: the last sample k' still in that block.
     auto skipTo = [&](double k, const vec3& p, double extreme, bool& can)
     {
@@ -1388,15 +1392,15 @@ struct Renderer
       case Mode::Composite:
         if (S.PreIntegrated)
         {
-          this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
+          this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts, samples);
         }
         else if (std::is_same<Interp, TrilinearTag>::value && !this->C.Combined.empty())
         {
-          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
+          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts, samples);
         }
         else
         {
-          this->Composite<Interp, false>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip }, out, counts, samples);
+          this->Composite<Interp, false>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts, samples);
         }
         break;
       case Mode::Maximum:
