@@ -863,14 +863,18 @@ struct Context
     this->OpacityEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
-      this->OpacityEmpty[id] = this->OpacityZeroOver(this->BlockMin[id], this->BlockMax[id]);
+      // The interpolation's roundings (a float difference of two voxels, scaled) may leave the
+      // voxels' range by a few units in the 7th digit: a value that lands just past a table
+      // entry must not meet the next entry's opacity in a block called empty.
+      const double margin = 1e-6 * (std::fabs(this->BlockMin[id]) + std::fabs(this->BlockMax[id]));
+      this->OpacityEmpty[id] = this->OpacityZeroOver(this->BlockMin[id] - margin, this->BlockMax[id] + margin);
     }
     this->BlockEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
       if (this->S.Mode == Mode::Composite)
       {
-        this->BlockEmpty[id] = this->OpacityZeroOver(this->BlockMin[id], this->BlockMax[id]);
+        this->BlockEmpty[id] = this->OpacityEmpty[id];
       }
       else if (this->S.Mode == Mode::Isosurface)
       {
@@ -1214,7 +1218,8 @@ struct Renderer
 #if defined(__GNUC__)
   __attribute__((noinline))
 #endif
-  void CompositeTrilinear(const March& m, Pixel& out, Counts& counts, std::int64_t& sampleCount) const
+  void
+  CompositeTrilinear(const March& m, Pixel& out, Counts& counts, std::int64_t& sampleCount) const
   {
     const Settings& S = this->C.S;
     const Field& F = this->C.F;
@@ -1392,15 +1397,18 @@ struct Renderer
       case Mode::Composite:
         if (S.PreIntegrated)
         {
-          this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts, samples);
+          this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out,
+                                        counts, samples);
         }
         else if (std::is_same<Interp, TrilinearTag>::value && !this->C.Combined.empty())
         {
-          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts, samples);
+          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts,
+                                   samples);
         }
         else
         {
-          this->Composite<Interp, false>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts, samples);
+          this->Composite<Interp, false>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out,
+                                         counts, samples);
         }
         break;
       case Mode::Maximum:

@@ -1104,3 +1104,27 @@ TEST(VolumeRayCaster, VersionedGridReusesBlocksExactly)
   EXPECT_TRUE(BitwiseEqual(changed, changedFresh));
   EXPECT_FALSE(BitwiseEqual(changed, a));
 }
+
+//------------------------------------------------------------------------------
+// A fine grid far from the eye (CGAL's liver: 0.6 mm voxels, a view matrix offset of a metre) is
+// invertible: singularity is judged against the matrix's own scale, not its largest entry; a
+// zero spacing there is still refused.
+TEST(VolumeRayCaster, FineGridFarFromTheEyeIsAccepted)
+{
+  std::vector<float> scalars(4 * 4 * 4, 0.5f);
+  rc::Grid grid;
+  grid.Dimensions = { { 4, 4, 4 } };
+  grid.Scalars = scalars.data();
+  grid.IndexToFrame = { { 0.617, 0, 0, -500.0, 0, 0.617, 0, 300.0, 0, 0, 1.333, -1200.0, 0, 0, 0, 1 } };
+  const rc::TransferFunction tf = Ramp(0.0, 1.0, 0.0f, 1.0f);
+  const rc::View view = Ortho(8, 3.0, 1.0, 20.0);
+  EXPECT_EQ(rc::Check(grid, tf, rc::Settings(), view), "");
+  grid.IndexToFrame[5] = 0.0;
+  EXPECT_NE(rc::Check(grid, tf, rc::Settings(), view).find("singular"), std::string::npos);
+  // Two parallel axes (a degenerate direction matrix) far from the eye: refused too.
+  grid.IndexToFrame[5] = 0.617;
+  grid.IndexToFrame[4] = 0.617 * (1.0 + 1e-15);
+  grid.IndexToFrame[0] = 0.617;
+  grid.IndexToFrame[1] = 0.617;
+  EXPECT_NE(rc::Check(grid, tf, rc::Settings(), view).find("singular"), std::string::npos);
+}
