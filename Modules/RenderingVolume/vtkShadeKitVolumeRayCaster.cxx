@@ -34,10 +34,12 @@
 //   sub-steps no coarser than the transfer function's entries, so that a constant segment gives
 //   the plain sample's corrected opacity. Lit segments use the segment's mean colour (colour over
 //   alpha) as the transfer-function colour. Cached for the last transfer function and step.
-// - Empty-space skipping: blocks of 8^3 cells whose voxel range (over the reconstruction's
-//   apron) gives zero opacity (Composite), cannot reach IsoValue (Isosurface) or cannot beat the
-//   extreme so far (Maximum, Minimum) are crossed without sampling; shadow rays skip the blocks
-//   of zero opacity. The zero test uses a summed table of the opacity entries: exact.
+// - Empty-space skipping: blocks of 4^3 cells whose voxel range (over what the reconstruction
+//   reads, widened by its roundings) gives zero opacity (Composite), cannot reach IsoValue
+//   (Isosurface) or cannot beat the extreme so far (Maximum, Minimum) are crossed without
+//   sampling; composite rays cross runs of empty blocks by a walk from face to face; shadow rays
+//   skip the blocks of zero opacity. The zero test uses a summed table of the opacity entries:
+//   exact.
 // - Shadows: each light's diffuse, specular and scattering terms (never its ambient term) are
 //   scaled by the transmittance towards it; directional lights cast along -Direction through the
 //   whole grid, positional ones up to their position.
@@ -860,14 +862,26 @@ struct Context
   void ClassifyBlocks()
   {
     const std::size_t count = this->BlockMin.size();
+    // For the zero-opacity and iso tests, the ranges widened by what roundings may add to them: a
+    // float difference of two voxels, scaled (a few units in the 7th digit of the block's
+    // values), and a sample that a rounding of its position puts just past the block's face,
+    // reading a neighbour voxel with a weight of 1e-13 or so (a part in 1e9 of the grid's largest
+    // value). A value past a table entry by such a rounding then never meets the next entry's
+    // opacity in a block called empty, and no skipped block holds the iso value. (Maximum and
+    // Minimum compare the plain ranges, over an apron of one voxel: a widened one would never
+    // let a block of the extreme's own value be skipped.)
+    double largest = 0.0;
+    for (std::size_t id = 0; id < count; ++id)
+    {
+      largest = std::max({ largest, std::fabs(static_cast<double>(this->BlockMin[id])),
+                           std::fabs(static_cast<double>(this->BlockMax[id])) });
+    }
     this->OpacityEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
-      // The interpolation's roundings (a float difference of two voxels, scaled) may leave the
-      // voxels' range by a few units in the 7th digit: a value that lands just past a table
-      // entry must not meet the next entry's opacity in a block called empty.
-      const double margin = 1e-6 * (std::fabs(this->BlockMin[id]) + std::fabs(this->BlockMax[id]));
-      this->OpacityEmpty[id] = this->OpacityZeroOver(this->BlockMin[id] - margin, this->BlockMax[id] + margin);
+      const double lo = this->BlockMin[id], hi = this->BlockMax[id];
+      const double margin = 1e-6 * (std::fabs(lo) + std::fabs(hi)) + 1e-9 * largest;
+      this->OpacityEmpty[id] = this->OpacityZeroOver(lo - margin, hi + margin);
     }
     this->BlockEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
@@ -878,7 +892,9 @@ struct Context
       }
       else if (this->S.Mode == Mode::Isosurface)
       {
-        this->BlockEmpty[id] = this->S.IsoValue < this->BlockMin[id] || this->S.IsoValue > this->BlockMax[id];
+        const double lo = this->BlockMin[id], hi = this->BlockMax[id];
+        const double margin = 1e-6 * (std::fabs(lo) + std::fabs(hi)) + 1e-9 * largest;
+        this->BlockEmpty[id] = this->S.IsoValue < lo - margin || this->S.IsoValue > hi + margin;
       }
     }
   }
@@ -1742,9 +1758,12 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
   const bool cubic = settings.Interpolation == Interpolation::Tricubic;
   if (settings.EmptySpaceSkipping && settings.Mode != Mode::Average)
   {
-    // A sample in block b lies in cells 8b .. 8b + 8 (a rounding beyond the face included):
-    // trilinear and nearest read voxels 8b - 1 .. 8b + 9 at most, Catmull-Rom one more each side.
-    context.BuildBlocks(cubic ? 2 : 1, cubic);
+    // A sample in block b lies in cells 4b .. 4b + 3, or a rounding past a face: trilinear and
+    // nearest read voxels 4b .. 4b + 4, and a neighbour with a weight of a rounding, which the
+    // ranges' margins cover (ClassifyBlocks), or for Maximum and Minimum an apron of one voxel;
+    // Catmull-Rom reads one more each side, and two for its weights' roundings.
+    const bool extreme = settings.Mode == Mode::Maximum || settings.Mode == Mode::Minimum;
+    context.BuildBlocks(cubic ? 2 : (extreme ? 1 : 0), cubic);
   }
   const Shader shader(lighting, settings);
   Renderer renderer{ context, view, shader, {} };
