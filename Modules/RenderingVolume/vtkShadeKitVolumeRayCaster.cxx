@@ -1359,7 +1359,28 @@ struct Renderer
     const vec3 o = Linear(M, nearP) + vec3(M[3], M[7], M[11]);
     const vec3 d = Linear(M, dir);
     double t0 = 0.0, t1 = tEnd;
-    if (!Slab(o, d, vec3(0.0), vec3(this->C.F.Hi[0], this->C.F.Hi[1], this->C.F.Hi[2]), t0, t1))
+    // The grid's box by the inverse direction: three divisions a ray, not six.
+    const vec3 invD(d.x != 0.0 ? 1.0 / d.x : 0.0, d.y != 0.0 ? 1.0 / d.y : 0.0, d.z != 0.0 ? 1.0 / d.z : 0.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (d[a] == 0.0)
+      {
+        if (o[a] < 0.0 || o[a] > this->C.F.Hi[a])
+        {
+          return;
+        }
+        continue;
+      }
+      double ta = -o[a] * invD[a];
+      double tb = (this->C.F.Hi[a] - o[a]) * invD[a];
+      if (ta > tb)
+      {
+        std::swap(ta, tb);
+      }
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (!(t0 <= t1))
     {
       return;
     }
@@ -1381,7 +1402,6 @@ struct Renderer
     auto indexAt = [&](double t) { return o + d * t; };
     auto frameAt = [&](double t) { return nearP + dir * t; };
     const bool skip = S.EmptySpaceSkipping && S.Mode != Mode::Average;
-    const vec3 invD(d.x != 0.0 ? 1.0 / d.x : 0.0, d.y != 0.0 ? 1.0 / d.y : 0.0, d.z != 0.0 ? 1.0 / d.z : 0.0);
     // After the sample at k, in a block it may skip: the last sample k' still in that block.
     auto skipTo = [&](double k, const vec3& p, double extreme, bool& can)
     {
