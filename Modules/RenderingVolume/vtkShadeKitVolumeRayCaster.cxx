@@ -601,6 +601,9 @@ struct Context
   std::vector<float> BlockMin, BlockMax;
   std::vector<unsigned char> BlockEmpty;   // Composite: zero opacity; Isosurface: no crossing
   std::vector<unsigned char> OpacityEmpty; // zero opacity: shadow rays skip it too
+  // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
+  // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
+  std::shared_ptr<const std::vector<unsigned char>> CellZero;
 
   Context(const Grid& grid, const TransferFunction& tf, const Settings& settings)
     : G(grid)
@@ -855,6 +858,80 @@ struct Context
         this->BlockMin[bz * slice + b] = mn;
         this->BlockMax[bz * slice + b] = mx;
       }
+    }
+  }
+
+  // The cells of zero opacity, for the last grid (by Version) and opacity table: one pass over the
+  // voxels each time either changes.
+  void BuildCellZero()
+  {
+    struct Cache
+    {
+      const float* Scalars = nullptr;
+      std::array<int, 3> Dimensions{ { 0, 0, 0 } };
+      std::uint64_t Version = 0;
+      std::array<double, 2> Range{ { 0.0, 0.0 } };
+      std::vector<int> OpacitySum;
+      std::shared_ptr<const std::vector<unsigned char>> Zero;
+    };
+    static std::mutex mutex;
+    static Cache cache;
+    const bool reusable = this->G.Version != 0;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (cache.Zero && cache.Scalars == this->G.Scalars && cache.Dimensions == this->G.Dimensions &&
+          cache.Version == this->G.Version && cache.Range == this->TF.Range && cache.OpacitySum == this->OpacitySum)
+      {
+        this->CellZero = cache.Zero;
+        return;
+      }
+    }
+    const Field& field = this->F;
+    auto zero = std::make_shared<std::vector<unsigned char>>(
+      static_cast<std::size_t>(field.D[0]) * field.D[1] * field.D[2], static_cast<unsigned char>(0));
+    const std::ptrdiff_t corner[8] = { 0,
+                                       field.Step[0],
+                                       field.Step[1],
+                                       field.Step[1] + field.Step[0],
+                                       field.Step[2],
+                                       field.Step[2] + field.Step[0],
+                                       field.Step[2] + field.Step[1],
+                                       field.Step[2] + field.Step[1] + field.Step[0] };
+    vtkSMPTools::For(0, field.MaxCell[2] + 1,
+                     [&](vtkIdType k0, vtkIdType k1)
+                     {
+                       for (vtkIdType k = k0; k < k1; ++k)
+                       {
+                         for (int j = 0; j <= field.MaxCell[1]; ++j)
+                         {
+                           const std::ptrdiff_t row = k * field.Stride[2] + j * field.Stride[1];
+                           for (int i = 0; i <= field.MaxCell[0]; ++i)
+                           {
+                             const float* c = field.S + row + i;
+                             float mn = c[0], mx = c[0];
+                             for (int n = 1; n < 8; ++n)
+                             {
+                               mn = std::min(mn, c[corner[n]]);
+                               mx = std::max(mx, c[corner[n]]);
+                             }
+                             // The interpolation's roundings: a few units in the 7th digit.
+                             const double margin = 1e-6 * (std::fabs(mn) + std::fabs(mx));
+                             (*zero)[row + i] = this->OpacityZeroOver(mn - margin, mx + margin);
+                           }
+                         }
+                       }
+                     });
+    this->CellZero = zero;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cache.Scalars = this->G.Scalars;
+      cache.Dimensions = this->G.Dimensions;
+      cache.Version = this->G.Version;
+      cache.Range = this->TF.Range;
+      cache.OpacitySum = this->OpacitySum;
+      cache.Zero = zero;
     }
   }
 
@@ -1249,6 +1326,7 @@ struct Renderer
     const double uMax = this->C.OpacityTable.N - 1.0;
     const int eMax = this->C.OpacityTable.N - 2;
     const unsigned char* const empty = this->C.BlockEmpty.empty() ? nullptr : this->C.BlockEmpty.data();
+    const unsigned char* const cellZero = this->C.CellZero ? this->C.CellZero->data() : nullptr;
     const double ox = m.O.x, oy = m.O.y, oz = m.O.z, dx = m.D.x, dy = m.D.y, dz = m.D.z;
     const double dt = m.Dt, jitter = m.Jitter, kLast = m.KLast;
     const bool skip = m.Skip && empty, shade = S.Shade, early = S.EarlyTermination;
@@ -1269,7 +1347,20 @@ struct Renderer
       const int j = std::min(static_cast<int>(y), my);
       const int l = std::min(static_cast<int>(z), mz);
       const double fx = x - i, fy = y - j, fz = z - l;
-      const float* c = scalars + (i + j * sy + l * sz);
+      const std::ptrdiff_t offset = i + j * sy + l * sz;
+      if (cellZero && cellZero[offset])
+      {
+        // Zero opacity wherever in the cell: the sample is classified without its voxels.
+        ++samples;
+        if (skip && k > kChecked)
+        {
+          const double last = this->CrossEmpty(m, k, vec3(px, py, pz), kChecked);
+          skipped += static_cast<std::int64_t>(last - k);
+          k = last;
+        }
+        continue;
+      }
+      const float* c = scalars + offset;
       const double c00 = c[0] + fx * (c[ex] - c[0]);
       const double c10 = c[ey] + fx * (c[ey + ex] - c[ey]);
       const double c01 = c[ez] + fx * (c[ez + ex] - c[ez]);
@@ -1784,6 +1875,15 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
     // Catmull-Rom reads one more each side, and two for its weights' roundings.
     const bool extreme = settings.Mode == Mode::Maximum || settings.Mode == Mode::Minimum;
     context.BuildBlocks(cubic ? 2 : (extreme ? 1 : 0), cubic);
+    // The cells' test costs a pass over the voxels per grid and opacity table: for grids that a
+    // later render reuses it for (Version), or small enough that one pass is cheap.
+    const double voxels = static_cast<double>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2];
+    if (settings.Mode == Mode::Composite && !settings.PreIntegrated &&
+        settings.Interpolation == Interpolation::Trilinear && !context.Combined.empty() &&
+        ((grid.Version != 0 && voxels <= 64.0e6) || voxels <= 1.0e6))
+    {
+      context.BuildCellZero();
+    }
   }
   const Shader shader(lighting, settings);
   Renderer renderer{ context, view, shader, {} };
