@@ -38,8 +38,9 @@
 //   reads, widened by its roundings) gives zero opacity (Composite), cannot reach IsoValue
 //   (Isosurface) or cannot beat the extreme so far (Maximum, Minimum) are crossed without
 //   sampling; composite rays cross runs of empty blocks by a walk from face to face; shadow rays
-//   skip the blocks of zero opacity. The zero test uses a summed table of the opacity entries:
-//   exact.
+//   skip the blocks of zero opacity; composite trilinear samples in a cell whose eight voxels
+//   give zero opacity are not interpolated (the cells' flags are kept per grid version and
+//   opacity table). The zero tests use a summed table of the opacity entries: exact.
 // - Shadows: each light's diffuse, specular and scattering terms (never its ambient term) are
 //   scaled by the transmittance towards it; directional lights cast along -Direction through the
 //   whole grid, positional ones up to their position.

@@ -39,9 +39,9 @@ struct Grid
   // Row-major 4x4: frame point = IndexToFrame * (i, j, k, 1). Affine (last row 0 0 0 1).
   std::array<double, 16> IndexToFrame{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } };
   // The scalars' modification count (e.g. the array's MTime), or 0. Non-zero: Render may reuse
-  // what it derived from the scalars alone (the empty-space blocks' ranges) when a later render
-  // names the same Scalars, Dimensions and Version; the caller changes Version when the values
-  // change. 0: nothing is reused.
+  // what it derived from the scalars (the empty-space blocks' ranges; the zero-opacity cells for
+  // the same opacity table) when a later render names the same Scalars, Dimensions and Version;
+  // the caller changes Version when the values change. 0: nothing is reused.
   std::uint64_t Version = 0;
 };
 
