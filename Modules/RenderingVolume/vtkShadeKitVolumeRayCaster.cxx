@@ -59,6 +59,7 @@ namespace
 using vtkShadeKitGLSL::vec3;
 using Mat4 = std::array<double, 16>;
 
+constexpr int MacroBlocks = 4;                  // blocks per group of empty blocks crossed at once, along each axis
 constexpr int BlockCells = 4;                   // cells per empty-space block along each axis
 constexpr double SigmaCap = 27.631021115928547; // -ln(1e-12): an opacity of 1 made finite
 constexpr double ShadowTauStop = 30.0;          // transmittance below 1e-13: no light
@@ -602,6 +603,9 @@ struct Context
   std::vector<float> BlockMin, BlockMax;
   std::vector<unsigned char> BlockEmpty;   // Composite: zero opacity; Isosurface: no crossing
   std::vector<unsigned char> OpacityEmpty; // zero opacity: shadow rays skip it too
+  // Composite: groups of 4^3 blocks all empty, which the walk crosses in one step.
+  int NM[3] = { 1, 1, 1 };
+  std::vector<unsigned char> MacroEmpty;
   // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
   // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
   std::shared_ptr<const std::vector<unsigned char>> CellZero;
@@ -975,6 +979,30 @@ struct Context
         this->BlockEmpty[id] = this->S.IsoValue < lo - margin || this->S.IsoValue > hi + margin;
       }
     }
+    if (this->S.Mode == Mode::Composite)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        this->NM[a] = (this->NB[a] + MacroBlocks - 1) / MacroBlocks;
+      }
+      this->MacroEmpty.assign(static_cast<std::size_t>(this->NM[0]) * this->NM[1] * this->NM[2], 1);
+      for (int bz = 0; bz < this->NB[2]; ++bz)
+      {
+        for (int by = 0; by < this->NB[1]; ++by)
+        {
+          for (int bx = 0; bx < this->NB[0]; ++bx)
+          {
+            const std::size_t id = (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
+            if (!this->BlockEmpty[id])
+            {
+              this->MacroEmpty[(static_cast<std::size_t>(bz / MacroBlocks) * this->NM[1] + by / MacroBlocks) *
+                                 this->NM[0] +
+                               bx / MacroBlocks] = 0;
+            }
+          }
+        }
+      }
+    }
   }
 
   // The block of an index point, and the t where the ray leaves it.
@@ -1164,7 +1192,9 @@ struct Renderer
     // the three next faces. A sample within a rounding of a face may be taken for either side:
     // the blocks' aprons cover the voxels it reads from both.
     const unsigned char* empty = this->C.BlockEmpty.data();
+    const unsigned char* macro = this->C.MacroEmpty.empty() ? nullptr : this->C.MacroEmpty.data();
     const int* NB = this->C.NB;
+    const int* NM = this->C.NM;
     int b[3];
     std::size_t id = this->C.BlockOf(p, b);
     // The block's exit, and the first question, before anything else.
@@ -1201,6 +1231,50 @@ struct Renderer
         // Its last sample may round into the next block: that one asks again.
         kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast) - 1.0;
         break;
+      }
+      const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
+      if (macro && macro[(static_cast<std::size_t>(mb[2]) * NM[1] + mb[1]) * NM[0] + mb[0]])
+      {
+        // A group of empty blocks: to its exit at once, and on from the block the ray enters
+        // there (where the exit is within a rounding of another face, a wrong neighbour is left
+        // again within that rounding).
+        double tm = std::numeric_limits<double>::infinity();
+        int ax = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double d = m.D[c];
+          const double t = d > 0.0
+            ? (std::min((mb[c] + 1.0) * MacroBlocks * BlockCells, this->C.F.Hi[c]) - m.O[c]) * m.InvD[c]
+            : d < 0.0 ? (mb[c] * static_cast<double>(MacroBlocks * BlockCells) - m.O[c]) * m.InvD[c]
+                      : std::numeric_limits<double>::infinity();
+          if (t < tm)
+          {
+            tm = t;
+            ax = c;
+          }
+        }
+        tEmpty = std::max(tEmpty, tm);
+        b[ax] = step[ax] > 0 ? (mb[ax] + 1) * MacroBlocks : mb[ax] * MacroBlocks - 1;
+        if (tEmpty >= tStop || b[ax] < 0 || b[ax] >= NB[ax])
+        {
+          break;
+        }
+        const vec3 q = m.O + m.D * tm;
+        for (int c = 0; c < 3; ++c)
+        {
+          if (c != ax)
+          {
+            const int cell = static_cast<int>(this->C.F.Clamp(q[c], c));
+            b[c] = std::min(std::max(cell / BlockCells, mb[c] * MacroBlocks),
+                            std::min(mb[c] * MacroBlocks + MacroBlocks - 1, NB[c] - 1));
+          }
+          const double d = m.D[c];
+          tNext[c] = d > 0.0 ? (std::min((b[c] + 1.0) * BlockCells, this->C.F.Hi[c]) - m.O[c]) * m.InvD[c]
+            : d < 0.0        ? (b[c] * static_cast<double>(BlockCells) - m.O[c]) * m.InvD[c]
+                             : std::numeric_limits<double>::infinity();
+        }
+        id = (static_cast<std::size_t>(b[2]) * NB[1] + b[1]) * NB[0] + b[0];
+        continue;
       }
       tEmpty = tNext[a];
       b[a] += step[a];
