@@ -1209,7 +1209,8 @@ struct Renderer
     if (empty[id] == 0)
     {
       const double tExit = std::min(std::min(tNext[0], tNext[1]), tNext[2]);
-      kChecked = std::min(std::floor(tExit * m.InvDt - m.Jitter), m.KLast) - 1.0;
+      // Its last sample may round into the next block: not asking there again only forgoes a skip.
+      kChecked = std::min(std::floor(tExit * m.InvDt - m.Jitter), m.KLast);
       return k;
     }
     const std::ptrdiff_t stride[3] = { 1, NB[0], static_cast<std::ptrdiff_t>(NB[0]) * NB[1] };
@@ -1228,8 +1229,7 @@ struct Renderer
       const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
       if (empty[id] == 0)
       {
-        // Its last sample may round into the next block: that one asks again.
-        kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast) - 1.0;
+        kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast);
         break;
       }
       const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
