@@ -34,10 +34,13 @@
 //   sub-steps no coarser than the transfer function's entries, so that a constant segment gives
 //   the plain sample's corrected opacity. Lit segments use the segment's mean colour (colour over
 //   alpha) as the transfer-function colour. Cached for the last transfer function and step.
-// - Empty-space skipping: blocks of 8^3 cells whose voxel range (over the reconstruction's
-//   apron) gives zero opacity (Composite), cannot reach IsoValue (Isosurface) or cannot beat the
-//   extreme so far (Maximum, Minimum) are crossed without sampling; shadow rays skip the blocks
-//   of zero opacity. The zero test uses a summed table of the opacity entries: exact.
+// - Empty-space skipping: blocks of 4^3 cells whose voxel range (over what the reconstruction
+//   reads, widened by its roundings) gives zero opacity (Composite), cannot reach IsoValue
+//   (Isosurface) or cannot beat the extreme so far (Maximum, Minimum) are crossed without
+//   sampling; composite rays cross runs of empty blocks by a walk from face to face; shadow rays
+//   skip the blocks of zero opacity; composite trilinear samples in a cell whose eight voxels
+//   give zero opacity are not interpolated (the cells' flags are kept per grid version and
+//   opacity table). The zero tests use a summed table of the opacity entries: exact.
 // - Shadows: each light's diffuse, specular and scattering terms (never its ambient term) are
 //   scaled by the transmittance towards it; directional lights cast along -Direction through the
 //   whole grid, positional ones up to their position.
@@ -56,7 +59,8 @@ namespace
 using vtkShadeKitGLSL::vec3;
 using Mat4 = std::array<double, 16>;
 
-constexpr int BlockCells = 8;                   // cells per empty-space block along each axis
+constexpr int MacroBlocks = 4;                  // blocks per group of empty blocks crossed at once, along each axis
+constexpr int BlockCells = 4;                   // cells per empty-space block along each axis
 constexpr double SigmaCap = 27.631021115928547; // -ln(1e-12): an opacity of 1 made finite
 constexpr double ShadowTauStop = 30.0;          // transmittance below 1e-13: no light
 
@@ -98,12 +102,22 @@ bool Invert4(const Mat4& m, Mat4& out)
   inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10] + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] -
     a[8] * a[2] * a[5];
   const double det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
-  double scale = 0.0;
-  for (double v : m)
+  // Singular relative to Hadamard's bound (|det| is at most the product of the row lengths, and of
+  // the column lengths): unlike a bound from the largest entry it ignores how far a translation
+  // reaches, so that a grid far from the eye (a view matrix's large offset) stays invertible.
+  double rows = 1.0, columns = 1.0;
+  for (int i = 0; i < 4; ++i)
   {
-    scale = std::max(scale, std::fabs(v));
+    double r = 0.0, c = 0.0;
+    for (int j = 0; j < 4; ++j)
+    {
+      r += a[4 * i + j] * a[4 * i + j];
+      c += a[4 * j + i] * a[4 * j + i];
+    }
+    rows *= std::sqrt(r);
+    columns *= std::sqrt(c);
   }
-  if (!std::isfinite(det) || !(std::fabs(det) > 1e-12 * scale * scale * scale * scale))
+  if (!std::isfinite(det) || !(std::fabs(det) > 1e-12 * std::min(rows, columns)))
   {
     return false;
   }
@@ -385,6 +399,11 @@ public:
     , G(settings.Anisotropy)
   {
     this->TowardsViewer = vtkShadeKitGLSL::sk_normalize_or(lighting.Viewer.Direction, vec3(0.0, 0.0, 1.0));
+    const double shininess = lighting.Material.Shininess;
+    if (shininess >= 1.0 && shininess <= 1024.0 && shininess == std::floor(shininess))
+    {
+      this->WholeShininess = static_cast<int>(shininess);
+    }
     for (const vtkShadeKitLight& light : lighting.Lights)
     {
       Hoisted h;
@@ -408,6 +427,30 @@ public:
   }
 
   std::size_t LightCount() const { return this->Lights.size(); }
+
+  // sk_power(x, Shininess); a whole exponent (VTK's SpecularPower usually is) by squarings, a
+  // few roundings from pow's result at a tenth of its cost.
+  double Power(double x) const
+  {
+    if (this->WholeShininess <= 0)
+    {
+      return vtkShadeKitGLSL::sk_power(x, this->L.Material.Shininess);
+    }
+    if (x <= 0.0)
+    {
+      return 0.0;
+    }
+    double base = std::min(x, 1.0), result = 1.0;
+    for (int e = this->WholeShininess; e > 0; e >>= 1)
+    {
+      if (e & 1)
+      {
+        result *= base;
+      }
+      base *= base;
+    }
+    return result;
+  }
 
   // The unit vector to light i from p, and its distance (0 for directional).
   vec3 DirectionToLight(std::size_t i, const vec3& p, const vec3& N, double& distance) const
@@ -492,7 +535,7 @@ public:
           if (h.ConstantH)
           {
             // sk_blinn_specular with its half vector computed once per render.
-            specular = dot(N, Ldir) <= 0.0 ? vec3() : highlight * sk_power(dot(N, h.H), mat.Shininess);
+            specular = dot(N, Ldir) <= 0.0 ? vec3() : highlight * this->Power(dot(N, h.H));
           }
           else
           {
@@ -532,6 +575,7 @@ private:
     double CosCutoff = -1.0;
   };
   const Lighting& L;
+  int WholeShininess = 0; // Shininess when a whole number in [1, 1024], else 0
   double Blend, G;
   vec3 TowardsViewer;
   std::vector<Hoisted> Lights;
@@ -559,6 +603,12 @@ struct Context
   std::vector<float> BlockMin, BlockMax;
   std::vector<unsigned char> BlockEmpty;   // Composite: zero opacity; Isosurface: no crossing
   std::vector<unsigned char> OpacityEmpty; // zero opacity: shadow rays skip it too
+  // Composite: groups of 4^3 blocks all empty, which the walk crosses in one step.
+  int NM[3] = { 1, 1, 1 };
+  std::vector<unsigned char> MacroEmpty;
+  // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
+  // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
+  std::shared_ptr<const std::vector<unsigned char>> CellZero;
 
   Context(const Grid& grid, const TransferFunction& tf, const Settings& settings)
     : G(grid)
@@ -816,25 +866,141 @@ struct Context
     }
   }
 
+  // The cells of zero opacity, for the last grid (by Version) and opacity table: one pass over the
+  // voxels each time either changes.
+  void BuildCellZero()
+  {
+    struct Cache
+    {
+      const float* Scalars = nullptr;
+      std::array<int, 3> Dimensions{ { 0, 0, 0 } };
+      std::uint64_t Version = 0;
+      std::array<double, 2> Range{ { 0.0, 0.0 } };
+      std::vector<int> OpacitySum;
+      std::shared_ptr<const std::vector<unsigned char>> Zero;
+    };
+    static std::mutex mutex;
+    static Cache cache;
+    const bool reusable = this->G.Version != 0;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (cache.Zero && cache.Scalars == this->G.Scalars && cache.Dimensions == this->G.Dimensions &&
+          cache.Version == this->G.Version && cache.Range == this->TF.Range && cache.OpacitySum == this->OpacitySum)
+      {
+        this->CellZero = cache.Zero;
+        return;
+      }
+    }
+    const Field& field = this->F;
+    auto zero = std::make_shared<std::vector<unsigned char>>(
+      static_cast<std::size_t>(field.D[0]) * field.D[1] * field.D[2], static_cast<unsigned char>(0));
+    const std::ptrdiff_t corner[8] = { 0,
+                                       field.Step[0],
+                                       field.Step[1],
+                                       field.Step[1] + field.Step[0],
+                                       field.Step[2],
+                                       field.Step[2] + field.Step[0],
+                                       field.Step[2] + field.Step[1],
+                                       field.Step[2] + field.Step[1] + field.Step[0] };
+    vtkSMPTools::For(0, field.MaxCell[2] + 1,
+                     [&](vtkIdType k0, vtkIdType k1)
+                     {
+                       for (vtkIdType k = k0; k < k1; ++k)
+                       {
+                         for (int j = 0; j <= field.MaxCell[1]; ++j)
+                         {
+                           const std::ptrdiff_t row = k * field.Stride[2] + j * field.Stride[1];
+                           for (int i = 0; i <= field.MaxCell[0]; ++i)
+                           {
+                             const float* c = field.S + row + i;
+                             float mn = c[0], mx = c[0];
+                             for (int n = 1; n < 8; ++n)
+                             {
+                               mn = std::min(mn, c[corner[n]]);
+                               mx = std::max(mx, c[corner[n]]);
+                             }
+                             // The interpolation's roundings: a few units in the 7th digit.
+                             const double margin = 1e-6 * (std::fabs(mn) + std::fabs(mx));
+                             (*zero)[row + i] = this->OpacityZeroOver(mn - margin, mx + margin);
+                           }
+                         }
+                       }
+                     });
+    this->CellZero = zero;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cache.Scalars = this->G.Scalars;
+      cache.Dimensions = this->G.Dimensions;
+      cache.Version = this->G.Version;
+      cache.Range = this->TF.Range;
+      cache.OpacitySum = this->OpacitySum;
+      cache.Zero = zero;
+    }
+  }
+
   // Which blocks the mode may skip whatever the ray has met so far.
   void ClassifyBlocks()
   {
     const std::size_t count = this->BlockMin.size();
+    // For the zero-opacity and iso tests, the ranges widened by what roundings may add to them: a
+    // float difference of two voxels, scaled (a few units in the 7th digit of the block's
+    // values), and a sample that a rounding of its position puts just past the block's face,
+    // reading a neighbour voxel with a weight of 1e-13 or so (a part in 1e9 of the grid's largest
+    // value). A value past a table entry by such a rounding then never meets the next entry's
+    // opacity in a block called empty, and no skipped block holds the iso value. (Maximum and
+    // Minimum compare the plain ranges, over an apron of one voxel: a widened one would never
+    // let a block of the extreme's own value be skipped.)
+    double largest = 0.0;
+    for (std::size_t id = 0; id < count; ++id)
+    {
+      largest = std::max({ largest, std::fabs(static_cast<double>(this->BlockMin[id])),
+                           std::fabs(static_cast<double>(this->BlockMax[id])) });
+    }
     this->OpacityEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
-      this->OpacityEmpty[id] = this->OpacityZeroOver(this->BlockMin[id], this->BlockMax[id]);
+      const double lo = this->BlockMin[id], hi = this->BlockMax[id];
+      const double margin = 1e-6 * (std::fabs(lo) + std::fabs(hi)) + 1e-9 * largest;
+      this->OpacityEmpty[id] = this->OpacityZeroOver(lo - margin, hi + margin);
     }
     this->BlockEmpty.assign(count, 0);
     for (std::size_t id = 0; id < count; ++id)
     {
       if (this->S.Mode == Mode::Composite)
       {
-        this->BlockEmpty[id] = this->OpacityZeroOver(this->BlockMin[id], this->BlockMax[id]);
+        this->BlockEmpty[id] = this->OpacityEmpty[id];
       }
       else if (this->S.Mode == Mode::Isosurface)
       {
-        this->BlockEmpty[id] = this->S.IsoValue < this->BlockMin[id] || this->S.IsoValue > this->BlockMax[id];
+        const double lo = this->BlockMin[id], hi = this->BlockMax[id];
+        const double margin = 1e-6 * (std::fabs(lo) + std::fabs(hi)) + 1e-9 * largest;
+        this->BlockEmpty[id] = this->S.IsoValue < lo - margin || this->S.IsoValue > hi + margin;
+      }
+    }
+    if (this->S.Mode == Mode::Composite)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        this->NM[a] = (this->NB[a] + MacroBlocks - 1) / MacroBlocks;
+      }
+      this->MacroEmpty.assign(static_cast<std::size_t>(this->NM[0]) * this->NM[1] * this->NM[2], 1);
+      for (int bz = 0; bz < this->NB[2]; ++bz)
+      {
+        for (int by = 0; by < this->NB[1]; ++by)
+        {
+          for (int bx = 0; bx < this->NB[0]; ++bx)
+          {
+            const std::size_t id = (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
+            if (!this->BlockEmpty[id])
+            {
+              this->MacroEmpty[(static_cast<std::size_t>(bz / MacroBlocks) * this->NM[1] + by / MacroBlocks) *
+                                 this->NM[0] +
+                               bx / MacroBlocks] = 0;
+            }
+          }
+        }
       }
     }
   }
@@ -1004,6 +1170,332 @@ struct Renderer
                           });
   }
 
+  // What a ray's march needs: its line in index space and in the frame, and its sample lattice.
+  struct March
+  {
+    vec3 O, D;         // index space: o + t d
+    vec3 Near, Dir;    // the frame: near + t dir
+    double Dt, Jitter; // samples at t = (k + jitter) dt
+    double KFirst, KLast;
+    bool Skip;
+    vec3 InvD;    // 1 / D per axis (0 where D is 0), for the block walk
+    double InvDt; // 1 / Dt
+  };
+
+  // After sample k (of zero opacity, at index point p): the last sample up to which every sample
+  // lies in a block of zero opacity, crossing consecutive empty blocks without sampling them (k
+  // itself when the block of p may not be skipped). kChecked becomes the last sample known to lie
+  // in a block that may not be skipped, so that its samples need not ask again.
+  double CrossEmpty(const March& m, double k, const vec3& p, double& kChecked) const
+  {
+    // A walk from block to block along the ray (Amanatides and Woo): each step is the nearest of
+    // the three next faces. A sample within a rounding of a face may be taken for either side:
+    // the blocks' aprons cover the voxels it reads from both.
+    const unsigned char* empty = this->C.BlockEmpty.data();
+    const unsigned char* macro = this->C.MacroEmpty.empty() ? nullptr : this->C.MacroEmpty.data();
+    const int* NB = this->C.NB;
+    const int* NM = this->C.NM;
+    int b[3];
+    std::size_t id = this->C.BlockOf(p, b);
+    // The block's exit, and the first question, before anything else.
+    double tNext[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = m.D[a];
+      tNext[a] = d > 0.0 ? (std::min((b[a] + 1.0) * BlockCells, this->C.F.Hi[a]) - m.O[a]) * m.InvD[a]
+        : d < 0.0        ? (b[a] * static_cast<double>(BlockCells) - m.O[a]) * m.InvD[a]
+                         : std::numeric_limits<double>::infinity();
+    }
+    if (empty[id] == 0)
+    {
+      const double tExit = std::min(std::min(tNext[0], tNext[1]), tNext[2]);
+      // Its last sample may round into the next block: not asking there again only forgoes a skip.
+      kChecked = std::min(std::floor(tExit * m.InvDt - m.Jitter), m.KLast);
+      return k;
+    }
+    const std::ptrdiff_t stride[3] = { 1, NB[0], static_cast<std::ptrdiff_t>(NB[0]) * NB[1] };
+    double tDelta[3];
+    int step[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      step[a] = m.D[a] > 0.0 ? 1 : -1;
+      tDelta[a] = m.D[a] != 0.0 ? BlockCells * std::fabs(m.InvD[a]) : std::numeric_limits<double>::infinity();
+    }
+    // Only the exit of the last empty block crossed matters: the samples up to it are skipped.
+    const double tStop = (m.KLast + m.Jitter) * m.Dt;
+    double tEmpty = -std::numeric_limits<double>::infinity();
+    for (;;)
+    {
+      const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+      if (empty[id] == 0)
+      {
+        kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast);
+        break;
+      }
+      const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
+      if (macro && macro[(static_cast<std::size_t>(mb[2]) * NM[1] + mb[1]) * NM[0] + mb[0]])
+      {
+        // A group of empty blocks: to its exit at once, and on from the block the ray enters
+        // there (where the exit is within a rounding of another face, a wrong neighbour is left
+        // again within that rounding).
+        double tm = std::numeric_limits<double>::infinity();
+        int ax = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double d = m.D[c];
+          const double t = d > 0.0
+            ? (std::min((mb[c] + 1.0) * MacroBlocks * BlockCells, this->C.F.Hi[c]) - m.O[c]) * m.InvD[c]
+            : d < 0.0 ? (mb[c] * static_cast<double>(MacroBlocks * BlockCells) - m.O[c]) * m.InvD[c]
+                      : std::numeric_limits<double>::infinity();
+          if (t < tm)
+          {
+            tm = t;
+            ax = c;
+          }
+        }
+        tEmpty = std::max(tEmpty, tm);
+        b[ax] = step[ax] > 0 ? (mb[ax] + 1) * MacroBlocks : mb[ax] * MacroBlocks - 1;
+        if (tEmpty >= tStop || b[ax] < 0 || b[ax] >= NB[ax])
+        {
+          break;
+        }
+        const vec3 q = m.O + m.D * tm;
+        for (int c = 0; c < 3; ++c)
+        {
+          if (c != ax)
+          {
+            const int cell = static_cast<int>(this->C.F.Clamp(q[c], c));
+            b[c] = std::min(std::max(cell / BlockCells, mb[c] * MacroBlocks),
+                            std::min(mb[c] * MacroBlocks + MacroBlocks - 1, NB[c] - 1));
+          }
+          const double d = m.D[c];
+          tNext[c] = d > 0.0 ? (std::min((b[c] + 1.0) * BlockCells, this->C.F.Hi[c]) - m.O[c]) * m.InvD[c]
+            : d < 0.0        ? (b[c] * static_cast<double>(BlockCells) - m.O[c]) * m.InvD[c]
+                             : std::numeric_limits<double>::infinity();
+        }
+        id = (static_cast<std::size_t>(b[2]) * NB[1] + b[1]) * NB[0] + b[0];
+        continue;
+      }
+      tEmpty = tNext[a];
+      b[a] += step[a];
+      if (tEmpty >= tStop || b[a] < 0 || b[a] >= NB[a])
+      {
+        break;
+      }
+      id += step[a] * stride[a];
+      tNext[a] += tDelta[a];
+    }
+    return tEmpty == -std::numeric_limits<double>::infinity()
+      ? k
+      : std::max(k, std::min(std::floor(tEmpty * m.InvDt - m.Jitter), m.KLast));
+  }
+
+  // Composite's march, on its own (not inlined into Ray) so that the compiler keeps its few
+  // values in registers instead of spilling the other modes'.
+  template <class Interp, bool Pre>
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void
+  Composite(const March& m, Pixel& out, Counts& counts, std::int64_t& sampleCount) const
+  {
+    const Settings& S = this->C.S;
+    const Field field = this->C.F;
+    const vec3 o = m.O, d = m.D;
+    const double dt = m.Dt, jitter = m.Jitter, kLast = m.KLast;
+    const bool skip = m.Skip, shade = S.Shade, early = S.EarlyTermination;
+    const double stop = S.TerminationOpacity;
+    std::int64_t samples = 0, skipped = 0;
+    double A = 0.0;
+    vec3 Csum;
+    double previous = 0.0;
+    bool first = true;
+    // Samples up to kChecked lie in a block already found not skippable: no need to ask again.
+    double kChecked = -std::numeric_limits<double>::infinity();
+    for (double k = m.KFirst; k <= kLast; k += 1.0)
+    {
+      const double t = (k + jitter) * dt;
+      const vec3 p = o + d * t;
+      const double s = Interp::Sample(field, p);
+      ++samples;
+      double a;
+      vec3 colour;
+      if (Pre)
+      {
+        const std::array<float, 4> seg = this->C.PreLookup(first ? s : previous, s);
+        a = seg[3];
+        colour = a > 0.0 ? vec3(seg[0], seg[1], seg[2]) * (1.0 / a) : vec3();
+        previous = s;
+        first = false;
+      }
+      else
+      {
+        a = this->C.Classify(s, colour);
+      }
+      if (a > 0.0)
+      {
+        if (shade)
+        {
+          colour = this->Lit<Interp>(colour, m.Near + m.Dir * t, p, counts);
+        }
+        Csum += colour * ((1.0 - A) * a);
+        A += (1.0 - A) * a;
+        if (A >= stop)
+        {
+          if (out.Depth == 1.0f)
+          {
+            out.Depth = static_cast<float>(this->WindowDepth(m.Near + m.Dir * t));
+          }
+          if (early)
+          {
+            ++counts.TerminatedRays;
+            break;
+          }
+        }
+      }
+      else if (skip && k > kChecked)
+      {
+        const double last = this->CrossEmpty(m, k, p, kChecked);
+        if (last > k)
+        {
+          // Every sample up to `last` has zero opacity (its segments too): only the last one's
+          // scalar is needed, as the front of the next pre-integrated segment.
+          skipped += static_cast<std::int64_t>(last - k);
+          k = last;
+          if (Pre)
+          {
+            previous = Interp::Sample(field, o + d * ((k + jitter) * dt));
+            ++samples;
+            --skipped;
+          }
+        }
+      }
+    }
+    sampleCount += samples;
+    counts.SkippedSamples += skipped;
+    out.RGBA[0] = static_cast<float>(Csum.x);
+    out.RGBA[1] = static_cast<float>(Csum.y);
+    out.RGBA[2] = static_cast<float>(Csum.z);
+    out.RGBA[3] = static_cast<float>(A);
+  }
+
+  // Composite, trilinear, plain tables of one size (what the mapper gives): Composite<> with
+  // Field::Trilinear and Context::Classify written out over local copies of what they read, the
+  // same arithmetic in the same order (the same image), in a third of the instructions: nothing in
+  // the loop is read through a pointer that a store might change.
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void
+  CompositeTrilinear(const March& m, Pixel& out, Counts& counts, std::int64_t& sampleCount) const
+  {
+    const Settings& S = this->C.S;
+    const Field& F = this->C.F;
+    const float* const scalars = F.S;
+    const std::ptrdiff_t sy = F.Stride[1], sz = F.Stride[2];
+    const std::ptrdiff_t ex = F.Step[0], ey = F.Step[1], ez = F.Step[2];
+    const double hx = F.Hi[0], hy = F.Hi[1], hz = F.Hi[2];
+    const int mx = F.MaxCell[0], my = F.MaxCell[1], mz = F.MaxCell[2];
+    const float* const table = this->C.Combined.front().data();
+    const double r0 = this->C.OpacityTable.R0, scale = this->C.OpacityTable.Scale;
+    const double uMax = this->C.OpacityTable.N - 1.0;
+    const int eMax = this->C.OpacityTable.N - 2;
+    const unsigned char* const empty = this->C.BlockEmpty.empty() ? nullptr : this->C.BlockEmpty.data();
+    const unsigned char* const cellZero = this->C.CellZero ? this->C.CellZero->data() : nullptr;
+    const double ox = m.O.x, oy = m.O.y, oz = m.O.z, dx = m.D.x, dy = m.D.y, dz = m.D.z;
+    const double dt = m.Dt, jitter = m.Jitter, kLast = m.KLast;
+    const bool skip = m.Skip && empty, shade = S.Shade, early = S.EarlyTermination;
+    const double stop = S.TerminationOpacity;
+    std::int64_t samples = 0, skipped = 0;
+    double A = 0.0, cr = 0.0, cg = 0.0, cb = 0.0;
+    float depth = 1.0f;
+    bool terminated = false;
+    double kChecked = -std::numeric_limits<double>::infinity();
+    for (double k = m.KFirst; k <= kLast; k += 1.0)
+    {
+      const double t = (k + jitter) * dt;
+      const double px = ox + dx * t, py = oy + dy * t, pz = oz + dz * t;
+      const double x = std::min(std::max(px, 0.0), hx);
+      const double y = std::min(std::max(py, 0.0), hy);
+      const double z = std::min(std::max(pz, 0.0), hz);
+      const int i = std::min(static_cast<int>(x), mx);
+      const int j = std::min(static_cast<int>(y), my);
+      const int l = std::min(static_cast<int>(z), mz);
+      const double fx = x - i, fy = y - j, fz = z - l;
+      const std::ptrdiff_t offset = i + j * sy + l * sz;
+      if (cellZero && cellZero[offset])
+      {
+        // Zero opacity wherever in the cell: the sample is classified without its voxels.
+        ++samples;
+        if (skip && k > kChecked)
+        {
+          const double last = this->CrossEmpty(m, k, vec3(px, py, pz), kChecked);
+          skipped += static_cast<std::int64_t>(last - k);
+          k = last;
+        }
+        continue;
+      }
+      const float* c = scalars + offset;
+      const double c00 = c[0] + fx * (c[ex] - c[0]);
+      const double c10 = c[ey] + fx * (c[ey + ex] - c[ey]);
+      const double c01 = c[ez] + fx * (c[ez + ex] - c[ez]);
+      const double c11 = c[ez + ey] + fx * (c[ez + ey + ex] - c[ez + ey]);
+      const double c0 = c00 + fy * (c10 - c00);
+      const double c1 = c01 + fy * (c11 - c01);
+      const double s = c0 + fz * (c1 - c0);
+      ++samples;
+      double u = (s - r0) * scale;
+      u = u < 0.0 ? 0.0 : (u > uMax ? uMax : u);
+      int e = static_cast<int>(u);
+      e = e > eMax ? eMax : e;
+      const double f = u - e;
+      const float* lo = table + 4 * e;
+      const double a = lo[3] + f * (lo[7] - lo[3]);
+      if (a > 0.0)
+      {
+        vec3 colour(lo[0] + f * (lo[4] - lo[0]), lo[1] + f * (lo[5] - lo[1]), lo[2] + f * (lo[6] - lo[2]));
+        if (shade)
+        {
+          colour = this->Lit<TrilinearTag>(colour, m.Near + m.Dir * t, vec3(px, py, pz), counts);
+        }
+        const double w = (1.0 - A) * a;
+        cr += colour.x * w;
+        cg += colour.y * w;
+        cb += colour.z * w;
+        A += w;
+        if (A >= stop)
+        {
+          if (depth == 1.0f && out.Depth == 1.0f)
+          {
+            depth = static_cast<float>(this->WindowDepth(m.Near + m.Dir * t));
+          }
+          if (early)
+          {
+            terminated = true;
+            break;
+          }
+        }
+      }
+      else if (skip && k > kChecked)
+      {
+        const double last = this->CrossEmpty(m, k, vec3(px, py, pz), kChecked);
+        skipped += static_cast<std::int64_t>(last - k);
+        k = last;
+      }
+    }
+    sampleCount += samples;
+    counts.SkippedSamples += skipped;
+    counts.TerminatedRays += terminated ? 1 : 0;
+    if (depth != 1.0f)
+    {
+      out.Depth = depth;
+    }
+    out.RGBA[0] = static_cast<float>(cr);
+    out.RGBA[1] = static_cast<float>(cg);
+    out.RGBA[2] = static_cast<float>(cb);
+    out.RGBA[3] = static_cast<float>(A);
+  }
+
   template <class Interp>
   void Ray(int x, int y, Pixel& out, Counts& counts) const
   {
@@ -1033,7 +1525,28 @@ struct Renderer
     const vec3 o = Linear(M, nearP) + vec3(M[3], M[7], M[11]);
     const vec3 d = Linear(M, dir);
     double t0 = 0.0, t1 = tEnd;
-    if (!Slab(o, d, vec3(0.0), vec3(this->C.F.Hi[0], this->C.F.Hi[1], this->C.F.Hi[2]), t0, t1))
+    // The grid's box by the inverse direction: three divisions a ray, not six.
+    const vec3 invD(d.x != 0.0 ? 1.0 / d.x : 0.0, d.y != 0.0 ? 1.0 / d.y : 0.0, d.z != 0.0 ? 1.0 / d.z : 0.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (d[a] == 0.0)
+      {
+        if (o[a] < 0.0 || o[a] > this->C.F.Hi[a])
+        {
+          return;
+        }
+        continue;
+      }
+      double ta = -o[a] * invD[a];
+      double tb = (this->C.F.Hi[a] - o[a]) * invD[a];
+      if (ta > tb)
+      {
+        std::swap(ta, tb);
+      }
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (!(t0 <= t1))
     {
       return;
     }
@@ -1084,80 +1597,22 @@ struct Renderer
     switch (S.Mode)
     {
       case Mode::Composite:
-      {
-        double A = 0.0;
-        vec3 Csum;
-        double previous = 0.0;
-        bool first = true;
-        for (double k = kFirst; k <= kLast; k += 1.0)
+        if (S.PreIntegrated)
         {
-          const double t = (k + jitter) * dt;
-          const vec3 p = indexAt(t);
-          const double s = Interp::Sample(field, p);
-          ++samples;
-          double a;
-          vec3 colour;
-          if (S.PreIntegrated)
-          {
-            const std::array<float, 4> seg = this->C.PreLookup(first ? s : previous, s);
-            a = seg[3];
-            colour = a > 0.0 ? vec3(seg[0], seg[1], seg[2]) * (1.0 / a) : vec3();
-          }
-          else
-          {
-            a = this->C.Classify(s, colour);
-          }
-          previous = s;
-          first = false;
-          if (a > 0.0)
-          {
-            if (S.Shade)
-            {
-              colour = this->Lit<Interp>(colour, frameAt(t), p, counts);
-            }
-            Csum += colour * ((1.0 - A) * a);
-            A += (1.0 - A) * a;
-            if (A >= S.TerminationOpacity)
-            {
-              if (out.Depth == 1.0f)
-              {
-                out.Depth = static_cast<float>(this->WindowDepth(frameAt(t)));
-              }
-              if (S.EarlyTermination)
-              {
-                ++counts.TerminatedRays;
-                break;
-              }
-            }
-          }
-          else if (skip)
-          {
-            bool can = false;
-            const double last = skipTo(k, p, 0.0, can);
-            if (can)
-            {
-              // Every sample up to `last` has zero opacity (its segments too): only the last
-              // one's scalar is needed, as the front of the next pre-integrated segment.
-              counts.SkippedSamples += static_cast<std::int64_t>(last - k - 1.0);
-              k = last;
-              if (S.PreIntegrated)
-              {
-                previous = Interp::Sample(field, indexAt((k + jitter) * dt));
-                ++samples;
-              }
-              else
-              {
-                ++counts.SkippedSamples;
-              }
-            }
-          }
+          this->Composite<Interp, true>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out,
+                                        counts, samples);
         }
-        out.RGBA[0] = static_cast<float>(Csum.x);
-        out.RGBA[1] = static_cast<float>(Csum.y);
-        out.RGBA[2] = static_cast<float>(Csum.z);
-        out.RGBA[3] = static_cast<float>(A);
+        else if (std::is_same<Interp, TrilinearTag>::value && !this->C.Combined.empty())
+        {
+          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts,
+                                   samples);
+        }
+        else
+        {
+          this->Composite<Interp, false>({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out,
+                                         counts, samples);
+        }
         break;
-      }
       case Mode::Maximum:
       case Mode::Minimum:
       {
@@ -1489,9 +1944,21 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
   const bool cubic = settings.Interpolation == Interpolation::Tricubic;
   if (settings.EmptySpaceSkipping && settings.Mode != Mode::Average)
   {
-    // A sample in block b lies in cells 8b .. 8b + 8 (a rounding beyond the face included):
-    // trilinear and nearest read voxels 8b - 1 .. 8b + 9 at most, Catmull-Rom one more each side.
-    context.BuildBlocks(cubic ? 2 : 1, cubic);
+    // A sample in block b lies in cells 4b .. 4b + 3, or a rounding past a face: trilinear and
+    // nearest read voxels 4b .. 4b + 4, and a neighbour with a weight of a rounding, which the
+    // ranges' margins cover (ClassifyBlocks), or for Maximum and Minimum an apron of one voxel;
+    // Catmull-Rom reads one more each side, and two for its weights' roundings.
+    const bool extreme = settings.Mode == Mode::Maximum || settings.Mode == Mode::Minimum;
+    context.BuildBlocks(cubic ? 2 : (extreme ? 1 : 0), cubic);
+    // The cells' test costs a pass over the voxels per grid and opacity table: for grids that a
+    // later render reuses it for (Version), or small enough that one pass is cheap.
+    const double voxels = static_cast<double>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2];
+    if (settings.Mode == Mode::Composite && !settings.PreIntegrated &&
+        settings.Interpolation == Interpolation::Trilinear && !context.Combined.empty() &&
+        ((grid.Version != 0 && voxels <= 64.0e6) || voxels <= 1.0e6))
+    {
+      context.BuildCellZero();
+    }
   }
   const Shader shader(lighting, settings);
   Renderer renderer{ context, view, shader, {} };
