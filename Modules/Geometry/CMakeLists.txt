@@ -23,3 +23,6 @@ vtk_module_add_module(ShadeKit::Geometry
 # and 3 GB to compile, once; nothing else includes it. Its image domains read CGAL::Image_3
 # (CGAL_ImageIO).
 vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
+# GCC's -Wmaybe-uninitialized misfires inside Mesh_3's boost::optional once it is inlined at -O1
+# with the sanitizers (the sanitizer build): a false positive in CGAL's headers, not our code.
+set_source_files_properties(vtkShadeKitCGALIsosurface.cxx PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
