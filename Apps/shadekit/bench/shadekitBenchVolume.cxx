@@ -346,10 +346,11 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
 {
   std::vector<Method> methods;
   const bool iso = spec.Mode == "isosurface";
-  const auto shadekit = [&](const std::string& interpolation, double distance, bool preIntegrated)
+  const auto shadekit =
+    [&](const std::string& interpolation, double distance, bool preIntegrated, bool accelerated = true)
   {
     Method m;
-    m.Name = std::string("shadekit") + (preIntegrated ? " pre-integrated" : "");
+    m.Name = std::string("shadekit") + (preIntegrated ? " pre-integrated" : "") + (accelerated ? "" : " unaccelerated");
     m.Interpolation = interpolation;
     m.Distance = distance;
     m.Make = [=, &spec](vtkImageData* grid, vtkVolumeProperty* property, double voxel)
@@ -361,6 +362,8 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
       mapper->SetTricubic(interpolation == "tricubic");
       mapper->SetPreIntegrated(preIntegrated);
       mapper->SetShadows(spec.Shadows);
+      mapper->SetEarlyTermination(accelerated);
+      mapper->SetEmptySpaceSkipping(accelerated);
       property->SetInterpolationType(interpolation == "nearest" ? VTK_NEAREST_INTERPOLATION : VTK_LINEAR_INTERPOLATION);
       auto volume = vtkSmartPointer<vtkVolume>::New();
       volume->SetMapper(mapper);
@@ -427,6 +430,11 @@ std::vector<Method> MethodsFor(const VolumeSpec& spec, bool quick, double budget
   for (double d : quick ? std::vector<double>{ 1.0, 0.5 } : std::vector<double>{ 2.0, 1.0, 0.5 })
   {
     shadekit("tricubic", d, false);
+  }
+  if (spec.Mode == "composite" && !quick)
+  {
+    // What early termination and empty-space skipping save together (they change no pixel).
+    shadekit("trilinear", 1.0, false, false);
   }
   if (spec.Mode == "composite" && !spec.Shadows)
   {
@@ -669,6 +677,13 @@ void VolumeReport::Add(std::vector<VolumeRow>& rows)
                    << std::setprecision(4) << r.Rmse << " | " << r.MaxError << " |\n"
                    << std::defaultfloat;
   }
+  for (const VolumeRow& r : rows)
+  {
+    if (shadekitOne && r.Method == "shadekit unaccelerated" && shadekitOne->Median > 0)
+    {
+      this->Saved.emplace_back(r.Volume, r.Median / shadekitOne->Median);
+    }
+  }
   if (baseline && shadekitOne && baseline != shadekitOne)
   {
     this->FixedPoint.push_back(shadekitOne->Median / baseline->Median);
@@ -712,6 +727,11 @@ void VolumeReport::PrintSummary(std::ostream& out, const std::string& folder) co
   out << std::fixed << std::setprecision(2) << "volumes: ShadeKit trilinear at one voxel takes "
       << median(this->FixedPoint) << " of VTK's fixed-point time (median of " << this->FixedPoint.size()
       << "), with the smaller error on " << this->Better.size() << " of them\n";
+  for (const auto& [volume, factor] : this->Saved)
+  {
+    out << "volumes: early termination and empty-space skipping make " << volume << " " << factor
+        << " times faster (the same image)\n";
+  }
   out << "volumes auto: budget met on " << this->Met << " of " << this->Judged
       << " volumes that have a ShadeKit row within it; cost ratio " << median(this->Ratios)
       << " (median, against the cheapest such row)\n"

@@ -59,6 +59,7 @@ private:
   std::vector<double> Ratios;      // the choice's time over the cheapest ShadeKit row within the budget
   std::vector<double> FixedPoint;  // ShadeKit trilinear at one voxel over VTK's fixed point, same distance
   std::vector<std::string> Better; // volumes where ShadeKit at one voxel has the smaller error
+  std::vector<std::pair<std::string, double>> Saved; // unaccelerated over accelerated, one voxel
 };
 } // namespace shadekit::bench
 
