@@ -4,4 +4,5 @@ vtk_module_add_module(ShadeKit::IOCore
     vtkShadeKitPathPolicy
     vtkShadeKitOutputFile
     vtkShadeKitOutputWindow
-    vtkShadeKitStderrCapture)
+    vtkShadeKitStderrCapture
+    vtkShadeKitAlgorithmErrors)

@@ -1,5 +1,7 @@
 #include "vtkShadeKitMeshFileReader.h"
 
+#include "vtkShadeKitAlgorithmErrors.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -39,42 +41,6 @@ std::string LowerExtension(const std::string& fileName)
 }
 
 const char* const KnownExtensions[] = { "vtp", "vtk", "stl", "ply", "obj", "off", "gltf", "glb" };
-
-// Collects the first error a VTK algorithm (or its executive) reports, instead of printing it.
-struct ErrorCatcher
-{
-  std::string First;
-  vtkNew<vtkCallbackCommand> Command;
-
-  ErrorCatcher()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long event, void* self, void* message)
-      {
-        auto* catcher = static_cast<ErrorCatcher*>(self);
-        if (catcher->First.empty() && message && event == vtkCommand::ErrorEvent)
-        {
-          std::string text = static_cast<const char*>(message);
-          // VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the text.
-          const size_t cut = text.find("): ");
-          catcher->First = cut == std::string::npos ? text : text.substr(cut + 3);
-          std::replace(catcher->First.begin(), catcher->First.end(), '\n', ' ');
-          while (!catcher->First.empty() && std::isspace(static_cast<unsigned char>(catcher->First.back())))
-          {
-            catcher->First.pop_back();
-          }
-        }
-      });
-  }
-
-  void Watch(vtkAlgorithm* algorithm)
-  {
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    algorithm->AddObserver(vtkCommand::WarningEvent, this->Command);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-};
 
 // Offsets start at 0, never decrease, end at the connectivity's size; ids lie in [0, points).
 template <typename Id>
@@ -282,7 +248,7 @@ bool vtkShadeKitMeshFileReader::ReadBuffer(const char* data, size_t size)
 bool vtkShadeKitMeshFileReader::Parse(const char* data, size_t size)
 {
   const std::string ext = LowerExtension(this->FileName);
-  ErrorCatcher errors;
+  vtkShadeKitAlgorithmErrors errors;
   vtkSmartPointer<vtkDataObject> result;
   {
     vtkSmartPointer<vtkShadeKitMeshReader> reader;

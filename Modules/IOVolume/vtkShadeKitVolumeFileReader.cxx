@@ -1,5 +1,7 @@
 #include "vtkShadeKitVolumeFileReader.h"
 
+#include "vtkShadeKitAlgorithmErrors.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -49,48 +51,6 @@ namespace
 {
 using Header = vtkShadeKitVolumeHeader;
 
-// Collects the first error a VTK reader (or its executive) reports, instead of printing it.
-struct ErrorCatcher
-{
-  std::string First;
-  vtkNew<vtkCallbackCommand> Command;
-
-  ErrorCatcher()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long event, void* self, void* message)
-      {
-        auto* catcher = static_cast<ErrorCatcher*>(self);
-        if (catcher->First.empty() && message && event == vtkCommand::ErrorEvent)
-        {
-          std::string text = static_cast<const char*>(message);
-          // VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the text.
-          // A message passed on from a helper object (vtkDICOMParser) carries its own prefix.
-          size_t cut = text.find("): ");
-          while (cut != std::string::npos && (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0))
-          {
-            text = text.substr(cut + 3);
-            cut = text.find("): ");
-          }
-          catcher->First = text;
-          std::replace(catcher->First.begin(), catcher->First.end(), '\n', ' ');
-          while (!catcher->First.empty() && std::isspace(static_cast<unsigned char>(catcher->First.back())))
-          {
-            catcher->First.pop_back();
-          }
-        }
-      });
-  }
-
-  void Watch(vtkAlgorithm* algorithm)
-  {
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    algorithm->AddObserver(vtkCommand::WarningEvent, this->Command);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-};
-
 std::string Number(double value)
 {
   std::ostringstream text;
@@ -116,13 +76,13 @@ std::uint64_t FileSize(const std::string& path)
 bool RunReader(vtkAlgorithm* reader, std::uint64_t memoryLimit, vtkSmartPointer<vtkImageData>& image,
                std::string& problem)
 {
-  ErrorCatcher errors;
+  vtkShadeKitAlgorithmErrors errors;
   errors.Watch(reader);
   vtkShadeKitStderrCapture quiet; // MetaIO, GDCM and CGAL print their own complaints
   reader->UpdateInformation();
-  if (!errors.First.empty())
+  if (!errors.First().empty())
   {
-    problem = errors.First;
+    problem = errors.First();
     return false;
   }
   vtkInformation* info = reader->GetOutputInformation(0);
@@ -164,9 +124,9 @@ bool RunReader(vtkAlgorithm* reader, std::uint64_t memoryLimit, vtkSmartPointer<
     return false;
   }
   reader->Update();
-  if (!errors.First.empty())
+  if (!errors.First().empty())
   {
-    problem = errors.First;
+    problem = errors.First();
     return false;
   }
   vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));

@@ -122,6 +122,35 @@ void MeasureErrors(vtkFloatArray* pixels, const std::vector<ReferencePixel>& ref
 }
 } // namespace
 
+FrameTimes TimeFrames(vtkRenderWindow* window, int size, int frames, vtkFloatArray* pixels,
+                      const std::function<void()>& afterFirst)
+{
+  pixels->SetNumberOfComponents(4);
+  const auto frame = [&]()
+  {
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, pixels); // waits for the GPU
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  FrameTimes result;
+  result.First = frame();
+  if (afterFirst)
+  {
+    afterFirst();
+  }
+  std::vector<double> times;
+  for (int i = 0; i < frames; ++i)
+  {
+    times.push_back(frame());
+  }
+  std::sort(times.begin(), times.end());
+  result.Median = times[times.size() / 2];
+  result.Min = times.front();
+  result.Max = times.back();
+  return result;
+}
+
 Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh, double budget,
             const std::vector<ReferencePixel>& reference, int frames)
 {
@@ -140,25 +169,12 @@ Row Measure(const SceneSpec& spec, const std::string& method, vtkPolyData* mesh,
   window->SetMultiSamples(spec.Samples);
   window->AddRenderer(renderer);
   vtkNew<vtkFloatArray> pixels;
-  pixels->SetNumberOfComponents(4);
-  const auto frame = [&]()
-  {
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    window->GetRGBAPixelData(0, 0, spec.Size - 1, spec.Size - 1, 0, pixels); // waits for the GPU
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  };
+  const FrameTimes times = TimeFrames(window, spec.Size, frames, pixels);
   Row row;
-  row.Build = frame(); // the first frame builds the shaders and buffers
-  std::vector<double> times;
-  for (int i = 0; i < frames; ++i)
-  {
-    times.push_back(frame());
-  }
-  std::sort(times.begin(), times.end());
-  row.Median = times[times.size() / 2];
-  row.Min = times.front();
-  row.Max = times.back();
+  row.Build = times.First; // the first frame builds the shaders and buffers
+  row.Median = times.Median;
+  row.Min = times.Min;
+  row.Max = times.Max;
   row.Scene = spec.Name();
   row.Method = method;
   row.Triangles = mesh->GetNumberOfPolys();

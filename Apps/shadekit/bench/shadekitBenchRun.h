@@ -8,10 +8,13 @@
 
 #include "vtkType.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
+class vtkFloatArray;
 class vtkPolyData;
+class vtkRenderWindow;
 
 namespace shadekit::bench
 {
@@ -31,6 +34,16 @@ struct Row
   double Baseline = 0; // the stock mapper's median on the same scene
   std::string Chose;   // for "auto": the model it picked
 };
+
+// One frame of `window` (the first: shaders, buffers, a mapper's set-up) and `frames` more, each
+// timed until its `size` x `size` pixels are read back into `pixels` (so the GPU has finished),
+// in ms; `afterFirst` runs between them (the volume study measures the heap there).
+struct FrameTimes
+{
+  double First = 0, Median = 0, Min = 0, Max = 0;
+};
+FrameTimes TimeFrames(vtkRenderWindow* window, int size, int frames, vtkFloatArray* pixels,
+                      const std::function<void()>& afterFirst = {});
 
 // Renders `spec`'s `mesh` with `method` (the automatic choice within an RMSE of `budget`), times
 // `frames` warm frames, and measures the error against `reference`.

@@ -1,6 +1,7 @@
 #include "shadekitBenchVolume.h"
 
 #include "shadekitBenchPlot.h"
+#include "shadekitBenchRun.h"
 
 #include "vtkShadeKitImageIsosurface.h"
 #include "vtkShadeKitLightingEquation.h"
@@ -579,31 +580,18 @@ std::vector<VolumeRow> MeasureVolume(const VolumeSpec& spec, const std::string& 
     ApplyLook(property, look, spec);
     const double heapBefore = HeapInUse();
     const auto began = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkProp> prop = method.Make(grid, property, voxel);
+    vtkSmartPointer<vtkProp> prop = method.Make(grid, property, voxel); // (an isosurface: the mesh)
+    const double making = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     renderer->AddViewProp(prop);
     window->AddRenderer(renderer);
     vtkNew<vtkFloatArray> pixels;
-    pixels->SetNumberOfComponents(4);
-    const auto frame = [&]()
-    {
-      const auto start = std::chrono::steady_clock::now();
-      window->Render();
-      window->GetRGBAPixelData(0, 0, spec.Size - 1, spec.Size - 1, 0, pixels); // waits for the GPU
-      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    };
     VolumeRow row;
-    frame();
-    row.First = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
-    row.HeapBytes = std::max(0.0, HeapInUse() - heapBefore);
-    std::vector<double> times;
-    for (int i = 0; i < frames; ++i)
-    {
-      times.push_back(frame());
-    }
-    std::sort(times.begin(), times.end());
-    row.Median = times[times.size() / 2];
-    row.Min = times.front();
-    row.Max = times.back();
+    const FrameTimes times =
+      TimeFrames(window, spec.Size, frames, pixels, [&]() { row.HeapBytes = std::max(0.0, HeapInUse() - heapBefore); });
+    row.First = making + times.First;
+    row.Median = times.Median;
+    row.Min = times.Min;
+    row.Max = times.Max;
     row.Volume = spec.Name;
     row.Method = method.Name;
     row.Interpolation = method.Interpolation;

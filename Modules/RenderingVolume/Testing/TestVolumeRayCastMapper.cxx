@@ -111,6 +111,24 @@ struct Scene
   }
 };
 
+// An unlit green sphere (its colour exactly (0, 1, 0)) added to `scene`.
+void AddGreenSphere(Scene& scene, double z, double radius)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0, 0, z);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkPolyDataMapper> meshMapper;
+  meshMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(meshMapper);
+  actor->GetProperty()->SetColor(0, 1, 0);
+  actor->GetProperty()->SetAmbient(1);
+  actor->GetProperty()->SetDiffuse(0);
+  scene.Renderer->AddActor(actor);
+}
+
 double MaxDifference(const std::vector<float>& a, const std::vector<float>& b, bool rgbOnly)
 {
   double worst = 0;
@@ -148,20 +166,7 @@ TEST(VolumeRayCastMapper, RaysEndAtAnOpaqueMeshInFront)
 {
   auto image = Ball();
   Scene scene(image);
-  // An opaque sphere in front of the volume, covering the image's centre.
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0, 0, 2.0);
-  sphere->SetRadius(0.3);
-  sphere->SetThetaResolution(32);
-  sphere->SetPhiResolution(32);
-  vtkNew<vtkPolyDataMapper> meshMapper;
-  meshMapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(meshMapper);
-  actor->GetProperty()->SetColor(0, 1, 0);
-  actor->GetProperty()->SetAmbient(1);
-  actor->GetProperty()->SetDiffuse(0);
-  scene.Renderer->AddActor(actor);
+  AddGreenSphere(scene, 2.0, 0.3); // opaque, in front of the volume, over the image's centre
   scene.Renderer->ResetCameraClippingRange(-2, 2, -2, 2, -2, 2.5);
   const std::vector<float> pixels = scene.Render();
   ASSERT_TRUE(scene.Mapper->GetErrorMessage().empty()) << scene.Mapper->GetErrorMessage();
@@ -177,17 +182,7 @@ TEST(VolumeRayCastMapper, AMeshBehindTheVolumeIsSeenThroughIt)
 {
   auto image = Ball();
   Scene scene(image);
-  vtkNew<vtkSphereSource> backdrop; // a big green sphere behind the ball
-  backdrop->SetCenter(0, 0, -3.0);
-  backdrop->SetRadius(1.5);
-  vtkNew<vtkPolyDataMapper> meshMapper;
-  meshMapper->SetInputConnection(backdrop->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(meshMapper);
-  actor->GetProperty()->SetColor(0, 1, 0);
-  actor->GetProperty()->SetAmbient(1);
-  actor->GetProperty()->SetDiffuse(0);
-  scene.Renderer->AddActor(actor);
+  AddGreenSphere(scene, -3.0, 1.5); // a big one behind the ball
   scene.Renderer->ResetCameraClippingRange(-2, 2, -2, 2, -4.5, 2);
   const std::vector<float> pixels = scene.Render();
   ASSERT_TRUE(scene.Mapper->GetErrorMessage().empty()) << scene.Mapper->GetErrorMessage();
