@@ -18,8 +18,10 @@
 //   overshoot the voxels by up to half their range, which the empty-space blocks allow for.
 // - Gradients are central differences of the interpolated field one index step either side of
 //   the sample (one-sided where the step leaves the grid), taken in index space and carried to
-//   the frame by the inverse transpose of IndexToFrame's 3x3: computed on the fly, only for the
-//   samples that are shaded, so that no gradient volume is stored.
+//   the frame by the inverse transpose of IndexToFrame's 3x3, only for the samples that are
+//   shaded. Trilinear, away from the faces, they are the interpolated voxels' differences, which
+//   shaded renders keep per voxel (12 bytes each, per grid version, grids up to 256^3) rather
+//   than form afresh at each sample: the same floats, the same gradients.
 // - Samples lie on the lattice t = (k + jitter) SampleDistance from the near plane along each
 //   ray: fixed per ray, so skipping a block lands on the very samples a full march takes.
 // - Average integrates by the trapezoid rule over the ray's entry point, its samples and its
@@ -199,6 +201,9 @@ struct Field
   double Hi[3] = { 0, 0, 0 };           // D - 1
   std::ptrdiff_t Step[3] = { 0, 0, 0 }; // to the cell's far corner: Stride, or 0 for one voxel
   int MaxCell[3] = { 0, 0, 0 };         // the last cell's lower corner
+  // Optional, 3 per voxel: its central differences v[+stride] - v[-stride] along i, j, k (as
+  // floats, the very values IndexGradient's interior path forms), for voxels inside the faces.
+  const float* Differences = nullptr;
 
   explicit Field(const Grid& grid)
   {
@@ -319,7 +324,24 @@ vec3 IndexGradient(const Field& f, const vec3& p)
     const int i = static_cast<int>(p.x), j = static_cast<int>(p.y), k = static_cast<int>(p.z);
     const double fr[3] = { p.x - i, p.y - j, p.z - k };
     const std::ptrdiff_t* st = f.Stride;
-    const float* base = f.S + i + j * st[1] + k * st[2];
+    const std::ptrdiff_t offset = i + j * st[1] + k * st[2];
+    if (f.Differences)
+    {
+      // The same differences read instead of formed: the same arithmetic on the same floats.
+      const float* dv = f.Differences + 3 * offset;
+      for (int a = 0; a < 3; ++a)
+      {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        const std::ptrdiff_t s = 3 * st[a];
+        auto diff = [&](const float* v) { return (1.0 - fr[a]) * v[a] + fr[a] * v[s + a]; };
+        const double d00 = diff(dv), d10 = diff(dv + 3 * st[b]), d01 = diff(dv + 3 * st[c]),
+                     d11 = diff(dv + 3 * (st[b] + st[c]));
+        const double d0 = d00 + fr[b] * (d10 - d00), d1 = d01 + fr[b] * (d11 - d01);
+        g[a] = 0.5 * (d0 + fr[c] * (d1 - d0));
+      }
+      return g;
+    }
+    const float* base = f.S + offset;
     for (int a = 0; a < 3; ++a)
     {
       const int b = (a + 1) % 3, c = (a + 2) % 3;
@@ -609,6 +631,8 @@ struct Context
   // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
   // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
   std::shared_ptr<const std::vector<unsigned char>> CellZero;
+  // Shaded trilinear: what F.Differences points into.
+  std::shared_ptr<const std::vector<float>> Differences;
 
   Context(const Grid& grid, const TransferFunction& tf, const Settings& settings)
     : G(grid)
@@ -937,6 +961,67 @@ struct Context
       cache.Range = this->TF.Range;
       cache.OpacitySum = this->OpacitySum;
       cache.Zero = zero;
+    }
+  }
+
+  // The voxels' central differences for the shaded samples' gradients (Field::Differences),
+  // kept per grid version like the cells' flags.
+  void BuildDifferences()
+  {
+    struct Cache
+    {
+      const float* Scalars = nullptr;
+      std::array<int, 3> Dimensions{ { 0, 0, 0 } };
+      std::uint64_t Version = 0;
+      std::shared_ptr<const std::vector<float>> Differences;
+    };
+    static std::mutex mutex;
+    static Cache cache;
+    const bool reusable = this->G.Version != 0;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (cache.Differences && cache.Scalars == this->G.Scalars && cache.Dimensions == this->G.Dimensions &&
+          cache.Version == this->G.Version)
+      {
+        this->Differences = cache.Differences;
+        this->F.Differences = this->Differences->data();
+        return;
+      }
+    }
+    const Field& field = this->F;
+    auto differences =
+      std::make_shared<std::vector<float>>(3 * static_cast<std::size_t>(field.D[0]) * field.D[1] * field.D[2], 0.0f);
+    const std::ptrdiff_t* st = field.Stride;
+    vtkSMPTools::For(1, field.D[2] - 1,
+                     [&](vtkIdType k0, vtkIdType k1)
+                     {
+                       for (vtkIdType k = k0; k < k1; ++k)
+                       {
+                         for (int j = 1; j < field.D[1] - 1; ++j)
+                         {
+                           const std::ptrdiff_t row = k * st[2] + j * st[1];
+                           for (int i = 1; i < field.D[0] - 1; ++i)
+                           {
+                             const float* v = field.S + row + i;
+                             float* out = differences->data() + 3 * (row + i);
+                             for (int a = 0; a < 3; ++a)
+                             {
+                               out[a] = v[st[a]] - v[-st[a]];
+                             }
+                           }
+                         }
+                       }
+                     });
+    this->Differences = differences;
+    this->F.Differences = differences->data();
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cache.Scalars = this->G.Scalars;
+      cache.Dimensions = this->G.Dimensions;
+      cache.Version = this->G.Version;
+      cache.Differences = differences;
     }
   }
 
@@ -1958,6 +2043,17 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
         ((grid.Version != 0 && voxels <= 64.0e6) || voxels <= 1.0e6))
     {
       context.BuildCellZero();
+    }
+  }
+  {
+    // The differences cost a pass and 12 bytes per voxel: for grids up to 256^3 that later renders reuse them
+    // for (Version), or small enough that one pass is cheap; the interior gradient needs D >= 4.
+    const double voxels = static_cast<double>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2];
+    if (settings.Shade && settings.Interpolation == Interpolation::Trilinear && grid.Dimensions[0] > 3 &&
+        grid.Dimensions[1] > 3 && grid.Dimensions[2] > 3 &&
+        ((grid.Version != 0 && voxels <= 256.0 * 256.0 * 256.0) || voxels <= 1.0e6))
+    {
+      context.BuildDifferences();
     }
   }
   const Shader shader(lighting, settings);
