@@ -628,6 +628,8 @@ struct Context
   // Composite: groups of 4^3 blocks all empty, which the walk crosses in one step.
   int NM[3] = { 1, 1, 1 };
   std::vector<unsigned char> MacroEmpty;
+  // Composite, per block: 0 not empty, 1 empty, 2 empty in an empty group (what the walk asks).
+  std::vector<unsigned char> BlockWalk;
   // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
   // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
   std::shared_ptr<const std::vector<unsigned char>> CellZero;
@@ -1087,6 +1089,22 @@ struct Context
           }
         }
       }
+      this->BlockWalk.assign(count, 0);
+      for (int bz = 0; bz < this->NB[2]; ++bz)
+      {
+        for (int by = 0; by < this->NB[1]; ++by)
+        {
+          for (int bx = 0; bx < this->NB[0]; ++bx)
+          {
+            const std::size_t id = (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
+            const bool group =
+              this->MacroEmpty[(static_cast<std::size_t>(bz / MacroBlocks) * this->NM[1] + by / MacroBlocks) *
+                                 this->NM[0] +
+                               bx / MacroBlocks] != 0;
+            this->BlockWalk[id] = this->BlockEmpty[id] ? (group ? 2 : 1) : 0;
+          }
+        }
+      }
     }
   }
 
@@ -1277,9 +1295,7 @@ struct Renderer
     // the three next faces. A sample within a rounding of a face may be taken for either side:
     // the blocks' aprons cover the voxels it reads from both.
     const unsigned char* empty = this->C.BlockEmpty.data();
-    const unsigned char* macro = this->C.MacroEmpty.empty() ? nullptr : this->C.MacroEmpty.data();
     const int* NB = this->C.NB;
-    const int* NM = this->C.NM;
     int b[3];
     std::size_t id = this->C.BlockOf(p, b);
     // The block's exit, and the first question, before anything else.
@@ -1309,20 +1325,30 @@ struct Renderer
     // Only the exit of the last empty block crossed matters: the samples up to it are skipped.
     const double tStop = (m.KLast + m.Jitter) * m.Dt;
     double tEmpty = -std::numeric_limits<double>::infinity();
+    // The walk's state in scalars, not arrays indexed by the axis, so that it stays in registers;
+    // one flag per block says both whether it is empty and whether its group is (BlockWalk).
+    const unsigned char* walk = this->C.BlockWalk.empty() ? empty : this->C.BlockWalk.data();
+    double tx = tNext[0], ty = tNext[1], tz = tNext[2];
+    int bx = b[0], by = b[1], bz = b[2];
     for (;;)
     {
-      const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-      if (empty[id] == 0)
+      const int a = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+      const double ta = a == 0 ? tx : (a == 1 ? ty : tz);
+      const unsigned char flag = walk[id];
+      if (flag == 0)
       {
-        kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast);
+        kChecked = std::min(std::floor(ta * m.InvDt - m.Jitter), m.KLast);
         break;
       }
-      const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
-      if (macro && macro[(static_cast<std::size_t>(mb[2]) * NM[1] + mb[1]) * NM[0] + mb[0]])
+      if (flag == 2)
       {
         // A group of empty blocks: to its exit at once, and on from the block the ray enters
         // there (where the exit is within a rounding of another face, a wrong neighbour is left
         // again within that rounding).
+        b[0] = bx;
+        b[1] = by;
+        b[2] = bz;
+        const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
         double tm = std::numeric_limits<double>::infinity();
         int ax = 0;
         for (int c = 0; c < 3; ++c)
@@ -1359,16 +1385,45 @@ struct Renderer
                              : std::numeric_limits<double>::infinity();
         }
         id = (static_cast<std::size_t>(b[2]) * NB[1] + b[1]) * NB[0] + b[0];
+        tx = tNext[0];
+        ty = tNext[1];
+        tz = tNext[2];
+        bx = b[0];
+        by = b[1];
+        bz = b[2];
         continue;
       }
-      tEmpty = tNext[a];
-      b[a] += step[a];
-      if (tEmpty >= tStop || b[a] < 0 || b[a] >= NB[a])
+      tEmpty = ta;
+      if (a == 0)
       {
-        break;
+        bx += step[0];
+        if (tEmpty >= tStop || bx < 0 || bx >= NB[0])
+        {
+          break;
+        }
+        id += step[0];
+        tx += tDelta[0];
       }
-      id += step[a] * stride[a];
-      tNext[a] += tDelta[a];
+      else if (a == 1)
+      {
+        by += step[1];
+        if (tEmpty >= tStop || by < 0 || by >= NB[1])
+        {
+          break;
+        }
+        id += step[1] * stride[1];
+        ty += tDelta[1];
+      }
+      else
+      {
+        bz += step[2];
+        if (tEmpty >= tStop || bz < 0 || bz >= NB[2])
+        {
+          break;
+        }
+        id += step[2] * stride[2];
+        tz += tDelta[2];
+      }
     }
     return tEmpty == -std::numeric_limits<double>::infinity()
       ? k
