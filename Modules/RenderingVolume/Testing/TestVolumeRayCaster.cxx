@@ -1128,3 +1128,32 @@ TEST(VolumeRayCaster, FineGridFarFromTheEyeIsAccepted)
   grid.IndexToFrame[1] = 0.617;
   EXPECT_NE(rc::Check(grid, tf, rc::Settings(), view).find("singular"), std::string::npos);
 }
+
+//------------------------------------------------------------------------------
+// Shaded trilinear gradients from the voxels' differences kept per grid version (a grid of over
+// a million voxels keeps them only with a Version) are the gradients formed at each sample: the
+// same image bit for bit; new values under a new Version are not lit by the old differences.
+TEST(VolumeRayCaster, KeptDifferencesGiveTheSameShading)
+{
+  TestGrid g = Phantom(102);
+  const rc::View view = Ortho(40, 57.0, 1.0, 400.0);
+  rc::Settings settings;
+  settings.Shade = true;
+  rc::Counts counts;
+  const rc::Image formed = RenderChecked(g.Grid, PhantomTF(), settings, view, OneLight(), &counts);
+  g.Grid.Version = 11;
+  const rc::Image kept = RenderChecked(g.Grid, PhantomTF(), settings, view, OneLight());
+  EXPECT_GT(counts.Samples, 0);
+  EXPECT_GT(MaxDifference(formed.RGBA, std::vector<float>(formed.RGBA.size(), 0.0f)), 0.01);
+  EXPECT_TRUE(BitwiseEqual(formed, kept));
+  for (std::size_t i = 0; i < g.Scalars.size(); i += 89)
+  {
+    g.Scalars[i] = 0.8f;
+  }
+  g.Grid.Version = 12;
+  const rc::Image changed = RenderChecked(g.Grid, PhantomTF(), settings, view, OneLight());
+  g.Grid.Version = 0;
+  const rc::Image changedFormed = RenderChecked(g.Grid, PhantomTF(), settings, view, OneLight());
+  EXPECT_TRUE(BitwiseEqual(changed, changedFormed));
+  EXPECT_FALSE(BitwiseEqual(changed, kept));
+}
