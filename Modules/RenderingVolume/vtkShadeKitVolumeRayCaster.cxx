@@ -131,7 +131,7 @@ bool Invert4(const Mat4& m, Mat4& out)
 }
 
 // The point m * (p, 1), divided by w.
-vec3 Project(const Mat4& m, double x, double y, double z)
+SK_HOT vec3 Project(const Mat4& m, double x, double y, double z)
 {
   const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
   return vec3(m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
@@ -140,14 +140,14 @@ vec3 Project(const Mat4& m, double x, double y, double z)
 }
 
 // The 3x3 part of an affine row-major 4x4 times v.
-vec3 Linear(const Mat4& m, const vec3& v)
+SK_HOT vec3 Linear(const Mat4& m, const vec3& v)
 {
   return { m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
            m[8] * v.x + m[9] * v.y + m[10] * v.z };
 }
 
 // Its transpose times v.
-vec3 LinearTransposed(const Mat4& m, const vec3& v)
+SK_HOT vec3 LinearTransposed(const Mat4& m, const vec3& v)
 {
   return { m[0] * v.x + m[4] * v.y + m[8] * v.z, m[1] * v.x + m[5] * v.y + m[9] * v.z,
            m[2] * v.x + m[6] * v.y + m[10] * v.z };
