@@ -18,8 +18,10 @@
 //   overshoot the voxels by up to half their range, which the empty-space blocks allow for.
 // - Gradients are central differences of the interpolated field one index step either side of
 //   the sample (one-sided where the step leaves the grid), taken in index space and carried to
-//   the frame by the inverse transpose of IndexToFrame's 3x3: computed on the fly, only for the
-//   samples that are shaded, so that no gradient volume is stored.
+//   the frame by the inverse transpose of IndexToFrame's 3x3, only for the samples that are
+//   shaded. Trilinear, away from the faces, they are the interpolated voxels' differences, which
+//   shaded renders keep per voxel (12 bytes each, per grid version, grids up to 256^3) rather
+//   than form afresh at each sample: the same floats, the same gradients.
 // - Samples lie on the lattice t = (k + jitter) SampleDistance from the near plane along each
 //   ray: fixed per ray, so skipping a block lands on the very samples a full march takes.
 // - Average integrates by the trapezoid rule over the ray's entry point, its samples and its
@@ -129,7 +131,7 @@ bool Invert4(const Mat4& m, Mat4& out)
 }
 
 // The point m * (p, 1), divided by w.
-vec3 Project(const Mat4& m, double x, double y, double z)
+SK_HOT vec3 Project(const Mat4& m, double x, double y, double z)
 {
   const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
   return vec3(m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
@@ -138,14 +140,14 @@ vec3 Project(const Mat4& m, double x, double y, double z)
 }
 
 // The 3x3 part of an affine row-major 4x4 times v.
-vec3 Linear(const Mat4& m, const vec3& v)
+SK_HOT vec3 Linear(const Mat4& m, const vec3& v)
 {
   return { m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
            m[8] * v.x + m[9] * v.y + m[10] * v.z };
 }
 
 // Its transpose times v.
-vec3 LinearTransposed(const Mat4& m, const vec3& v)
+SK_HOT vec3 LinearTransposed(const Mat4& m, const vec3& v)
 {
   return { m[0] * v.x + m[4] * v.y + m[8] * v.z, m[1] * v.x + m[5] * v.y + m[9] * v.z,
            m[2] * v.x + m[6] * v.y + m[10] * v.z };
@@ -199,6 +201,9 @@ struct Field
   double Hi[3] = { 0, 0, 0 };           // D - 1
   std::ptrdiff_t Step[3] = { 0, 0, 0 }; // to the cell's far corner: Stride, or 0 for one voxel
   int MaxCell[3] = { 0, 0, 0 };         // the last cell's lower corner
+  // Optional, 3 per voxel: its central differences v[+stride] - v[-stride] along i, j, k (as
+  // floats, the very values IndexGradient's interior path forms), for voxels inside the faces.
+  const float* Differences = nullptr;
 
   explicit Field(const Grid& grid)
   {
@@ -319,7 +324,24 @@ vec3 IndexGradient(const Field& f, const vec3& p)
     const int i = static_cast<int>(p.x), j = static_cast<int>(p.y), k = static_cast<int>(p.z);
     const double fr[3] = { p.x - i, p.y - j, p.z - k };
     const std::ptrdiff_t* st = f.Stride;
-    const float* base = f.S + i + j * st[1] + k * st[2];
+    const std::ptrdiff_t offset = i + j * st[1] + k * st[2];
+    if (f.Differences)
+    {
+      // The same differences read instead of formed: the same arithmetic on the same floats.
+      const float* dv = f.Differences + 3 * offset;
+      for (int a = 0; a < 3; ++a)
+      {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        const std::ptrdiff_t s = 3 * st[a];
+        auto diff = [&](const float* v) { return (1.0 - fr[a]) * v[a] + fr[a] * v[s + a]; };
+        const double d00 = diff(dv), d10 = diff(dv + 3 * st[b]), d01 = diff(dv + 3 * st[c]),
+                     d11 = diff(dv + 3 * (st[b] + st[c]));
+        const double d0 = d00 + fr[b] * (d10 - d00), d1 = d01 + fr[b] * (d11 - d01);
+        g[a] = 0.5 * (d0 + fr[c] * (d1 - d0));
+      }
+      return g;
+    }
+    const float* base = f.S + offset;
     for (int a = 0; a < 3; ++a)
     {
       const int b = (a + 1) % 3, c = (a + 2) % 3;
@@ -606,9 +628,13 @@ struct Context
   // Composite: groups of 4^3 blocks all empty, which the walk crosses in one step.
   int NM[3] = { 1, 1, 1 };
   std::vector<unsigned char> MacroEmpty;
+  // Composite, per block: 0 not empty, 1 empty, 2 empty in an empty group (what the walk asks).
+  std::vector<unsigned char> BlockWalk;
   // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
   // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
   std::shared_ptr<const std::vector<unsigned char>> CellZero;
+  // Shaded trilinear: what F.Differences points into.
+  std::shared_ptr<const std::vector<float>> Differences;
 
   Context(const Grid& grid, const TransferFunction& tf, const Settings& settings)
     : G(grid)
@@ -940,6 +966,67 @@ struct Context
     }
   }
 
+  // The voxels' central differences for the shaded samples' gradients (Field::Differences),
+  // kept per grid version like the cells' flags.
+  void BuildDifferences()
+  {
+    struct Cache
+    {
+      const float* Scalars = nullptr;
+      std::array<int, 3> Dimensions{ { 0, 0, 0 } };
+      std::uint64_t Version = 0;
+      std::shared_ptr<const std::vector<float>> Differences;
+    };
+    static std::mutex mutex;
+    static Cache cache;
+    const bool reusable = this->G.Version != 0;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (cache.Differences && cache.Scalars == this->G.Scalars && cache.Dimensions == this->G.Dimensions &&
+          cache.Version == this->G.Version)
+      {
+        this->Differences = cache.Differences;
+        this->F.Differences = this->Differences->data();
+        return;
+      }
+    }
+    const Field& field = this->F;
+    auto differences =
+      std::make_shared<std::vector<float>>(3 * static_cast<std::size_t>(field.D[0]) * field.D[1] * field.D[2], 0.0f);
+    const std::ptrdiff_t* st = field.Stride;
+    vtkSMPTools::For(1, field.D[2] - 1,
+                     [&](vtkIdType k0, vtkIdType k1)
+                     {
+                       for (vtkIdType k = k0; k < k1; ++k)
+                       {
+                         for (int j = 1; j < field.D[1] - 1; ++j)
+                         {
+                           const std::ptrdiff_t row = k * st[2] + j * st[1];
+                           for (int i = 1; i < field.D[0] - 1; ++i)
+                           {
+                             const float* v = field.S + row + i;
+                             float* out = differences->data() + 3 * (row + i);
+                             for (int a = 0; a < 3; ++a)
+                             {
+                               out[a] = v[st[a]] - v[-st[a]];
+                             }
+                           }
+                         }
+                       }
+                     });
+    this->Differences = differences;
+    this->F.Differences = differences->data();
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cache.Scalars = this->G.Scalars;
+      cache.Dimensions = this->G.Dimensions;
+      cache.Version = this->G.Version;
+      cache.Differences = differences;
+    }
+  }
+
   // Which blocks the mode may skip whatever the ray has met so far.
   void ClassifyBlocks()
   {
@@ -999,6 +1086,22 @@ struct Context
                                  this->NM[0] +
                                bx / MacroBlocks] = 0;
             }
+          }
+        }
+      }
+      this->BlockWalk.assign(count, 0);
+      for (int bz = 0; bz < this->NB[2]; ++bz)
+      {
+        for (int by = 0; by < this->NB[1]; ++by)
+        {
+          for (int bx = 0; bx < this->NB[0]; ++bx)
+          {
+            const std::size_t id = (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
+            const bool group =
+              this->MacroEmpty[(static_cast<std::size_t>(bz / MacroBlocks) * this->NM[1] + by / MacroBlocks) *
+                                 this->NM[0] +
+                               bx / MacroBlocks] != 0;
+            this->BlockWalk[id] = this->BlockEmpty[id] ? (group ? 2 : 1) : 0;
           }
         }
       }
@@ -1192,9 +1295,7 @@ struct Renderer
     // the three next faces. A sample within a rounding of a face may be taken for either side:
     // the blocks' aprons cover the voxels it reads from both.
     const unsigned char* empty = this->C.BlockEmpty.data();
-    const unsigned char* macro = this->C.MacroEmpty.empty() ? nullptr : this->C.MacroEmpty.data();
     const int* NB = this->C.NB;
-    const int* NM = this->C.NM;
     int b[3];
     std::size_t id = this->C.BlockOf(p, b);
     // The block's exit, and the first question, before anything else.
@@ -1224,20 +1325,30 @@ struct Renderer
     // Only the exit of the last empty block crossed matters: the samples up to it are skipped.
     const double tStop = (m.KLast + m.Jitter) * m.Dt;
     double tEmpty = -std::numeric_limits<double>::infinity();
+    // The walk's state in scalars, not arrays indexed by the axis, so that it stays in registers;
+    // one flag per block says both whether it is empty and whether its group is (BlockWalk).
+    const unsigned char* walk = this->C.BlockWalk.empty() ? empty : this->C.BlockWalk.data();
+    double tx = tNext[0], ty = tNext[1], tz = tNext[2];
+    int bx = b[0], by = b[1], bz = b[2];
     for (;;)
     {
-      const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-      if (empty[id] == 0)
+      const int a = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+      const double ta = a == 0 ? tx : (a == 1 ? ty : tz);
+      const unsigned char flag = walk[id];
+      if (flag == 0)
       {
-        kChecked = std::min(std::floor(tNext[a] * m.InvDt - m.Jitter), m.KLast);
+        kChecked = std::min(std::floor(ta * m.InvDt - m.Jitter), m.KLast);
         break;
       }
-      const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
-      if (macro && macro[(static_cast<std::size_t>(mb[2]) * NM[1] + mb[1]) * NM[0] + mb[0]])
+      if (flag == 2)
       {
         // A group of empty blocks: to its exit at once, and on from the block the ray enters
         // there (where the exit is within a rounding of another face, a wrong neighbour is left
         // again within that rounding).
+        b[0] = bx;
+        b[1] = by;
+        b[2] = bz;
+        const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
         double tm = std::numeric_limits<double>::infinity();
         int ax = 0;
         for (int c = 0; c < 3; ++c)
@@ -1274,16 +1385,45 @@ struct Renderer
                              : std::numeric_limits<double>::infinity();
         }
         id = (static_cast<std::size_t>(b[2]) * NB[1] + b[1]) * NB[0] + b[0];
+        tx = tNext[0];
+        ty = tNext[1];
+        tz = tNext[2];
+        bx = b[0];
+        by = b[1];
+        bz = b[2];
         continue;
       }
-      tEmpty = tNext[a];
-      b[a] += step[a];
-      if (tEmpty >= tStop || b[a] < 0 || b[a] >= NB[a])
+      tEmpty = ta;
+      if (a == 0)
       {
-        break;
+        bx += step[0];
+        if (tEmpty >= tStop || bx < 0 || bx >= NB[0])
+        {
+          break;
+        }
+        id += step[0];
+        tx += tDelta[0];
       }
-      id += step[a] * stride[a];
-      tNext[a] += tDelta[a];
+      else if (a == 1)
+      {
+        by += step[1];
+        if (tEmpty >= tStop || by < 0 || by >= NB[1])
+        {
+          break;
+        }
+        id += step[1] * stride[1];
+        ty += tDelta[1];
+      }
+      else
+      {
+        bz += step[2];
+        if (tEmpty >= tStop || bz < 0 || bz >= NB[2])
+        {
+          break;
+        }
+        id += step[2] * stride[2];
+        tz += tDelta[2];
+      }
     }
     return tEmpty == -std::numeric_limits<double>::infinity()
       ? k
@@ -1958,6 +2098,17 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
         ((grid.Version != 0 && voxels <= 64.0e6) || voxels <= 1.0e6))
     {
       context.BuildCellZero();
+    }
+  }
+  {
+    // The differences cost a pass and 12 bytes per voxel: for grids up to 256^3 that later renders reuse them
+    // for (Version), or small enough that one pass is cheap; the interior gradient needs D >= 4.
+    const double voxels = static_cast<double>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2];
+    if (settings.Shade && settings.Interpolation == Interpolation::Trilinear && grid.Dimensions[0] > 3 &&
+        grid.Dimensions[1] > 3 && grid.Dimensions[2] > 3 &&
+        ((grid.Version != 0 && voxels <= 256.0 * 256.0 * 256.0) || voxels <= 1.0e6))
+    {
+      context.BuildDifferences();
     }
   }
   const Shader shader(lighting, settings);
