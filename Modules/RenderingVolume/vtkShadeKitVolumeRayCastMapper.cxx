@@ -94,6 +94,9 @@ struct vtkShadeKitVolumeRayCastMapper::Internals
   caster::Image Image;
   caster::Counts Counts;
   vtkShadeKitVolumeSampling::Choice Choice;
+  caster::TransferFunction Transfer; // the sampled tables, kept while nothing they come from changes
+  vtkMTimeType TransferTime = 0;
+  vtkMTimeType TransferScalars = 0;
   vtkMTimeType ChoiceTime = 0; // the newest of input, property and mapper when it was made
 
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
@@ -241,39 +244,50 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   settings.ScatteringBlend = this->ScatteringBlend;
   settings.Anisotropy = this->Anisotropy;
 
-  // The transfer functions, sampled over the data's range.
-  caster::TransferFunction transfer;
-  transfer.Range = in.ScalarRange;
-  transfer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  // The transfer functions, sampled over the data's range: again only when they, the property,
+  // the range or the table's size change (every frame would cost a table per frame).
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   if (!opacity || opacity->GetSize() == 0)
   {
     return fail("the scalar opacity function has no points");
   }
+  const bool grey = property->GetColorChannels() == 1;
+  vtkColorTransferFunction* colour = grey ? nullptr : property->GetRGBTransferFunction(0);
+  if (colour && colour->GetSize() == 0)
+  {
+    return fail("the colour transfer function has no points");
+  }
   const int entries = this->PreIntegrated && this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND
     ? PreIntegratedTableSize
     : TableSize;
-  transfer.Opacity.resize(entries);
-  opacity->GetTable(transfer.Range[0], transfer.Range[1], entries, transfer.Opacity.data());
-  transfer.Colour.resize(entries);
-  if (property->GetColorChannels() == 1)
+  const vtkMTimeType tablesTime =
+    std::max({ property->GetMTime(), opacity->GetMTime(),
+               grey ? property->GetGrayTransferFunction(0)->GetMTime() : colour->GetMTime() });
+  caster::TransferFunction& transfer = in.Transfer;
+  if (in.TransferTime < tablesTime || transfer.Range != in.ScalarRange ||
+      transfer.Opacity.size() != static_cast<size_t>(entries) || in.TransferScalars != in.ScalarTime)
   {
-    std::vector<float> grey(entries);
-    property->GetGrayTransferFunction(0)->GetTable(transfer.Range[0], transfer.Range[1], entries, grey.data());
-    for (int i = 0; i < entries; ++i)
+    transfer.Range = in.ScalarRange;
+    transfer.Opacity.resize(entries);
+    opacity->GetTable(transfer.Range[0], transfer.Range[1], entries, transfer.Opacity.data());
+    transfer.Colour.resize(entries);
+    if (grey)
     {
-      transfer.Colour[i] = { { grey[i], grey[i], grey[i] } };
+      std::vector<float> levels(entries);
+      property->GetGrayTransferFunction(0)->GetTable(transfer.Range[0], transfer.Range[1], entries, levels.data());
+      for (int i = 0; i < entries; ++i)
+      {
+        transfer.Colour[i] = { { levels[i], levels[i], levels[i] } };
+      }
     }
-  }
-  else
-  {
-    vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0);
-    if (colour->GetSize() == 0)
+    else
     {
-      return fail("the colour transfer function has no points");
+      colour->GetTable(transfer.Range[0], transfer.Range[1], entries, transfer.Colour.front().data());
     }
-    colour->GetTable(transfer.Range[0], transfer.Range[1], entries, transfer.Colour.front().data());
+    in.TransferTime = tablesTime;
+    in.TransferScalars = in.ScalarTime;
   }
+  transfer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
 
   // Everything in eye coordinates: the lights' frame (vtkShadeKitVTKAdapter::LightsOf).
   vtkCamera* camera = ren->GetActiveCamera();
@@ -399,11 +413,18 @@ void vtkShadeKitVolumeRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   Internals& in = *this->Internal;
+  // The depth is drawn in isosurface mode only; otherwise the shader's depth is never used.
+  const bool writesDepth = this->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND;
   in.ColourTexture->SetContext(window);
-  in.DepthTexture->SetContext(window);
   in.ColourTexture->Create2DFromRaw(width, height, 4, VTK_FLOAT, const_cast<float*>(in.Image.RGBA.data()));
-  in.DepthTexture->Create2DFromRaw(width, height, 1, VTK_FLOAT, const_cast<float*>(in.Image.Depth.data()));
-  for (vtkTextureObject* texture : { in.ColourTexture.Get(), in.DepthTexture.Get() })
+  vtkTextureObject* depthTexture = in.ColourTexture;
+  if (writesDepth)
+  {
+    in.DepthTexture->SetContext(window);
+    in.DepthTexture->Create2DFromRaw(width, height, 1, VTK_FLOAT, const_cast<float*>(in.Image.Depth.data()));
+    depthTexture = in.DepthTexture;
+  }
+  for (vtkTextureObject* texture : { in.ColourTexture.Get(), depthTexture })
   {
     texture->SetMinificationFilter(vtkTextureObject::Nearest);
     texture->SetMagnificationFilter(vtkTextureObject::Nearest);
@@ -435,9 +456,12 @@ void vtkShadeKitVolumeRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
 
   in.ColourTexture->Activate();
-  in.DepthTexture->Activate();
+  if (writesDepth)
+  {
+    in.DepthTexture->Activate();
+  }
   in.Quad->Program->SetUniformi("skVolumeColour", in.ColourTexture->GetTextureUnit());
-  in.Quad->Program->SetUniformi("skVolumeDepth", in.DepthTexture->GetTextureUnit());
+  in.Quad->Program->SetUniformi("skVolumeDepth", depthTexture->GetTextureUnit());
 
   // The colour: premultiplied, over what the window holds (the rays already ended at its depth).
   state->vtkglDisable(GL_DEPTH_TEST);
@@ -447,7 +471,7 @@ void vtkShadeKitVolumeRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   in.Quad->Render();
 
   // The isosurface's depth, where it is in front, for geometry drawn after the volume.
-  if (this->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND)
+  if (writesDepth)
   {
     state->vtkglDisable(GL_BLEND);
     state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -457,7 +481,10 @@ void vtkShadeKitVolumeRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.Quad->Render();
   }
   in.ColourTexture->Deactivate();
-  in.DepthTexture->Deactivate();
+  if (writesDepth)
+  {
+    in.DepthTexture->Deactivate();
+  }
 }
 
 void vtkShadeKitVolumeRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
