@@ -569,6 +569,7 @@ std::vector<VolumeRow> MeasureVolume(const VolumeSpec& spec, const std::string& 
   }
 
   std::vector<VolumeRow> rows;
+  std::vector<float> rayCast; // ShadeKit's trilinear image at one voxel, for the mesh's comparison
   const bool quick = spec.Size <= 128;
   for (const Method& method : MethodsFor(spec, quick, budget))
   {
@@ -606,6 +607,25 @@ std::vector<VolumeRow> MeasureVolume(const VolumeSpec& spec, const std::string& 
       row.Chose = InterpolationName(chosen.Interpolation) + " " + std::to_string(row.SampleDistance).substr(0, 5);
     }
     Errors(pixels, reference, row);
+    // Volume against surface at the same isovalue: the two images compared with each other.
+    std::vector<float> image(pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+    if (method.Name == "shadekit" && method.Interpolation == "trilinear" && method.Distance == 1.0)
+    {
+      rayCast = image;
+      for (size_t p = 3; p < rayCast.size(); p += 4)
+      {
+        rayCast[p] = rayCast[p - 1] + rayCast[p - 2] + rayCast[p - 3] > Covered ? 1.0f : 0.0f; // its footprint
+      }
+    }
+    if (method.Name == "mesh" && !rayCast.empty())
+    {
+      VolumeRow difference;
+      vtkNew<vtkFloatArray> mesh;
+      mesh->SetNumberOfComponents(4);
+      mesh->SetArray(image.data(), static_cast<vtkIdType>(image.size()), 1);
+      Errors(mesh, rayCast, difference);
+      row.FromRayCast = difference.Rmse;
+    }
     window->RemoveRenderer(renderer);
     rows.push_back(row);
   }
@@ -671,6 +691,10 @@ void VolumeReport::Add(std::vector<VolumeRow>& rows)
     {
       this->Saved.emplace_back(r.Volume, r.Median / shadekitOne->Median);
     }
+    if (r.FromRayCast >= 0)
+    {
+      this->MeshAgainstVolume.emplace_back(r.Volume, r.FromRayCast);
+    }
   }
   if (baseline && shadekitOne && baseline != shadekitOne)
   {
@@ -719,6 +743,11 @@ void VolumeReport::PrintSummary(std::ostream& out, const std::string& folder) co
   {
     out << "volumes: early termination and empty-space skipping make " << volume << " " << factor
         << " times faster (the same image)\n";
+  }
+  for (const auto& [volume, rmse] : this->MeshAgainstVolume)
+  {
+    out << "volumes: " << volume << ": the mesh and the ray-cast isosurface differ by an RMSE of "
+        << std::setprecision(4) << rmse << std::setprecision(2) << "\n";
   }
   out << "volumes auto: budget met on " << this->Met << " of " << this->Judged
       << " volumes that have a ShadeKit row within it; cost ratio " << median(this->Ratios)

@@ -37,7 +37,9 @@ struct VolumeRow
   double Median = 0, Min = 0, Max = 0, First = 0; // ms per frame; First: the first frame
   double HeapBytes = 0;                           // heap the method holds after its first frame
   double Rmse = 0, MaxError = 0;
-  double Baseline = 0; // VTK's fixed-point mapper at one voxel, on the same volume
+  double Baseline = 0;     // VTK's fixed-point mapper at one voxel, on the same volume
+  double FromRayCast = -1; // the mesh row: its image against ShadeKit's ray-cast isosurface (trilinear,
+                           // one voxel), RMSE over either's footprint; -1 for the other rows
 };
 
 // Every row of one volume; `externalData`: where "@cgal" volumes are.
@@ -59,7 +61,8 @@ private:
   std::vector<double> Ratios;      // the choice's time over the cheapest ShadeKit row within the budget
   std::vector<double> FixedPoint;  // ShadeKit trilinear at one voxel over VTK's fixed point, same distance
   std::vector<std::string> Better; // volumes where ShadeKit at one voxel has the smaller error
-  std::vector<std::pair<std::string, double>> Saved; // unaccelerated over accelerated, one voxel
+  std::vector<std::pair<std::string, double>> Saved;             // unaccelerated over accelerated, one voxel
+  std::vector<std::pair<std::string, double>> MeshAgainstVolume; // FromRayCast of each mesh row
 };
 } // namespace shadekit::bench
 
