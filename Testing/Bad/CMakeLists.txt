@@ -114,6 +114,32 @@ while (NOT manifest STREQUAL "")
     continue()
   endif ()
 
+  if (case MATCHES "\\.(mha|mhd|nii|nii\\.gz|inr|inr\\.gz|vti)$")
+    # A volume: shadekit info on the file, and shadekit render of a scene whose one object is
+    # the volume ray cast (success: a finite .exr; failure: nothing written).
+    set(expect "")
+    if (status GREATER_EQUAL 2)
+      set(expect "-DEXPECT_STDERR=${regex}")
+    endif ()
+    bad_add_test("${case}.info" ${status} TIMEOUT ${timeout}
+      COMMAND ${bad_sk} info "${file}"
+      DEFINES -DTOOL=info "-DNAMES=${case}" "-DWORK_DIR=${bad_out}/${id}_info" ${expect})
+    bad_write_if_changed("${bad_scenes}/volume-of-${id}.json"
+      "{\"objects\": [{\"volume\": {\"file\": \"${case}\", \"opacity\": [[0, 0.5]]}}]}\n")
+    set(dir "${bad_out}/${id}_volume")
+    if (status EQUAL 0)
+      bad_add_test("${case}.volume" 0 TIMEOUT ${timeout}
+        COMMAND ${bad_sk} render "${bad_scenes}/volume-of-${id}.json" -o "${dir}/image.exr"
+        DEFINES "-DWORK_DIR=${dir}" "-DCLEAN=image.exr" "-DEXPECT_FILE=image.exr" "-DFINITE=image.exr")
+    else ()
+      bad_add_test("${case}.volume" ${status} TIMEOUT ${timeout}
+        COMMAND ${bad_sk} render "${bad_scenes}/volume-of-${id}.json" -o "${dir}/never.png"
+        DEFINES "-DWORK_DIR=${dir}" "-DCLEAN=never.png" "-DEXPECT_NO_FILE=never.png"
+          "-DNAMES=${case}|objects[0]" "-DEXPECT_STDERR=${regex}")
+    endif ()
+    continue()
+  endif ()
+
   # A scene or a mesh for shadekit render. Success: a finite .exr (it keeps NaN and Inf).
   # Failure: never.png must not appear, nor anything else in the test's folder.
   set(runs direct)

@@ -539,6 +539,59 @@ def make_images():
     write("image_truncated.exr", exr(4, 4, lambda x, y: (0.25, 0.5, 0.75, 1.0))[:200])
 
 
+# --- Volumes ----------------------------------------------------------------------------------
+def mha(dims, spacing, data, element="MET_FLOAT"):
+    header = ("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+              "DimSize = %s\nElementSpacing = %s\nElementType = %s\nElementDataFile = LOCAL\n"
+              % (" ".join(str(d) for d in dims), " ".join(str(s) for s in spacing), element))
+    return header.encode("ascii") + data
+
+
+def floats(values):
+    return struct.pack("<%df" % len(values), *values)
+
+
+def nifti(dims, spacing, values):
+    """A NIfTI-1 single file (n+1) of float32 voxels, no orientation (qform and sform codes 0)."""
+    header = bytearray(348)
+    struct.pack_into("<i", header, 0, 348)
+    struct.pack_into("<8h", header, 40, 3, dims[0], dims[1], dims[2], 1, 1, 1, 1)
+    struct.pack_into("<hh", header, 70, 16, 32)  # datatype float32, 32 bits
+    struct.pack_into("<8f", header, 76, 1.0, spacing[0], spacing[1], spacing[2], 1, 1, 1, 1)
+    struct.pack_into("<f", header, 108, 352.0)  # vox_offset
+    struct.pack_into("<f", header, 112, 1.0)  # scl_slope
+    header[344:348] = b"n+1\0"
+    return bytes(header) + b"\0" * 4 + floats(values)
+
+
+def inr(dims, values):
+    lines = "#INRIMAGE-4#{\nXDIM=%d\nYDIM=%d\nZDIM=%d\nVDIM=1\nTYPE=float\nPIXSIZE=32 bits\nCPU=decm\n" \
+            "VX=1\nVY=1\nVZ=1\n" % dims
+    end = "##}\n"
+    header = lines + "\n" * (256 - len(lines) - len(end)) + end
+    return header.encode("ascii") + floats(values)
+
+
+def gzip_bytes(data):
+    compressor = zlib.compressobj(9, zlib.DEFLATED, 31)  # a gzip stream
+    return compressor.compress(data) + compressor.flush()
+
+
+def make_volumes():
+    ramp = [float(i) for i in range(64)]
+    write("volume_zero_spacing.mha", mha((4, 4, 4), (1, 0, 1), floats(ramp)))
+    write("volume_negative_spacing.mha", mha((4, 4, 4), (1, 1, -2), floats(ramp)))
+    write("volume_nan_spacing.mha", mha((4, 4, 4), ("nan", 1, 1), floats(ramp)))
+    write("volume_nan_voxels.mha", mha((4, 4, 4), (1, 1, 1), floats(ramp[:10] + [NAN] + ramp[11:])))
+    write("volume_truncated.mha", mha((4, 4, 4), (1, 1, 1), floats(ramp)[:100]))  # 100 of 256 bytes
+    write("volume_absurd_size.mha", mha((100000, 100000, 100000), (1, 1, 1), b""))
+    write("volume_constant.mha", mha((4, 4, 4), (1, 1, 1), floats([7.0] * 64)))  # legal: no gradient
+    write("volume_one_voxel_thick.mha", mha((4, 4, 1), (1, 1, 1), floats(ramp[:16])))  # legal
+    write("volume_truncated.nii.gz", gzip_bytes(nifti((4, 4, 4), (1, 1, 1), ramp))[:120])
+    write("volume_truncated.inr.gz", gzip_bytes(inr((4, 4, 4), ramp))[:150])
+    write("volume_sizes_disagree.nii", nifti((8, 8, 8), (1, 1, 1), ramp))  # declares 512 voxels, has 64
+
+
 if __name__ == "__main__":
     make_stl()
     make_ply()
@@ -549,3 +602,4 @@ if __name__ == "__main__":
     make_gltf()
     make_scenes()
     make_images()
+    make_volumes()
