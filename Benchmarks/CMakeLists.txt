@@ -30,3 +30,13 @@ add_executable(shadekit-memory-bench MemoryBenchmark.cxx)
 target_link_libraries(shadekit-memory-bench PRIVATE ShadeKit::Scene VTK::RenderingCore benchmark::benchmark)
 target_compile_options(shadekit-memory-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
 add_dependencies(shadekit-memory-bench shadekit)
+
+# ShadeKit's volume ray caster against VTK's fixed-point mapper on CGAL's skull and liver.
+add_executable(shadekit-volume-bench VolumeBenchmark.cxx)
+target_link_libraries(shadekit-volume-bench PRIVATE
+  ShadeKit::RenderingVolume ShadeKit::IOVolume ShadeKit::RenderingEGL VTK::RenderingOpenGL2
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 benchmark::benchmark)
+target_compile_options(shadekit-volume-bench PRIVATE ${SHADEKIT_WARNING_FLAGS})
+target_compile_definitions(shadekit-volume-bench PRIVATE
+  SHADEKIT_EXTERNAL_DATA_DIR="${SHADEKIT_EXTERNAL_DATA_DIR}")
+vtk_module_autoinit(TARGETS shadekit-volume-bench MODULES ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

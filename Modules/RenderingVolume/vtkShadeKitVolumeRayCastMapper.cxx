@@ -19,6 +19,7 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkType.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -92,6 +93,7 @@ struct vtkShadeKitVolumeRayCastMapper::Internals
   std::array<double, 2> ScalarRange{ { 0.0, 1.0 } };
 
   caster::Image Image;
+  std::vector<float> Depth; // of the framebuffer, read before the rays are cast
   caster::Counts Counts;
   vtkShadeKitVolumeSampling::Choice Choice;
   caster::TransferFunction Transfer; // the sampled tables, kept while nothing they come from changes
@@ -319,6 +321,12 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   input->GetDimensions(dimensions);
   grid.Dimensions = { { dimensions[0], dimensions[1], dimensions[2] } };
   grid.Scalars = in.Scalars.data();
+  if (scalars->GetDataType() == VTK_UNSIGNED_CHAR)
+  {
+    // The input's own bytes, the same values as the float copy: the composite march reads a
+    // quarter of the memory.
+    grid.Bytes = static_cast<const std::uint8_t*>(scalars->GetVoidPointer(0));
+  }
   grid.Version = static_cast<std::uint64_t>(in.ScalarTime); // the float copy changes with it
   grid.IndexToFrame = RowMajor(indexToFrame);
 
@@ -363,7 +371,7 @@ bool vtkShadeKitVolumeRayCastMapper::RenderImage(vtkRenderer* ren, vtkVolume* vo
   }
   const auto start = std::chrono::steady_clock::now();
   in.Counts = caster::Counts{};
-  in.Image = caster::Render(grid, transfer, settings, view, lighting, &in.Counts);
+  caster::Render(grid, transfer, settings, view, lighting, in.Image, &in.Counts);
   this->LastRayCastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
 }
@@ -384,7 +392,8 @@ void vtkShadeKitVolumeRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   // The depth of the opaque geometry drawn before the volume: rays end there. It is read from
   // the framebuffer being drawn (a render pass's own, or the window's), in the viewport.
-  std::vector<float> depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 1.0f);
+  std::vector<float>& depth = this->Internal->Depth; // kept: no fresh pages each frame
+  depth.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   {
     vtkOpenGLState* state = window->GetState();
     GLint viewport[4] = { x0, y0, width, height };

@@ -61,7 +61,6 @@ namespace
 using vtkShadeKitGLSL::vec3;
 using Mat4 = std::array<double, 16>;
 
-constexpr int MacroBlocks = 4;                  // blocks per group of empty blocks crossed at once, along each axis
 constexpr int BlockCells = 4;                   // cells per empty-space block along each axis
 constexpr double SigmaCap = 27.631021115928547; // -ln(1e-12): an opacity of 1 made finite
 constexpr double ShadowTauStop = 30.0;          // transmittance below 1e-13: no light
@@ -204,10 +203,12 @@ struct Field
   // Optional, 3 per voxel: its central differences v[+stride] - v[-stride] along i, j, k (as
   // floats, the very values IndexGradient's interior path forms), for voxels inside the faces.
   const float* Differences = nullptr;
+  const std::uint8_t* Bytes = nullptr; // Grid::Bytes
 
   explicit Field(const Grid& grid)
   {
     this->S = grid.Scalars;
+    this->Bytes = grid.Bytes;
     for (int a = 0; a < 3; ++a)
     {
       this->D[a] = grid.Dimensions[a];
@@ -297,6 +298,20 @@ struct Field
     return sum;
   }
 };
+
+// A field's voxels as floats, or as the bytes that hold the same values.
+template <class Voxel>
+const Voxel* VoxelsOf(const Field& f);
+template <>
+const float* VoxelsOf<float>(const Field& f)
+{
+  return f.S;
+}
+template <>
+const std::uint8_t* VoxelsOf<std::uint8_t>(const Field& f)
+{
+  return f.Bytes;
+}
 
 struct NearestTag
 {
@@ -625,11 +640,10 @@ struct Context
   std::vector<float> BlockMin, BlockMax;
   std::vector<unsigned char> BlockEmpty;   // Composite: zero opacity; Isosurface: no crossing
   std::vector<unsigned char> OpacityEmpty; // zero opacity: shadow rays skip it too
-  // Composite: groups of 4^3 blocks all empty, which the walk crosses in one step.
-  int NM[3] = { 1, 1, 1 };
-  std::vector<unsigned char> MacroEmpty;
-  // Composite, per block: 0 not empty, 1 empty, 2 empty in an empty group (what the walk asks).
-  std::vector<unsigned char> BlockWalk;
+  // Composite, per block: its chessboard distance in blocks to the nearest block that is not
+  // empty (0 for those, at most 255), so that every block within BlockDistance - 1 of it is
+  // empty: the walk crosses that whole cube of blocks in one step.
+  std::shared_ptr<const std::vector<unsigned char>> BlockDistance;
   // Composite, trilinear: per cell (at its first voxel's offset), 1 where every value the cell
   // interpolates has zero opacity, so that its samples need neither the voxels nor the tables.
   std::shared_ptr<const std::vector<unsigned char>> CellZero;
@@ -1068,43 +1082,110 @@ struct Context
     }
     if (this->S.Mode == Mode::Composite)
     {
-      for (int a = 0; a < 3; ++a)
+      this->BuildBlockDistance();
+    }
+  }
+
+  // BlockDistance for the last classification by (grid Version, ranges, opacity table): two
+  // passes over the blocks (a chamfer with unit weights over the 26 neighbours, which is exact
+  // for the chessboard distance), done again only when one of them changes.
+  void BuildBlockDistance()
+  {
+    struct Cache
+    {
+      const float* Scalars = nullptr;
+      std::array<int, 3> Dimensions{ { 0, 0, 0 } };
+      std::uint64_t Version = 0;
+      std::vector<unsigned char> Empty;
+      std::shared_ptr<const std::vector<unsigned char>> Distance;
+    };
+    static std::mutex mutex;
+    static Cache cache;
+    const bool reusable = this->G.Version != 0;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (cache.Distance && cache.Scalars == this->G.Scalars && cache.Dimensions == this->G.Dimensions &&
+          cache.Version == this->G.Version && cache.Empty == this->BlockEmpty)
       {
-        this->NM[a] = (this->NB[a] + MacroBlocks - 1) / MacroBlocks;
+        this->BlockDistance = cache.Distance;
+        return;
       }
-      this->MacroEmpty.assign(static_cast<std::size_t>(this->NM[0]) * this->NM[1] * this->NM[2], 1);
-      for (int bz = 0; bz < this->NB[2]; ++bz)
+    }
+    const int nx = this->NB[0], ny = this->NB[1], nz = this->NB[2];
+    auto distance = std::make_shared<std::vector<unsigned char>>(this->BlockEmpty.size());
+    std::vector<unsigned char>& d = *distance;
+    for (std::size_t id = 0; id < d.size(); ++id)
+    {
+      d[id] = this->BlockEmpty[id] ? 255 : 0;
+    }
+    // Forward over the 13 neighbours before a block in x-fastest order, then backward over the
+    // other 13: d = min(d, 1 + d(neighbour)).
+    auto pass = [&](int sign)
+    {
+      const int zFirst = sign > 0 ? 0 : nz - 1, yFirst = sign > 0 ? 0 : ny - 1, xFirst = sign > 0 ? 0 : nx - 1;
+      for (int z = zFirst; z >= 0 && z < nz; z += sign)
       {
-        for (int by = 0; by < this->NB[1]; ++by)
+        for (int y = yFirst; y >= 0 && y < ny; y += sign)
         {
-          for (int bx = 0; bx < this->NB[0]; ++bx)
+          for (int x = xFirst; x >= 0 && x < nx; x += sign)
           {
-            const std::size_t id = (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
-            if (!this->BlockEmpty[id])
+            const std::size_t id = (static_cast<std::size_t>(z) * ny + y) * nx + x;
+            int best = d[id];
+            if (best == 0)
             {
-              this->MacroEmpty[(static_cast<std::size_t>(bz / MacroBlocks) * this->NM[1] + by / MacroBlocks) *
-                                 this->NM[0] +
-                               bx / MacroBlocks] = 0;
+              continue;
             }
+            // The neighbours (x + dx, y + dy, z + dz) that precede this block in the pass.
+            for (int dz = -1; dz <= 0; ++dz)
+            {
+              const int zz = z + sign * dz;
+              if (zz < 0 || zz >= nz)
+              {
+                continue;
+              }
+              for (int dy = -1; dy <= 1; ++dy)
+              {
+                if (dz == 0 && dy > 0)
+                {
+                  break;
+                }
+                const int yy = y + sign * dy;
+                if (yy < 0 || yy >= ny)
+                {
+                  continue;
+                }
+                for (int dx = -1; dx <= 1; ++dx)
+                {
+                  if (dz == 0 && dy == 0 && dx >= 0)
+                  {
+                    break;
+                  }
+                  const int xx = x + sign * dx;
+                  if (xx < 0 || xx >= nx)
+                  {
+                    continue;
+                  }
+                  best = std::min(best, d[(static_cast<std::size_t>(zz) * ny + yy) * nx + xx] + 1);
+                }
+              }
+            }
+            d[id] = static_cast<unsigned char>(best);
           }
         }
       }
-      this->BlockWalk.assign(count, 0);
-      for (int bz = 0; bz < this->NB[2]; ++bz)
-      {
-        for (int by = 0; by < this->NB[1]; ++by)
-        {
-          for (int bx = 0; bx < this->NB[0]; ++bx)
-          {
-            const std::size_t id = (static_cast<std::size_t>(bz) * this->NB[1] + by) * this->NB[0] + bx;
-            const bool group =
-              this->MacroEmpty[(static_cast<std::size_t>(bz / MacroBlocks) * this->NM[1] + by / MacroBlocks) *
-                                 this->NM[0] +
-                               bx / MacroBlocks] != 0;
-            this->BlockWalk[id] = this->BlockEmpty[id] ? (group ? 2 : 1) : 0;
-          }
-        }
-      }
+    };
+    pass(1);
+    pass(-1);
+    this->BlockDistance = distance;
+    if (reusable)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cache.Scalars = this->G.Scalars;
+      cache.Dimensions = this->G.Dimensions;
+      cache.Version = this->G.Version;
+      cache.Empty = this->BlockEmpty;
+      cache.Distance = distance;
     }
   }
 
@@ -1291,139 +1372,130 @@ struct Renderer
   // in a block that may not be skipped, so that its samples need not ask again.
   double CrossEmpty(const March& m, double k, const vec3& p, double& kChecked) const
   {
-    // A walk from block to block along the ray (Amanatides and Woo): each step is the nearest of
-    // the three next faces. A sample within a rounding of a face may be taken for either side:
-    // the blocks' aprons cover the voxels it reads from both.
-    const unsigned char* empty = this->C.BlockEmpty.data();
+    // From cube to cube of empty blocks along the ray (proximity clouds, Cohen and Sheffer): in
+    // a block at distance r from the nearest one that is not empty, the cube of blocks within
+    // r - 1 of it is empty, and the ray crosses it to its exit face at once; the next block is
+    // the one beyond that face. A sample within a rounding of a face may be taken for either
+    // side: the blocks' aprons cover the voxels it reads from both.
+    const unsigned char* distance = this->C.BlockDistance->data();
     const int* NB = this->C.NB;
+    const double* hi = this->C.F.Hi;
     int b[3];
     std::size_t id = this->C.BlockOf(p, b);
-    // The block's exit, and the first question, before anything else.
-    double tNext[3];
-    for (int a = 0; a < 3; ++a)
+    // Where the ray leaves the blocks lo .. up along axis a.
+    const auto exitAlong = [&](int a, int lo, int up)
     {
       const double d = m.D[a];
-      tNext[a] = d > 0.0 ? (std::min((b[a] + 1.0) * BlockCells, this->C.F.Hi[a]) - m.O[a]) * m.InvD[a]
-        : d < 0.0        ? (b[a] * static_cast<double>(BlockCells) - m.O[a]) * m.InvD[a]
-                         : std::numeric_limits<double>::infinity();
-    }
-    if (empty[id] == 0)
+      return d > 0.0 ? (std::min((up + 1.0) * BlockCells, hi[a]) - m.O[a]) * m.InvD[a]
+        : d < 0.0    ? (lo * static_cast<double>(BlockCells) - m.O[a]) * m.InvD[a]
+                     : std::numeric_limits<double>::infinity();
+    };
+    const auto blockExit = [&]()
+    { return std::min(std::min(exitAlong(0, b[0], b[0]), exitAlong(1, b[1], b[1])), exitAlong(2, b[2], b[2])); };
+    if (distance[id] == 0)
     {
-      const double tExit = std::min(std::min(tNext[0], tNext[1]), tNext[2]);
       // Its last sample may round into the next block: not asking there again only forgoes a skip.
-      kChecked = std::min(std::floor(tExit * m.InvDt - m.Jitter), m.KLast);
+      kChecked = std::min(std::floor(blockExit() * m.InvDt - m.Jitter), m.KLast);
       return k;
     }
+    // Only the exit of the last empty cube crossed matters: the samples up to it are skipped.
+    const double tStop = (m.KLast + m.Jitter) * m.Dt;
+    double tEmpty = -std::numeric_limits<double>::infinity();
+    // Blocks at distance 1 (an empty block beside one that is not) are crossed by the
+    // incremental walk of Amanatides and Woo, the cheaper step; its state in scalars, so that it
+    // stays in registers.
     const std::ptrdiff_t stride[3] = { 1, NB[0], static_cast<std::ptrdiff_t>(NB[0]) * NB[1] };
-    double tDelta[3];
     int step[3];
+    double tDelta[3];
     for (int a = 0; a < 3; ++a)
     {
       step[a] = m.D[a] > 0.0 ? 1 : -1;
       tDelta[a] = m.D[a] != 0.0 ? BlockCells * std::fabs(m.InvD[a]) : std::numeric_limits<double>::infinity();
     }
-    // Only the exit of the last empty block crossed matters: the samples up to it are skipped.
-    const double tStop = (m.KLast + m.Jitter) * m.Dt;
-    double tEmpty = -std::numeric_limits<double>::infinity();
-    // The walk's state in scalars, not arrays indexed by the axis, so that it stays in registers;
-    // one flag per block says both whether it is empty and whether its group is (BlockWalk).
-    const unsigned char* walk = this->C.BlockWalk.empty() ? empty : this->C.BlockWalk.data();
-    double tx = tNext[0], ty = tNext[1], tz = tNext[2];
+    double tx = exitAlong(0, b[0], b[0]), ty = exitAlong(1, b[1], b[1]), tz = exitAlong(2, b[2], b[2]);
     int bx = b[0], by = b[1], bz = b[2];
     for (;;)
     {
-      const int a = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
-      const double ta = a == 0 ? tx : (a == 1 ? ty : tz);
-      const unsigned char flag = walk[id];
-      if (flag == 0)
+      const int r = distance[id];
+      if (r == 0)
       {
-        kChecked = std::min(std::floor(ta * m.InvDt - m.Jitter), m.KLast);
+        kChecked = std::min(std::floor(std::min(std::min(tx, ty), tz) * m.InvDt - m.Jitter), m.KLast);
         break;
       }
-      if (flag == 2)
+      if (r == 1)
       {
-        // A group of empty blocks: to its exit at once, and on from the block the ray enters
-        // there (where the exit is within a rounding of another face, a wrong neighbour is left
-        // again within that rounding).
-        b[0] = bx;
-        b[1] = by;
-        b[2] = bz;
-        const int mb[3] = { b[0] / MacroBlocks, b[1] / MacroBlocks, b[2] / MacroBlocks };
-        double tm = std::numeric_limits<double>::infinity();
-        int ax = 0;
-        for (int c = 0; c < 3; ++c)
+        const int a = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+        if (a == 0)
         {
-          const double d = m.D[c];
-          const double t = d > 0.0
-            ? (std::min((mb[c] + 1.0) * MacroBlocks * BlockCells, this->C.F.Hi[c]) - m.O[c]) * m.InvD[c]
-            : d < 0.0 ? (mb[c] * static_cast<double>(MacroBlocks * BlockCells) - m.O[c]) * m.InvD[c]
-                      : std::numeric_limits<double>::infinity();
-          if (t < tm)
+          tEmpty = tx;
+          bx += step[0];
+          if (tEmpty >= tStop || bx < 0 || bx >= NB[0])
           {
-            tm = t;
-            ax = c;
+            break;
           }
+          id += step[0];
+          tx += tDelta[0];
         }
-        tEmpty = std::max(tEmpty, tm);
-        b[ax] = step[ax] > 0 ? (mb[ax] + 1) * MacroBlocks : mb[ax] * MacroBlocks - 1;
-        if (tEmpty >= tStop || b[ax] < 0 || b[ax] >= NB[ax])
+        else if (a == 1)
         {
-          break;
-        }
-        const vec3 q = m.O + m.D * tm;
-        for (int c = 0; c < 3; ++c)
-        {
-          if (c != ax)
+          tEmpty = ty;
+          by += step[1];
+          if (tEmpty >= tStop || by < 0 || by >= NB[1])
           {
-            const int cell = static_cast<int>(this->C.F.Clamp(q[c], c));
-            b[c] = std::min(std::max(cell / BlockCells, mb[c] * MacroBlocks),
-                            std::min(mb[c] * MacroBlocks + MacroBlocks - 1, NB[c] - 1));
+            break;
           }
-          const double d = m.D[c];
-          tNext[c] = d > 0.0 ? (std::min((b[c] + 1.0) * BlockCells, this->C.F.Hi[c]) - m.O[c]) * m.InvD[c]
-            : d < 0.0        ? (b[c] * static_cast<double>(BlockCells) - m.O[c]) * m.InvD[c]
-                             : std::numeric_limits<double>::infinity();
+          id += step[1] * stride[1];
+          ty += tDelta[1];
         }
-        id = (static_cast<std::size_t>(b[2]) * NB[1] + b[1]) * NB[0] + b[0];
-        tx = tNext[0];
-        ty = tNext[1];
-        tz = tNext[2];
-        bx = b[0];
-        by = b[1];
-        bz = b[2];
+        else
+        {
+          tEmpty = tz;
+          bz += step[2];
+          if (tEmpty >= tStop || bz < 0 || bz >= NB[2])
+          {
+            break;
+          }
+          id += step[2] * stride[2];
+          tz += tDelta[2];
+        }
         continue;
       }
-      tEmpty = ta;
-      if (a == 0)
+      int lo[3], up[3];
+      const int centre[3] = { bx, by, bz };
+      double tExit = std::numeric_limits<double>::infinity();
+      int axis = 0;
+      for (int a = 0; a < 3; ++a)
       {
-        bx += step[0];
-        if (tEmpty >= tStop || bx < 0 || bx >= NB[0])
+        lo[a] = std::max(centre[a] - (r - 1), 0);
+        up[a] = std::min(centre[a] + (r - 1), NB[a] - 1);
+        const double t = exitAlong(a, lo[a], up[a]);
+        if (t < tExit)
         {
-          break;
+          tExit = t;
+          axis = a;
         }
-        id += step[0];
-        tx += tDelta[0];
       }
-      else if (a == 1)
+      tEmpty = std::max(tEmpty, tExit);
+      const int next = step[axis] > 0 ? up[axis] + 1 : lo[axis] - 1;
+      if (tEmpty >= tStop || next < 0 || next >= NB[axis])
       {
-        by += step[1];
-        if (tEmpty >= tStop || by < 0 || by >= NB[1])
-        {
-          break;
-        }
-        id += step[1] * stride[1];
-        ty += tDelta[1];
+        break;
       }
-      else
+      // The block beyond the exit face: along the other axes, where the ray is there, within
+      // the cube (a rounding may put it a hair outside); the walk starts again from it.
+      const vec3 q = m.O + m.D * tEmpty;
+      for (int a = 0; a < 3; ++a)
       {
-        bz += step[2];
-        if (tEmpty >= tStop || bz < 0 || bz >= NB[2])
-        {
-          break;
-        }
-        id += step[2] * stride[2];
-        tz += tDelta[2];
+        b[a] =
+          a == axis ? next : std::min(std::max(static_cast<int>(this->C.F.Clamp(q[a], a)) / BlockCells, lo[a]), up[a]);
       }
+      bx = b[0];
+      by = b[1];
+      bz = b[2];
+      tx = exitAlong(0, bx, bx);
+      ty = exitAlong(1, by, by);
+      tz = exitAlong(2, bz, bz);
+      id = (static_cast<std::size_t>(bz) * NB[1] + by) * NB[0] + bx;
     }
     return tEmpty == -std::numeric_limits<double>::infinity()
       ? k
@@ -1522,7 +1594,9 @@ struct Renderer
   // Composite, trilinear, plain tables of one size (what the mapper gives): Composite<> with
   // Field::Trilinear and Context::Classify written out over local copies of what they read, the
   // same arithmetic in the same order (the same image), in a third of the instructions: nothing in
-  // the loop is read through a pointer that a store might change.
+  // the loop is read through a pointer that a store might change. Voxel: float (Field::S), or
+  // std::uint8_t (Field::Bytes, the same values).
+  template <class Voxel>
 #if defined(__GNUC__)
   __attribute__((noinline))
 #endif
@@ -1531,7 +1605,7 @@ struct Renderer
   {
     const Settings& S = this->C.S;
     const Field& F = this->C.F;
-    const float* const scalars = F.S;
+    const Voxel* const scalars = VoxelsOf<Voxel>(F);
     const std::ptrdiff_t sy = F.Stride[1], sz = F.Stride[2];
     const std::ptrdiff_t ex = F.Step[0], ey = F.Step[1], ez = F.Step[2];
     const double hx = F.Hi[0], hy = F.Hi[1], hz = F.Hi[2];
@@ -1575,11 +1649,13 @@ struct Renderer
         }
         continue;
       }
-      const float* c = scalars + offset;
-      const double c00 = c[0] + fx * (c[ex] - c[0]);
-      const double c10 = c[ey] + fx * (c[ey + ex] - c[ey]);
-      const double c01 = c[ez] + fx * (c[ez + ex] - c[ez]);
-      const double c11 = c[ez + ey] + fx * (c[ez + ey + ex] - c[ez + ey]);
+      // As floats, as Field::Trilinear reads them: a byte's difference is then the same float.
+      const Voxel* c = scalars + offset;
+      const auto v = [c](std::ptrdiff_t o) { return static_cast<float>(c[o]); };
+      const double c00 = v(0) + fx * (v(ex) - v(0));
+      const double c10 = v(ey) + fx * (v(ey + ex) - v(ey));
+      const double c01 = v(ez) + fx * (v(ez + ex) - v(ez));
+      const double c11 = v(ez + ey) + fx * (v(ez + ey + ex) - v(ez + ey));
       const double c0 = c00 + fy * (c10 - c00);
       const double c1 = c01 + fy * (c11 - c01);
       const double s = c0 + fz * (c1 - c0);
@@ -1744,8 +1820,15 @@ struct Renderer
         }
         else if (std::is_same<Interp, TrilinearTag>::value && !this->C.Combined.empty())
         {
-          this->CompositeTrilinear({ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt }, out, counts,
-                                   samples);
+          const March march{ o, d, nearP, dir, dt, jitter, kFirst, kLast, skip, invD, 1.0 / dt };
+          if (field.Bytes)
+          {
+            this->CompositeTrilinear<std::uint8_t>(march, out, counts, samples);
+          }
+          else
+          {
+            this->CompositeTrilinear<float>(march, out, counts, samples);
+          }
         }
         else
         {
@@ -1886,26 +1969,40 @@ struct Renderer
   }
 };
 
+// Rays in square tiles rather than rows: neighbouring rays read the same voxels, and a tile's
+// rays meet them while they are still in the cache (a row's first rays are long gone from it when
+// the next row comes; on the liver, 100 MB of floats, tiles save a fifth of the frame).
+constexpr int TileSide = 16;
+
 template <class Interp>
-void RenderRows(const Renderer& r, Image& image, std::vector<Counts>& rowCounts)
+void RenderTiles(const Renderer& r, Image& image, std::vector<Counts>& tileCounts)
 {
-  auto rows = [&](vtkIdType y0, vtkIdType y1)
+  const int across = (image.Width + TileSide - 1) / TileSide;
+  const int down = (image.Height + TileSide - 1) / TileSide;
+  tileCounts.assign(static_cast<std::size_t>(across) * down, Counts());
+  auto tiles = [&](vtkIdType t0, vtkIdType t1)
   {
-    for (vtkIdType y = y0; y < y1; ++y)
+    for (vtkIdType t = t0; t < t1; ++t)
     {
-      Counts& counts = rowCounts[y];
-      for (int x = 0; x < image.Width; ++x)
+      Counts& counts = tileCounts[static_cast<std::size_t>(t)];
+      const int x0 = static_cast<int>(t % across) * TileSide, y0 = static_cast<int>(t / across) * TileSide;
+      const int x1 = std::min(x0 + TileSide, image.Width), y1 = std::min(y0 + TileSide, image.Height);
+      for (int y = y0; y < y1; ++y)
       {
-        Pixel pixel;
-        r.Ray<Interp>(x, static_cast<int>(y), pixel, counts);
-        const std::size_t id = static_cast<std::size_t>(y) * image.Width + x;
-        std::copy(pixel.RGBA, pixel.RGBA + 4, &image.RGBA[4 * id]);
-        image.Value[id] = pixel.Value;
-        image.Depth[id] = pixel.Depth;
+        for (int x = x0; x < x1; ++x)
+        {
+          // Every field of every pixel is written: the image needs no clearing beforehand.
+          Pixel pixel;
+          r.Ray<Interp>(x, y, pixel, counts);
+          const std::size_t id = static_cast<std::size_t>(y) * image.Width + x;
+          std::copy(pixel.RGBA, pixel.RGBA + 4, &image.RGBA[4 * id]);
+          image.Value[id] = pixel.Value;
+          image.Depth[id] = pixel.Depth;
+        }
       }
     }
   };
-  vtkSMPTools::For(0, image.Height, 1, rows);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tileCounts.size()), 1, tiles);
 }
 
 bool AllFinite(const double* v, std::size_t n)
@@ -2069,12 +2166,21 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
              const Lighting& lighting, Counts* counts)
 {
   Image image;
+  Render(grid, transfer, settings, view, lighting, image, counts);
+  return image;
+}
+
+void Render(const Grid& grid, const TransferFunction& transfer, const Settings& settings, const View& view,
+            const Lighting& lighting, Image& image, Counts* counts)
+{
   image.Width = view.Width;
   image.Height = view.Height;
+  // Sized, not filled: every pixel is written (RenderTiles). Kept buffers of the same size are
+  // reused as they are, without the page faults of fresh ones.
   const std::size_t pixels = static_cast<std::size_t>(view.Width) * view.Height;
-  image.RGBA.assign(4 * pixels, 0.0f);
-  image.Value.assign(pixels, std::numeric_limits<float>::quiet_NaN());
-  image.Depth.assign(pixels, 1.0f);
+  image.RGBA.resize(4 * pixels);
+  image.Value.resize(pixels);
+  image.Depth.resize(pixels);
 
   Context context(grid, transfer, settings);
   if (settings.Mode == Mode::Composite && settings.PreIntegrated)
@@ -2115,23 +2221,23 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
   Renderer renderer{ context, view, shader, {} };
   Invert4(view.DeviceToFrame, renderer.FrameToDevice);
 
-  std::vector<Counts> rowCounts(static_cast<std::size_t>(view.Height));
+  std::vector<Counts> tileCounts;
   switch (settings.Interpolation)
   {
     case Interpolation::Nearest:
-      RenderRows<NearestTag>(renderer, image, rowCounts);
+      RenderTiles<NearestTag>(renderer, image, tileCounts);
       break;
     case Interpolation::Trilinear:
-      RenderRows<TrilinearTag>(renderer, image, rowCounts);
+      RenderTiles<TrilinearTag>(renderer, image, tileCounts);
       break;
     case Interpolation::Tricubic:
-      RenderRows<TricubicTag>(renderer, image, rowCounts);
+      RenderTiles<TricubicTag>(renderer, image, tileCounts);
       break;
   }
   if (counts)
   {
     *counts = Counts();
-    for (const Counts& c : rowCounts)
+    for (const Counts& c : tileCounts)
     {
       counts->Rays += c.Rays;
       counts->Samples += c.Samples;
@@ -2140,7 +2246,6 @@ Image Render(const Grid& grid, const TransferFunction& transfer, const Settings&
       counts->ShadowSamples += c.ShadowSamples;
     }
   }
-  return image;
 }
 
 //------------------------------------------------------------------------------

@@ -36,6 +36,10 @@ struct Grid
 {
   std::array<int, 3> Dimensions{ { 0, 0, 0 } }; // points along i, j, k; each >= 1
   const float* Scalars = nullptr;               // Dimensions[0] * [1] * [2] values, none NaN
+  // Optional: the same values as bytes, when they are all whole numbers in 0 .. 255 (a label map,
+  // an 8-bit CT): the composite trilinear march reads them instead, a quarter of the memory
+  // traffic, for the same image.
+  const std::uint8_t* Bytes = nullptr;
   // Row-major 4x4: frame point = IndexToFrame * (i, j, k, 1). Affine (last row 0 0 0 1).
   std::array<double, 16> IndexToFrame{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } };
   // The scalars' modification count (e.g. the array's MTime), or 0. Non-zero: Render may reuse
@@ -167,6 +171,11 @@ SHADEKITRENDERINGVOLUME_EXPORT std::string Check(const Grid& grid, const Transfe
 SHADEKITRENDERINGVOLUME_EXPORT Image Render(const Grid& grid, const TransferFunction& transfer,
                                             const Settings& settings, const View& view, const Lighting& lighting,
                                             Counts* counts = nullptr);
+/** The same into `image`, whose buffers are reused when they have the right size (a mapper
+ * rendering frame after frame). */
+SHADEKITRENDERINGVOLUME_EXPORT void Render(const Grid& grid, const TransferFunction& transfer, const Settings& settings,
+                                           const View& view, const Lighting& lighting, Image& image,
+                                           Counts* counts = nullptr);
 
 // The pieces of Render's shading, exposed so that the tests compare them with the lighting core
 // and with their analytic values.

@@ -1157,3 +1157,77 @@ TEST(VolumeRayCaster, KeptDifferencesGiveTheSameShading)
   EXPECT_TRUE(BitwiseEqual(changed, changedFormed));
   EXPECT_FALSE(BitwiseEqual(changed, kept));
 }
+
+//------------------------------------------------------------------------------
+// A label map: two small blobs in a large empty grid, whole numbers 0 .. 255, seen in
+// perspective from oblique directions, so that rays cross cubes of empty blocks of every size
+// and leave them through every face. Skipping them changes no bit, and the march over the
+// grid's bytes gives the image of the march over its floats.
+TEST(VolumeRayCaster, EmptyCubesAndBytesAreExactOnObliqueRays)
+{
+  const int n = 100;
+  rc::TransferFunction tf;
+  tf.Range = { { 0.0, 255.0 } };
+  for (int i = 0; i < 256; ++i)
+  {
+    tf.Colour.push_back({ { i / 255.0f, 0.5f, 1.0f - i / 255.0f } });
+    tf.Opacity.push_back(i < 60 ? 0.0f : (i < 200 ? 0.3f : 0.05f));
+  }
+  rc::View view;
+  view.Width = view.Height = 40;
+  view.DeviceToFrame = Inverse(Perspective(40.0, 50.0, 400.0));
+  const auto blobs = [](const vec3& p)
+  {
+    const double a = vtkShadeKitGLSL::length(p - vec3(20, 25, 30)), b = vtkShadeKitGLSL::length(p - vec3(75, 70, 62));
+    return a < 9.0 ? 255.0 : (b < 12.0 ? 128.0 : (b < 14.0 ? 70.0 : 0.0));
+  };
+  for (int turn = 0; turn < 4; ++turn)
+  {
+    // The grid rotated about an oblique axis by Rodrigues' formula, its centre at z = -220.
+    const vec3 axis = vtkShadeKitGLSL::normalize(vec3(1.0, 2.0 + turn, 3.0 - turn));
+    const double angle = 0.4 + 0.9 * turn, c = std::cos(angle), s = std::sin(angle);
+    double r[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        r[i][j] = (i == j ? c : 0.0) + (1.0 - c) * axis[i] * axis[j];
+      }
+    }
+    r[0][1] -= s * axis.z;
+    r[0][2] += s * axis.y;
+    r[1][0] += s * axis.z;
+    r[1][2] -= s * axis.x;
+    r[2][0] -= s * axis.y;
+    r[2][1] += s * axis.x;
+    const double h = 1.3, half = 0.5 * (n - 1) * h;
+    Mat4 m{};
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        m[4 * i + j] = r[i][j] * h;
+      }
+      m[4 * i + 3] = -(r[i][0] + r[i][1] + r[i][2]) * half + (i == 2 ? -220.0 : 0.0);
+    }
+    m[15] = 1.0;
+    // The blobs in index space: the grid sampled with an identity matrix, then turned.
+    TestGrid g = MakeGrid({ { n, n, n } }, Mat4{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } }, blobs);
+    g.Grid.IndexToFrame = m;
+    std::vector<std::uint8_t> bytes(g.Scalars.begin(), g.Scalars.end());
+    rc::Settings settings;
+    settings.SampleDistance = 0.7;
+    settings.EarlyTermination = false;
+    settings.EmptySpaceSkipping = false;
+    const rc::Image plain = RenderChecked(g.Grid, tf, settings, view);
+    settings.EmptySpaceSkipping = true;
+    rc::Counts counts;
+    const rc::Image skipped = RenderChecked(g.Grid, tf, settings, view, rc::Lighting(), &counts);
+    EXPECT_TRUE(BitwiseEqual(plain, skipped)) << "turn " << turn << ": " << MaxDifference(plain.RGBA, skipped.RGBA);
+    EXPECT_GT(counts.SkippedSamples, 4 * counts.Samples) << "turn " << turn;
+    EXPECT_GT(MaxDifference(plain.RGBA, std::vector<float>(plain.RGBA.size(), 0.0f)), 0.1) << "turn " << turn;
+    g.Grid.Bytes = bytes.data();
+    const rc::Image fromBytes = RenderChecked(g.Grid, tf, settings, view);
+    EXPECT_TRUE(BitwiseEqual(skipped, fromBytes)) << "turn " << turn;
+  }
+}
