@@ -155,8 +155,7 @@ void Volume(benchmark::State& state)
     state.counters["ray_cast_ms"] = 1e3 * rayCast / static_cast<double>(state.iterations());
     const vtkShadeKitVolumeRayCaster::Counts& counts = ours->GetLastCounts();
     state.counters["samples_per_ray"] = static_cast<double>(counts.Samples) / std::max<double>(1.0, counts.Rays);
-    state.counters["skipped_per_ray"] =
-      static_cast<double>(counts.SkippedSamples) / std::max<double>(1.0, counts.Rays);
+    state.counters["skipped_per_ray"] = static_cast<double>(counts.SkippedSamples) / std::max<double>(1.0, counts.Rays);
   }
 }
 } // namespace

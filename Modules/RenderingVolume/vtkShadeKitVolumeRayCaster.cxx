@@ -461,6 +461,22 @@ public:
       }
       this->Lights.push_back(h);
     }
+    // Directional lights only, seen from infinity, a classic reflection model, nothing that
+    // scales a light: the equation reduces to constants per light (ShadeDirectional).
+    const vtkShadeKitMaterial::Reflection model = lighting.Material.Model;
+    this->Directional = !lighting.Model.LocalViewer && !settings.Shadows && this->Blend == 0.0 &&
+      (model == vtkShadeKitMaterial::Reflection::Lambert || model == vtkShadeKitMaterial::Reflection::Phong ||
+       model == vtkShadeKitMaterial::Reflection::Blinn);
+    this->AmbientSum = lighting.Model.GlobalAmbient;
+    for (std::size_t i = 0; i < lighting.Lights.size(); ++i)
+    {
+      const vtkShadeKitLight& light = lighting.Lights[i];
+      this->Directional = this->Directional && !light.IsPositional() && this->Lights[i].ConstantL;
+      this->AmbientSum += light.Ambient;
+      this->Lights[i].Diffuse = lighting.Material.Diffuse * light.Diffuse;
+      this->Lights[i].Specular = lighting.Material.Specular * light.Specular;
+    }
+    this->AmbientSum = this->AmbientSum * lighting.Material.Ambient;
   }
 
   std::size_t LightCount() const { return this->Lights.size(); }
@@ -531,6 +547,47 @@ public:
   // lights that reach the sample.
   template <class TransmittanceFn>
   vec3 Shade(const vec3& colour, const vec3& p, const vec3& gradient, TransmittanceFn&& transmittance) const
+  {
+    return this->Directional ? this->ShadeDirectional(colour, gradient)
+                             : this->ShadeGeneral(colour, p, gradient, transmittance);
+  }
+
+  // Shade() when every light is directional, the viewer at infinity, the model Lambert, Phong or
+  // Blinn and no light scaled (no shadows, no scattering): the same terms as ShadeGeneral, the
+  // products of material and light colours formed once per render (a few roundings apart).
+  vec3 ShadeDirectional(const vec3& colour, const vec3& gradient) const
+  {
+    using namespace vtkShadeKitGLSL;
+    const vtkShadeKitMaterial& mat = this->L.Material;
+    const vec3& V = this->TowardsViewer;
+    vec3 N = sk_normalize_or(-gradient, V);
+    if (this->L.Model.TwoSided && dot(N, V) < 0.0)
+    {
+      N = -N;
+    }
+    vec3 total = mat.Emission + colour * this->AmbientSum;
+    for (const Hoisted& h : this->Lights)
+    {
+      const double NL = dot(N, h.L);
+      if (NL <= 0.0)
+      {
+        continue;
+      }
+      total += colour * h.Diffuse * NL;
+      if (mat.Model == vtkShadeKitMaterial::Reflection::Blinn)
+      {
+        total += h.Specular * this->Power(dot(N, h.H));
+      }
+      else if (mat.Model == vtkShadeKitMaterial::Reflection::Phong)
+      {
+        total += h.Specular * this->Power(dot(N * (2.0 * NL) - h.L, V));
+      }
+    }
+    return total;
+  }
+
+  template <class TransmittanceFn>
+  vec3 ShadeGeneral(const vec3& colour, const vec3& p, const vec3& gradient, TransmittanceFn&& transmittance) const
   {
     using namespace vtkShadeKitGLSL;
     const vtkShadeKitMaterial& mat = this->L.Material;
@@ -610,8 +667,11 @@ private:
     bool ConstantL = false, ConstantH = false;
     vec3 L, H;
     double CosCutoff = -1.0;
+    vec3 Diffuse, Specular; // material times light
   };
   const Lighting& L;
+  bool Directional = false;
+  vec3 AmbientSum;        // material ambient times (global ambient + every light's ambient)
   int WholeShininess = 0; // Shininess when a whole number in [1, 1024], else 0
   double Blend, G;
   vec3 TowardsViewer;
@@ -2254,10 +2314,12 @@ std::array<double, 3> ShadeSample(const Lighting& lighting, const Settings& sett
                                   const std::array<double, 3>& gradient, const double* transmittance)
 {
   const Shader shader(lighting, settings);
-  const vec3 c =
-    shader.Shade(vec3(colour[0], colour[1], colour[2]), vec3(point[0], point[1], point[2]),
-                 vec3(gradient[0], gradient[1], gradient[2]),
-                 [&](std::size_t i, const vec3&, double) { return transmittance ? transmittance[i] : 1.0; });
+  const vec3 albedo(colour[0], colour[1], colour[2]), p(point[0], point[1], point[2]),
+    g(gradient[0], gradient[1], gradient[2]);
+  // Given transmittances scale the lights: the general path, which asks for them.
+  const vec3 c = transmittance
+    ? shader.ShadeGeneral(albedo, p, g, [&](std::size_t i, const vec3&, double) { return transmittance[i]; })
+    : shader.Shade(albedo, p, g, [](std::size_t, const vec3&, double) { return 1.0; });
   return { { c.x, c.y, c.z } };
 }
 

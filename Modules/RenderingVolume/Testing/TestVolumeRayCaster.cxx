@@ -620,48 +620,53 @@ TEST(VolumeRayCaster, ShadingEqualsTheLightingCore)
   vtkShadeKitLight headlight; // along the view: the half vector with V
   headlight.Direction = vec3(0, 0, -1);
   int compared = 0;
-  for (auto reflection : { vtkShadeKitMaterial::Reflection::Lambert, vtkShadeKitMaterial::Reflection::Phong,
-                           vtkShadeKitMaterial::Reflection::Blinn, vtkShadeKitMaterial::Reflection::CookTorrance })
+  // Every kind of light, then directional lights only (the shader's shorter path for them).
+  for (int lightSet = 0; lightSet < 2; ++lightSet)
   {
-    for (int variant = 0; variant < 4; ++variant)
+    for (auto reflection : { vtkShadeKitMaterial::Reflection::Lambert, vtkShadeKitMaterial::Reflection::Phong,
+                             vtkShadeKitMaterial::Reflection::Blinn, vtkShadeKitMaterial::Reflection::CookTorrance })
     {
-      rc::Lighting lighting;
-      lighting.Lights = { sun, point, spot, headlight };
-      lighting.Model.LocalViewer = variant & 1;
-      lighting.Model.TwoSided = variant & 2;
-      lighting.Model.AttenuationConvention =
-        variant == 3 ? vtkShadeKitLightingModel::Attenuation::Lecture : vtkShadeKitLightingModel::Attenuation::OpenGL;
-      lighting.Material.Model = reflection;
-      lighting.Material.Specular = vec3(0.6, 0.5, 0.4);
-      lighting.Material.Emission = vec3(0.05, 0.0, 0.02);
-      lighting.Material.Shininess = 17.0;
-      lighting.Material.Metallic = variant == 2 ? 0.7 : 0.0;
-      lighting.Material.FresnelModel =
-        variant == 1 ? vtkShadeKitMaterial::Fresnel::Schlick : vtkShadeKitMaterial::Fresnel::Exact;
-      const rc::Settings settings;
-      for (int trial = 0; trial < 200; ++trial)
+      for (int variant = 0; variant < 4; ++variant)
       {
-        const vec3 colour(0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng));
-        const vec3 p = random3() * 5.0 + vec3(0, 0, -8);
-        const vec3 gradient = trial == 0 ? vec3() : random3();
-        const std::array<double, 3> got =
-          rc::ShadeSample(lighting, settings, { { colour.x, colour.y, colour.z } }, { { p.x, p.y, p.z } },
-                          { { gradient.x, gradient.y, gradient.z } });
-        vtkShadeKitMaterial coloured = lighting.Material;
-        coloured.Ambient = coloured.Ambient * colour;
-        coloured.Diffuse = coloured.Diffuse * colour;
-        const vec3 expected =
-          vtkShadeKitLightingEquation::Colour(lighting.Model, lighting.Lights, coloured, p, -gradient, lighting.Viewer);
-        for (int ch = 0; ch < 3; ++ch)
+        rc::Lighting lighting;
+        lighting.Lights = lightSet == 0 ? std::vector<vtkShadeKitLight>{ sun, point, spot, headlight }
+                                        : std::vector<vtkShadeKitLight>{ sun, headlight };
+        lighting.Model.LocalViewer = variant & 1;
+        lighting.Model.TwoSided = variant & 2;
+        lighting.Model.AttenuationConvention =
+          variant == 3 ? vtkShadeKitLightingModel::Attenuation::Lecture : vtkShadeKitLightingModel::Attenuation::OpenGL;
+        lighting.Material.Model = reflection;
+        lighting.Material.Specular = vec3(0.6, 0.5, 0.4);
+        lighting.Material.Emission = vec3(0.05, 0.0, 0.02);
+        lighting.Material.Shininess = 17.0;
+        lighting.Material.Metallic = variant == 2 ? 0.7 : 0.0;
+        lighting.Material.FresnelModel =
+          variant == 1 ? vtkShadeKitMaterial::Fresnel::Schlick : vtkShadeKitMaterial::Fresnel::Exact;
+        const rc::Settings settings;
+        for (int trial = 0; trial < 200; ++trial)
         {
-          ASSERT_NEAR(got[ch], expected[ch], 1e-9 * std::max(1.0, std::fabs(expected[ch])))
-            << "reflection " << static_cast<int>(reflection) << " variant " << variant << " trial " << trial;
+          const vec3 colour(0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng));
+          const vec3 p = random3() * 5.0 + vec3(0, 0, -8);
+          const vec3 gradient = trial == 0 ? vec3() : random3();
+          const std::array<double, 3> got =
+            rc::ShadeSample(lighting, settings, { { colour.x, colour.y, colour.z } }, { { p.x, p.y, p.z } },
+                            { { gradient.x, gradient.y, gradient.z } });
+          vtkShadeKitMaterial coloured = lighting.Material;
+          coloured.Ambient = coloured.Ambient * colour;
+          coloured.Diffuse = coloured.Diffuse * colour;
+          const vec3 expected = vtkShadeKitLightingEquation::Colour(lighting.Model, lighting.Lights, coloured, p,
+                                                                    -gradient, lighting.Viewer);
+          for (int ch = 0; ch < 3; ++ch)
+          {
+            ASSERT_NEAR(got[ch], expected[ch], 1e-9 * std::max(1.0, std::fabs(expected[ch])))
+              << "reflection " << static_cast<int>(reflection) << " variant " << variant << " trial " << trial;
+          }
+          ++compared;
         }
-        ++compared;
       }
     }
   }
-  EXPECT_EQ(compared, 4 * 4 * 200);
+  EXPECT_EQ(compared, 2 * 4 * 4 * 200);
 }
 
 //------------------------------------------------------------------------------
