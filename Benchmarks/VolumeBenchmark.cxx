@@ -66,7 +66,8 @@ void Look(int which, vtkVolumeProperty* property)
   property->SetInterpolationTypeToLinear();
 }
 
-// range(0): the volume; range(1): 0 VTK's fixed-point mapper, 1 ShadeKit's.
+// range(0): the volume; range(1): 0 VTK's fixed-point mapper, 1 ShadeKit's, 2 ShadeKit's with
+// pre-integrated transfer functions.
 void Volume(benchmark::State& state)
 {
   const int which = static_cast<int>(state.range(0));
@@ -93,6 +94,7 @@ void Volume(benchmark::State& state)
   {
     auto m = vtkSmartPointer<vtkShadeKitVolumeRayCastMapper>::New();
     m->SetSampleDistance(voxel);
+    m->SetPreIntegrated(state.range(1) == 2);
     ours = m;
     mapper = m;
   }
@@ -162,7 +164,7 @@ void Volume(benchmark::State& state)
 
 BENCHMARK(Volume)
   ->ArgNames({ "volume", "shadekit" })
-  ->ArgsProduct({ { 0, 1 }, { 0, 1 } })
+  ->ArgsProduct({ { 0, 1 }, { 0, 1, 2 } })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->MinTime(2.0);
