@@ -700,6 +700,10 @@ struct Context
   std::vector<float> BlockMin, BlockMax;
   std::vector<unsigned char> BlockEmpty;   // Composite: zero opacity; Isosurface: no crossing
   std::vector<unsigned char> OpacityEmpty; // zero opacity: shadow rays skip it too
+  // Maximum and Minimum, with early termination: bounds of every sample the grid can give (over
+  // the blocks' ranges, which include the tricubic overshoot), else infinite.
+  double GridLow = -std::numeric_limits<double>::infinity();
+  double GridHigh = std::numeric_limits<double>::infinity();
   // Composite, per block: its chessboard distance in blocks to the nearest block that is not
   // empty (0 for those, at most 255), so that every block within BlockDistance - 1 of it is
   // empty: the walk crosses that whole cube of blocks in one step.
@@ -1845,11 +1849,20 @@ struct Renderer
     auto frameAt = [&](double t) { return nearP + dir * t; };
     const bool skip = S.EmptySpaceSkipping && S.Mode != Mode::Average;
     // After the sample at k, in a block it may skip: the last sample k' still in that block.
+    // Samples up to kAsked lie in a block already asked about and not skipped: it is not asked
+    // again (for Maximum and Minimum a block may become skippable as the extreme grows inside
+    // it; not asking only forgoes that skip), so that a block costs one question, not one a
+    // sample.
+    double kAsked = -std::numeric_limits<double>::infinity();
     auto skipTo = [&](double k, const vec3& p, double extreme, bool& can)
     {
+      can = false;
+      if (k <= kAsked)
+      {
+        return k;
+      }
       int b[3];
       const std::size_t id = this->C.BlockOf(p, b);
-      double last = k;
       if (S.Mode == Mode::Composite || S.Mode == Mode::Isosurface)
       {
         can = this->C.BlockEmpty[id] != 0;
@@ -1862,11 +1875,13 @@ struct Renderer
       {
         can = this->C.BlockMin[id] >= extreme;
       }
-      if (can)
-      {
-        last = std::min(std::floor(this->C.BlockExit(b, o, d) / dt - jitter), kLast);
-      }
+      const double last = std::min(std::floor(this->C.BlockExit(b, o, d) / dt - jitter), kLast);
       can = can && last > k + 1.0;
+      if (!can)
+      {
+        kAsked = last;
+        return k;
+      }
       return last;
     };
 
@@ -1909,6 +1924,12 @@ struct Renderer
           ++samples;
           best = isMax ? std::max(best, s) : std::min(best, s);
           any = true;
+          if (isMax ? best >= this->C.GridHigh : best <= this->C.GridLow)
+          {
+            // No sample can pass the whole grid's extreme: the rest of the ray changes nothing.
+            ++counts.TerminatedRays;
+            break;
+          }
           if (skip)
           {
             bool can = false;
@@ -2256,6 +2277,11 @@ void Render(const Grid& grid, const TransferFunction& transfer, const Settings& 
     // Catmull-Rom reads one more each side, and two for its weights' roundings.
     const bool extreme = settings.Mode == Mode::Maximum || settings.Mode == Mode::Minimum;
     context.BuildBlocks(cubic ? 2 : (extreme ? 1 : 0), cubic);
+    if (extreme && settings.EarlyTermination && !context.BlockMin.empty())
+    {
+      context.GridLow = *std::min_element(context.BlockMin.begin(), context.BlockMin.end());
+      context.GridHigh = *std::max_element(context.BlockMax.begin(), context.BlockMax.end());
+    }
     // The cells' test costs a pass over the voxels per grid and opacity table: for grids that a
     // later render reuses it for (Version), or small enough that one pass is cheap.
     const double voxels = static_cast<double>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2];

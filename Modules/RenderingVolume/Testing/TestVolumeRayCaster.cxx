@@ -1167,7 +1167,8 @@ TEST(VolumeRayCaster, KeptDifferencesGiveTheSameShading)
 // A label map: two small blobs in a large empty grid, whole numbers 0 .. 255, seen in
 // perspective from oblique directions, so that rays cross cubes of empty blocks of every size
 // and leave them through every face. Skipping them changes no bit, and the march over the
-// grid's bytes gives the image of the march over its floats.
+// grid's bytes gives the image of the march over its floats; so does stopping maximum and
+// minimum intensity rays at the grid's extreme.
 TEST(VolumeRayCaster, EmptyCubesAndBytesAreExactOnObliqueRays)
 {
   const int n = 100;
@@ -1234,5 +1235,19 @@ TEST(VolumeRayCaster, EmptyCubesAndBytesAreExactOnObliqueRays)
     g.Grid.Bytes = bytes.data();
     const rc::Image fromBytes = RenderChecked(g.Grid, tf, settings, view);
     EXPECT_TRUE(BitwiseEqual(skipped, fromBytes)) << "turn " << turn;
+    // Maximum and minimum intensity stop where a ray reaches the grid's own extreme (the blobs'
+    // flat 255, the background's 0): the image of the rays that go on.
+    for (rc::Mode mode : { rc::Mode::Maximum, rc::Mode::Minimum })
+    {
+      rc::Settings extreme = settings;
+      extreme.Mode = mode;
+      extreme.EarlyTermination = false;
+      const rc::Image full = RenderChecked(g.Grid, tf, extreme, view);
+      extreme.EarlyTermination = true;
+      rc::Counts stopped;
+      const rc::Image early = RenderChecked(g.Grid, tf, extreme, view, rc::Lighting(), &stopped);
+      EXPECT_TRUE(BitwiseEqual(full, early)) << "turn " << turn << " mode " << static_cast<int>(mode);
+      EXPECT_GT(stopped.TerminatedRays, 0) << "turn " << turn << " mode " << static_cast<int>(mode);
+    }
   }
 }
