@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The benchmarks: EGL window against VTK's X window (under Xvfb), ShadeKit's shading models against
-# VTK's stock mapper, ShadeKit's normals against vtkPolyDataNormals.
+# VTK's stock mapper, ShadeKit's normals against vtkPolyDataNormals, ShadeKit's volume ray caster
+# against VTK's fixed-point mapper.
 # Writes out/bench/window.json (Google Benchmark) and prints the table of the README.
 set -euo pipefail
 build=${1:-build}
@@ -21,3 +22,8 @@ python3 scripts/summarize-shading-bench.py "$out/shading.json"
 "$build/bin/shadekit-normals-bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/normals.json" --benchmark_out_format=json > /dev/null
 python3 scripts/summarize-normals-bench.py "$out/normals.json"
+
+# ShadeKit's volume ray caster against VTK's fixed-point mapper, repetitions interleaved.
+"$build/bin/shadekit-volume-bench" --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+  --benchmark_report_aggregates_only=true --benchmark_out="$out/volume.json" --benchmark_out_format=json > /dev/null
+python3 scripts/summarize-volume-bench.py "$out/volume.json"

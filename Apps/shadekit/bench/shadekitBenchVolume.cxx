@@ -594,6 +594,7 @@ std::vector<VolumeRow> MeasureVolume(const VolumeSpec& spec, const std::string& 
     row.Min = times.Min;
     row.Max = times.Max;
     row.Volume = spec.Name;
+    row.Shadows = spec.Shadows;
     row.Method = method.Name;
     row.Interpolation = method.Interpolation;
     row.SampleDistance = method.Distance;
@@ -696,7 +697,8 @@ void VolumeReport::Add(std::vector<VolumeRow>& rows)
       this->MeshAgainstVolume.emplace_back(r.Volume, r.FromRayCast);
     }
   }
-  if (baseline && shadekitOne && baseline != shadekitOne)
+  // (Not where ShadeKit casts shadows: VTK 9.1's fixed-point mapper has none, so it does less.)
+  if (baseline && shadekitOne && baseline != shadekitOne && !shadekitOne->Shadows)
   {
     this->FixedPoint.push_back(shadekitOne->Median / baseline->Median);
     if (shadekitOne->Rmse < baseline->Rmse)

@@ -38,6 +38,7 @@ struct VolumeRow
   double HeapBytes = 0;                           // heap the method holds after its first frame
   double Rmse = 0, MaxError = 0;
   double Baseline = 0;     // VTK's fixed-point mapper at one voxel, on the same volume
+  bool Shadows = false;    // ShadeKit's rows cast shadow rays (the baseline's do not)
   double FromRayCast = -1; // the mesh row: its image against ShadeKit's ray-cast isosurface (trilinear,
                            // one voxel), RMSE over either's footprint; -1 for the other rows
 };
