@@ -1221,17 +1221,24 @@ TEST(VolumeRayCaster, EmptyCubesAndBytesAreExactOnObliqueRays)
     TestGrid g = MakeGrid({ { n, n, n } }, Mat4{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } }, blobs);
     g.Grid.IndexToFrame = m;
     std::vector<std::uint8_t> bytes(g.Scalars.begin(), g.Scalars.end());
+    // The image with `knob` off, and (returned) with it on, which must be the same bit for bit.
+    const auto onEqualsOff = [&](rc::Settings settings, bool rc::Settings::*knob, rc::Counts* counts)
+    {
+      settings.*knob = false;
+      const rc::Image off = RenderChecked(g.Grid, tf, settings, view);
+      settings.*knob = true;
+      const rc::Image on = RenderChecked(g.Grid, tf, settings, view, rc::Lighting(), counts);
+      EXPECT_TRUE(BitwiseEqual(off, on)) << "turn " << turn << " mode " << static_cast<int>(settings.Mode) << ": "
+                                         << MaxDifference(off.RGBA, on.RGBA);
+      return on;
+    };
     rc::Settings settings;
     settings.SampleDistance = 0.7;
     settings.EarlyTermination = false;
-    settings.EmptySpaceSkipping = false;
-    const rc::Image plain = RenderChecked(g.Grid, tf, settings, view);
-    settings.EmptySpaceSkipping = true;
     rc::Counts counts;
-    const rc::Image skipped = RenderChecked(g.Grid, tf, settings, view, rc::Lighting(), &counts);
-    EXPECT_TRUE(BitwiseEqual(plain, skipped)) << "turn " << turn << ": " << MaxDifference(plain.RGBA, skipped.RGBA);
+    const rc::Image skipped = onEqualsOff(settings, &rc::Settings::EmptySpaceSkipping, &counts);
     EXPECT_GT(counts.SkippedSamples, 4 * counts.Samples) << "turn " << turn;
-    EXPECT_GT(MaxDifference(plain.RGBA, std::vector<float>(plain.RGBA.size(), 0.0f)), 0.1) << "turn " << turn;
+    EXPECT_GT(MaxDifference(skipped.RGBA, std::vector<float>(skipped.RGBA.size(), 0.0f)), 0.1) << "turn " << turn;
     g.Grid.Bytes = bytes.data();
     const rc::Image fromBytes = RenderChecked(g.Grid, tf, settings, view);
     EXPECT_TRUE(BitwiseEqual(skipped, fromBytes)) << "turn " << turn;
@@ -1241,12 +1248,8 @@ TEST(VolumeRayCaster, EmptyCubesAndBytesAreExactOnObliqueRays)
     {
       rc::Settings extreme = settings;
       extreme.Mode = mode;
-      extreme.EarlyTermination = false;
-      const rc::Image full = RenderChecked(g.Grid, tf, extreme, view);
-      extreme.EarlyTermination = true;
       rc::Counts stopped;
-      const rc::Image early = RenderChecked(g.Grid, tf, extreme, view, rc::Lighting(), &stopped);
-      EXPECT_TRUE(BitwiseEqual(full, early)) << "turn " << turn << " mode " << static_cast<int>(mode);
+      onEqualsOff(extreme, &rc::Settings::EarlyTermination, &stopped);
       EXPECT_GT(stopped.TerminatedRays, 0) << "turn " << turn << " mode " << static_cast<int>(mode);
     }
   }
