@@ -5,4 +5,5 @@ vtk_module_add_module(ShadeKit::IOCore
     vtkShadeKitOutputFile
     vtkShadeKitOutputWindow
     vtkShadeKitStderrCapture
-    vtkShadeKitAlgorithmErrors)
+    vtkShadeKitAlgorithmErrors
+    vtkShadeKitWholeImageReader)

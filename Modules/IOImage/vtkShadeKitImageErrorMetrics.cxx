@@ -1,9 +1,12 @@
 #include "vtkShadeKitImageErrorMetrics.h"
 
-#include "vtkShadeKitInputFile.h"
-#include "vtkShadeKitStderrCapture.h"
+#include "vtkShadeKitAlgorithmErrors.h"
+#include "vtkShadeKitOpenImageIOReader.h"
 
-#include <OpenImageIO/imagebuf.h>
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,45 +15,53 @@
 
 namespace
 {
-bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error)
+// The image as floats in [0, 1] (8- and 16-bit samples divided by 255 and 65535), read by
+// vtkShadeKitOpenImageIOReader: its checks, its messages naming the file.
+struct Loaded
 {
-  // A FIFO or a device would make OpenImageIO wait or read forever: regular files only.
-  if (!vtkShadeKitInputFile::Check(fileName, "image", vtkShadeKitInputFile::ImageLimit, error))
+  int Width = 0, Height = 0, Channels = 0;
+  std::vector<float> Samples; // rows top-down, as image files and their coordinates go
+};
+
+bool Load(const std::string& fileName, Loaded& image, std::string& error)
+{
+  vtkNew<vtkShadeKitOpenImageIOReader> reader;
+  reader->SetFileName(fileName);
   {
+    // The reader's failure is this function's error, not a message of VTK's on the terminal.
+    vtkShadeKitAlgorithmErrors quiet;
+    quiet.Watch(reader);
+    reader->Update();
+  }
+  if (!reader->GetErrorMessage().empty())
+  {
+    error = reader->GetErrorMessage();
     return false;
   }
-  // libpng and others print their own errors before OpenImageIO returns them: kept, not printed.
-  vtkShadeKitStderrCapture quiet;
-  // The stored colours as they are: OpenImageIO would otherwise multiply them by alpha.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  image.reset(fileName, 0, 0, nullptr, &config);
-  // The header first: a small file may declare an enormous image.
-  if (!image.init_spec(fileName, 0, 0))
+  vtkImageData* data = reader->GetOutput();
+  int dims[3];
+  data->GetDimensions(dims);
+  vtkDataArray* scalars = data->GetPointData()->GetScalars();
+  image.Width = dims[0];
+  image.Height = dims[1];
+  image.Channels = scalars->GetNumberOfComponents();
+  const double scale = scalars->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0
+    : scalars->GetDataType() == VTK_UNSIGNED_SHORT                 ? 1.0 / 65535.0
+                                                                   : 1.0;
+  const std::size_t row = static_cast<std::size_t>(image.Width) * image.Channels;
+  image.Samples.resize(row * image.Height);
+  for (int y = 0; y < image.Height; ++y)
   {
-    std::string why = image.geterror();
-    error = fileName + ": " + (why.empty() ? std::string("not a readable image") : why);
-    return false;
-  }
-  const OIIO::ImageSpec& spec = image.spec();
-  const double samples = static_cast<double>(spec.width) * spec.height * std::max(spec.depth, 1) * spec.nchannels;
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || samples > vtkShadeKitImageErrorMetrics::MaximumSamples)
-  {
-    error = fileName + ": the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " with " +
-      std::to_string(spec.nchannels) + " channels, more than compare reads (" +
-      std::to_string(static_cast<long long>(vtkShadeKitImageErrorMetrics::MaximumSamples)) + " samples)";
-    return false;
-  }
-  // Read everything now, as float, so that a corrupt file fails here and not halfway through.
-  if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-  {
-    std::string why = image.geterror();
-    if (why.empty())
+    const vtkIdType from = static_cast<vtkIdType>(image.Height - 1 - y) * image.Width; // VTK's rows: bottom-up
+    float* to = image.Samples.data() + row * y;
+    for (int x = 0; x < image.Width; ++x)
     {
-      why = "not a readable image";
+      for (int c = 0; c < image.Channels; ++c)
+      {
+        to[static_cast<std::size_t>(x) * image.Channels + c] =
+          static_cast<float>(scalars->GetComponent(from + x, c) * scale);
+      }
     }
-    error = fileName + ": " + why;
-    return false;
   }
   return true;
 }
@@ -59,31 +70,30 @@ bool Load(const std::string& fileName, OIIO::ImageBuf& image, std::string& error
 bool vtkShadeKitImageErrorMetrics::CompareFiles(const std::string& a, const std::string& b, double tolerance,
                                                 Result& result, std::string& error)
 {
-  OIIO::ImageBuf first, second;
+  Loaded first, second;
   if (!Load(a, first, error) || !Load(b, second, error))
   {
     return false;
   }
-  const OIIO::ImageSpec& sa = first.spec();
-  const OIIO::ImageSpec& sb = second.spec();
-  if (sa.width != sb.width || sa.height != sb.height)
+  if (first.Width != second.Width || first.Height != second.Height)
   {
-    error = "images differ in size: " + a + " is " + std::to_string(sa.width) + "x" + std::to_string(sa.height) + ", " +
-      b + " is " + std::to_string(sb.width) + "x" + std::to_string(sb.height);
+    error = "images differ in size: " + a + " is " + std::to_string(first.Width) + "x" + std::to_string(first.Height) +
+      ", " + b + " is " + std::to_string(second.Width) + "x" + std::to_string(second.Height);
     return false;
   }
+  const struct
+  {
+    int width, height, nchannels;
+  } sa{ first.Width, first.Height, first.Channels }, sb{ second.Width, second.Height, second.Channels };
   const int channels = std::min(sa.nchannels, sb.nchannels);
   const size_t width = static_cast<size_t>(sa.width);
-  std::vector<float> rowA(width * static_cast<size_t>(sa.nchannels)), rowB(width * static_cast<size_t>(sb.nchannels));
   result = Result();
   double squares = 0, absolute = 0;
   bool firstNonFinite = true;
   for (int y = 0; y < sa.height; ++y)
   {
-    OIIO::ROI row(sa.x, sa.x + sa.width, sa.y + y, sa.y + y + 1, 0, 1, 0, sa.nchannels);
-    OIIO::ROI rowOfB(sb.x, sb.x + sb.width, sb.y + y, sb.y + y + 1, 0, 1, 0, sb.nchannels);
-    first.get_pixels(row, OIIO::TypeDesc::FLOAT, rowA.data());
-    second.get_pixels(rowOfB, OIIO::TypeDesc::FLOAT, rowB.data());
+    const float* rowA = first.Samples.data() + static_cast<size_t>(y) * width * static_cast<size_t>(sa.nchannels);
+    const float* rowB = second.Samples.data() + static_cast<size_t>(y) * width * static_cast<size_t>(sb.nchannels);
     for (size_t x = 0; x < width; ++x)
     {
       bool over = false;

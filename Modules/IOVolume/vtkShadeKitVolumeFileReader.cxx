@@ -351,21 +351,14 @@ bool CheckDICOMComponents(vtkImageData* image, vtkDICOMMetaData* meta, std::stri
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkShadeKitVolumeFileReader::vtkShadeKitVolumeFileReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
+vtkShadeKitVolumeFileReader::vtkShadeKitVolumeFileReader() = default;
 
 vtkShadeKitVolumeFileReader::~vtkShadeKitVolumeFileReader() = default;
 
-//------------------------------------------------------------------------------
-void vtkShadeKitVolumeFileReader::SetFileName(const std::string& fileName)
+void vtkShadeKitVolumeFileReader::Forget()
 {
-  if (fileName != this->FileName)
-  {
-    this->FileName = fileName;
-    this->Modified();
-  }
+  this->Format.clear();
+  this->FileScalarType = VTK_VOID;
 }
 
 //------------------------------------------------------------------------------
@@ -478,9 +471,9 @@ bool vtkShadeKitVolumeFileReader::Validate(vtkImageData* image, std::string& pro
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitVolumeFileReader::ReadVolume(std::string& problem)
+bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& result, std::string& problem)
 {
-  const std::string& path = this->FileName;
+  const std::string& path = this->GetFileName();
   if (path.empty())
   {
     problem = "no file name was given";
@@ -706,71 +699,14 @@ bool vtkShadeKitVolumeFileReader::ReadVolume(std::string& problem)
   image->SetFieldData(fields);
   tag("ShadeKitVolumeFormat", this->Format);
   tag("ShadeKitFileScalarType", vtkImageScalarTypeNameMacro(this->FileScalarType));
-  this->Image = image;
+  result = image;
   return true;
-}
-
-//------------------------------------------------------------------------------
-int vtkShadeKitVolumeFileReader::RequestInformation(vtkInformation*, vtkInformationVector**,
-                                                    vtkInformationVector* outputVector)
-{
-  this->ErrorMessage.clear();
-  this->Format.clear();
-  this->FileScalarType = VTK_VOID;
-  this->Image = nullptr;
-  std::string problem;
-  bool ok = false;
-  try
-  {
-    ok = this->ReadVolume(problem);
-  }
-  catch (const std::bad_alloc&)
-  {
-    problem = "the volume does not fit in memory";
-  }
-  catch (const std::exception& e)
-  {
-    problem = std::string("cannot read the volume: ") + e.what();
-  }
-  if (!ok)
-  {
-    this->ErrorMessage = this->FileName + ": " + problem;
-    this->Format.clear();
-    this->FileScalarType = VTK_VOID;
-    this->Image = nullptr;
-    vtkErrorMacro(<< this->ErrorMessage);
-    return 0;
-  }
-  vtkInformation* info = outputVector->GetInformationObject(0);
-  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), this->Image->GetExtent(), 6);
-  info->Set(vtkDataObject::SPACING(), this->Image->GetSpacing(), 3);
-  info->Set(vtkDataObject::ORIGIN(), this->Image->GetOrigin(), 3);
-  info->Set(vtkDataObject::DIRECTION(), this->Image->GetDirectionMatrix()->GetData(), 9);
-  vtkDataObject::SetPointDataActiveScalarInfo(info, this->Image->GetScalarType(),
-                                              this->Image->GetNumberOfScalarComponents());
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkShadeKitVolumeFileReader::RequestData(vtkInformation*, vtkInformationVector**,
-                                             vtkInformationVector* outputVector)
-{
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (!this->Image)
-  {
-    output->Initialize();
-    return 0;
-  }
-  output->ShallowCopy(this->Image);
-  output->SetDirectionMatrix(this->Image->GetDirectionMatrix());
-  return 1;
 }
 
 //------------------------------------------------------------------------------
 void vtkShadeKitVolumeFileReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
   os << indent << "Format: " << this->Format << "\n";
 }

@@ -45,7 +45,7 @@
 #define vtkShadeKitVolumeFileReader_h
 
 #include "ShadeKitIOVolumeModule.h" // for the export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkShadeKitWholeImageReader.h"
 #include "vtkSmartPointer.h" // for the image read
 
 #include <cstdint> // for the limits
@@ -53,24 +53,18 @@
 
 class vtkImageData;
 
-class SHADEKITIOVOLUME_EXPORT vtkShadeKitVolumeFileReader : public vtkImageAlgorithm
+class SHADEKITIOVOLUME_EXPORT vtkShadeKitVolumeFileReader : public vtkShadeKitWholeImageReader
 {
 public:
   static vtkShadeKitVolumeFileReader* New();
-  vtkTypeMacro(vtkShadeKitVolumeFileReader, vtkImageAlgorithm);
+  vtkTypeMacro(vtkShadeKitVolumeFileReader, vtkShadeKitWholeImageReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  void SetFileName(const std::string& fileName);
-  const std::string& GetFileName() const { return this->FileName; }
 
   /** At most this many bytes of voxels (default 4 GiB); larger headers are refused unread. */
   vtkSetMacro(MemoryLimit, std::uint64_t);
   vtkGetMacro(MemoryLimit, std::uint64_t);
   /** At most this many voxels along each axis (default 16384). */
   static constexpr std::uint64_t MaximumDimension = 16384;
-
-  /** Empty after a successful update, else what went wrong, starting with the file's name. */
-  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
   /** "NIfTI-1", "MetaImage", "INR", "VTK XML image", "DICOM"; empty before a successful read. */
   const std::string& GetFormat() const { return this->Format; }
@@ -95,21 +89,16 @@ public:
 protected:
   vtkShadeKitVolumeFileReader();
   ~vtkShadeKitVolumeFileReader() override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool ReadWhole(vtkSmartPointer<vtkImageData>& image, std::string& problem) override;
+  void Forget() override;
 
 private:
   vtkShadeKitVolumeFileReader(const vtkShadeKitVolumeFileReader&) = delete;
   void operator=(const vtkShadeKitVolumeFileReader&) = delete;
 
-  bool ReadVolume(std::string& problem);
-
-  std::string FileName;
   std::uint64_t MemoryLimit = 4ull << 30;
-  std::string ErrorMessage;
   std::string Format;
   int FileScalarType = 0;
-  vtkSmartPointer<vtkImageData> Image; // read by RequestInformation, handed out by RequestData
 };
 
 #endif

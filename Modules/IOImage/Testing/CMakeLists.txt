@@ -1,3 +1,3 @@
 shadekit_add_gtest(ShadeKitIOImageTests
-  SOURCES TestOpenImageIOWriter.cxx TestImageErrorMetrics.cxx
+  SOURCES TestOpenImageIOReader.cxx TestOpenImageIOWriter.cxx TestImageErrorMetrics.cxx
   LIBRARIES ShadeKit::IOImage VTK::CommonCore VTK::CommonDataModel PkgConfig::OpenImageIO)
