@@ -91,7 +91,7 @@ while (NOT manifest STREQUAL "")
   get_filename_component(extension "${case}" LAST_EXT)
   string(TOLOWER "${extension}" extension)
 
-  if (extension MATCHES "^\\.(png|exr|tif|tiff|jpg|jpeg)$")
+  if (extension MATCHES "^\\.(png|exr|tif|tiff|jpg|jpeg|ppm|hdr|tga)$")
     # An image for shadekit compare: as both images, then as the second beside a valid one.
     set(expect "")
     if (status LESS 2 AND NOT regex STREQUAL "-")

@@ -537,6 +537,12 @@ def make_images():
     write("image_inf.exr", exr(4, 4, lambda x, y: (0.5, INF if (x, y) == (3, 0) else 0.5, 0.5, 1.0)))
     write("image_valid_4x4.exr", exr(4, 4, lambda x, y: (0.25, 0.5, 0.75, 1.0)))
     write("image_truncated.exr", exr(4, 4, lambda x, y: (0.25, 0.5, 0.75, 1.0))[:200])
+    # Formats VTK's readers do not have, through the same reader: a PPM header declaring 10^10
+    # pixels over 64 bytes, a PPM cut short, a Radiance HDR cut after its header, a TGA of noise.
+    write("image_huge_dimensions.ppm", b"P6\n100000 100000\n255\n" + bytes(64))
+    write("image_truncated.ppm", b"P6\n4 4\n255\n" + bytes(10))
+    write("image_truncated.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 4\n" + bytes(5))
+    write("image_noise.tga", bytes((i * 37 + 11) % 256 for i in range(40)))
 
 
 # --- Volumes ----------------------------------------------------------------------------------
