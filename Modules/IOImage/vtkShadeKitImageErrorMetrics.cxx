@@ -81,26 +81,22 @@ bool vtkShadeKitImageErrorMetrics::CompareFiles(const std::string& a, const std:
       ", " + b + " is " + std::to_string(second.Width) + "x" + std::to_string(second.Height);
     return false;
   }
-  const struct
-  {
-    int width, height, nchannels;
-  } sa{ first.Width, first.Height, first.Channels }, sb{ second.Width, second.Height, second.Channels };
-  const int channels = std::min(sa.nchannels, sb.nchannels);
-  const size_t width = static_cast<size_t>(sa.width);
+  const int channels = std::min(first.Channels, second.Channels);
+  const size_t width = static_cast<size_t>(first.Width);
   result = Result();
   double squares = 0, absolute = 0;
   bool firstNonFinite = true;
-  for (int y = 0; y < sa.height; ++y)
+  for (int y = 0; y < first.Height; ++y)
   {
-    const float* rowA = first.Samples.data() + static_cast<size_t>(y) * width * static_cast<size_t>(sa.nchannels);
-    const float* rowB = second.Samples.data() + static_cast<size_t>(y) * width * static_cast<size_t>(sb.nchannels);
+    const float* rowA = first.Samples.data() + static_cast<size_t>(y) * width * static_cast<size_t>(first.Channels);
+    const float* rowB = second.Samples.data() + static_cast<size_t>(y) * width * static_cast<size_t>(second.Channels);
     for (size_t x = 0; x < width; ++x)
     {
       bool over = false;
       for (int c = 0; c < channels; ++c)
       {
-        const double va = rowA[x * static_cast<size_t>(sa.nchannels) + static_cast<size_t>(c)];
-        const double vb = rowB[x * static_cast<size_t>(sb.nchannels) + static_cast<size_t>(c)];
+        const double va = rowA[x * static_cast<size_t>(first.Channels) + static_cast<size_t>(c)];
+        const double vb = rowB[x * static_cast<size_t>(second.Channels) + static_cast<size_t>(c)];
         if (!std::isfinite(va) || !std::isfinite(vb))
         {
           // NaN (or an infinity) is a difference, and as large as any: the images are not alike.
@@ -130,7 +126,7 @@ bool vtkShadeKitImageErrorMetrics::CompareFiles(const std::string& a, const std:
       result.PixelsOverTolerance += over ? 1 : 0;
     }
   }
-  result.Pixels = static_cast<long long>(sa.width) * sa.height;
+  result.Pixels = static_cast<long long>(first.Width) * first.Height;
   result.Channels = channels;
   const double count = static_cast<double>(result.Pixels) * channels;
   const double infinity = std::numeric_limits<double>::infinity();

@@ -9,8 +9,9 @@
  * image is a difference larger than any: it is counted (NonFiniteSamples), its pixel is over the
  * tolerance, and RMSE, mean and maximum error are infinite, so no threshold accepts it.
  *
- * Only regular files are read, and only images of at most MaximumSamples samples (the header is
- * read first), so a FIFO, a device or a small file declaring a huge image fails at once.
+ * Files are read by vtkShadeKitOpenImageIOReader: regular files only, and images of at most its
+ * MaximumSamples samples (the header is read first), so a FIFO, a device or a small file
+ * declaring a huge image fails at once.
  */
 #ifndef vtkShadeKitImageErrorMetrics_h
 #define vtkShadeKitImageErrorMetrics_h
@@ -34,9 +35,6 @@ public:
     int Channels = 0;
     long long NonFiniteSamples = 0;
   };
-
-  /** The largest image compared: 16384 x 16384 RGBA. */
-  static constexpr double MaximumSamples = 16384.0 * 16384.0 * 4.0;
 
   /** Compare two files. False (with `error` naming the file and the problem) if unreadable or of different sizes. */
   static bool CompareFiles(const std::string& a, const std::string& b, double tolerance, Result& result,
