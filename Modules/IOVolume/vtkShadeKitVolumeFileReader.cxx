@@ -32,6 +32,7 @@
 #include "vtkDICOMDirectory.h"
 #include "vtkDICOMMetaData.h"
 #include "vtkDICOMReader.h"
+#include "vtkDICOMUtilities.h"
 
 #include <algorithm>
 #include <cctype>
@@ -41,6 +42,7 @@
 #include <new>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -293,6 +295,14 @@ int DICOMStoredType(vtkDICOMMetaData* meta)
   }
 }
 
+bool HasDICOMPreamble(const std::string& path)
+{
+  char head[132] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(head, sizeof(head));
+  return in.gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0;
+}
+
 // The files of `folder` that look like DICOM (the "DICM" preamble, or a .dcm name) but that
 // vtkDICOMDirectory did not take into `series`: a broken or cut slice would otherwise leave a
 // gap in the volume without a word.
@@ -315,11 +325,7 @@ std::string UnreadDICOMFile(const std::string& folder, vtkStringArray* series, i
       {
         continue;
       }
-      char head[132] = {};
-      std::ifstream in(path, std::ios::binary);
-      in.read(head, sizeof(head));
-      const bool preamble = in.gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0;
-      if ((preamble || Header::FromExtension(path) == Header::DICOM) &&
+      if ((HasDICOMPreamble(path) || Header::FromExtension(path) == Header::DICOM) &&
           taken.count(vtkShadeKitPathPolicy::Canonical(path)) == 0)
       {
         if (first.empty() || path < first)
@@ -332,6 +338,42 @@ std::string UnreadDICOMFile(const std::string& folder, vtkStringArray* series, i
     closedir(dir);
   }
   return first;
+}
+
+// Every file of `folder` that vtk-dicom would parse as DICOM (or that says it is one), its element lengths checked
+// against its size first (see vtkShadeKitVolumeHeader::CheckDICOMLengths): vtkDICOMDirectory
+// parses each one's header. `checked` collects them; the problem names the file.
+bool CheckDICOMFolder(const std::string& folder, std::set<std::string>& checked, std::string& problem)
+{
+  DIR* dir = opendir(folder.c_str());
+  if (!dir)
+  {
+    problem = "cannot list the folder";
+    return false;
+  }
+  std::vector<std::string> files;
+  while (dirent* entry = readdir(dir))
+  {
+    const std::string path = folder + "/" + entry->d_name;
+    struct stat info;
+    if (stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+        (HasDICOMPreamble(path) || vtkDICOMUtilities::IsDICOMFile(path.c_str())))
+    {
+      files.push_back(path);
+    }
+  }
+  closedir(dir);
+  std::sort(files.begin(), files.end()); // the first bad file by name, whatever readdir's order
+  for (const std::string& path : files)
+  {
+    if (!Header::CheckDICOMLengths(path, problem))
+    {
+      problem = path.substr(path.find_last_of('/') + 1) + " (one of the folder's files): " + problem;
+      return false;
+    }
+    checked.insert(vtkShadeKitPathPolicy::Canonical(path));
+  }
+  return true;
 }
 
 // vtk-dicom stacks frames as slices when it can place them (ImagePositionPatient per frame);
@@ -490,6 +532,9 @@ bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& resul
 
   if (IsFolder(path))
   {
+    std::set<std::string> checked;
+    if (!CheckDICOMFolder(path, checked, problem))
+      return false;
     vtkNew<vtkDICOMDirectory> folder;
     folder->SetDirectoryName(path.c_str());
     folder->SetScanDepth(1);
@@ -516,8 +561,19 @@ bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& resul
         broken.substr(broken.find_last_of('/') + 1) + ": corrupt, cut short or of another kind)";
       return false;
     }
+    // A DICOMDIR may name files outside the folder: those are checked before they are read.
+    vtkStringArray* series = folder->GetFileNamesForSeries(0);
+    for (vtkIdType i = 0; i < series->GetNumberOfValues(); ++i)
+    {
+      const std::string file = series->GetValue(i);
+      if (checked.count(vtkShadeKitPathPolicy::Canonical(file)) == 0 && !Header::CheckDICOMLengths(file, problem))
+      {
+        problem = file + " (named by the folder's DICOMDIR): " + problem;
+        return false;
+      }
+    }
     vtkNew<vtkDICOMReader> reader;
-    reader->SetFileNames(folder->GetFileNamesForSeries(0));
+    reader->SetFileNames(series);
     reader->SetMemoryRowOrderToFileNative();
     if (!RunReader(reader, this->MemoryLimit, image, problem))
       return false;
@@ -647,6 +703,8 @@ bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& resul
       }
       case Header::DICOM:
       {
+        if (!Header::CheckDICOMLengths(path, problem))
+          return false;
         vtkNew<vtkDICOMReader> reader;
         reader->SetFileName(path.c_str());
         reader->SetMemoryRowOrderToFileNative();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -99,6 +100,328 @@ bool ParseNumbers(const std::string& text, std::vector<double>& values)
   }
   return true;
 }
+
+// A DICOM file's elements walked by their declared lengths, the values skipped unread: what
+// vtk-dicom's parser will allocate is each length, so each must fit in what remains.
+class DICOMWalker
+{
+public:
+  enum class Syntax
+  {
+    Guess,          // no meta group: explicit where the VR bytes are letters, little endian
+    ImplicitLittle, // 1.2.840.10008.1.2, and UN values of undefined length
+    ExplicitLittle,
+    ExplicitBig // 1.2.840.10008.1.2.2
+  };
+  static constexpr std::uint32_t Undefined = 0xFFFFFFFFu;
+  static constexpr int MaximumDepth = 32;
+
+  DICOMWalker(const std::string& path)
+    : In(path, std::ios::binary)
+  {
+    this->In.seekg(0, std::ios::end);
+    const std::streamoff end = this->In.tellg();
+    this->Size = end > 0 ? static_cast<std::uint64_t>(end) : 0;
+  }
+
+  bool Walk(std::string& problem)
+  {
+    if (!this->In)
+    {
+      problem = "cannot open it";
+      return false;
+    }
+    unsigned char head[132];
+    std::uint64_t at = 0;
+    if (this->Get(0, head, 132) && std::memcmp(head + 128, "DICM", 4) == 0)
+    {
+      at = 132;
+    }
+    Syntax syntax = Syntax::Guess;
+    if (!this->WalkMetaGroup(at, syntax))
+    {
+      problem = this->Problem;
+      return false;
+    }
+    if (this->Deflated)
+    {
+      return true; // its lengths are inside a zlib stream
+    }
+    unsigned char group[2];
+    if (syntax == Syntax::Guess && this->Get(at, group, 2) && group[0] == 0 && group[1] != 0)
+    {
+      syntax = Syntax::ExplicitBig; // no meta group, and a first group such as 0008 in big-endian order
+    }
+    std::uint64_t next = 0;
+    if (!this->WalkDataSet(at, this->Size, syntax, 0, false, next))
+    {
+      problem = this->Problem;
+      return false;
+    }
+    return true;
+  }
+
+private:
+  std::ifstream In;
+  std::uint64_t Size = 0;
+  bool Deflated = false;
+  std::string Problem;
+
+  bool Get(std::uint64_t at, unsigned char* bytes, size_t count)
+  {
+    if (at + count > this->Size)
+    {
+      return false;
+    }
+    this->In.clear();
+    this->In.seekg(static_cast<std::streamoff>(at));
+    this->In.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(count));
+    return static_cast<size_t>(this->In.gcount()) == count;
+  }
+
+  static std::uint16_t U16(const unsigned char* b, bool big)
+  {
+    return static_cast<std::uint16_t>(big ? (b[0] << 8) | b[1] : (b[1] << 8) | b[0]);
+  }
+  static std::uint32_t U32(const unsigned char* b, bool big)
+  {
+    return big ? (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | b[3]
+               : (std::uint32_t(b[3]) << 24) | (std::uint32_t(b[2]) << 16) | (std::uint32_t(b[1]) << 8) | b[0];
+  }
+
+  static std::string Tag(std::uint16_t group, std::uint16_t element)
+  {
+    char text[16];
+    std::snprintf(text, sizeof(text), "(%04X,%04X)", group, element);
+    return text;
+  }
+
+  bool TooLong(std::uint16_t group, std::uint16_t element, std::uint64_t at, std::uint64_t length,
+               std::uint64_t valueAt, std::uint64_t end)
+  {
+    if (length <= end - valueAt)
+    {
+      return false;
+    }
+    this->Problem = "its DICOM element " + Tag(group, element) + " at byte " + std::to_string(at) + " declares " +
+      std::to_string(length) + " bytes, but only " + std::to_string(end - valueAt) +
+      (end == this->Size ? " remain in the file" : " remain in the sequence or item holding it") +
+      " (it is corrupt or cut short)";
+    return true;
+  }
+
+  // One element's header: its tag, whether its VR is explicit, its length and where its value starts.
+  struct Element
+  {
+    std::uint16_t Group = 0, Element = 0;
+    char VR[2] = { 0, 0 };
+    bool Explicit = false;
+    std::uint32_t Length = 0;
+    std::uint64_t ValueAt = 0;
+
+    bool Is(const char* vr) const { return this->Explicit && this->VR[0] == vr[0] && this->VR[1] == vr[1]; }
+  };
+
+  // False when fewer bytes than a header remain before `end` (vtk-dicom reports the file cut short).
+  bool ReadElement(std::uint64_t at, std::uint64_t end, Syntax syntax, Element& e)
+  {
+    unsigned char raw[12];
+    if (end - at < 8 || !this->Get(at, raw, 8))
+    {
+      return false;
+    }
+    const bool big = syntax == Syntax::ExplicitBig;
+    e.Group = U16(raw, big);
+    e.Element = U16(raw + 2, big);
+    e.VR[0] = static_cast<char>(raw[4]);
+    e.VR[1] = static_cast<char>(raw[5]);
+    e.Explicit = e.Group != 0xFFFE && syntax != Syntax::ImplicitLittle && std::isupper(raw[4]) && std::isupper(raw[5]);
+    if (!e.Explicit)
+    {
+      e.Length = U32(raw + 4, big);
+      e.ValueAt = at + 8;
+      return true;
+    }
+    static const char* const longForms[] = { "OB", "OD", "OF", "OL", "OV", "OW", "SQ",
+                                             "SV", "UC", "UN", "UR", "UT", "UV" };
+    const bool longForm = std::any_of(std::begin(longForms), std::end(longForms),
+                                      [&](const char* vr) { return vr[0] == e.VR[0] && vr[1] == e.VR[1]; });
+    if (!longForm)
+    {
+      e.Length = U16(raw + 6, big);
+      e.ValueAt = at + 8;
+      return true;
+    }
+    if (end - at < 12 || !this->Get(at + 8, raw + 8, 4))
+    {
+      return false;
+    }
+    e.Length = U32(raw + 8, big);
+    e.ValueAt = at + 12;
+    return true;
+  }
+
+  // The file meta group (0002,xxxx), always explicit little endian; its transfer syntax names
+  // the data set's.
+  bool WalkMetaGroup(std::uint64_t& at, Syntax& syntax)
+  {
+    Element e;
+    bool named = false;
+    while (this->ReadElement(at, this->Size, Syntax::ExplicitLittle, e) && e.Group == 0x0002)
+    {
+      if (e.Length == Undefined)
+      {
+        this->Problem = "its DICOM file meta element " + Tag(e.Group, e.Element) + " at byte " + std::to_string(at) +
+          " has an undefined length";
+        return false;
+      }
+      if (this->TooLong(e.Group, e.Element, at, e.Length, e.ValueAt, this->Size))
+      {
+        return false;
+      }
+      if (e.Element == 0x0010 && e.Length <= 64)
+      {
+        unsigned char uid[64];
+        if (this->Get(e.ValueAt, uid, e.Length))
+        {
+          std::string name(reinterpret_cast<const char*>(uid), e.Length);
+          name.erase(name.find_last_not_of(std::string(" \0", 2)) + 1);
+          named = true;
+          if (name == "1.2.840.10008.1.2")
+            syntax = Syntax::ImplicitLittle;
+          else if (name == "1.2.840.10008.1.2.2")
+            syntax = Syntax::ExplicitBig;
+          else
+            syntax = Syntax::ExplicitLittle;
+          this->Deflated = name == "1.2.840.10008.1.2.1.99";
+        }
+      }
+      at = e.ValueAt + e.Length;
+    }
+    if (!named)
+    {
+      syntax = Syntax::Guess;
+    }
+    return true;
+  }
+
+  // The elements in [at, end). With `untilDelimiter` (an item of undefined length) it ends at
+  // the item's delimitation tag; `next` is where the walk stopped.
+  bool WalkDataSet(std::uint64_t at, std::uint64_t end, Syntax syntax, int depth, bool untilDelimiter,
+                   std::uint64_t& next)
+  {
+    Element e;
+    while (this->ReadElement(at, end, syntax, e))
+    {
+      if (e.Group == 0xFFFE)
+      {
+        if (e.Element == 0xE00D && untilDelimiter)
+        {
+          next = e.ValueAt;
+          return true;
+        }
+        if (e.Element == 0xE000 && e.Length == Undefined) // a stray item: vtk-dicom reads it as one
+        {
+          if (!this->Deeper(depth, at) || !this->WalkDataSet(e.ValueAt, end, syntax, depth + 1, true, at))
+            return false;
+          continue;
+        }
+      }
+      const bool pixels = (e.Group == 0x7FE0 && e.Element == 0x0010) || e.Is("OB") || e.Is("OW");
+      // An undefined-length UN is a sequence in implicit little endian, whatever the file's syntax.
+      const Syntax inner = e.Is("UN") ? Syntax::ImplicitLittle : syntax;
+      if (e.Length == Undefined)
+      {
+        if (!this->Deeper(depth, at) || !this->WalkSequence(e.ValueAt, end, inner, depth + 1, pixels, at))
+          return false;
+        continue;
+      }
+      if (this->TooLong(e.Group, e.Element, at, e.Length, e.ValueAt, end))
+      {
+        return false;
+      }
+      // A sequence of defined length: explicitly SQ, or (implicit VR, or UN) a value that starts
+      // with an item tag. Pixel data is never walked into: its bytes are samples.
+      if (!pixels && (e.Is("SQ") || !e.Explicit || e.Is("UN")) && e.Length >= 8 &&
+          this->StartsWithItem(e.ValueAt, e.Is("SQ") ? syntax : inner))
+      {
+        std::uint64_t ignored = 0;
+        if (!this->Deeper(depth, at) ||
+            !this->WalkSequence(e.ValueAt, e.ValueAt + e.Length, e.Is("SQ") ? syntax : inner, depth + 1, false,
+                                ignored))
+          return false;
+      }
+      at = e.ValueAt + e.Length;
+    }
+    next = end;
+    return true;
+  }
+
+  bool StartsWithItem(std::uint64_t at, Syntax syntax)
+  {
+    unsigned char raw[4];
+    const bool big = syntax == Syntax::ExplicitBig;
+    return this->Get(at, raw, 4) && U16(raw, big) == 0xFFFE && U16(raw + 2, big) == 0xE000;
+  }
+
+  // Items (FFFE,E000) up to the sequence delimitation (FFFE,E0DD) or `end`; each item is a data
+  // set, or with `fragments` a piece of encapsulated pixel data skipped by its length.
+  bool WalkSequence(std::uint64_t at, std::uint64_t end, Syntax syntax, int depth, bool fragments, std::uint64_t& next)
+  {
+    const bool big = syntax == Syntax::ExplicitBig;
+    unsigned char raw[8];
+    while (end - at >= 8 && this->Get(at, raw, 8))
+    {
+      const std::uint16_t group = U16(raw, big), element = U16(raw + 2, big);
+      const std::uint32_t length = U32(raw + 4, big);
+      if (group == 0xFFFE && element == 0xE0DD)
+      {
+        next = at + 8;
+        return true;
+      }
+      if (group != 0xFFFE || element != 0xE000)
+      {
+        this->Problem = "its DICOM sequence holds " + Tag(group, element) + " at byte " + std::to_string(at) +
+          " where an item (FFFE,E000) must be (it is corrupt)";
+        return false;
+      }
+      if (length == Undefined)
+      {
+        if (fragments)
+        {
+          this->Problem = "its DICOM pixel data fragment at byte " + std::to_string(at) + " has an undefined length";
+          return false;
+        }
+        if (!this->WalkDataSet(at + 8, end, syntax, depth, true, at))
+          return false;
+        continue;
+      }
+      if (this->TooLong(group, element, at, length, at + 8, end))
+      {
+        return false;
+      }
+      std::uint64_t ignored = 0;
+      if (!fragments && !this->WalkDataSet(at + 8, at + 8 + length, syntax, depth, false, ignored))
+      {
+        return false;
+      }
+      at += 8 + std::uint64_t(length);
+    }
+    next = end;
+    return true;
+  }
+
+  bool Deeper(int depth, std::uint64_t at)
+  {
+    if (depth < MaximumDepth)
+    {
+      return true;
+    }
+    this->Problem = "its DICOM sequences are nested more than " + std::to_string(MaximumDepth) + " deep (at byte " +
+      std::to_string(at) + ")";
+    return false;
+  }
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -294,6 +617,13 @@ bool vtkShadeKitVolumeHeader::Sizes::DataBytes(std::uint64_t& bytes) const
   std::uint64_t n = this->Components;
   return Multiply(n, this->ComponentBytes, n) && Multiply(n, this->Dimensions[0], n) &&
     Multiply(n, this->Dimensions[1], n) && Multiply(n, this->Dimensions[2], bytes);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::CheckDICOMLengths(const std::string& path, std::string& problem)
+{
+  DICOMWalker walker(path);
+  return walker.Walk(problem);
 }
 
 //------------------------------------------------------------------------------

@@ -80,6 +80,17 @@ public:
   /** MetaImage ("Key = Value" lines up to ElementDataFile). */
   static bool ParseMetaImage(const char* head, size_t size, Sizes& sizes, std::string& problem);
 
+  /**
+   * Walks a DICOM file's elements (the meta group, then the data set in the transfer syntax the
+   * meta group names, into sequences and items) and checks each declared length against the
+   * bytes that remain. vtk-dicom allocates a value's declared length before it reads the value,
+   * so a 300-byte file declaring a 4 GB value would otherwise be allocated. A file without the
+   * "DICM" preamble is walked from its first byte, its syntax guessed per element as vtk-dicom
+   * does; a deflated data set is not walked. False, with `problem` naming the element and its
+   * byte offset, on a length past the end or sequences nested more than 32 deep.
+   */
+  static bool CheckDICOMLengths(const std::string& path, std::string& problem);
+
   /** Checks the spacing: each one positive and finite. False with `problem` naming the axis. */
   static bool CheckSpacing(const double spacing[3], std::string& problem);
 };

@@ -114,7 +114,7 @@ while (NOT manifest STREQUAL "")
     continue()
   endif ()
 
-  if (case MATCHES "\\.(mha|mhd|nii|nii\\.gz|inr|inr\\.gz|vti)$")
+  if (case MATCHES "\\.(mha|mhd|nii|nii\\.gz|inr|inr\\.gz|vti|dcm)$")
     # A volume: shadekit info on the file, and shadekit render of a scene whose one object is
     # the volume ray cast (success: a finite .exr; failure: nothing written).
     set(expect "")

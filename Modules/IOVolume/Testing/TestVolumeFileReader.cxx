@@ -20,6 +20,8 @@
 #include "vtkXMLImageDataWriter.h"
 
 #include "vtkDICOMCTGenerator.h"
+#include "vtkDICOMReader.h"
+#include "vtkDICOMUtilities.h"
 #include "vtkDICOMWriter.h"
 
 #include <gtest/gtest.h>
@@ -35,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include <dirent.h>
 #include <sys/stat.h>
 
 namespace
@@ -673,9 +676,192 @@ TEST(VolumeFileReader, PydicomTestFiles)
   // An RT dose grid: 15 frames placed by GridFrameOffsetVector, which vtk-dicom 0.8 does not
   // read (it returns them as 15 components of one slice): refused, not misread.
   EXPECT_ERROR(dir + "rtdose.dcm", "could not place its frames as slices");
-  // pydicom's cut file: vtk-dicom's message, without its prefixes.
+  // pydicom's cut file: its pixel data declares more than the file holds.
   const std::string cut = ErrorOf(dir + "MR_truncated.dcm");
-  EXPECT_EQ(cut, dir + "MR_truncated.dcm: Premature end of file while reading PixelData.");
+  EXPECT_EQ(cut,
+            dir +
+              "MR_truncated.dcm: its DICOM element (7FE0,0010) at byte 1488 declares 8192 bytes, but only 8130 "
+              "remain in the file (it is corrupt or cut short)");
+}
+
+// The length check refuses no file vtk-dicom reads: each of pydicom's files it refuses (cut,
+// or without a usable header) vtk-dicom's own reader refuses too.
+TEST(VolumeFileReader, DICOMLengthCheckRefusesNoFileVtkDicomReads)
+{
+  int refused = 0, files = 0;
+  for (const std::string& folder :
+       { std::string(SHADEKIT_PYDICOM_DIR), std::string(SHADEKIT_PYDICOM_DIR) + "/dicomdirtests" })
+  {
+    DIR* dir = opendir(folder.c_str());
+    ASSERT_NE(dir, nullptr) << folder;
+    while (dirent* entry = readdir(dir))
+    {
+      const std::string path = folder + "/" + entry->d_name;
+      struct stat info;
+      if (stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode) || !vtkDICOMUtilities::IsDICOMFile(path.c_str()))
+        continue;
+      ++files;
+      std::string problem;
+      if (vtkShadeKitVolumeHeader::CheckDICOMLengths(path, problem))
+        continue;
+      ++refused;
+      vtkNew<vtkDICOMReader> reader;
+      reader->SetFileName(path.c_str());
+      const int display = vtkObject::GetGlobalWarningDisplay();
+      vtkObject::GlobalWarningDisplayOff();
+      reader->Update();
+      vtkObject::SetGlobalWarningDisplay(display);
+      EXPECT_NE(reader->GetErrorCode(), 0)
+        << entry->d_name << " is read by vtk-dicom, refused by the check: " << problem;
+    }
+    closedir(dir);
+  }
+  EXPECT_GT(files, 60);
+  EXPECT_GE(refused, 3); // MR_truncated, rtplan_truncated, no_meta at least
+}
+
+// --- DICOM element lengths, checked before vtk-dicom allocates them -----------------------------
+namespace
+{
+std::string LE16(unsigned v)
+{
+  return std::string{ static_cast<char>(v & 0xFF), static_cast<char>(v >> 8) };
+}
+std::string LE32(std::uint32_t v)
+{
+  return LE16(v & 0xFFFF) + LE16(v >> 16);
+}
+std::string BE16(unsigned v)
+{
+  return std::string{ static_cast<char>(v >> 8), static_cast<char>(v & 0xFF) };
+}
+const std::uint32_t Undefined = 0xFFFFFFFFu;
+
+// Explicit VR little endian: a short-form element, a long-form one (OB, SQ, UN, ...), an item.
+std::string Short(unsigned group, unsigned element, const char* vr, const std::string& value)
+{
+  return LE16(group) + LE16(element) + vr + LE16(static_cast<unsigned>(value.size())) + value;
+}
+std::string Long(unsigned group, unsigned element, const char* vr, std::uint32_t length, const std::string& value)
+{
+  return LE16(group) + LE16(element) + vr + std::string(2, '\0') + LE32(length) + value;
+}
+std::string Item(std::uint32_t length, const std::string& value)
+{
+  return LE16(0xFFFE) + LE16(0xE000) + LE32(length) + value;
+}
+const std::string ItemEnd = LE16(0xFFFE) + LE16(0xE00D) + LE32(0);
+const std::string SequenceEnd = LE16(0xFFFE) + LE16(0xE0DD) + LE32(0);
+
+// The preamble and a meta group naming `syntax`.
+std::string Preamble(const std::string& syntax)
+{
+  std::string uid = syntax;
+  if (uid.size() % 2)
+    uid += '\0';
+  return std::string(128, '\0') + "DICM" + Short(0x0002, 0x0010, "UI", uid);
+}
+
+std::string CheckLengths(const std::string& name, const std::string& bytes)
+{
+  Write(Temp + name, bytes);
+  std::string problem;
+  return vtkShadeKitVolumeHeader::CheckDICOMLengths(Temp + name, problem) ? "" : problem;
+}
+} // namespace
+
+TEST(VolumeFileReader, DICOMLengthsAreCheckedAgainstTheFile)
+{
+  const std::string explicitLE = Preamble("1.2.840.10008.1.2.1");
+  const std::string patient = Short(0x0010, 0x0010, "PN", "DOE^JANE");
+  // A sequence of undefined length holding an item of undefined length and one of defined
+  // length; encapsulated pixel data of two fragments: all within the file.
+  const std::string nested = Short(0x0008, 0x0100, "SH", "T-D1100 ");
+  const std::string sequence =
+    Long(0x0008, 0x1140, "SQ", Undefined,
+         Item(Undefined, nested + ItemEnd) + Item(static_cast<std::uint32_t>(nested.size()), nested) + SequenceEnd);
+  const std::string pixels = Long(0x7FE0, 0x0010, "OB", Undefined, Item(0, "") + Item(4, "\1\2\3\4") + SequenceEnd);
+  EXPECT_EQ(CheckLengths("lengths_valid.dcm", explicitLE + patient + sequence + pixels), "");
+
+  // A top-level value past the end, as the fuzzer's 285-byte file that asked for 4 GB.
+  EXPECT_EQ(CheckLengths("lengths_huge.dcm", explicitLE + patient + Long(0x0009, 0x0010, "OB", 0xFFFFFFF9u, "x")),
+            "its DICOM element (0009,0010) at byte " + std::to_string(explicitLE.size() + patient.size()) +
+              " declares 4294967289 bytes, but only 1 remain in the file (it is corrupt or cut short)");
+  // A short-form value past the end.
+  EXPECT_NE(
+    CheckLengths("lengths_short.dcm", explicitLE + LE16(0x0010) + LE16(0x0010) + "PN" + LE16(200) + "AB")
+      .find("(0010,0010) at byte " + std::to_string(explicitLE.size()) + " declares 200 bytes, but only 2 remain"),
+    std::string::npos);
+  // A pixel-data fragment past the end.
+  const std::string fragment = Long(0x7FE0, 0x0010, "OB", Undefined, Item(0, "") + Item(1u << 30, "\1\2"));
+  EXPECT_NE(CheckLengths("lengths_fragment.dcm", explicitLE + fragment).find("(FFFE,E000)"), std::string::npos);
+  // An item longer than the sequence of defined length holding it.
+  const std::string inner = Item(100, nested);
+  const std::string definedSequence =
+    Long(0x0008, 0x1140, "SQ", static_cast<std::uint32_t>(inner.size()), inner) + patient + patient + patient;
+  EXPECT_NE(CheckLengths("lengths_item.dcm", explicitLE + definedSequence)
+              .find("declares 100 bytes, but only 16 remain in the sequence or item holding it"),
+            std::string::npos);
+  // Something that is not an item inside a sequence.
+  EXPECT_NE(CheckLengths("lengths_not_item.dcm", explicitLE + Long(0x0008, 0x1140, "SQ", Undefined, patient))
+              .find("where an item (FFFE,E000) must be"),
+            std::string::npos);
+  // Sequences nested 40 deep.
+  std::string deep = patient;
+  for (int level = 0; level < 40; ++level)
+    deep = Long(0x0008, 0x1140, "SQ", Undefined, Item(Undefined, deep + ItemEnd) + SequenceEnd);
+  EXPECT_NE(CheckLengths("lengths_deep.dcm", explicitLE + deep).find("nested more than 32 deep"), std::string::npos);
+  // Implicit VR: a 4-byte length after the tag.
+  const std::string implicitLE = Preamble("1.2.840.10008.1.2");
+  EXPECT_EQ(CheckLengths("lengths_implicit_ok.dcm", implicitLE + LE16(0x0010) + LE16(0x0010) + LE32(4) + "DOE^"), "");
+  EXPECT_NE(CheckLengths("lengths_implicit.dcm", implicitLE + LE16(0x0010) + LE16(0x0010) + LE32(5000) + "DOE^")
+              .find("declares 5000 bytes, but only 4 remain"),
+            std::string::npos);
+  // Big endian: the same bytes that are a short length in little endian.
+  const std::string bigEndian = Preamble("1.2.840.10008.1.2.2");
+  EXPECT_EQ(CheckLengths("lengths_big_ok.dcm", bigEndian + BE16(0x0010) + BE16(0x0010) + "PN" + BE16(4) + "DOE^"), "");
+  EXPECT_NE(CheckLengths("lengths_big.dcm", bigEndian + BE16(0x0010) + BE16(0x0010) + "PN" + LE16(4) + "DOE^")
+              .find("declares 1024 bytes"),
+            std::string::npos);
+  // No preamble, no meta group: the syntax is guessed, the lengths still checked.
+  EXPECT_EQ(CheckLengths("lengths_bare_ok.dcm", patient + patient), "");
+  EXPECT_NE(CheckLengths("lengths_bare.dcm", patient + Long(0x0009, 0x0010, "OB", 1u << 31, "")).find("declares"),
+            std::string::npos);
+  // A deflated data set is not walked: its lengths are inside the zlib stream.
+  EXPECT_EQ(CheckLengths("lengths_deflated.dcm", Preamble("1.2.840.10008.1.2.1.99") + std::string(64, '\xFF')), "");
+}
+
+TEST(VolumeFileReader, DICOMValueLargerThanTheFileIsRefusedBeforeVtkDicomReadsIt)
+{
+  // The fuzzer's input (285 bytes): a NIfTI-like header with "DICM" at byte 128, whose first
+  // element declares 2.9 MB (vtk-dicom went on to allocate 4 GB for a later one).
+  static const unsigned char fuzzed[] = {
+    0x5c, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xb3, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x03, 0x00, 0x03, 0x00, 0x02, 0x76, 0x74, 0x8e, 0x43, 0x6f, 0x6d, 0x70, 0x6f, 0x73, 0x69, 0x74, 0x65,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x02, 0x00, 0x08, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0xc0, 0x3f, 0x00, 0x00, 0x00, 0x40, 0x00, 0x00, 0x20, 0x40, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xb0, 0x43, 0x00, 0x00,
+    0x80, 0x3f, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x44, 0x49, 0x43, 0x4d, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x2d, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xf9, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03, 0x00, 0x03, 0x00, 0x02, 0x76,
+    0x74, 0x8e, 0x43, 0x6f, 0x6d, 0x70, 0x6f, 0x73, 0x69, 0x74, 0x65, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x02, 0x00, 0x08, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0xc0, 0x3f,
+    0x00, 0x00, 0x00, 0x40, 0x00, 0x00, 0x20, 0x40, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xb0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x6e,
+    0x2b, 0x30, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0a, 0x0b,
+  };
+  const std::string bytes(reinterpret_cast<const char*>(fuzzed), sizeof(fuzzed));
+  Write(Temp + "dicom_huge_value.nii", bytes);
+  EXPECT_ERROR(Temp + "dicom_huge_value.nii", "its DICOM element (0000,0000) at byte 132 declares 2949120 bytes");
+
+  // In a series folder the bad file is named, before vtkDICOMDirectory parses any.
+  const std::string folder = Temp + "dicom_bad_member";
+  vtkNew<vtkMatrix4x4> identity;
+  WriteDICOM(folder, Affine{}, identity);
+  Write(folder + "/IM-0009.dcm", Preamble("1.2.840.10008.1.2.1") + Long(0x0009, 0x0010, "OB", 0xFFFFFFF0u, ""));
+  EXPECT_ERROR(folder, "IM-0009.dcm (one of the folder's files): its DICOM element (0009,0010) at byte 160 declares");
 }
 
 // --- Legal extremes ---------------------------------------------------------------------------

@@ -583,6 +583,23 @@ def gzip_bytes(data):
     return compressor.compress(data) + compressor.flush()
 
 
+# What a fuzzer found: 285 bytes with "DICM" at byte 128, so read as DICOM, whose elements declare
+# values of megabytes to gigabytes (vtk-dicom allocated 4 GB for one before failing).
+FUZZED_DICOM = base64.b64decode(
+    "XAEAAAAAAAAAswAAAAAAAAAAAAAAAAAAAAABAAAAAAAAAAAAAAAAAAMAAwACdnSOQ29tcG9zaXRl"
+    "AAAAAAAAAAAAAAAAAAIACAAAAAAAgD8AAMA/AAAAQAAAIEAAAAAAAAAAAAAAAAAAAAAAAACwQwAA"
+    "gD8AAAAAAAAAAAAAAABESUNNAAAAAAAALQAAAAAAAAAAAAAAAAAAAAAAAAAA+f////////8AAAAA"
+    "AAAAAAAAAAAAAAAAAAMAAwACdnSOQ29tcG9zaXRlAAAAAAAAAAAAAAAAAAIACAAAAAAAgD8AAMA/"
+    "AAAAQAAAIEAAAAAAAAAAAAAAAAAAAAAAAACwAAAAAAAAAAAAAG4rMAAAAAAAAAECAwQFBgcICQoL"
+)
+
+
+def dicom_explicit_le(elements):
+    uid = b"1.2.840.10008.1.2.1\0"
+    meta = struct.pack("<HH2sH", 2, 0x10, b"UI", len(uid)) + uid
+    return b"\0" * 128 + b"DICM" + meta + elements
+
+
 def make_volumes():
     ramp = [float(i) for i in range(64)]
     write("volume_zero_spacing.mha", mha((4, 4, 4), (1, 0, 1), floats(ramp)))
@@ -596,6 +613,12 @@ def make_volumes():
     write("volume_truncated.nii.gz", gzip_bytes(nifti((4, 4, 4), (1, 1, 1), ramp))[:120])
     write("volume_truncated.inr.gz", gzip_bytes(inr((4, 4, 4), ramp))[:150])
     write("volume_sizes_disagree.nii", nifti((8, 8, 8), (1, 1, 1), ramp))  # declares 512 voxels, has 64
+    write("volume_dicom_fuzzed.nii", FUZZED_DICOM)
+    # An OB value declaring 4 GB in a 170-byte file, and a sequence item longer than its file.
+    write("volume_dicom_value_past_end.dcm", dicom_explicit_le(struct.pack("<HH2sHI", 9, 0x10, b"OB", 0, 0xFFFFFFF0) + b"xy"))
+    item = struct.pack("<HHI", 0xFFFE, 0xE000, 1000) + b"\0" * 8
+    write("volume_dicom_item_past_end.dcm",
+          dicom_explicit_le(struct.pack("<HH2sHI", 8, 0x1140, b"SQ", 0, 0xFFFFFFFF) + item))
 
 
 if __name__ == "__main__":
