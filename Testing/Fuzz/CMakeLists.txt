@@ -76,3 +76,11 @@ foreach (format nii mha inr)
     LIBRARIES ShadeKit::IOVolume VTK::CommonDataModel
     SEEDS "${volume_seeds}/*.${format}")
 endforeach ()
+# DICOM: the element-length walk and vtk-dicom behind it, from pydicom's small files (explicit and
+# implicit VR, big endian, nested and private sequences, RLE and JPEG 2000 fragments).
+set(pydicom "/usr/lib/python3/dist-packages/pydicom/data/test_files")
+shadekit_add_fuzz_target(dcm FuzzVolumeReader.cxx EXTENSION dcm
+  LIBRARIES ShadeKit::IOVolume VTK::CommonDataModel
+  SEEDS "${pydicom}/MR_small.dcm" "${pydicom}/MR_small_implicit.dcm" "${pydicom}/MR_small_bigendian.dcm"
+    "${pydicom}/JPEG2000.dcm" "${pydicom}/SC_rgb_rle.dcm" "${pydicom}/UN_sequence.dcm"
+    "${pydicom}/nested_priv_SQ.dcm" "${pydicom}/priv_SQ.dcm" "${bad}/*.dcm")

@@ -1,5 +1,5 @@
 // Fuzz target: vtkShadeKitVolumeFileReader on one format (SHADEKIT_FUZZ_EXTENSION: "nii", "mha",
-// "inr"). The bytes are written to a file of that extension (VTK's readers and CGAL's
+// "inr", "dcm"). The bytes are written to a file of that extension (VTK's readers and CGAL's
 // ImageIO open files by name), then read. Any input must give either a volume that passes
 // vtkShadeKitVolumeFileReader::Validate() or an error that names the file; never a crash, a hang,
 // a leak or undefined behaviour.
