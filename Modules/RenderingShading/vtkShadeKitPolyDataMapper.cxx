@@ -21,6 +21,7 @@
 #include "vtkShadeKitVTKAdapter.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
+#include "vtk_glew.h" // for GL_TRIANGLES
 
 #include <algorithm>
 #include <cctype>
@@ -307,12 +308,17 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
     this->HaveCellScalars || this->HaveTextures(act) || act->GetBackfaceProperty() != nullptr || f.Shadows;
   const bool pointColours = this->VBOs->GetNumberOfComponents("scalarColor") != 0;
   const bool vertexNormals = this->VBOs->GetNumberOfComponents("normalMC") == 3;
+  // What the draw rasterises: polygons drawn as a wireframe or as points are lines or points.
   const bool triangles =
-    &cellBO == &this->Primitives[PrimitiveTris] || &cellBO == &this->Primitives[PrimitiveTriStrips];
+    this->GetOpenGLMode(act->GetProperty()->GetRepresentation(), cellBO.PrimitiveType) == GL_TRIANGLES;
+  f.LinesOrPoints = !triangles;
+  // (As vtkOpenGLPolyDataMapper::DrawingEdges, for this draw rather than the one last bound.)
+  f.Edges = triangles && act->GetProperty()->GetEdgeVisibility() && !this->PointPicking;
   switch (f.ShadingModel)
   {
     case Shading::Flat:
-      f.LitPerFragment = fragmentColours || !triangles;
+      // Lines and points are lit per vertex with the mesh's normals; without them, per fragment.
+      f.LitPerFragment = fragmentColours || (!triangles && !vertexNormals);
       break;
     case Shading::Gouraud:
       f.LitPerFragment = fragmentColours || !vertexNormals;
@@ -363,7 +369,7 @@ bool vtkShadeKitPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
 //------------------------------------------------------------------------------
 bool vtkShadeKitPolyDataMapper::LitPerFace(const vtkShadeKitShaderFeatures& f)
 {
-  return f.ShadingModel == Shading::Flat && !f.LitPerFragment;
+  return f.ShadingModel == Shading::Flat && !f.LitPerFragment && !f.LinesOrPoints;
 }
 
 //------------------------------------------------------------------------------
@@ -408,7 +414,9 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
   {
     this->LightPerFace(shaders, features);
   }
-  else if (features.ShadingModel == Shading::Gouraud && !features.LitPerFragment)
+  else if ((features.ShadingModel == Shading::Gouraud ||
+            (features.ShadingModel == Shading::Flat && features.LinesOrPoints)) &&
+           !features.LitPerFragment)
   {
     this->LightPerVertex(shaders, features);
   }
@@ -423,16 +431,31 @@ void vtkShadeKitPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShad
                                                const vtkShadeKitShaderFeatures& features)
 {
   // Front and back colours per vertex (glsl/vertex_colours.glsl); the fragment picks by facing.
+  // Flat lines and points keep their provoking vertex's colours (flat varyings).
+  const std::string qualifier = features.ShadingModel == Shading::Flat ? "flat " : "";
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
-                               vtkShadeKitShaderBuilder::LightingSource(features) +
-                                 "\nout vec3 skFrontColourVSOutput;\nout vec3 skBackColourVSOutput;\n");
+                               vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + qualifier +
+                                 "out vec3 skFrontColourVSOutput;\n" + qualifier + "out vec3 skBackColourVSOutput;\n");
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
                                std::string("  sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput, ") +
                                  (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") +
                                  ", skFrontColourVSOutput, skBackColourVSOutput);\n");
   shaders[vtkShader::Vertex]->SetSource(vs);
-  UseFacingColours(shaders[vtkShader::Fragment], "");
+  // VTK's edge geometry shader, where edges are drawn, passes the colours on to the fragments.
+  std::string gs = shaders[vtkShader::Geometry]->GetSource();
+  if (!gs.empty())
+  {
+    vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec",
+                                 "in vec3 skFrontColourVSOutput[];\nin vec3 skBackColourVSOutput[];\n" + qualifier +
+                                   "out vec3 skFrontColourGSOutput;\n" + qualifier +
+                                   "out vec3 skBackColourGSOutput;\n");
+    vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl",
+                                 "skFrontColourGSOutput = skFrontColourVSOutput[i];\n"
+                                 "    skBackColourGSOutput = skBackColourVSOutput[i];");
+    shaders[vtkShader::Geometry]->SetSource(gs);
+  }
+  UseFacingColours(shaders[vtkShader::Fragment], qualifier.c_str(), features);
 }
 
 //------------------------------------------------------------------------------
@@ -459,11 +482,12 @@ void vtkShadeKitPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader
                                "skFrontColourGSOutput = skFaceFront;\n    skBackColourGSOutput = skFaceBack;");
   shaders[vtkShader::Geometry]->SetSource(gs);
   // (VTK's shader cache renames the fragment shader's VSOutput inputs to GSOutput.)
-  UseFacingColours(shaders[vtkShader::Fragment], "flat ");
+  UseFacingColours(shaders[vtkShader::Fragment], "flat ", features);
 }
 
 //------------------------------------------------------------------------------
-void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char* qualifier)
+void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char* qualifier,
+                                                 const vtkShadeKitShaderFeatures& features)
 {
   // The front colour on front faces, the back one on back faces, as OpenGL's two-sided lighting.
   std::string fs = fragment->GetSource();
@@ -472,10 +496,38 @@ void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char
                                  "in vec3 skBackColourVSOutput;\n");
   vtkShaderProgram::Substitute(
     fs, "//VTK::Light::Impl",
-    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n"
-    "  //VTK::Light::Impl\n",
+    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n" +
+      EdgeBlend(features) + "  //VTK::Light::Impl\n",
     false);
   fragment->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitPolyDataMapper::EdgeBlend(const vtkShadeKitShaderFeatures& features)
+{
+  return features.Edges ? "  gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, skEdgeCoverage);\n" : "";
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitPolyDataMapper::ReplaceShaderEdges(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                   vtkActor* act)
+{
+  const auto draw = this->Draws.find(this->LastBoundBO);
+  if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.Edges &&
+      this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
+  {
+    // VTK darkens the diffuse colour and replaces the ambient one near an edge, then lights the
+    // result, so that its edges are lit; ShadeKit lights the surface's own colours and blends
+    // the edge colour over them (glsl/edge_coverage.glsl). Its tag taken, VTK keeps only its
+    // geometry shader and declarations.
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(fs, "//VTK::Edges::Dec",
+                                 vtkShadeKitShaderChunk("edge_coverage") + "\n//VTK::Edges::Dec");
+    vtkShaderProgram::Substitute(fs, "//VTK::Edges::Impl",
+                                 "  float skEdgeCoverage = sk_edge_coverage(edgeEqn, lineWidth, gl_FragCoord.xy);\n");
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+  this->Superclass::ReplaceShaderEdges(shaders, ren, act);
 }
 
 //------------------------------------------------------------------------------
@@ -510,8 +562,8 @@ void vtkShadeKitPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSh
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
                                shadowFactors +
                                  "  gl_FragData[0] = vec4(sk_fragment_colour(vertexVC.xyz, normalVCVSOutput, "
-                                 "cameraParallel == 1, diffuseColor, ambientColor), opacity);\n"
-                                 "  //VTK::Light::Impl\n",
+                                 "cameraParallel == 1, diffuseColor, ambientColor), opacity);\n" +
+                                 EdgeBlend(features) + "  //VTK::Light::Impl\n",
                                false);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }

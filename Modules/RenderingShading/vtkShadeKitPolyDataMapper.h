@@ -141,6 +141,7 @@ protected:
   void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderEdges(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
 private:
   vtkShadeKitPolyDataMapper(const vtkShadeKitPolyDataMapper&) = delete;
@@ -167,7 +168,9 @@ private:
   void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
                         vtkRenderer* ren);
   // The fragment shader of the per-vertex and per-face paths: their front or back colour.
-  static void UseFacingColours(vtkShader* fragment, const char* qualifier);
+  static void UseFacingColours(vtkShader* fragment, const char* qualifier, const vtkShadeKitShaderFeatures& features);
+  // The end of every lit fragment: the edge colour blended over it where edges are drawn.
+  static std::string EdgeBlend(const vtkShadeKitShaderFeatures& features);
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;

@@ -65,6 +65,14 @@ public:
   // Each light's diffuse and specular terms times a shadow factor the caller sets per fragment
   // (skDirectionalShadow[i]...; the mapper takes vtkShadowMapPass's).
   bool Shadows = false;
+  // The draw's primitives are lines or points (a wireframe or points representation, line or
+  // vertex cells): with no face to light, flat shading lights each vertex and the primitive
+  // takes its provoking (last) vertex's colour, as OpenGL's GL_FLAT does.
+  bool LinesOrPoints = false;
+  // The polygons' edges drawn over them (vtkProperty's EdgeVisibility, through VTK's edge
+  // geometry shader): the lit colour is blended towards the edge colour by how much of the
+  // fragment an edge covers. The edges themselves are unlit.
+  bool Edges = false;
   // The all-features variant (AllFeaturesOf()): every point light is drawn by the spot loop.
   bool AllFeatures = false;
 
@@ -196,6 +204,8 @@ inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[]
   { "noperspective", &vtkShadeKitShaderFeatures::ScreenSpaceInterpolation, "SK_HAS_NOPERSPECTIVE" },
   { "all-features", &vtkShadeKitShaderFeatures::AllFeatures, "SK_HAS_ALL_FEATURES" },
   { "shadows", &vtkShadeKitShaderFeatures::Shadows, "SK_HAS_SHADOWS" },
+  { "lines-or-points", &vtkShadeKitShaderFeatures::LinesOrPoints, "SK_HAS_LINES_OR_POINTS" },
+  { "edges", &vtkShadeKitShaderFeatures::Edges, "SK_HAS_EDGES" },
 };
 
 #endif

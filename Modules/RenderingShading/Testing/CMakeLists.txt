@@ -12,7 +12,7 @@ shadekit_add_gtest(ShadeKitRenderingShadingGPUTests
 
 # The mapper in a VTK pipeline: its pixels against the lighting core at the exact surface point.
 shadekit_add_gtest(ShadeKitShadingMapperTests
-  SOURCES TestShadingPolyDataMapper.cxx TestVTKAdapter.cxx
+  SOURCES TestShadingPolyDataMapper.cxx TestVTKAdapter.cxx TestRepresentations.cxx
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
