@@ -42,6 +42,8 @@ shadekit_add_image_test(lecture_attenuation_lecture)
 shadekit_add_image_test(lecture_gouraud_highlight)
 shadekit_add_image_test(lecture_interpolation)
 shadekit_add_image_test(flat_rules)
+# The lecture's wireframe versus shaded: wireframe (hidden lines removed), points, edges, surface
+shadekit_add_image_test(representations)
 # Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
 # phantom's projections and isosurface, a volume around a mesh.
 shadekit_add_image_test(volume_skull)

@@ -278,6 +278,20 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   }
   mapper->SetPerspectiveCorrectInterpolation(object.Interpolation ==
                                              vtkShadeKitSceneDescription::Interpolation::Perspective);
+  using Drawn = vtkShadeKitSceneDescription::Representation;
+  property->SetRepresentation(object.Drawn == Drawn::Wireframe  ? VTK_WIREFRAME
+                                : object.Drawn == Drawn::Points ? VTK_POINTS
+                                                                : VTK_SURFACE);
+  property->SetEdgeVisibility(object.Drawn == Drawn::SurfaceWithEdges);
+  property->SetEdgeColor(object.EdgeColour.data());
+  property->SetLineWidth(static_cast<float>(object.LineWidth));
+  property->SetPointSize(static_cast<float>(object.PointSize));
+  if (object.Shading == Shading::Flat && (object.Drawn == Drawn::Wireframe || object.Drawn == Drawn::Points))
+  {
+    // Flat lines and points are lit per vertex (each takes its provoking vertex's colour), and
+    // VTK uploads no point normals under its flat interpolation: the property keeps Gouraud's.
+    property->SetInterpolationToGouraud();
+  }
   actor->SetUserTransform(PlacementOf(object));
   return actor;
 }
@@ -372,6 +386,7 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
   }
 
   renderer->SetBackground(scene.Output.Background.data());
+  renderer->SetUseHiddenLineRemoval(scene.HiddenLineRemoval);
   renderer->SetBackgroundAlpha(1.0); // opaque images: a viewer shows what the scene says
   renderer->SetAmbient(scene.Model.GlobalAmbient.data());
   for (const auto& actor : actors)
@@ -429,8 +444,11 @@ bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& g
     }
     return true;
   }
+  // (Flat surfaces light faces; flat lines and points light their vertices.)
+  const bool facesOnly = object.Drawn == vtkShadeKitSceneDescription::Representation::Surface ||
+    object.Drawn == vtkShadeKitSceneDescription::Representation::SurfaceWithEdges;
   if (!normal.Given &&
-      (geometry->GetPointData()->GetNormals() || object.Shading == Shading::Flat ||
+      (geometry->GetPointData()->GetNormals() || (object.Shading == Shading::Flat && facesOnly) ||
        object.Shading == Shading::Constant))
   {
     return true; // the file's or the source's normals, or none needed

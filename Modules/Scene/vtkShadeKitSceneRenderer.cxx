@@ -5,7 +5,9 @@
 #include "vtkCallbackCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkFramebufferPass.h"
+#include "vtkHiddenLineRemovalPass.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -91,6 +93,12 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
   if (image.MultiSamples == 0)
   {
     auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+    if (renderer->GetUseHiddenLineRemoval())
+    {
+      // A pass of its own replaces VTK's renderer, which removes hidden lines only without one:
+      // the opaque step draws the wireframes as surfaces into the depth buffer first.
+      steps->SetOpaquePass(vtkNew<vtkHiddenLineRemovalPass>());
+    }
     this->FloatTarget = vtkSmartPointer<vtkFramebufferPass>::New();
     this->FloatTarget->SetDelegatePass(steps);
     this->FloatTarget->SetColorFormat(vtkTextureObject::Float32);

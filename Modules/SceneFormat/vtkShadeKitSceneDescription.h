@@ -210,6 +210,15 @@ struct vtkShadeKitSceneDescription
     IsosurfaceNormals Normals = IsosurfaceNormals::Mesh;
   };
 
+  // How a surface's polygons are drawn ("representation"), the lecture's wireframe versus shaded.
+  enum class Representation
+  {
+    Surface,
+    Wireframe,       // the polygons' edges as lines, lit as the surface would be there
+    Points,          // the vertices, lit
+    SurfaceWithEdges // the lit surface with its polygons' edges drawn over it, unlit
+  };
+
   enum class ObjectKind
   {
     Surface,   // a mesh file or a source
@@ -234,6 +243,10 @@ struct vtkShadeKitSceneDescription
     vtkShadeKitSceneDescription::FlatRule FlatRule = vtkShadeKitSceneDescription::FlatRule::Centroid;
     vtkShadeKitSceneDescription::Interpolation Interpolation = vtkShadeKitSceneDescription::Interpolation::Perspective;
     Normals Normal;
+    vtkShadeKitSceneDescription::Representation Drawn = vtkShadeKitSceneDescription::Representation::Surface;
+    double LineWidth = 1.0;                           // pixels: wireframe lines and drawn edges
+    double PointSize = 1.0;                           // pixels
+    vtkShadeKitColor EdgeColour{ { 0.0, 0.0, 0.0 } }; // surface_with_edges
     Transform Placement;
   };
 
@@ -247,6 +260,9 @@ struct vtkShadeKitSceneDescription
   bool LightsGiven = false; // no "lights": one headlight, as OpenGL's default GL_LIGHT0
   std::vector<Light> Lights;
   std::vector<Object> Objects;
+  // Wireframe lines hidden by the scene's surfaces are not drawn (VTK's hidden-line removal:
+  // every wireframe object is drawn as a surface into the depth buffer first).
+  bool HiddenLineRemoval = false;
 };
 
 /**
@@ -284,6 +300,11 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitMaterial::Fresnel, { vtkShadeKitMaterial::Fr
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitLightingModel::Attenuation,
                          { vtkShadeKitLightingModel::Attenuation::OpenGL, "opengl" },
                          { vtkShadeKitLightingModel::Attenuation::Lecture, "lecture" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Representation,
+                         { vtkShadeKitSceneDescription::Representation::Surface, "surface" },
+                         { vtkShadeKitSceneDescription::Representation::Wireframe, "wireframe" },
+                         { vtkShadeKitSceneDescription::Representation::Points, "points" },
+                         { vtkShadeKitSceneDescription::Representation::SurfaceWithEdges, "surface_with_edges" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::FlatRule,
                          { vtkShadeKitSceneDescription::FlatRule::Centroid, "centroid" },
                          { vtkShadeKitSceneDescription::FlatRule::ProvokingVertex, "provoking-vertex" });

@@ -744,7 +744,8 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
   {
     // A ray-cast volume has no polygons: the surface keys would be silently ignored.
-    for (const char* key : { "shading", "error_budget", "flat_rule", "normals", "interpolation" })
+    for (const char* key : { "shading", "error_budget", "flat_rule", "normals", "interpolation", "representation",
+                             "line_width", "point_size", "edge_colour" })
     {
       Require(!value.contains(key), r.Child(key), "does not apply to a volume (it has no surface)");
     }
@@ -771,6 +772,13 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
     n.Finish();
   }
   object.Interpolation = r.Choice("interpolation", object.Interpolation);
+  object.Drawn = r.Choice("representation", object.Drawn);
+  object.LineWidth = r.Number("line_width", object.LineWidth);
+  Require(object.LineWidth > 0 && object.LineWidth <= 100, r.Child("line_width"), "must be in (0, 100] pixels");
+  object.PointSize = r.Number("point_size", object.PointSize);
+  Require(object.PointSize > 0 && object.PointSize <= 100, r.Child("point_size"), "must be in (0, 100] pixels");
+  object.EdgeColour = r.Triple("edge_colour", object.EdgeColour, true);
+  RequireColor(object.EdgeColour, r.Child("edge_colour"));
   if (const json* transform = r.Find("transform"))
   {
     ParseTransform(*transform, r.Child("transform"), object.Placement);
@@ -808,6 +816,7 @@ void ParseScene(const json& root, const std::string& baseDirectory, vtkShadeKitS
       scene.Lights.push_back(ParseLight((*v)[i], "lights[" + std::to_string(i) + "]"));
     }
   }
+  scene.HiddenLineRemoval = r.Boolean("hidden_line_removal", scene.HiddenLineRemoval);
   const json* objects = r.Find("objects");
   Require(objects != nullptr, "objects", "missing (a scene needs at least one object)");
   Require(objects->is_array(), "objects", "expected a list of objects, got " + TypeName(*objects));

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iostream>
 #include <unistd.h>
 
 namespace
@@ -147,6 +148,49 @@ TEST(ShadeKitSceneRenderer, RendersTheSceneBackgroundAndObjects)
   EXPECT_NEAR(centre[0], 1.0, 1.0 / 255);
   EXPECT_NEAR(centre[1], 0.0, 1.0 / 255);
   EXPECT_STREQ(renderer->GetRenderWindow()->GetClassName(), "vtkShadeKitEGLRenderWindow");
+}
+
+TEST(ShadeKitSceneRenderer, RepresentationsAndHiddenLineRemoval)
+{
+  // A wireframe sphere in white on black: with hidden lines removed fewer pixels are lines (the
+  // back half's are gone), with and without multisampling (VTK's renderer removes them itself
+  // then, a pass of ShadeKit's does without). The property says what the scene says.
+  const auto linePixels = [](bool removed, int samples, vtkProperty* copy = nullptr)
+  {
+    vtkNew<vtkShadeKitScene> scene;
+    EXPECT_TRUE(Load(scene,
+                     std::string(R"({"image": {"width": 160, "height": 160, "multisamples": )") +
+                       std::to_string(samples) + R"(}, "hidden_line_removal": )" + (removed ? "true" : "false") +
+                       R"(, "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0]},
+      "objects": [{"source": {"type": "sphere", "theta_resolution": 16, "phi_resolution": 12},
+        "material": {"ambient": 1, "diffuse": 0, "specular": 0}, "shading": "flat",
+        "representation": "wireframe", "line_width": 1.5, "point_size": 5}]})"));
+    vtkNew<vtkShadeKitSceneRenderer> renderer;
+    EXPECT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+    if (copy)
+    {
+      copy->DeepCopy(renderer->GetRenderer()->GetActors()->GetLastActor()->GetProperty());
+    }
+    int lines = 0;
+    vtkImageData* image = renderer->GetImage();
+    for (int y = 0; y < 160; ++y)
+      for (int x = 0; x < 160; ++x)
+        lines += Pixel(image, x, y)[0] > 0.1 ? 1 : 0;
+    return lines;
+  };
+  vtkNew<vtkProperty> property;
+  linePixels(false, 0, property);
+  EXPECT_EQ(property->GetRepresentation(), VTK_WIREFRAME);
+  EXPECT_EQ(property->GetLineWidth(), 1.5f);
+  EXPECT_EQ(property->GetPointSize(), 5.0f);
+  EXPECT_EQ(property->GetInterpolation(), VTK_GOURAUD) << "flat lines keep the point normals VTK drops under flat";
+  for (int samples : { 0, 4 })
+  {
+    const int all = linePixels(false, samples), front = linePixels(true, samples);
+    std::cout << samples << " samples: " << all << " line pixels, " << front << " with hidden lines removed\n";
+    EXPECT_GT(front, 300);
+    EXPECT_LT(front, 0.8 * all) << samples << " samples";
+  }
 }
 
 TEST(ShadeKitSceneRenderer, SizeOverridesTheScene)

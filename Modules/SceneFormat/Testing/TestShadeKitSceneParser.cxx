@@ -320,6 +320,49 @@ TEST(SceneParser, ReadsTheNormalsKey)
             std::string::npos);
 }
 
+TEST(SceneParser, ReadsRepresentations)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"hidden_line_removal": true, "objects": [{"source": {"type": "sphere"},
+    "representation": "surface_with_edges", "line_width": 2.5, "point_size": 4, "edge_colour": [0, 0.5, 1]},
+    {"source": {"type": "cube"}}]})",
+                    scene, error))
+    << error;
+  using R = vtkShadeKitSceneDescription::Representation;
+  EXPECT_TRUE(scene.HiddenLineRemoval);
+  const auto& o = scene.Objects.at(0);
+  EXPECT_EQ(o.Drawn, R::SurfaceWithEdges);
+  EXPECT_EQ(o.LineWidth, 2.5);
+  EXPECT_EQ(o.PointSize, 4);
+  EXPECT_EQ(o.EdgeColour[2], 1.0);
+  // OpenGL's defaults: filled polygons, 1-pixel lines and points.
+  EXPECT_EQ(scene.Objects.at(1).Drawn, R::Surface);
+  EXPECT_EQ(scene.Objects.at(1).LineWidth, 1.0);
+  EXPECT_EQ(scene.Objects.at(1).PointSize, 1.0);
+  vtkShadeKitSceneDescription plain;
+  ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"}}]})", plain, error)) << error;
+  EXPECT_FALSE(plain.HiddenLineRemoval);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "representation": "edges"}]})")
+              .find("objects[0].representation: 'edges' is not one of: surface, wireframe, points, surface_with_edges"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "line_width": 0}]})")
+              .find("objects[0].line_width: must be in (0, 100] pixels"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "point_size": 1000}]})")
+              .find("objects[0].point_size: must be in (0, 100] pixels"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "edge_colour": [0, -1, 0]}]})")
+              .find("objects[0].edge_colour"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"hidden_line_removal": "yes", "objects": [{"source": {"type": "sphere"}}]})")
+              .find("hidden_line_removal: expected true or false"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {}, "opacity": [[0, 1]]}, "representation": "points"}]})")
+              .find("objects[0].representation: does not apply to a volume"),
+            std::string::npos);
+}
+
 TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
 {
   // The tables the parser reads with: each name is one value, and each value has its name.
@@ -351,6 +394,11 @@ TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
   }
   EXPECT_TRUE(roundTrip(D::Interpolation::ScreenSpace));
   EXPECT_TRUE(roundTrip(D::FlatRule::ProvokingVertex));
+  for (auto v : { D::Representation::Surface, D::Representation::Wireframe, D::Representation::Points,
+                  D::Representation::SurfaceWithEdges })
+  {
+    EXPECT_TRUE(roundTrip(v));
+  }
   EXPECT_TRUE(roundTrip(vtkShadeKitMaterial::Fresnel::Schlick));
   EXPECT_TRUE(roundTrip(vtkShadeKitLightingModel::Attenuation::Lecture));
   EXPECT_TRUE(roundTrip(D::NormalWeighting::Uniform));
