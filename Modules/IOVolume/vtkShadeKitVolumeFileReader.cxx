@@ -44,8 +44,14 @@
 #include <sstream>
 #include <vector>
 
+#include <csignal>
+#include <cstdio>
+
 #include <dirent.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 vtkStandardNewMacro(vtkShadeKitVolumeFileReader);
 
@@ -343,7 +349,7 @@ std::string UnreadDICOMFile(const std::string& folder, vtkStringArray* series, i
 // Every file of `folder` that vtk-dicom would parse as DICOM (or that says it is one), its element lengths checked
 // against its size first (see vtkShadeKitVolumeHeader::CheckDICOMLengths): vtkDICOMDirectory
 // parses each one's header. `checked` collects them; the problem names the file.
-bool CheckDICOMFolder(const std::string& folder, std::set<std::string>& checked, std::string& problem)
+bool CheckDICOMFolder(const std::string& folder, std::set<std::string>& checked, bool& compressed, std::string& problem)
 {
   DIR* dir = opendir(folder.c_str());
   if (!dir)
@@ -366,12 +372,74 @@ bool CheckDICOMFolder(const std::string& folder, std::set<std::string>& checked,
   std::sort(files.begin(), files.end()); // the first bad file by name, whatever readdir's order
   for (const std::string& path : files)
   {
-    if (!Header::CheckDICOMLengths(path, problem))
+    std::string syntax;
+    if (!Header::CheckDICOMLengths(path, problem, &syntax))
     {
       problem = path.substr(path.find_last_of('/') + 1) + " (one of the folder's files): " + problem;
       return false;
     }
     checked.insert(vtkShadeKitPathPolicy::Canonical(path));
+    compressed = compressed || Header::IsCompressedSyntax(syntax);
+  }
+  return true;
+}
+
+// Debian's GDCM, which vtk-dicom hands compressed pixel data to, is built with its assertions:
+// a corrupt compressed file can abort the process inside it (the DICOM fuzz target found one in
+// a JPEG 2000 file). So compressed files are decoded first in a child process, whose abort is
+// then a clean error; the child's image is thrown away. (This doubles the decoding time of
+// compressed series, and only theirs.)
+bool DecodesInAChild(vtkStringArray* files, const std::string& file, std::string& problem)
+{
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    return true; // no process to spare: read as before
+  }
+  if (child == 0)
+  {
+    // An abort kills it (whatever handler the parent had, a fuzzer's or a crash reporter's).
+    for (int sig : { SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL })
+    {
+      std::signal(sig, SIG_DFL);
+    }
+    // Silent: what it would say, the parent's own reading says again.
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0)
+    {
+      dup2(null, 1);
+      dup2(null, 2);
+    }
+    vtkObject::GlobalWarningDisplayOff();
+    vtkNew<vtkDICOMReader> reader;
+    if (files)
+      reader->SetFileNames(files);
+    else
+      reader->SetFileName(file.c_str());
+    reader->Update();
+    _exit(0); // no destructors, no leak check: only whether it got here counts
+  }
+  int status = 0;
+  // A decoder that hangs is stopped after two minutes.
+  for (int waited = 0; waitpid(child, &status, WNOHANG) == 0; ++waited)
+  {
+    if (waited == 120 * 100)
+    {
+      kill(child, SIGKILL);
+      waitpid(child, &status, 0);
+      problem = "the DICOM decoder (GDCM) did not finish decoding its compressed pixel data in 2 minutes";
+      return false;
+    }
+    usleep(10000);
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    problem = "its compressed pixel data made the DICOM decoder (GDCM) abort (" +
+      (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                           : "exit status " + std::to_string(WEXITSTATUS(status))) +
+      "): it is corrupt";
+    return false;
   }
   return true;
 }
@@ -533,7 +601,8 @@ bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& resul
   if (IsFolder(path))
   {
     std::set<std::string> checked;
-    if (!CheckDICOMFolder(path, checked, problem))
+    bool compressed = false;
+    if (!CheckDICOMFolder(path, checked, compressed, problem))
       return false;
     vtkNew<vtkDICOMDirectory> folder;
     folder->SetDirectoryName(path.c_str());
@@ -572,6 +641,8 @@ bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& resul
         return false;
       }
     }
+    if (compressed && !DecodesInAChild(series, "", problem))
+      return false;
     vtkNew<vtkDICOMReader> reader;
     reader->SetFileNames(series);
     reader->SetMemoryRowOrderToFileNative();
@@ -703,7 +774,9 @@ bool vtkShadeKitVolumeFileReader::ReadWhole(vtkSmartPointer<vtkImageData>& resul
       }
       case Header::DICOM:
       {
-        if (!Header::CheckDICOMLengths(path, problem))
+        std::string syntax;
+        if (!Header::CheckDICOMLengths(path, problem, &syntax) ||
+            (Header::IsCompressedSyntax(syntax) && !DecodesInAChild(nullptr, path, problem)))
           return false;
         vtkNew<vtkDICOMReader> reader;
         reader->SetFileName(path.c_str());

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <sstream>
@@ -102,16 +103,16 @@ bool ParseNumbers(const std::string& text, std::vector<double>& values)
 }
 
 // A DICOM file's elements walked by their declared lengths, the values skipped unread: what
-// vtk-dicom's parser will allocate is each length, so each must fit in what remains.
+// vtk-dicom's parser will allocate is each length, so each must fit in what remains. The walk
+// decodes each header as vtk-dicom does (its guess of the syntax, its group lengths of 4 bytes,
+// its implicit fallback for a VR that is not text), so that both see the same elements.
 class DICOMWalker
 {
 public:
-  enum class Syntax
+  struct Syntax
   {
-    Guess,          // no meta group: explicit where the VR bytes are letters, little endian
-    ImplicitLittle, // 1.2.840.10008.1.2, and UN values of undefined length
-    ExplicitLittle,
-    ExplicitBig // 1.2.840.10008.1.2.2
+    bool Big = false;      // 1.2.840.10008.1.2.2
+    bool Implicit = false; // 1.2.840.10008.1.2 (and two vendors' aliases), and UN sequences
   };
   static constexpr std::uint32_t Undefined = 0xFFFFFFFFu;
   static constexpr int MaximumDepth = 32;
@@ -137,20 +138,24 @@ public:
     {
       at = 132;
     }
-    Syntax syntax = Syntax::Guess;
-    if (!this->WalkMetaGroup(at, syntax))
+    else if (this->Get(0, head, 4) && std::memcmp(head, "DICM", 4) == 0)
+    {
+      at = 4; // the magic number where it does not belong, which vtk-dicom skips too
+    }
+    Syntax syntax;
+    bool named = false;
+    if (!this->WalkMetaGroup(at, syntax, named))
     {
       problem = this->Problem;
       return false;
     }
-    if (this->Deflated)
+    unsigned char first[6];
+    if (!named && this->Get(at, first, 6))
     {
-      return true; // its lengths are inside a zlib stream
-    }
-    unsigned char group[2];
-    if (syntax == Syntax::Guess && this->Get(at, group, 2) && group[0] == 0 && group[1] != 0)
-    {
-      syntax = Syntax::ExplicitBig; // no meta group, and a first group such as 0008 in big-endian order
+      // vtk-dicom's guess without a transfer syntax: big endian if the first group is 0008 so
+      // written, implicit if the first element has no valid VR.
+      syntax.Big = first[0] == 0x00 && first[1] == 0x08;
+      syntax.Implicit = !ValidVR(first + 4);
     }
     std::uint64_t next = 0;
     if (!this->WalkDataSet(at, this->Size, syntax, 0, false, next))
@@ -161,10 +166,11 @@ public:
     return true;
   }
 
+  std::string TransferSyntax; // the meta group's, empty without one
+
 private:
   std::ifstream In;
   std::uint64_t Size = 0;
-  bool Deflated = false;
   std::string Problem;
 
   bool Get(std::uint64_t at, unsigned char* bytes, size_t count)
@@ -189,6 +195,17 @@ private:
                : (std::uint32_t(b[3]) << 24) | (std::uint32_t(b[2]) << 16) | (std::uint32_t(b[1]) << 8) | b[0];
   }
 
+  static bool OneOf(const unsigned char* vr, std::initializer_list<const char*> names)
+  {
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return vr[0] == n[0] && vr[1] == n[1]; });
+  }
+  static bool ValidVR(const unsigned char* vr)
+  {
+    return OneOf(vr, { "AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS", "LO", "LT",
+                       "OB", "OD", "OF", "OL", "OV", "OW", "PN", "SH", "SL", "SQ", "SS", "ST",
+                       "SV", "TM", "UC", "UI", "UL", "UN", "UR", "US", "UT", "UV" });
+  }
+
   static std::string Tag(std::uint16_t group, std::uint16_t element)
   {
     char text[16];
@@ -210,11 +227,12 @@ private:
     return true;
   }
 
-  // One element's header: its tag, whether its VR is explicit, its length and where its value starts.
+  // One element's header: its tag, its VR where it is explicit, its length and where its value
+  // starts.
   struct Element
   {
     std::uint16_t Group = 0, Element = 0;
-    char VR[2] = { 0, 0 };
+    unsigned char VR[2] = { 0, 0 };
     bool Explicit = false;
     std::uint32_t Length = 0;
     std::uint64_t ValueAt = 0;
@@ -222,53 +240,69 @@ private:
     bool Is(const char* vr) const { return this->Explicit && this->VR[0] == vr[0] && this->VR[1] == vr[1]; }
   };
 
-  // False when fewer bytes than a header remain before `end` (vtk-dicom reports the file cut short).
-  bool ReadElement(std::uint64_t at, std::uint64_t end, Syntax syntax, Element& e)
+  enum class Read
+  {
+    End,     // fewer bytes than a header remain before `end` (vtk-dicom reports the file cut short)
+    Element, // `e` is the next element
+    Refused  // `Problem` says why
+  };
+
+  Read ReadElement(std::uint64_t at, std::uint64_t end, Syntax syntax, Element& e)
   {
     unsigned char raw[12];
     if (end - at < 8 || !this->Get(at, raw, 8))
     {
-      return false;
+      return Read::End;
     }
-    const bool big = syntax == Syntax::ExplicitBig;
-    e.Group = U16(raw, big);
-    e.Element = U16(raw + 2, big);
-    e.VR[0] = static_cast<char>(raw[4]);
-    e.VR[1] = static_cast<char>(raw[5]);
-    e.Explicit = e.Group != 0xFFFE && syntax != Syntax::ImplicitLittle && std::isupper(raw[4]) && std::isupper(raw[5]);
+    e.Group = U16(raw, syntax.Big);
+    e.Element = U16(raw + 2, syntax.Big);
+    e.VR[0] = raw[4];
+    e.VR[1] = raw[5];
+    e.ValueAt = at + 8;
+    const auto text = [](unsigned char c) { return c >= 0x20 && c < 0x7f; };
+    e.Explicit = !syntax.Implicit && e.Group != 0xFFFE && !(!ValidVR(raw + 4) && (!text(raw[4]) || !text(raw[5])));
     if (!e.Explicit)
     {
-      e.Length = U32(raw + 4, big);
-      e.ValueAt = at + 8;
-      return true;
+      // Implicit (or a VR that is not text, which vtk-dicom reads as implicit); vtk-dicom takes
+      // every group length as 4 bytes, whatever the file says.
+      e.Length = e.Element == 0x0000 ? 4 : U32(raw + 4, syntax.Big);
+      return Read::Element;
     }
-    static const char* const longForms[] = { "OB", "OD", "OF", "OL", "OV", "OW", "SQ",
-                                             "SV", "UC", "UN", "UR", "UT", "UV" };
-    const bool longForm = std::any_of(std::begin(longForms), std::end(longForms),
-                                      [&](const char* vr) { return vr[0] == e.VR[0] && vr[1] == e.VR[1]; });
-    if (!longForm)
+    if (!ValidVR(raw + 4))
     {
-      e.Length = U16(raw + 6, big);
-      e.ValueAt = at + 8;
-      return true;
+      // vtk-dicom would take the VR from its dictionary, and with it the length's size.
+      this->Problem = "its DICOM element " + Tag(e.Group, e.Element) + " at byte " + std::to_string(at) +
+        " has an unknown value representation '" + std::string(reinterpret_cast<const char*>(raw + 4), 2) + "'";
+      return Read::Refused;
+    }
+    if (!OneOf(raw + 4, { "OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV" }))
+    {
+      e.Length = U16(raw + 6, syntax.Big);
+      return Read::Element;
     }
     if (end - at < 12 || !this->Get(at + 8, raw + 8, 4))
     {
-      return false;
+      return Read::End;
     }
-    e.Length = U32(raw + 8, big);
+    e.Length = U32(raw + 8, syntax.Big);
     e.ValueAt = at + 12;
-    return true;
+    return Read::Element;
   }
 
-  // The file meta group (0002,xxxx), always explicit little endian; its transfer syntax names
-  // the data set's.
-  bool WalkMetaGroup(std::uint64_t& at, Syntax& syntax)
+  // The file meta group (0002,xxxx), little endian, implicit if its first element has no valid
+  // VR (as vtk-dicom reads it); its transfer syntax, if it names one, is the data set's.
+  bool WalkMetaGroup(std::uint64_t& at, Syntax& syntax, bool& named)
   {
+    unsigned char first[6];
+    Syntax meta;
+    meta.Implicit = this->Get(at, first, 6) && !ValidVR(first + 4);
     Element e;
-    bool named = false;
-    while (this->ReadElement(at, this->Size, Syntax::ExplicitLittle, e) && e.Group == 0x0002)
+    for (Read r; (r = this->ReadElement(at, this->Size, meta, e)) != Read::End && e.Group == 0x0002;)
     {
+      if (r == Read::Refused)
+      {
+        return false;
+      }
       if (e.Length == Undefined)
       {
         this->Problem = "its DICOM file meta element " + Tag(e.Group, e.Element) + " at byte " + std::to_string(at) +
@@ -286,21 +320,14 @@ private:
         {
           std::string name(reinterpret_cast<const char*>(uid), e.Length);
           name.erase(name.find_last_not_of(std::string(" \0", 2)) + 1);
-          named = true;
-          if (name == "1.2.840.10008.1.2")
-            syntax = Syntax::ImplicitLittle;
-          else if (name == "1.2.840.10008.1.2.2")
-            syntax = Syntax::ExplicitBig;
-          else
-            syntax = Syntax::ExplicitLittle;
-          this->Deflated = name == "1.2.840.10008.1.2.1.99";
+          named = !name.empty();
+          this->TransferSyntax = name;
+          // vtk-dicom reads a deflated data set as it is, explicit little endian: so is it walked.
+          syntax.Implicit = name == "1.2.840.10008.1.2" || name == "1.2.840.10008.1.20" || name == "1.2.840.113619.5.2";
+          syntax.Big = name == "1.2.840.10008.1.2.2";
         }
       }
       at = e.ValueAt + e.Length;
-    }
-    if (!named)
-    {
-      syntax = Syntax::Guess;
     }
     return true;
   }
@@ -311,8 +338,12 @@ private:
                    std::uint64_t& next)
   {
     Element e;
-    while (this->ReadElement(at, end, syntax, e))
+    for (Read r; (r = this->ReadElement(at, end, syntax, e)) != Read::End;)
     {
+      if (r == Read::Refused)
+      {
+        return false;
+      }
       if (e.Group == 0xFFFE)
       {
         if (e.Element == 0xE00D && untilDelimiter)
@@ -329,7 +360,7 @@ private:
       }
       const bool pixels = (e.Group == 0x7FE0 && e.Element == 0x0010) || e.Is("OB") || e.Is("OW");
       // An undefined-length UN is a sequence in implicit little endian, whatever the file's syntax.
-      const Syntax inner = e.Is("UN") ? Syntax::ImplicitLittle : syntax;
+      const Syntax inner = e.Is("UN") ? Syntax{ false, true } : syntax;
       if (e.Length == Undefined)
       {
         if (!this->Deeper(depth, at) || !this->WalkSequence(e.ValueAt, end, inner, depth + 1, pixels, at))
@@ -360,20 +391,18 @@ private:
   bool StartsWithItem(std::uint64_t at, Syntax syntax)
   {
     unsigned char raw[4];
-    const bool big = syntax == Syntax::ExplicitBig;
-    return this->Get(at, raw, 4) && U16(raw, big) == 0xFFFE && U16(raw + 2, big) == 0xE000;
+    return this->Get(at, raw, 4) && U16(raw, syntax.Big) == 0xFFFE && U16(raw + 2, syntax.Big) == 0xE000;
   }
 
   // Items (FFFE,E000) up to the sequence delimitation (FFFE,E0DD) or `end`; each item is a data
   // set, or with `fragments` a piece of encapsulated pixel data skipped by its length.
   bool WalkSequence(std::uint64_t at, std::uint64_t end, Syntax syntax, int depth, bool fragments, std::uint64_t& next)
   {
-    const bool big = syntax == Syntax::ExplicitBig;
     unsigned char raw[8];
     while (end - at >= 8 && this->Get(at, raw, 8))
     {
-      const std::uint16_t group = U16(raw, big), element = U16(raw + 2, big);
-      const std::uint32_t length = U32(raw + 4, big);
+      const std::uint16_t group = U16(raw, syntax.Big), element = U16(raw + 2, syntax.Big);
+      const std::uint32_t length = U32(raw + 4, syntax.Big);
       if (group == 0xFFFE && element == 0xE0DD)
       {
         next = at + 8;
@@ -620,10 +649,24 @@ bool vtkShadeKitVolumeHeader::Sizes::DataBytes(std::uint64_t& bytes) const
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitVolumeHeader::CheckDICOMLengths(const std::string& path, std::string& problem)
+bool vtkShadeKitVolumeHeader::CheckDICOMLengths(const std::string& path, std::string& problem,
+                                                std::string* transferSyntax)
 {
   DICOMWalker walker(path);
-  return walker.Walk(problem);
+  const bool ok = walker.Walk(problem);
+  if (transferSyntax)
+  {
+    *transferSyntax = walker.TransferSyntax;
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitVolumeHeader::IsCompressedSyntax(const std::string& uid)
+{
+  static const char* const native[] = { "1.2.840.10008.1.2",      "1.2.840.10008.1.2.1", "1.2.840.10008.1.2.2",
+                                        "1.2.840.10008.1.2.1.99", "1.2.840.10008.1.20",  "1.2.840.113619.5.2" };
+  return !uid.empty() && std::none_of(std::begin(native), std::end(native), [&](const char* n) { return uid == n; });
 }
 
 //------------------------------------------------------------------------------

@@ -89,7 +89,13 @@ public:
    * does; a deflated data set is not walked. False, with `problem` naming the element and its
    * byte offset, on a length past the end or sequences nested more than 32 deep.
    */
-  static bool CheckDICOMLengths(const std::string& path, std::string& problem);
+  static bool CheckDICOMLengths(const std::string& path, std::string& problem, std::string* transferSyntax = nullptr);
+
+  /**
+   * Whether a transfer syntax UID names compressed pixel data (JPEG, JPEG-LS, JPEG 2000, RLE,
+   * ...), which vtk-dicom hands to GDCM to decode; false for the native syntaxes and for none.
+   */
+  static bool IsCompressedSyntax(const std::string& transferSyntax);
 
   /** Checks the spacing: each one positive and finite. False with `problem` naming the axis. */
   static bool CheckSpacing(const double spacing[3], std::string& problem);

@@ -827,14 +827,37 @@ TEST(VolumeFileReader, DICOMLengthsAreCheckedAgainstTheFile)
   EXPECT_EQ(CheckLengths("lengths_bare_ok.dcm", patient + patient), "");
   EXPECT_NE(CheckLengths("lengths_bare.dcm", patient + Long(0x0009, 0x0010, "OB", 1u << 31, "")).find("declares"),
             std::string::npos);
-  // A deflated data set is not walked: its lengths are inside the zlib stream.
-  EXPECT_EQ(CheckLengths("lengths_deflated.dcm", Preamble("1.2.840.10008.1.2.1.99") + std::string(64, '\xFF')), "");
+  // vtk-dicom 0.8 reads a deflated data set as it is, explicit little endian: so is it walked.
+  EXPECT_NE(CheckLengths("lengths_deflated.dcm", Preamble("1.2.840.10008.1.2.1.99") + std::string(64, '\xFF'))
+              .find("where an item (FFFE,E000) must be"),
+            std::string::npos);
+  // Headers decoded as vtk-dicom decodes them: in implicit VR a group length is 4 bytes whatever
+  // it declares; "DICM" at the start is skipped; a VR that is not text is read as implicit; a
+  // text VR that is no VR (vtk-dicom would look it up in its dictionary) is refused.
+  EXPECT_EQ(CheckLengths("lengths_group_length.dcm",
+                         implicitLE + LE16(0x0010) + LE16(0x0000) + LE32(0xFFFFFF00u) + LE32(12) + LE16(0x0010) +
+                           LE16(0x0010) + LE32(4) + "DOE^"),
+            "");
+  EXPECT_EQ(CheckLengths("lengths_dicm_first.dcm",
+                         "DICM" + Short(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1", 20)) + patient),
+            "");
+  EXPECT_NE(CheckLengths("lengths_dicm_first_huge.dcm", "DICM" + patient + Long(0x0009, 0x0010, "OB", 0xFFFFFF00u, "x"))
+              .find("(0009,0010) at byte 20 declares 4294967040 bytes"),
+            std::string::npos);
+  EXPECT_NE(
+    CheckLengths("lengths_binary_vr.dcm",
+                 explicitLE + LE16(0x0009) + LE16(0x1000) + std::string("\x01\x02") + LE16(0) + std::string(4, 'x'))
+      .find("(0009,1000) at byte 160 declares 513 bytes"),
+    std::string::npos);
+  EXPECT_NE(CheckLengths("lengths_unknown_vr.dcm", explicitLE + Short(0x0009, 0x1000, "XY", "ab"))
+              .find("(0009,1000) at byte 160 has an unknown value representation 'XY'"),
+            std::string::npos);
 }
 
 TEST(VolumeFileReader, DICOMValueLargerThanTheFileIsRefusedBeforeVtkDicomReadsIt)
 {
-  // The fuzzer's input (285 bytes): a NIfTI-like header with "DICM" at byte 128, whose first
-  // element declares 2.9 MB (vtk-dicom went on to allocate 4 GB for a later one).
+  // The fuzzer's input (285 bytes): a NIfTI-like header with "DICM" at byte 128, and an
+  // undefined-length value holding no items, for which vtk-dicom allocated 4 GB.
   static const unsigned char fuzzed[] = {
     0x5c, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xb3, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
     0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
@@ -854,7 +877,7 @@ TEST(VolumeFileReader, DICOMValueLargerThanTheFileIsRefusedBeforeVtkDicomReadsIt
   };
   const std::string bytes(reinterpret_cast<const char*>(fuzzed), sizeof(fuzzed));
   Write(Temp + "dicom_huge_value.nii", bytes);
-  EXPECT_ERROR(Temp + "dicom_huge_value.nii", "its DICOM element (0000,0000) at byte 132 declares 2949120 bytes");
+  EXPECT_ERROR(Temp + "dicom_huge_value.nii", "its DICOM sequence holds (FFFF,00FF) at byte 164 where an item");
 
   // In a series folder the bad file is named, before vtkDICOMDirectory parses any.
   const std::string folder = Temp + "dicom_bad_member";
