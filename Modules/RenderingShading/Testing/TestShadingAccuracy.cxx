@@ -682,22 +682,50 @@ TEST(ShadingAccuracy, FlatColoursByPointAndCellScalars)
 TEST(ShadingAccuracy, FlatFacesWithVTKsEdges)
 {
   // With edge visibility VTK draws the edges in its own geometry shader; flat shading adds its
-  // face lighting to that one. The faces keep their colour away from the edges. (The edges and
-  // their one-pixel fade cover 62% of this coarse, small sphere's pixels since they are drawn
-  // with their whole coverage; that each pixel is the face colour, the edge colour or a blend of
-  // the two is Representations.EdgesAreTheEdgeColourOverTheLitSurface.)
+  // face lighting to that one. Each pixel is its face's colour (the model's, to 2/255), the
+  // edge colour, or one blend of the two: the faces keep their colour away from the edges, and
+  // the edges are drawn.
   Scene scene(Sphere(12));
   scene.LookFrom(vec3(0, 0, 5), true);
   scene.SetLight("point");
   scene.Mapper->SetShadingModelToFlat();
   scene.Actor->GetProperty()->EdgeVisibilityOn();
   scene.Actor->GetProperty()->SetEdgeColor(0, 1, 0);
-  double worst = 0;
-  int covered = 0;
-  const double fraction = scene.FractionWithin(2.0 / 255, &worst, &covered);
-  std::cout << "flat with edges: " << fraction * 100 << "% of pixels as without edges\n";
-  EXPECT_GT(fraction, 0.3);
-  EXPECT_LT(fraction, 0.99) << "the edges are drawn";
+  const auto pixels = scene.Render();
+  const auto hits = Rasterize(scene.Mesh, scene.Renderer);
+  const vec3 edge(0, 1, 0);
+  int covered = 0, face = 0, edges = 0, other = 0;
+  for (int k = 0; k < Size * Size; ++k)
+  {
+    if (hits[k].Cell < 0)
+      continue;
+    ++covered;
+    const vec3 expected = scene.Expected(hits[k], true, false);
+    const vec3 c(pixels->GetComponent(k, 0), pixels->GetComponent(k, 1), pixels->GetComponent(k, 2));
+    double error = 0, low = 1, high = 0;
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      error = std::max(error, std::fabs(c[ch] - expected[ch]));
+      if (std::fabs(edge[ch] - expected[ch]) > 0.15)
+      {
+        const double t = (c[ch] - expected[ch]) / (edge[ch] - expected[ch]);
+        low = std::min(low, t);
+        high = std::max(high, t);
+      }
+    }
+    if (error <= 2.0 / 255)
+      ++face;
+    else if (low > 0.99)
+      ++edges;
+    else if (low < -0.03 || high > 1.03 || high - low > 0.05)
+      ++other;
+  }
+  std::cout << "flat with edges: " << covered << " pixels, " << face << " the face's colour, " << edges
+            << " the edge colour, " << other << " neither nor a blend\n";
+  EXPECT_GT(covered, 5000);
+  EXPECT_GT(face, covered / 4) << "the faces keep their colour away from the edges";
+  EXPECT_GT(edges, covered / 20) << "the edges are drawn";
+  EXPECT_LT(other, covered / 200);
   const std::string& gs = scene.Mapper->GetLastGeometryShader();
   EXPECT_NE(gs.find("edgeEqn"), std::string::npos);
   EXPECT_NE(gs.find("sk_face_colours(vertexVCVSOutput"), std::string::npos);
