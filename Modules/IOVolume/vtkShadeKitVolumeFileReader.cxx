@@ -309,6 +309,27 @@ bool HasDICOMPreamble(const std::string& path)
   return in.gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0;
 }
 
+// The regular files of `folder` (links followed), sorted by name, whatever readdir's order.
+std::vector<std::string> RegularFilesIn(const std::string& folder)
+{
+  std::vector<std::string> files;
+  if (DIR* dir = opendir(folder.c_str()))
+  {
+    while (dirent* entry = readdir(dir))
+    {
+      const std::string path = folder + "/" + entry->d_name;
+      struct stat info;
+      if (stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode))
+      {
+        files.push_back(path);
+      }
+    }
+    closedir(dir);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 // The files of `folder` that look like DICOM (the "DICM" preamble, or a .dcm name) but that
 // vtkDICOMDirectory did not take into `series`: a broken or cut slice would otherwise leave a
 // gap in the volume without a word.
@@ -321,57 +342,30 @@ std::string UnreadDICOMFile(const std::string& folder, vtkStringArray* series, i
   }
   std::string first;
   count = 0;
-  if (DIR* dir = opendir(folder.c_str()))
+  for (const std::string& path : RegularFilesIn(folder))
   {
-    while (dirent* entry = readdir(dir))
+    if (path[path.find_last_of('/') + 1] != '.' &&
+        (HasDICOMPreamble(path) || Header::FromExtension(path) == Header::DICOM) &&
+        taken.count(vtkShadeKitPathPolicy::Canonical(path)) == 0)
     {
-      const std::string path = folder + "/" + entry->d_name;
-      struct stat info;
-      if (entry->d_name[0] == '.' || stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
-      {
-        continue;
-      }
-      if ((HasDICOMPreamble(path) || Header::FromExtension(path) == Header::DICOM) &&
-          taken.count(vtkShadeKitPathPolicy::Canonical(path)) == 0)
-      {
-        if (first.empty() || path < first)
-        {
-          first = path;
-        }
-        ++count;
-      }
+      first = first.empty() ? path : first; // the files come sorted
+      ++count;
     }
-    closedir(dir);
   }
   return first;
 }
 
-// Every file of `folder` that vtk-dicom would parse as DICOM (or that says it is one), its element lengths checked
-// against its size first (see vtkShadeKitVolumeHeader::CheckDICOMLengths): vtkDICOMDirectory
-// parses each one's header. `checked` collects them; the problem names the file.
+// Every file of `folder` that vtk-dicom would parse as DICOM (or that says it is one), its
+// element lengths checked against its size first (vtkShadeKitVolumeHeader::CheckDICOMLengths):
+// vtkDICOMDirectory parses each one's header. `checked` collects them; the problem names the file.
 bool CheckDICOMFolder(const std::string& folder, std::set<std::string>& checked, bool& compressed, std::string& problem)
 {
-  DIR* dir = opendir(folder.c_str());
-  if (!dir)
+  for (const std::string& path : RegularFilesIn(folder)) // sorted: the first bad file by name
   {
-    problem = "cannot list the folder";
-    return false;
-  }
-  std::vector<std::string> files;
-  while (dirent* entry = readdir(dir))
-  {
-    const std::string path = folder + "/" + entry->d_name;
-    struct stat info;
-    if (stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-        (HasDICOMPreamble(path) || vtkDICOMUtilities::IsDICOMFile(path.c_str())))
+    if (!HasDICOMPreamble(path) && !vtkDICOMUtilities::IsDICOMFile(path.c_str()))
     {
-      files.push_back(path);
+      continue;
     }
-  }
-  closedir(dir);
-  std::sort(files.begin(), files.end()); // the first bad file by name, whatever readdir's order
-  for (const std::string& path : files)
-  {
     std::string syntax;
     if (!Header::CheckDICOMLengths(path, problem, &syntax))
     {
