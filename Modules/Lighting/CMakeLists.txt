@@ -9,6 +9,7 @@ configure_file(vtkShadeKitLightingFormulasSource.cxx.in
 vtk_module_add_module(ShadeKit::Lighting
   CLASSES
     vtkShadeKitLightingEquation
+    vtkShadeKitTextureEnvironment
   HEADERS
     vtkShadeKitGLSLMath.h
     vtkShadeKitLight.h

@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -10,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderPass.h"
+#include "vtkOpenGLTexture.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -21,6 +23,7 @@
 #include "vtkShadeKitVTKAdapter.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
+#include "vtkTextureObject.h"
 #include "vtk_glew.h" // for GL_TRIANGLES
 
 #include <algorithm>
@@ -171,6 +174,12 @@ void vtkShadeKitPolyDataMapper::SetShaderSpecialization(bool on)
   this->Modified();
 }
 
+void vtkShadeKitPolyDataMapper::SetTextureMode(TextureMode mode)
+{
+  this->EnvironmentMode = mode;
+  this->Modified();
+}
+
 void vtkShadeKitPolyDataMapper::SetPerspectiveCorrectInterpolation(bool on)
 {
   this->PerspectiveCorrect = on;
@@ -293,6 +302,7 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   }
   vtkShadeKitShaderFeatures& f = d.Features;
   f = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
+  this->TextureFeatures(act, f);
   if (f.ShadingModel == Shading::Constant)
   {
     return d;
@@ -304,8 +314,10 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   // Gouraud light per fragment, with the face's or the interpolated normal.
   // Shadow maps are looked up per fragment too.
   f.Shadows = ShadowMapped(act);
+  // (The actor's texture, where ShadeKit applies it, is read per fragment but lit per vertex.)
+  const bool otherTextures = this->GetNumberOfTextures(act) > (f.Texture ? 1u : 0u);
   const bool fragmentColours =
-    this->HaveCellScalars || this->HaveTextures(act) || act->GetBackfaceProperty() != nullptr || f.Shadows;
+    this->HaveCellScalars || otherTextures || act->GetBackfaceProperty() != nullptr || f.Shadows;
   const bool pointColours = this->VBOs->GetNumberOfComponents("scalarColor") != 0;
   const bool vertexNormals = this->VBOs->GetNumberOfComponents("normalMC") == 3;
   // What the draw rasterises: polygons drawn as a wireframe or as points are lines or points.
@@ -332,6 +344,37 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
     f = vtkShadeKitShaderFeatures::AllFeaturesOf(f);
   }
   return d;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitPolyDataMapper::TextureFeatures(vtkActor* act, vtkShadeKitShaderFeatures& f)
+{
+  // ShadeKit applies the actor's own 2-D texture when it is the draw's only one, with its
+  // coordinates in the mesh; every other combination (a property's textures, scalars coloured
+  // through a texture, cube maps, VTK's seamless coordinates) is VTK's per-fragment modulation.
+  vtkTexture* texture = act->GetTexture();
+  const int coordinates = this->VBOs->GetNumberOfComponents(this->GetTextureCoordinateName("actortexture").c_str());
+  if (!texture || texture->GetCubeMap() || this->GetNumberOfTextures(act) != 1 || this->ColorTextureMap ||
+      this->SeamlessU || this->SeamlessV || (coordinates != 1 && coordinates != 2) || this->DrawingVertices)
+  {
+    return;
+  }
+  // What the sampler returns: the components VTK uploaded (the actor has loaded its texture before
+  // it draws). VTK maps one and two components to RGBA, so that the texels are already OpenGL's
+  // (L, L, L, 1) and (L, L, L, A).
+  auto* gl = vtkOpenGLTexture::SafeDownCast(texture);
+  const int uploaded = gl && gl->GetTextureObject() ? gl->GetTextureObject()->GetComponents() : 0;
+  // Whether the texture has alpha (for GL_REPLACE, which keeps the fragment's alpha otherwise):
+  // the image's own components.
+  const int own = texture->GetInput() ? texture->GetInput()->GetNumberOfScalarComponents() : uploaded;
+  if (uploaded < 1 || uploaded > 4 || own < 1 || own > 4)
+  {
+    return;
+  }
+  f.Texture = true;
+  f.TextureAlpha = own == 2 || own == 4;
+  f.TextureLuminance = uploaded <= 2;
+  f.TextureMode = this->EnvironmentMode;
 }
 
 //------------------------------------------------------------------------------
@@ -403,8 +446,13 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
     // Unlit (constant shading, lighting off, lines and points without normals).
     this->Superclass::ReplaceShaderLight(shaders, ren, act);
     // Constant shading is this colour: ambient plus diffuse, VTK's colour with lighting off.
+    const vtkShadeKitShaderFeatures& drawn = this->Draws[this->LastBoundBO].Features;
     this->LastFeatures = vtkShadeKitShaderFeatures();
     this->LastFeatures.ShadingModel = Shading::Constant;
+    this->LastFeatures.Texture = drawn.Texture;
+    this->LastFeatures.TextureAlpha = drawn.TextureAlpha;
+    this->LastFeatures.TextureLuminance = drawn.TextureLuminance;
+    this->LastFeatures.TextureMode = drawn.TextureMode;
     return;
   }
   // GetNeedToRebuildShaders() has just gathered this draw (VTK calls it first).
@@ -433,26 +481,34 @@ void vtkShadeKitPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShad
   // Front and back colours per vertex (glsl/vertex_colours.glsl); the fragment picks by facing.
   // Flat lines and points keep their provoking vertex's colours (flat varyings).
   const std::string qualifier = features.ShadingModel == Shading::Flat ? "flat " : "";
+  // With a texture, the specular sums travel apart (skFrontSecondary...), to be added after it.
+  const std::vector<std::string> varyings = FacingVaryings(features);
+  std::string outputs, copies, gsInputs, gsOutputs, gsCopies;
+  for (const std::string& v : varyings)
+  {
+    outputs += qualifier + "out vec3 " + v + "VSOutput;\n";
+    gsInputs += "in vec3 " + v + "VSOutput[];\n";
+    gsOutputs += qualifier + "out vec3 " + v + "GSOutput;\n";
+    gsCopies += "    " + v + "GSOutput = " + v + "VSOutput[i];\n";
+  }
+  if (features.Texture)
+  {
+    copies = "  skFrontSecondaryVSOutput = skFrontSecondary;\n  skBackSecondaryVSOutput = skBackSecondary;\n";
+  }
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
-                               vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + qualifier +
-                                 "out vec3 skFrontColourVSOutput;\n" + qualifier + "out vec3 skBackColourVSOutput;\n");
+                               vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + outputs);
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
                                std::string("  sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput, ") +
                                  (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") +
-                                 ", skFrontColourVSOutput, skBackColourVSOutput);\n");
+                                 ", skFrontColourVSOutput, skBackColourVSOutput);\n" + copies);
   shaders[vtkShader::Vertex]->SetSource(vs);
   // VTK's edge geometry shader, where edges are drawn, passes the colours on to the fragments.
   std::string gs = shaders[vtkShader::Geometry]->GetSource();
   if (!gs.empty())
   {
-    vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec",
-                                 "in vec3 skFrontColourVSOutput[];\nin vec3 skBackColourVSOutput[];\n" + qualifier +
-                                   "out vec3 skFrontColourGSOutput;\n" + qualifier +
-                                   "out vec3 skBackColourGSOutput;\n");
-    vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl",
-                                 "skFrontColourGSOutput = skFrontColourVSOutput[i];\n"
-                                 "    skBackColourGSOutput = skBackColourVSOutput[i];");
+    vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec", gsInputs + gsOutputs);
+    vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl", gsCopies);
     shaders[vtkShader::Geometry]->SetSource(gs);
   }
   UseFacingColours(shaders[vtkShader::Fragment], qualifier.c_str(), features);
@@ -469,17 +525,25 @@ void vtkShadeKitPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader
   const std::string colour = features.ExternalColours ? "vertexColorVSOutput[" : "";
   const auto corner = [&](int i)
   { return features.ExternalColours ? colour + std::to_string(i) + "].rgb" : std::string("vec3(0.0)"); };
+  std::string outputs;
+  for (const std::string& v : FacingVaryings(features))
+  {
+    outputs += "flat out vec3 " + v + "GSOutput;\n";
+  }
   vtkShaderProgram::Substitute(gs, "//VTK::Light::Dec",
-                               vtkShadeKitShaderBuilder::LightingSource(features) +
-                                 "\nflat out vec3 skFrontColourGSOutput;\nflat out vec3 skBackColourGSOutput;\n");
+                               vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + outputs);
   vtkShaderProgram::Substitute(
     gs, "//VTK::Normal::Start",
     "//VTK::Normal::Start\n  vec3 skFaceFront, skFaceBack;\n"
     "  sk_face_colours(vertexVCVSOutput[0].xyz, vertexVCVSOutput[1].xyz, vertexVCVSOutput[2].xyz, " +
       std::string(vertexNormals ? "normalVCVSOutput[2]" : "vec3(0.0)") + ", " + corner(0) + ", " + corner(1) + ", " +
       corner(2) + ", skFaceFront, skFaceBack);");
-  vtkShaderProgram::Substitute(gs, "//VTK::Light::Impl",
-                               "skFrontColourGSOutput = skFaceFront;\n    skBackColourGSOutput = skFaceBack;");
+  vtkShaderProgram::Substitute(
+    gs, "//VTK::Light::Impl",
+    std::string("skFrontColourGSOutput = skFaceFront;\n    skBackColourGSOutput = skFaceBack;\n") +
+      (features.Texture ? "    skFrontSecondaryGSOutput = skFrontSecondary;\n"
+                          "    skBackSecondaryGSOutput = skBackSecondary;\n"
+                        : ""));
   shaders[vtkShader::Geometry]->SetSource(gs);
   // (VTK's shader cache renames the fragment shader's VSOutput inputs to GSOutput.)
   UseFacingColours(shaders[vtkShader::Fragment], "flat ", features);
@@ -491,21 +555,75 @@ void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char
 {
   // The front colour on front faces, the back one on back faces, as OpenGL's two-sided lighting.
   std::string fs = fragment->GetSource();
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-                               std::string(qualifier) + "in vec3 skFrontColourVSOutput;\n" + qualifier +
-                                 "in vec3 skBackColourVSOutput;\n");
+  std::string inputs;
+  for (const std::string& v : FacingVaryings(features))
+  {
+    inputs += std::string(qualifier) + "in vec3 " + v + "VSOutput;\n";
+  }
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", inputs);
   vtkShaderProgram::Substitute(
     fs, "//VTK::Light::Impl",
     "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n" +
+      std::string(features.Texture
+                    ? "  vec3 skSecondary = gl_FrontFacing ? skFrontSecondaryVSOutput : skBackSecondaryVSOutput;\n"
+                    : "") +
       EdgeBlend(features) + "  //VTK::Light::Impl\n",
     false);
   fragment->SetSource(fs);
 }
 
 //------------------------------------------------------------------------------
-std::string vtkShadeKitPolyDataMapper::EdgeBlend(const vtkShadeKitShaderFeatures& features)
+std::string vtkShadeKitPolyDataMapper::EdgeBlend(const vtkShadeKitShaderFeatures& features, bool textured)
 {
-  return features.Edges ? "  gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, skEdgeCoverage);\n" : "";
+  // Edges are drawn over the finished surface: after its texture, where it has one.
+  return features.Edges && features.Texture == textured
+    ? "  gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, skEdgeCoverage);\n"
+    : "";
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> vtkShadeKitPolyDataMapper::FacingVaryings(const vtkShadeKitShaderFeatures& features)
+{
+  std::vector<std::string> names = { "skFrontColour", "skBackColour" };
+  if (features.Texture)
+  {
+    names.insert(names.end(), { "skFrontSecondary", "skBackSecondary" });
+  }
+  return names;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitPolyDataMapper::ReplaceShaderTCoord(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                                                    vtkActor* act)
+{
+  const auto draw = this->Draws.find(this->LastBoundBO);
+  if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.Texture)
+  {
+    // OpenGL's order: lighting gave the primary colour (gl_FragData[0]) and, when lit, the
+    // specular sum (skSecondary); the texture acts on the first, the second is added after
+    // (glsl/texture_environment.glsl). Its tag taken, VTK only declares the sampler and the
+    // coordinates. Unlit draws (constant shading) have no specular sum.
+    const vtkShadeKitShaderFeatures& f = draw->second.Features;
+    const bool lit = this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0;
+    const std::string name = this->GetTextureCoordinateName("actortexture");
+    const std::string coordinates =
+      this->VBOs->GetNumberOfComponents(name.c_str()) == 1 ? "vec2(" + name + "VCVSOutput, 0.0)" : name + "VCVSOutput";
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    // The per-fragment lighting code already has the chunk; elsewhere it comes with the defines.
+    if (fs.find("vec4 sk_texture_environment(") == std::string::npos)
+    {
+      vtkShaderProgram::Substitute(
+        fs, "//VTK::TCoord::Dec", f.Defines() + vtkShadeKitShaderChunk("texture_environment") + "\n//VTK::TCoord::Dec");
+    }
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::TCoord::Impl",
+      "  if (gl_FrontFacing || showTexturesOnBackface)\n  {\n"
+      "    gl_FragData[0] = sk_texture_environment(gl_FragData[0], sk_texel(texture(actortexture, " +
+        coordinates + ")), " + (lit ? "skSecondary" : "vec3(0.0)") + ");\n  }\n" +
+        (lit ? "  else\n  {\n    gl_FragData[0].rgb += skSecondary;\n  }\n" : "") + EdgeBlend(f, true));
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+  this->Superclass::ReplaceShaderTCoord(shaders, ren, act);
 }
 
 //------------------------------------------------------------------------------

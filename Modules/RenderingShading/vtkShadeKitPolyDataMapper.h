@@ -45,6 +45,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <vector>
 
 class SHADEKITRENDERINGSHADING_EXPORT vtkShadeKitPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
@@ -119,6 +120,19 @@ public:
   void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction, double roughness,
                            double metallic);
 
+  ///@{
+  /**
+   * How the actor's texture (vtkActor::SetTexture) combines with the lit colour: OpenGL's
+   * GL_MODULATE (the default), GL_REPLACE or GL_DECAL, with the specular sum added after it
+   * (GL_SEPARATE_SPECULAR_COLOR), so that a textured Gouraud surface is still OpenGL's
+   * fixed-function one. ShadeKit applies the texture when it is the draw's only one and the mesh
+   * has its coordinates; otherwise VTK modulates the lit colour, specular included.
+   */
+  using TextureMode = vtkShadeKitTextureEnvironment::Mode;
+  void SetTextureMode(TextureMode mode);
+  TextureMode GetTextureMode() const { return this->EnvironmentMode; }
+  ///@}
+
   /** The features of the last shader built. */
   const vtkShadeKitShaderFeatures& GetLastFeatures() const { return this->LastFeatures; }
   /** The complete vertex and fragment shaders last built for triangles (for --dump-shaders). */
@@ -142,6 +156,7 @@ protected:
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderEdges(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderTCoord(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
 private:
   vtkShadeKitPolyDataMapper(const vtkShadeKitPolyDataMapper&) = delete;
@@ -170,7 +185,12 @@ private:
   // The fragment shader of the per-vertex and per-face paths: their front or back colour.
   static void UseFacingColours(vtkShader* fragment, const char* qualifier, const vtkShadeKitShaderFeatures& features);
   // The end of every lit fragment: the edge colour blended over it where edges are drawn.
-  static std::string EdgeBlend(const vtkShadeKitShaderFeatures& features);
+  static std::string EdgeBlend(const vtkShadeKitShaderFeatures& features, bool textured = false);
+  // The colours the per-vertex and per-face paths pass to the fragments, without their stage's
+  // suffix: front and back, and their specular sums where a texture comes between.
+  static std::vector<std::string> FacingVaryings(const vtkShadeKitShaderFeatures& features);
+  // The texture part of the draw's feature key: whether ShadeKit applies the actor's texture.
+  void TextureFeatures(vtkActor* act, vtkShadeKitShaderFeatures& features);
 
   Shading ShadingModel = Shading::Gouraud;
   bool ShadingModelSet = false;
@@ -180,6 +200,7 @@ private:
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
   FlatShadingRule FlatRule = FlatShadingRule::FaceCentroid;
   bool PerspectiveCorrect = true;
+  TextureMode EnvironmentMode = TextureMode::Modulate;
   bool Specialize = true;
   bool AutoShading = false;
   double ErrorBudget = 0.01;

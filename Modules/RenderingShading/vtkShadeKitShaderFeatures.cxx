@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <iterator>
 #include <sstream>
 
@@ -126,6 +127,8 @@ std::string vtkShadeKitShaderFeatures::Defines() const
   enumeration("SK_REFLECTION", ReflectionNames, static_cast<int>(std::size(ReflectionNames)),
               static_cast<int>(this->Reflection));
   enumeration("SK_FRESNEL", FresnelNames, static_cast<int>(std::size(FresnelNames)), static_cast<int>(this->Fresnel));
+  enumeration("SK_TEXTURE_MODE", TextureModeNames, static_cast<int>(std::size(TextureModeNames)),
+              static_cast<int>(this->TextureMode));
   for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
   {
     out << "#define " << flag.Define << " " << (this->*flag.Member ? 1 : 0) << "\n";
@@ -138,22 +141,25 @@ std::string vtkShadeKitShaderFeatures::Defines() const
 }
 
 static_assert(vtkShadeKitShaderFeatures::ShadingBits + vtkShadeKitShaderFeatures::ReflectionBits +
-                  vtkShadeKitShaderFeatures::FresnelBits + 3 * vtkShadeKitShaderFeatures::LightCountBits +
-                  std::size(vtkShadeKitShaderFeatureFlags) <=
+                  vtkShadeKitShaderFeatures::FresnelBits + vtkShadeKitShaderFeatures::TextureModeBits +
+                  3 * vtkShadeKitShaderFeatures::LightCountBits + std::size(vtkShadeKitShaderFeatureFlags) <=
                 64,
               "the feature key has outgrown 64 bits");
-static_assert(static_cast<int>(vtkShadeKitShaderFeatures::Shading::Phong) <
-                  (1 << vtkShadeKitShaderFeatures::ShadingBits) &&
-                static_cast<int>(vtkShadeKitMaterial::Reflection::CookTorrance) <
-                  (1 << vtkShadeKitShaderFeatures::ReflectionBits) &&
-                static_cast<int>(vtkShadeKitMaterial::Fresnel::Schlick) < (1 << vtkShadeKitShaderFeatures::FresnelBits),
-              "an enumeration has outgrown its field of the feature key");
+static_assert(
+  static_cast<int>(vtkShadeKitShaderFeatures::Shading::Phong) < (1 << vtkShadeKitShaderFeatures::ShadingBits) &&
+    static_cast<int>(vtkShadeKitMaterial::Reflection::CookTorrance) <
+      (1 << vtkShadeKitShaderFeatures::ReflectionBits) &&
+    static_cast<int>(vtkShadeKitMaterial::Fresnel::Schlick) < (1 << vtkShadeKitShaderFeatures::FresnelBits) &&
+    static_cast<int>(vtkShadeKitTextureEnvironment::Mode::Decal) < (1 << vtkShadeKitShaderFeatures::TextureModeBits),
+  "an enumeration has outgrown its field of the feature key");
 static_assert(std::size(vtkShadeKitShaderFeatures::ShadingNames) ==
                   static_cast<size_t>(vtkShadeKitShaderFeatures::Shading::Phong) + 1 &&
                 std::size(vtkShadeKitShaderFeatures::ReflectionNames) ==
                   static_cast<size_t>(vtkShadeKitMaterial::Reflection::CookTorrance) + 1 &&
                 std::size(vtkShadeKitShaderFeatures::FresnelNames) ==
-                  static_cast<size_t>(vtkShadeKitMaterial::Fresnel::Schlick) + 1,
+                  static_cast<size_t>(vtkShadeKitMaterial::Fresnel::Schlick) + 1 &&
+                std::size(vtkShadeKitShaderFeatures::TextureModeNames) ==
+                  static_cast<size_t>(vtkShadeKitTextureEnvironment::Mode::Decal) + 1,
               "an enumeration's values and names differ");
 
 //------------------------------------------------------------------------------
@@ -260,6 +266,7 @@ std::uint64_t vtkShadeKitShaderFeatures::Key() const
   pack(static_cast<std::uint64_t>(this->ShadingModel), ShadingBits);
   pack(static_cast<std::uint64_t>(this->Reflection), ReflectionBits);
   pack(static_cast<std::uint64_t>(this->Fresnel), FresnelBits);
+  pack(static_cast<std::uint64_t>(this->TextureMode), TextureModeBits);
   for (int count : { this->DirectionalLights, this->PointLights, this->SpotLights })
   {
     // Past the field's range a draw would exceed every driver's uniform limits (a light takes
@@ -278,22 +285,28 @@ std::string vtkShadeKitShaderFeatures::Describe() const
 {
   std::ostringstream out;
   out << ShadingNames[static_cast<int>(this->ShadingModel)];
-  if (this->ShadingModel == Shading::Constant)
+  // Constant shading is unlit: only its texture is part of its variant.
+  const bool lit = this->ShadingModel != Shading::Constant;
+  if (lit)
   {
-    return out.str();
+    out << " " << ReflectionNames[static_cast<int>(this->Reflection)];
+    if (this->Reflection == vtkShadeKitMaterial::Reflection::CookTorrance)
+    {
+      out << " fresnel-" << FresnelNames[static_cast<int>(this->Fresnel)];
+    }
+    out << " directional=" << this->DirectionalLights << " point=" << this->PointLights << " spot=" << this->SpotLights;
   }
-  out << " " << ReflectionNames[static_cast<int>(this->Reflection)];
-  if (this->Reflection == vtkShadeKitMaterial::Reflection::CookTorrance)
-  {
-    out << " fresnel-" << FresnelNames[static_cast<int>(this->Fresnel)];
-  }
-  out << " directional=" << this->DirectionalLights << " point=" << this->PointLights << " spot=" << this->SpotLights;
   for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
   {
-    if (this->*flag.Member)
+    const bool textureFlag = std::strncmp(flag.Name, "texture", 7) == 0;
+    if (this->*flag.Member && (lit || textureFlag))
     {
       out << " " << flag.Name;
     }
+  }
+  if (this->Texture)
+  {
+    out << " texture-mode=" << TextureModeNames[static_cast<int>(this->TextureMode)];
   }
   return out.str();
 }

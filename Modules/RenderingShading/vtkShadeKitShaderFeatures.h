@@ -20,6 +20,7 @@
 #include "vtkShadeKitLight.h"
 #include "vtkShadeKitLightingModel.h"
 #include "vtkShadeKitMaterial.h"
+#include "vtkShadeKitTextureEnvironment.h"
 
 #include <cstdint>
 #include <string>
@@ -75,6 +76,16 @@ public:
   bool Edges = false;
   // The all-features variant (AllFeaturesOf()): every point light is drawn by the spot loop.
   bool AllFeatures = false;
+  // The actor's texture, applied by ShadeKit as OpenGL's texture environment does
+  // (vtkShadeKitTextureEnvironment, glsl/texture_environment.glsl): to the primary colour by
+  // TextureMode, the specular sum added after it (GL_SEPARATE_SPECULAR_COLOR). Gouraud and flat
+  // shading keep lighting per vertex or face, the texel is read per fragment.
+  bool Texture = false;
+  bool TextureAlpha = false; // its image has alpha (2 or 4 components): GL_REPLACE takes it
+  // The texture object has 1 or 2 components, sampled as (L, 0, 0, 1) or (L, A, 0, 1). (VTK
+  // uploads images of 1 or 2 components as RGBA, which needs no conversion.)
+  bool TextureLuminance = false;
+  vtkShadeKitTextureEnvironment::Mode TextureMode = vtkShadeKitTextureEnvironment::Mode::Modulate;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
                                              const std::vector<vtkShadeKitLight>& lights,
@@ -124,10 +135,11 @@ public:
   static constexpr const char* ShadingNames[] = { "constant", "flat", "gouraud", "phong" };
   static constexpr const char* ReflectionNames[] = { "lambert", "phong", "blinn", "cook-torrance" };
   static constexpr const char* FresnelNames[] = { "exact", "schlick" };
+  static constexpr const auto& TextureModeNames = vtkShadeKitTextureEnvironment::ModeNames;
 
   /**
    * The GLSL preamble of this variant: every flag's macro (0 or 1), the enumerations
-   * (SK_SHADING, SK_REFLECTION, SK_FRESNEL and their values' names) and the light counts
+   * (SK_SHADING, SK_REFLECTION, SK_FRESNEL, SK_TEXTURE_MODE and their values' names) and the light counts
    * (SK_DIRECTIONAL_LIGHTS, SK_POINT_LIGHTS, SK_SPOT_LIGHTS).
    */
   std::string Defines() const;
@@ -136,9 +148,10 @@ public:
   int LightsIn(int loop) const;
 
   // The key's fields, in bits.
-  static constexpr int ShadingBits = 2;    // Shading's 4 values
-  static constexpr int ReflectionBits = 2; // vtkShadeKitMaterial::Reflection's 4
-  static constexpr int FresnelBits = 1;    // vtkShadeKitMaterial::Fresnel's 2
+  static constexpr int ShadingBits = 2;     // Shading's 4 values
+  static constexpr int ReflectionBits = 2;  // vtkShadeKitMaterial::Reflection's 4
+  static constexpr int FresnelBits = 1;     // vtkShadeKitMaterial::Fresnel's 2
+  static constexpr int TextureModeBits = 2; // vtkShadeKitTextureEnvironment::Mode's 3
   static constexpr int LightCountBits = 12;
   static constexpr int MaxLightsPerType = (1 << LightCountBits) - 1;
   bool operator==(const vtkShadeKitShaderFeatures& other) const { return this->Key() == other.Key(); }
@@ -206,6 +219,9 @@ inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[]
   { "shadows", &vtkShadeKitShaderFeatures::Shadows, "SK_HAS_SHADOWS" },
   { "lines-or-points", &vtkShadeKitShaderFeatures::LinesOrPoints, "SK_HAS_LINES_OR_POINTS" },
   { "edges", &vtkShadeKitShaderFeatures::Edges, "SK_HAS_EDGES" },
+  { "texture", &vtkShadeKitShaderFeatures::Texture, "SK_HAS_TEXTURE" },
+  { "texture-alpha", &vtkShadeKitShaderFeatures::TextureAlpha, "SK_HAS_TEXTURE_ALPHA" },
+  { "texture-luminance", &vtkShadeKitShaderFeatures::TextureLuminance, "SK_HAS_TEXTURE_LUMINANCE" },
 };
 
 #endif

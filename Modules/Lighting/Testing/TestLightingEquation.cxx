@@ -2,6 +2,7 @@
 // every reflection model, and the numerical extremes of the shading issue.
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkShadeKitLightingFormulas.h"
+#include "vtkShadeKitTextureEnvironment.h"
 
 #include <gtest/gtest.h>
 
@@ -298,4 +299,44 @@ TEST(LightingEquation, CookTorranceMetalHasNoDiffuseAndItsColourAsF0)
   // Head-on, Schlick's F is F0 = the metal's colour: the highlight is tinted by it.
   EXPECT_NEAR(t.Specular.y / t.Specular.x, 0.78, 1e-12);
   EXPECT_NEAR(t.Specular.z / t.Specular.x, 0.34, 1e-12);
+}
+
+//------------------------------------------------------------------------------
+// OpenGL 2.1's table 3.22 and colour sum, entry by entry.
+TEST(TextureEnvironment, EachModeIsOpenGLsTableWithTheSpecularAddedAfter)
+{
+  using Env = vtkShadeKitTextureEnvironment;
+  const Env::Colour primary{ vec3(0.5, 0.4, 0.2), 0.8 };
+  const vec3 secondary(0.1, 0.2, 0.3);
+  const Env::Texel rgb{ vec3(0.2, 0.6, 1.0), 1.0, false };
+  const Env::Texel rgba{ vec3(0.2, 0.6, 1.0), 0.25, true };
+  const auto expect = [](const Env::Colour& c, vec3 rgbExpected, double alpha)
+  {
+    EXPECT_NEAR(c.RGB.x, rgbExpected.x, 1e-15);
+    EXPECT_NEAR(c.RGB.y, rgbExpected.y, 1e-15);
+    EXPECT_NEAR(c.RGB.z, rgbExpected.z, 1e-15);
+    EXPECT_NEAR(c.Alpha, alpha, 1e-15);
+  };
+  expect(Env::Apply(Env::Mode::Modulate, primary, rgb, secondary), vec3(0.1, 0.24, 0.2) + secondary, 0.8);
+  expect(Env::Apply(Env::Mode::Modulate, primary, rgba, secondary), vec3(0.1, 0.24, 0.2) + secondary, 0.2);
+  expect(Env::Apply(Env::Mode::Replace, primary, rgb, secondary), rgb.Colour + secondary, 0.8);
+  expect(Env::Apply(Env::Mode::Replace, primary, rgba, secondary), rgba.Colour + secondary, 0.25);
+  expect(Env::Apply(Env::Mode::Decal, primary, rgb, secondary), rgb.Colour + secondary, 0.8);
+  expect(Env::Apply(Env::Mode::Decal, primary, rgba, secondary), primary.RGB * 0.75 + rgba.Colour * 0.25 + secondary,
+         0.8);
+  // A highlight keeps the light's colour on a black texel, and the sum is not clamped.
+  const Env::Texel black{ vec3(0.0), 1.0, false };
+  expect(Env::Apply(Env::Mode::Modulate, primary, black, vec3(1.5)), vec3(1.5), 0.8);
+}
+
+TEST(TextureEnvironment, ModesAreFoundByName)
+{
+  vtkShadeKitTextureEnvironment::Mode mode = vtkShadeKitTextureEnvironment::Mode::Modulate;
+  EXPECT_TRUE(vtkShadeKitTextureEnvironment::ModeFromName("decal", mode));
+  EXPECT_EQ(mode, vtkShadeKitTextureEnvironment::Mode::Decal);
+  EXPECT_TRUE(vtkShadeKitTextureEnvironment::ModeFromName("replace", mode));
+  EXPECT_EQ(mode, vtkShadeKitTextureEnvironment::Mode::Replace);
+  EXPECT_FALSE(vtkShadeKitTextureEnvironment::ModeFromName("blend", mode));
+  EXPECT_FALSE(vtkShadeKitTextureEnvironment::ModeFromName(nullptr, mode));
+  EXPECT_EQ(mode, vtkShadeKitTextureEnvironment::Mode::Replace);
 }

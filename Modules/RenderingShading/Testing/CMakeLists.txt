@@ -12,7 +12,7 @@ shadekit_add_gtest(ShadeKitRenderingShadingGPUTests
 
 # The mapper in a VTK pipeline: its pixels against the lighting core at the exact surface point.
 shadekit_add_gtest(ShadeKitShadingMapperTests
-  SOURCES TestShadingPolyDataMapper.cxx TestVTKAdapter.cxx TestRepresentations.cxx
+  SOURCES TestShadingPolyDataMapper.cxx TestVTKAdapter.cxx TestRepresentations.cxx TestTextures.cxx
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
@@ -21,7 +21,8 @@ shadekit_add_gtest(ShadeKitShadingMapperTests
 shadekit_add_gtest(ShadeKitFixedFunctionTests
   SOURCES TestFixedFunctionEquivalence.cxx
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
-    VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore OpenGL::OpenGL OpenGL::EGL GLEW::GLEW
+    VTK::FiltersSources VTK::FiltersCore VTK::FiltersTexture VTK::RenderingCore OpenGL::OpenGL OpenGL::EGL
+    GLEW::GLEW
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
 
 # Every shading, reflection and light type against the core on the mesh itself (what each

@@ -2,11 +2,14 @@
 // give what the OpenGL fixed-function pipeline gives (OpenGL 2.1 eq. 2.4) for the same scene.
 // The fixed-function image comes from the driver itself: Mesa's own lighting, in a
 // compatibility-profile EGL context, drawing the same triangles with glBegin/glLight/glMaterial.
+// With a texture, each of GL_MODULATE, GL_REPLACE and GL_DECAL on luminance, luminance-alpha, RGB
+// and RGBA textures, with GL_SEPARATE_SPECULAR_COLOR: lit per vertex, textured per fragment.
 #include "vtkShadeKitPolyDataMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -15,7 +18,10 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkSphereSource.h"
+#include "vtkTexture.h"
+#include "vtkTextureMapToSphere.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
 #include <EGL/egl.h>
@@ -23,6 +29,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace
@@ -88,7 +95,42 @@ void LightColour(GLenum light, GLenum name, const vtkShadeKitGLSL::vec3& c)
 }
 } // namespace
 
-TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunction)
+namespace
+{
+// A smooth texture of `components` (1 to 4) channels, 16 by 12 texels, alpha from 0.2 to 1, so that
+// bilinear filtering by VTK's texture object and by Mesa's fixed function agree.
+vtkSmartPointer<vtkImageData> SmoothTexture(int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 12, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, components);
+  auto* texels = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int j = 0; j < 12; ++j)
+  {
+    for (int i = 0; i < 16; ++i)
+    {
+      const double channel[4] = { 0.5 + 0.45 * std::sin(0.4 * i), 0.5 + 0.45 * std::cos(0.5 * j),
+                                  0.5 + 0.45 * std::sin(0.3 * (i + j)), 0.6 + 0.4 * std::cos(0.35 * i - 0.25 * j) };
+      for (int c = 0; c < components; ++c)
+      {
+        // The last channel of a luminance-alpha texture, as of an RGBA one, is the alpha.
+        const int from = (components == 2 && c == 1) ? 3 : c;
+        texels[(j * 16 + i) * components + c] = static_cast<unsigned char>(std::lround(255.0 * channel[from]));
+      }
+    }
+  }
+  return image;
+}
+
+struct Texturing
+{
+  int Components = 0; // 0: no texture
+  vtkShadeKitTextureEnvironment::Mode Mode = vtkShadeKitTextureEnvironment::Mode::Modulate;
+};
+
+// Renders the lit sphere with ShadeKit's Gouraud shading and with Mesa's fixed function, and
+// compares the pixels both drew.
+void ExpectFixedFunctionEquivalence(const Texturing& texturing)
 {
   // The scene, built for ShadeKit's mapper.
   vtkNew<vtkSphereSource> sphere;
@@ -96,8 +138,10 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
   sphere->SetPhiResolution(16);
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputConnection(sphere->GetOutputPort());
-  triangles->Update();
-  vtkPolyData* mesh = triangles->GetOutput();
+  vtkNew<vtkTextureMapToSphere> coordinates;
+  coordinates->SetInputConnection(triangles->GetOutputPort());
+  coordinates->Update();
+  vtkPolyData* mesh = coordinates->GetPolyDataOutput();
   vtkNew<vtkShadeKitPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
   mapper->SetShadingModelToGouraud();
@@ -107,6 +151,19 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
   mapper->SetLightingModel(model);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
+  vtkSmartPointer<vtkImageData> image;
+  if (texturing.Components > 0)
+  {
+    image = SmoothTexture(texturing.Components);
+    vtkNew<vtkTexture> texture;
+    texture->SetInputData(image);
+    texture->InterpolateOn();
+    texture->SetWrap(vtkTexture::ClampToEdge);
+    actor->SetTexture(texture);
+    mapper->SetTextureMode(texturing.Mode);
+    // Drawn as the fixed-function image is, without blending, whatever the texels' alpha.
+    actor->ForceOpaqueOn();
+  }
   vtkProperty* p = actor->GetProperty();
   p->SetAmbient(1);
   p->SetAmbientColor(0.3, 0.2, 0.1);
@@ -153,12 +210,13 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
   shadekit->SetNumberOfComponents(4);
   ASSERT_EQ(window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, shadekit), VTK_OK);
   const auto lights = mapper->LightsOf(renderer); // in eye coordinates, as GL_POSITION wants
+  ASSERT_EQ(mapper->GetLastFeatures().Texture, texturing.Components > 0) << mapper->GetLastFeatures().Describe();
   const auto material = mapper->MaterialOf(actor);
 
   // The same scene through Mesa's fixed-function lighting, in eye coordinates.
   FixedFunctionContext gl;
   ASSERT_TRUE(gl.Ready) << "no compatibility-profile EGL context (Mesa surfaceless)";
-  GLuint texture = 0, framebuffer = 0, depth = 0;
+  GLuint texture = 0, framebuffer = 0, depth = 0, texels = 0;
   glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, Size, Size, 0, GL_RGBA, GL_FLOAT, nullptr);
@@ -218,8 +276,34 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
     glLightf(light, GL_LINEAR_ATTENUATION, static_cast<GLfloat>(l.Attenuation.y));
     glLightf(light, GL_QUADRATIC_ATTENUATION, static_cast<GLfloat>(l.Attenuation.z));
   }
+  if (image)
+  {
+    // The same texels, as OpenGL's own luminance, luminance-alpha, RGB or RGBA texture.
+    const GLenum formats[] = { GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RGB, GL_RGBA };
+    const GLenum format = formats[texturing.Components - 1];
+    const GLint modes[] = { GL_MODULATE, GL_REPLACE, GL_DECAL };
+    glGenTextures(1, &texels);
+    glBindTexture(GL_TEXTURE_2D, texels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), 16, 12, 0, format, GL_UNSIGNED_BYTE,
+                 image->GetScalarPointer());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, modes[static_cast<int>(texturing.Mode)]);
+    glEnable(GL_TEXTURE_2D);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    // VTK's window is 8-bit and blends (over the black background, by the fragment's alpha):
+    // the same here, the colour sum clamped before it is blended, as an 8-bit target does.
+    glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
   vtkDataArray* normals = mesh->GetPointData()->GetNormals();
   ASSERT_NE(normals, nullptr);
+  vtkDataArray* textureCoordinates = mesh->GetPointData()->GetTCoords();
+  ASSERT_NE(textureCoordinates, nullptr);
   glBegin(GL_TRIANGLES);
   const vtkIdType* ids = nullptr;
   vtkIdType n = 0;
@@ -231,6 +315,7 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
       double x[3], normal[3];
       mesh->GetPoint(ids[k], x);
       normals->GetTuple(ids[k], normal);
+      glTexCoord2d(textureCoordinates->GetComponent(ids[k], 0), textureCoordinates->GetComponent(ids[k], 1));
       glNormal3dv(normal);                // the camera only translates: world normals are eye normals
       glVertex3d(x[0], x[1], x[2] - 5.0); // world to eye: the camera sits at z = 5
     }
@@ -256,16 +341,60 @@ TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunct
     double error = 0;
     for (int c = 0; c < 3; ++c)
     {
-      error = std::max(error, std::fabs(shadekit->GetComponent(i, c) - fixed[i * 4 + c]));
+      // (ShadeKit's window is 8-bit: it clamps on write what the float target keeps.)
+      const double expected = std::min(std::max(static_cast<double>(fixed[i * 4 + c]), 0.0), 1.0);
+      error = std::max(error, std::fabs(shadekit->GetComponent(i, c) - expected));
     }
     worst = std::max(worst, error);
     close += error <= 2.0 / 255 ? 1 : 0;
   }
-  std::cout << "fixed function vs ShadeKit Gouraud: " << close << " of " << both << " pixels within 2/255, worst "
-            << worst * 255 << "/255\n";
+  std::cout << "fixed function vs ShadeKit Gouraud" << (image ? ", " + mapper->GetLastFeatures().Describe() : "")
+            << ": " << close << " of " << both << " pixels within 2/255, worst " << worst * 255 << "/255\n";
   EXPECT_GT(both, 1100); // a sphere of radius 0.5 in a view 2.4 high: pi (20 px)^2
   EXPECT_GE(static_cast<double>(close) / both, 0.999);
   glDeleteFramebuffers(1, &framebuffer);
   glDeleteRenderbuffers(1, &depth);
   glDeleteTextures(1, &texture);
+  if (texels)
+  {
+    glDeleteTextures(1, &texels);
+  }
 }
+} // namespace
+
+TEST(FixedFunctionEquivalence, GouraudBlinnOpenGLConventionsEqualMesasFixedFunction)
+{
+  ExpectFixedFunctionEquivalence({});
+}
+
+// Each mode on each kind of texture: lit per vertex, the specular added after the texture.
+class TexturedFixedFunction : public ::testing::TestWithParam<std::tuple<int, vtkShadeKitTextureEnvironment::Mode>>
+{
+};
+
+TEST_P(TexturedFixedFunction, GouraudWithATextureEqualsMesasFixedFunction)
+{
+  ExpectFixedFunctionEquivalence({ std::get<0>(GetParam()), std::get<1>(GetParam()) });
+}
+
+std::string TexturingName(const ::testing::TestParamInfo<TexturedFixedFunction::ParamType>& parameters)
+{
+  static const char* const formats[] = { "Luminance", "LuminanceAlpha", "RGB", "RGBA" };
+  static const char* const modes[] = { "Modulate", "Replace", "Decal" };
+  return std::string(formats[std::get<0>(parameters.param) - 1]) +
+    modes[static_cast<int>(std::get<1>(parameters.param))];
+}
+
+// (OpenGL leaves GL_DECAL undefined for luminance textures: no reference to compare with.)
+INSTANTIATE_TEST_SUITE_P(FixedFunctionEquivalence, TexturedFixedFunction,
+                         ::testing::Values(std::make_tuple(1, vtkShadeKitTextureEnvironment::Mode::Modulate),
+                                           std::make_tuple(1, vtkShadeKitTextureEnvironment::Mode::Replace),
+                                           std::make_tuple(2, vtkShadeKitTextureEnvironment::Mode::Modulate),
+                                           std::make_tuple(2, vtkShadeKitTextureEnvironment::Mode::Replace),
+                                           std::make_tuple(3, vtkShadeKitTextureEnvironment::Mode::Modulate),
+                                           std::make_tuple(3, vtkShadeKitTextureEnvironment::Mode::Replace),
+                                           std::make_tuple(3, vtkShadeKitTextureEnvironment::Mode::Decal),
+                                           std::make_tuple(4, vtkShadeKitTextureEnvironment::Mode::Modulate),
+                                           std::make_tuple(4, vtkShadeKitTextureEnvironment::Mode::Replace),
+                                           std::make_tuple(4, vtkShadeKitTextureEnvironment::Mode::Decal)),
+                         TexturingName);

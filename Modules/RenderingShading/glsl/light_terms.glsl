@@ -20,6 +20,12 @@
 #define SK_IF_SHADOWS(value) 1.0
 #endif
 
+#if SK_HAS_TEXTURE
+// The specular sum of the point sk_shade() last lit (OpenGL's secondary colour), kept apart
+// from the colour it returns for the texture environment to act on the rest only.
+vec3 skSecondary;
+#endif
+
 // Adds the light's ambient, diffuse and specular terms to `colour`. L is the unit direction to the
 // light, `scale` its attenuation times its spot factor, `shadow` the share a shadow map lets through.
 void sk_add_light(inout vec3 colour, vec3 N, vec3 L, vec3 V, real scale, real shadow, vec3 lightDiffuse,
@@ -56,7 +62,13 @@ void sk_add_light(inout vec3 colour, vec3 N, vec3 L, vec3 V, real scale, real sh
   colour += scale * skAmbient * lightAmbient;
 #endif
   // Attenuation and spot factor (and a shadow map's factor) scale diffuse and specular.
+#if SK_HAS_TEXTURE
+  // OpenGL's separate specular colour: the texture acts on the rest, the specular is added after.
+  colour += scale * shadow * diffuse;
+  skSecondary += scale * shadow * specular;
+#else
   colour += scale * shadow * (diffuse + specular);
+#endif
 }
 
 #endif

@@ -18,6 +18,9 @@ vec3 sk_shade(vec3 P, vec3 N, vec3 V)
   return skAmbient + skDiffuse;
 #else
   vec3 colour = vec3(0.0);
+#if SK_HAS_TEXTURE
+  skSecondary = vec3(0.0);
+#endif
 #if SK_HAS_EMISSION
   // Emission: light the surface gives off itself (GL_EMISSION).
   colour += skEmission;
@@ -40,6 +43,10 @@ vec3 sk_shade(vec3 P, vec3 N, vec3 V)
 }
 
 #if (SK_SHADING == SK_SHADING_FLAT || SK_SHADING == SK_SHADING_GOURAUD) && !SK_HAS_PER_FRAGMENT
+#if SK_HAS_TEXTURE
+// The front and back specular sums of the last sk_front_and_back(), clamped as the colours are.
+vec3 skFrontSecondary, skBackSecondary;
+#endif
 // A vertex's or a face's front and back colours (Gouraud, flat), clamped to [0, 1] as OpenGL does
 // before it interpolates them (2.14.1). `scalar` is the point scalars' colour where the mesh has
 // them: its ambient and diffuse colour (OpenGL's GL_COLOR_MATERIAL, VTK's default scalar mode)
@@ -51,10 +58,20 @@ void sk_front_and_back(vec3 P, vec3 N, vec3 V, vec3 scalar, out vec3 front, out 
   skDiffuse = skDiffuseCoefficient * scalar;
 #endif
   front = clamp(sk_shade(P, N, V), 0.0, 1.0);
+#if SK_HAS_TEXTURE
+  // OpenGL clamps the primary and the secondary colour apart (2.14.1).
+  skFrontSecondary = clamp(skSecondary, 0.0, 1.0);
+#endif
 #if SK_HAS_TWO_SIDED
   back = clamp(sk_shade(P, -N, V), 0.0, 1.0);
+#if SK_HAS_TEXTURE
+  skBackSecondary = clamp(skSecondary, 0.0, 1.0);
+#endif
 #else
   back = front;
+#if SK_HAS_TEXTURE
+  skBackSecondary = skFrontSecondary;
+#endif
 #endif
 }
 #endif
