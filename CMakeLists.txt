@@ -118,11 +118,15 @@ foreach (shadekit_volume
   file(COPY "${source}" DESTINATION "${SHADEKIT_EXTERNAL_DATA_DIR}/${root}")
 endforeach ()
 
-# ShadeKit's own small meshes, one per format, are a data root too: scenes name them "@meshes/...".
+# ShadeKit's own small meshes, one per format, and its texture images are data roots too: scenes
+# name them "@meshes/..." and "@textures/...".
 file(MAKE_DIRECTORY "${SHADEKIT_EXTERNAL_DATA_DIR}")
-if (NOT IS_SYMLINK "${SHADEKIT_EXTERNAL_DATA_DIR}/meshes")
-  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/Data/Meshes" "${SHADEKIT_EXTERNAL_DATA_DIR}/meshes" SYMBOLIC)
-endif ()
+foreach (root IN ITEMS Meshes Textures)
+  string(TOLOWER "${root}" root_name)
+  if (NOT IS_SYMLINK "${SHADEKIT_EXTERNAL_DATA_DIR}/${root_name}")
+    file(CREATE_LINK "${PROJECT_SOURCE_DIR}/Data/${root}" "${SHADEKIT_EXTERNAL_DATA_DIR}/${root_name}" SYMBOLIC)
+  endif ()
+endforeach ()
 
 # --- VTK modules ------------------------------------------------------------------------------
 set(shadekit_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ShadeKit")

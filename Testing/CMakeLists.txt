@@ -44,6 +44,12 @@ shadekit_add_image_test(lecture_interpolation)
 shadekit_add_image_test(flat_rules)
 # The lecture's wireframe versus shaded: wireframe (hidden lines removed), points, edges, surface
 shadekit_add_image_test(representations)
+# Textures: a textured sphere under each shading model, the three modes, the bent checkerboard of screen-space
+# coordinates, and the filters on a receding checkerboard.
+shadekit_add_image_test(textured_shading_models)
+shadekit_add_image_test(texture_checkerboard_anomaly)
+shadekit_add_image_test(texture_filters)
+shadekit_add_image_test(texture_modes)
 # Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
 # phantom's projections and isosurface, a volume around a mesh.
 shadekit_add_image_test(volume_skull)

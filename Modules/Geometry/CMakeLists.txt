@@ -8,6 +8,7 @@ vtk_module_add_module(ShadeKit::Geometry
     vtkShadeKitImplicitNormals
     vtkShadeKitTriangleRasterizer
     vtkShadeKitImageIsosurface
+    vtkShadeKitTextureCoordinates
   HEADERS
     vtkShadeKitNormalFormulas.h
     vtkShadeKitVector3.h

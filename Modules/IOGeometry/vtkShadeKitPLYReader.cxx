@@ -333,7 +333,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
   {
     return this->Fail("no 'vertex' element in the header");
   }
-  int xyz[3] = { -1, -1, -1 }, normal[3] = { -1, -1, -1 };
+  int xyz[3] = { -1, -1, -1 }, normal[3] = { -1, -1, -1 }, uv[2] = { -1, -1 };
   bool doublePrecision = false;
   for (size_t i = 0; i < vertexElement->Properties.size(); ++i)
   {
@@ -356,12 +356,25 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
         normal[a] = static_cast<int>(i);
       }
     }
+    // Texture coordinates under the names PLY writers use (Blender's s t, MeshLab's texture_u).
+    for (int a = 0; a < 2; ++a)
+    {
+      const char* const names[][3] = { { "u", "s", "texture_u" }, { "v", "t", "texture_v" } };
+      for (const char* name : names[a])
+      {
+        if (p.Name == name && uv[a] < 0 && !p.CountType)
+        {
+          uv[a] = static_cast<int>(i);
+        }
+      }
+    }
   }
   if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)
   {
     return this->FailAt(vertexElement->Line, "the 'vertex' element lacks one of the properties x, y, z");
   }
   const bool hasNormals = normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0;
+  const bool hasTextures = uv[0] >= 0 && uv[1] >= 0;
   int faceList = -1;
   if (faceElement)
   {
@@ -402,6 +415,13 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
   if (hasNormals)
   {
     normals->SetNumberOfTuples(static_cast<vtkIdType>(vertexCount));
+  }
+  vtkNew<vtkFloatArray> textures;
+  textures->SetName("TCoords");
+  textures->SetNumberOfComponents(2);
+  if (hasTextures)
+  {
+    textures->SetNumberOfTuples(static_cast<vtkIdType>(vertexCount));
   }
   vtkShadeKitPolygonBuilder faces(vertexCount);
   if (faceElement)
@@ -472,7 +492,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     {
       continue; // entries with no properties take no bytes
     }
-    double vertex[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
+    double vertex[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 }, t[2] = { 0, 0 };
     for (std::uint64_t e = 0; e < element.Count; ++e)
     {
       for (size_t pi = 0; pi < element.Properties.size(); ++pi)
@@ -509,6 +529,18 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
                                     ")");
                 }
                 n[a] = value;
+              }
+            }
+            for (int a = 0; a < 2; ++a)
+            {
+              if (static_cast<int>(pi) == uv[a])
+              {
+                if (!std::isfinite(value) || !FitsFloat(value))
+                {
+                  return this->Fail("vertex " + std::to_string(e) + " has a NaN or infinite texture coordinate (" +
+                                    position() + ")");
+                }
+                t[a] = value;
               }
             }
           }
@@ -570,9 +602,14 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
         {
           normals->SetTuple(static_cast<vtkIdType>(e), n);
         }
+        if (hasTextures)
+        {
+          textures->SetTuple(static_cast<vtkIdType>(e), t);
+        }
       }
     }
   }
-  Assemble(output, coordinates, faces, nullptr, hasNormals ? normals.Get() : nullptr, nullptr);
+  Assemble(output, coordinates, faces, nullptr, hasNormals ? normals.Get() : nullptr,
+           hasTextures ? textures.Get() : nullptr);
   return true;
 }

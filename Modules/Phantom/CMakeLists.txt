@@ -1,4 +1,5 @@
 vtk_module_add_module(ShadeKit::Phantom
   CLASSES
     vtkShadeKitSheppLoganPhantom
-    vtkShadeKitSheppLoganSource)
+    vtkShadeKitSheppLoganSource
+    vtkShadeKitCheckerboard)

@@ -303,11 +303,12 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   vtkShadeKitShaderFeatures& f = d.Features;
   f = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
   this->TextureFeatures(act, f);
+  // (Constant shading interpolates texture coordinates too.)
+  f.ScreenSpaceInterpolation = !this->PerspectiveCorrect;
   if (f.ShadingModel == Shading::Constant)
   {
     return d;
   }
-  f.ScreenSpaceInterpolation = !this->PerspectiveCorrect;
   f.ProvokingVertex = f.ShadingModel == Shading::Flat && this->FlatRule == FlatShadingRule::ProvokingVertex;
   // Where the colours come from decides where the lighting can be evaluated: colours that
   // exist only per fragment (cell scalars, textures, a backface property) make flat and
@@ -453,6 +454,7 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
     this->LastFeatures.TextureAlpha = drawn.TextureAlpha;
     this->LastFeatures.TextureLuminance = drawn.TextureLuminance;
     this->LastFeatures.TextureMode = drawn.TextureMode;
+    this->LastFeatures.ScreenSpaceInterpolation = drawn.ScreenSpaceInterpolation;
     return;
   }
   // GetNeedToRebuildShaders() has just gathered this draw (VTK calls it first).
@@ -692,8 +694,7 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   const auto draw = this->Draws.find(this->LastBoundBO);
-  if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.ScreenSpaceInterpolation &&
-      this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0)
+  if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.ScreenSpaceInterpolation)
   {
     // The lecture's anomaly: every varying interpolated linearly in screen space.
     const bool geometry = !shaders[vtkShader::Geometry]->GetSource().empty();

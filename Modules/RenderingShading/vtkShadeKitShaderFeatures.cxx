@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstring>
 #include <iterator>
 #include <sstream>
 
@@ -285,7 +284,7 @@ std::string vtkShadeKitShaderFeatures::Describe() const
 {
   std::ostringstream out;
   out << ShadingNames[static_cast<int>(this->ShadingModel)];
-  // Constant shading is unlit: only its texture is part of its variant.
+  // Constant shading is unlit: only its texture and interpolation are part of its variant.
   const bool lit = this->ShadingModel != Shading::Constant;
   if (lit)
   {
@@ -298,8 +297,7 @@ std::string vtkShadeKitShaderFeatures::Describe() const
   }
   for (const Flag& flag : vtkShadeKitShaderFeatureFlags)
   {
-    const bool textureFlag = std::strncmp(flag.Name, "texture", 7) == 0;
-    if (this->*flag.Member && (lit || textureFlag))
+    if (this->*flag.Member)
     {
       out << " " << flag.Name;
     }

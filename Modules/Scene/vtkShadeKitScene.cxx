@@ -6,6 +6,7 @@
 #include "vtkContourValues.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
@@ -20,19 +21,23 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitImageIsosurface.h"
 #include "vtkShadeKitMeshFileReader.h"
+#include "vtkShadeKitOpenImageIOReader.h"
 #include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitPolyDataNormals.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitSheppLoganSource.h"
+#include "vtkShadeKitTextureCoordinates.h"
 #include "vtkShadeKitVolumeFileReader.h"
 #include "vtkShadeKitVolumeRayCastMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
+#include "vtkTexture.h"
 #include "vtkTransform.h"
 #include "vtkTriangleFilter.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkShadeKitScene);
@@ -233,7 +238,7 @@ vtkSmartPointer<vtkTransform> PlacementOf(const vtkShadeKitSceneDescription::Obj
 // and its placement.
 vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& object, vtkPolyData* geometry,
                                     const vtkShadeKitSceneDescription::Material& material,
-                                    const vtkShadeKitLightingModel& lightingModel)
+                                    const vtkShadeKitLightingModel& lightingModel, vtkTexture* texture)
 {
   // ShadeKit's mapper draws what the scene says: true Gouraud, the chosen reflection model,
   // emission, shininess without VTK's clamp at 128, and OpenGL's light model.
@@ -249,6 +254,11 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
   ApplyMaterial(material, property);
+  if (texture)
+  {
+    actor->SetTexture(texture);
+    mapper->SetTextureMode(material.Map.Mode);
+  }
   switch (object.Shading)
   {
     case Shading::Constant:
@@ -382,7 +392,12 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     {
       return false;
     }
-    actors.push_back(MakeActor(object, geometry, material, lightingModel));
+    vtkSmartPointer<vtkTexture> texture;
+    if (!material.Map.File.empty() && !this->MakeTexture(index, material.Map, geometry, texture))
+    {
+      return false;
+    }
+    actors.push_back(MakeActor(object, geometry, material, lightingModel, texture));
   }
 
   renderer->SetBackground(scene.Output.Background.data());
@@ -484,6 +499,127 @@ bool vtkShadeKitScene::GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& g
     this->Warnings.push_back(scene.FileName + ": objects[" + std::to_string(index) + "] (" + object.Name +
                              "): normals: " + report);
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// sRGB's transfer function, decoded (IEC 61966-2-1).
+double LinearFromSRGB(double c)
+{
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// A texture image VTK uploads as read: 8-bit images as they are (VTK maps one and two channels to
+// RGBA); others as float RGB or RGBA (luminance spread to three channels), linearised on the CPU
+// when they are sRGB (the GPU decodes only 8-bit sRGB). Non-finite texels are refused.
+vtkSmartPointer<vtkImageData> TextureImage(vtkImageData* read, bool sRGB, std::string& problem)
+{
+  vtkDataArray* texels = read->GetPointData()->GetScalars();
+  if (!texels || texels->GetNumberOfTuples() == 0)
+  {
+    problem = "the image has no pixels";
+    return nullptr;
+  }
+  if (texels->GetDataType() == VTK_UNSIGNED_CHAR)
+  {
+    return read;
+  }
+  const int channels = texels->GetNumberOfComponents();
+  const int out = channels <= 2 ? channels + 2 : channels;
+  vtkNew<vtkFloatArray> converted;
+  converted->SetNumberOfComponents(out);
+  converted->SetNumberOfTuples(texels->GetNumberOfTuples());
+  // 16-bit samples are normalised as the GPU would normalise them.
+  const double scale = texels->GetDataType() == VTK_UNSIGNED_SHORT ? 1.0 / 65535.0 : 1.0;
+  for (vtkIdType i = 0; i < texels->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < out; ++c)
+    {
+      const bool alpha = (out == 4 && c == 3);
+      const int from = channels <= 2 ? (alpha ? 1 : 0) : c;
+      double v = texels->GetComponent(i, from) * scale;
+      if (!std::isfinite(v))
+      {
+        int dims[3];
+        read->GetDimensions(dims);
+        // Named as image tools name pixels: column, then row from the top.
+        problem = "texel (" + std::to_string(i % dims[0]) + ", " + std::to_string(dims[1] - 1 - i / dims[0]) + ") is " +
+          (std::isnan(v) ? "NaN" : "infinite");
+        return nullptr;
+      }
+      converted->SetComponent(i, c, static_cast<float>(sRGB && !alpha ? LinearFromSRGB(v) : v));
+    }
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->CopyStructure(read);
+  image->GetPointData()->SetScalars(converted);
+  return image;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::MakeTexture(size_t index, const vtkShadeKitSceneDescription::Texture& map,
+                                   vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture)
+{
+  using Coordinates = vtkShadeKitSceneDescription::TextureCoordinates;
+  const vtkShadeKitSceneDescription& scene = this->Description;
+  const auto& object = scene.Objects[index];
+  const std::string where = scene.FileName + ": objects[" + std::to_string(index) + "].material.texture: ";
+  // The coordinates: the mesh's own, or projected; scaled for repeats.
+  vtkNew<vtkShadeKitTextureCoordinates> coordinates;
+  coordinates->SetInputData(geometry);
+  coordinates->SetProjection(
+    map.Coordinates == Coordinates::Planar          ? vtkShadeKitTextureCoordinates::Projection::Planar
+      : map.Coordinates == Coordinates::Cylindrical ? vtkShadeKitTextureCoordinates::Projection::Cylindrical
+      : map.Coordinates == Coordinates::Spherical   ? vtkShadeKitTextureCoordinates::Projection::Spherical
+                                                    : vtkShadeKitTextureCoordinates::Projection::Keep);
+  coordinates->SetScale(map.Scale[0], map.Scale[1]);
+  coordinates->Update();
+  if (!coordinates->GetProblem().empty())
+  {
+    this->ErrorMessage = where + (object.Mesh.empty() ? "the " + object.SourceType + " source" : object.Mesh) + ": " +
+      coordinates->GetProblem();
+    return false;
+  }
+  geometry = coordinates->GetOutput();
+
+  vtkNew<vtkShadeKitOpenImageIOReader> reader;
+  reader->SetFileName(map.File);
+  reader->Update();
+  if (!reader->GetErrorMessage().empty())
+  {
+    this->ErrorMessage = where + reader->GetErrorMessage();
+    return false;
+  }
+  using Space = vtkShadeKitSceneDescription::ColourSpace;
+  const bool sRGB = map.Space == Space::SRGB || (map.Space == Space::File && reader->GetColorSpace() == "sRGB");
+  std::string problem;
+  vtkSmartPointer<vtkImageData> image = TextureImage(reader->GetOutput(), sRGB, problem);
+  if (!image)
+  {
+    this->ErrorMessage = where + map.File + ": " + problem;
+    return false;
+  }
+  texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(image);
+  const bool eightBit = image->GetScalarType() == VTK_UNSIGNED_CHAR;
+  // 8-bit sRGB is decoded by the GPU's sRGB formats, before filtering, as it should be.
+  texture->SetUseSRGBColorSpace(sRGB && eightBit);
+  if (!eightBit)
+  {
+    texture->SetColorModeToDirectScalars(); // float texels as they are, above 1 included
+  }
+  using Filter = vtkShadeKitSceneDescription::TextureFilter;
+  texture->SetInterpolate(map.Filter != Filter::Nearest);
+  texture->SetMipmap(map.Filter == Filter::Mipmap || map.Filter == Filter::Anisotropic);
+  // (VTK's default is 4 samples: plain trilinear filtering asks for one.)
+  texture->SetMaximumAnisotropicFiltering(map.Filter == Filter::Anisotropic ? 16.0f : 1.0f);
+  using Wrap = vtkShadeKitSceneDescription::TextureWrap;
+  texture->SetWrap(map.Wrap == Wrap::Clamp      ? vtkTexture::ClampToEdge
+                     : map.Wrap == Wrap::Mirror ? vtkTexture::MirroredRepeat
+                                                : vtkTexture::Repeat);
   return true;
 }
 

@@ -26,6 +26,7 @@
 class vtkImageData;
 class vtkPolyData;
 class vtkRenderer;
+class vtkTexture;
 class vtkVolume;
 
 class SHADEKITSCENE_EXPORT vtkShadeKitScene : public vtkObject
@@ -78,6 +79,9 @@ private:
                     vtkShadeKitSceneDescription::Material& material); // the mesh and its file's material, or the source
   bool GiveNormals(size_t index, vtkSmartPointer<vtkPolyData>& geometry); // the "normals" key's, or defaults
   bool ReadGrid(size_t index, vtkSmartPointer<vtkImageData>& grid);       // a volume file, or the phantom
+  // The material's texture: its image read and made a vtkTexture, the coordinates it needs given.
+  bool MakeTexture(size_t index, const vtkShadeKitSceneDescription::Texture& map,
+                   vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture);
   bool ExtractIsosurface(size_t index, vtkImageData* grid, vtkSmartPointer<vtkPolyData>& geometry);
   bool MakeVolume(size_t index, vtkImageData* grid, const vtkShadeKitLightingModel& model,
                   vtkSmartPointer<vtkVolume>& volume); // ray cast by vtkShadeKitVolumeRayCastMapper

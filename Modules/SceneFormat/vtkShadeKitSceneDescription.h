@@ -11,7 +11,8 @@
 
 #include "vtkShadeKitLightingModel.h" // the core's enumerations the scene chooses from
 #include "vtkShadeKitMaterial.h"
-#include "vtkShadeKitPathPolicy.h" // for the folders a scene may read
+#include "vtkShadeKitPathPolicy.h"         // for the folders a scene may read
+#include "vtkShadeKitTextureEnvironment.h" // the texture modes
 
 #include <array>
 #include <cstddef>
@@ -108,6 +109,43 @@ struct vtkShadeKitSceneDescription
     double SpotExponent = 0.0;
   };
 
+  enum class TextureFilter
+  {
+    Nearest,
+    Linear,     // bilinear, no mipmaps
+    Mipmap,     // trilinear: bilinear in the two nearest mipmap levels
+    Anisotropic // trilinear with up to 16 anisotropic samples, where the driver has them
+  };
+  enum class TextureWrap
+  {
+    Repeat,
+    Clamp, // to the edge texels
+    Mirror
+  };
+  enum class TextureCoordinates
+  {
+    Mesh, // the mesh's own (OBJ vt, PLY, glTF TEXCOORD_0, a source's)
+    Planar,
+    Cylindrical,
+    Spherical
+  };
+  enum class ColourSpace
+  {
+    File, // what the image declares (else sRGB for integer samples, linear for floating-point)
+    SRGB, // decoded to linear before lighting
+    Linear
+  };
+  // An image on the surface ("material.texture").
+  struct Texture
+  {
+    std::string File; // absolute path; empty: no texture
+    vtkShadeKitTextureEnvironment::Mode Mode = vtkShadeKitTextureEnvironment::Mode::Modulate;
+    TextureFilter Filter = TextureFilter::Mipmap;
+    TextureWrap Wrap = TextureWrap::Repeat;
+    TextureCoordinates Coordinates = TextureCoordinates::Mesh;
+    ColourSpace Space = ColourSpace::File;
+    std::array<double, 2> Scale{ { 1.0, 1.0 } }; // repeats along u and v
+  };
   struct Material
   {
     vtkShadeKitColor Ambient{ { 0.2, 0.2, 0.2 } };
@@ -121,6 +159,7 @@ struct vtkShadeKitSceneDescription
     double IndexOfRefraction = 1.5;
     double Roughness = 0.5;
     double Metallic = 0.0;
+    Texture Map;
     std::set<std::string> Given; // keys the scene set explicitly (a mesh's .mtl fills the others)
   };
 
@@ -337,6 +376,28 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::NormalWeighting,
                          { vtkShadeKitSceneDescription::NormalWeighting::Uniform, "uniform" },
                          { vtkShadeKitSceneDescription::NormalWeighting::Area, "area" },
                          { vtkShadeKitSceneDescription::NormalWeighting::Angle, "angle" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitTextureEnvironment::Mode,
+                         { vtkShadeKitTextureEnvironment::Mode::Modulate, "modulate" },
+                         { vtkShadeKitTextureEnvironment::Mode::Replace, "replace" },
+                         { vtkShadeKitTextureEnvironment::Mode::Decal, "decal" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::TextureFilter,
+                         { vtkShadeKitSceneDescription::TextureFilter::Nearest, "nearest" },
+                         { vtkShadeKitSceneDescription::TextureFilter::Linear, "linear" },
+                         { vtkShadeKitSceneDescription::TextureFilter::Mipmap, "mipmap" },
+                         { vtkShadeKitSceneDescription::TextureFilter::Anisotropic, "anisotropic" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::TextureWrap,
+                         { vtkShadeKitSceneDescription::TextureWrap::Repeat, "repeat" },
+                         { vtkShadeKitSceneDescription::TextureWrap::Clamp, "clamp" },
+                         { vtkShadeKitSceneDescription::TextureWrap::Mirror, "mirror" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::TextureCoordinates,
+                         { vtkShadeKitSceneDescription::TextureCoordinates::Mesh, "mesh" },
+                         { vtkShadeKitSceneDescription::TextureCoordinates::Planar, "planar" },
+                         { vtkShadeKitSceneDescription::TextureCoordinates::Cylindrical, "cylindrical" },
+                         { vtkShadeKitSceneDescription::TextureCoordinates::Spherical, "spherical" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::ColourSpace,
+                         { vtkShadeKitSceneDescription::ColourSpace::File, "file" },
+                         { vtkShadeKitSceneDescription::ColourSpace::SRGB, "srgb" },
+                         { vtkShadeKitSceneDescription::ColourSpace::Linear, "linear" });
 #undef VTK_SHADEKIT_SCENE_NAMES
 
 /** The file's name of `value`. */

@@ -311,9 +311,58 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
   return light;
 }
 
-void ParseMaterial(const json& value, const std::string& path, vtkShadeKitSceneDescription::Material& material)
+std::string ResolveDataFile(std::string reference, const std::string& path, const std::string& baseDirectory,
+                            vtkShadeKitPathPolicy& files);
+
+// "texture": a file name, or an object with the file and how it is applied.
+void ParseTexture(const json& value, const std::string& path, const std::string& baseDirectory,
+                  vtkShadeKitPathPolicy& files, vtkShadeKitSceneDescription::Texture& texture)
+{
+  const auto resolve = [&](const json& file, const std::string& where)
+  {
+    Require(file.is_string(), where, "expected an image file path, got " + TypeName(file));
+    texture.File = ResolveDataFile(file.get<std::string>(), where, baseDirectory, files);
+    std::string problem;
+    Require(vtkShadeKitInputFile::Check(texture.File, "texture image", vtkShadeKitInputFile::ImageLimit, problem),
+            where, problem);
+  };
+  if (value.is_string())
+  {
+    resolve(value, path);
+    return;
+  }
+  ObjectReader r(value, path);
+  const json* file = r.Find("file");
+  Require(file != nullptr, r.Child("file"), "missing: a texture needs its image file");
+  resolve(*file, r.Child("file"));
+  texture.Mode = r.Choice("mode", texture.Mode);
+  texture.Filter = r.Choice("filter", texture.Filter);
+  texture.Wrap = r.Choice("wrap", texture.Wrap);
+  texture.Coordinates = r.Choice("coordinates", texture.Coordinates);
+  texture.Space = r.Choice("colour_space", texture.Space);
+  if (const json* scale = r.Find("scale"))
+  {
+    const std::string where = r.Child("scale");
+    const char* expected = "must be [su, sv] (or one number), each in (0, 1e6] repeats";
+    Require(scale->is_number() || (scale->is_array() && scale->size() == 2), where, expected);
+    for (size_t i = 0; i < 2; ++i)
+    {
+      const json& s = scale->is_number() ? *scale : (*scale)[i];
+      texture.Scale[i] = ObjectReader::AsNumber(s, scale->is_number() ? where : where + "[" + std::to_string(i) + "]");
+      Require(texture.Scale[i] > 0 && texture.Scale[i] <= 1e6, where, expected);
+    }
+  }
+  r.Finish();
+}
+
+void ParseMaterial(const json& value, const std::string& path, const std::string& baseDirectory,
+                   vtkShadeKitPathPolicy& files, vtkShadeKitSceneDescription::Material& material)
 {
   ObjectReader r(value, path);
+  if (const json* texture = r.Find("texture"))
+  {
+    ParseTexture(*texture, r.Child("texture"), baseDirectory, files, material.Map);
+  }
   const std::pair<const char*, vtkShadeKitColor*> colours[] = { { "ambient", &material.Ambient },
                                                                 { "diffuse", &material.Diffuse },
                                                                 { "specular", &material.Specular },
@@ -752,7 +801,12 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   }
   if (const json* material = r.Find("material"))
   {
-    ParseMaterial(*material, r.Child("material"), object.Surface);
+    if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
+    {
+      Require(!material->is_object() || !material->contains("texture"), r.Child("material.texture"),
+              "does not apply to a volume (it has no surface)");
+    }
+    ParseMaterial(*material, r.Child("material"), baseDirectory, files, object.Surface);
   }
   object.Shading = r.Choice("shading", object.Shading);
   object.ErrorBudget = r.Number("error_budget", object.ErrorBudget);

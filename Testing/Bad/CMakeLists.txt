@@ -105,10 +105,30 @@ while (NOT manifest STREQUAL "")
     bad_add_test("${case}.compare_second" ${status} TIMEOUT ${timeout}
       COMMAND ${bad_sk} compare "${bad_reference_image}" "${file}"
       DEFINES -DTOOL=compare "-DNAMES=${case}" "-DWORK_DIR=${bad_out}/${id}_compare_second" ${expect})
+    # The same image as a texture, on a plane of a one-object scene: an image compare refuses
+    # is refused with the reader's message; one with NaN or infinite samples, which compare
+    # reports, is refused as a texture (it would make the surface NaN); a valid one renders.
+    bad_write_if_changed("${bad_scenes}/texture-of-${id}.json"
+      "{\"image\": {\"width\": 32, \"height\": 32}, \"objects\": [{\"source\": {\"type\": \"plane\"}, \"material\": {\"texture\": \"${case}\"}}]}\n")
+    set(dir "${bad_out}/${id}_texture")
+    if (status EQUAL 0)
+      bad_add_test("${case}.texture" 0 TIMEOUT ${timeout}
+        COMMAND ${bad_sk} render "${bad_scenes}/texture-of-${id}.json" -o "${dir}/image.exr"
+        DEFINES "-DWORK_DIR=${dir}" "-DCLEAN=image.exr" "-DEXPECT_FILE=image.exr" "-DFINITE=image.exr")
+    else ()
+      set(texture_regex "${regex}")
+      if (status EQUAL 1)
+        set(texture_regex "(texel \\([0-9]+, [0-9]+\\) is (NaN|infinite))")
+      endif ()
+      bad_add_test("${case}.texture" 2 TIMEOUT ${timeout}
+        COMMAND ${bad_sk} render "${bad_scenes}/texture-of-${id}.json" -o "${dir}/never.png"
+        DEFINES "-DWORK_DIR=${dir}" "-DCLEAN=never.png" "-DEXPECT_NO_FILE=never.png"
+          "-DNAMES=${case}|objects[0]" "-DEXPECT_STDERR=${texture_regex}")
+    endif ()
     if (SHADEKIT_SANITIZE)
       # OpenImageIO's own leak on a broken PNG is suppressed by its frame (Testing/Support/lsan.supp),
       # which LeakSanitizer sees only with the slow unwinder.
-      set_tests_properties("Bad.${case}.compare" "Bad.${case}.compare_second" PROPERTIES
+      set_tests_properties("Bad.${case}.compare" "Bad.${case}.compare_second" "Bad.${case}.texture" PROPERTIES
         ENVIRONMENT "ASAN_OPTIONS=${SHADEKIT_ASAN_OPTIONS}:fast_unwind_on_malloc=0")
     endif ()
     continue()

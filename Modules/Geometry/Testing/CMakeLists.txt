@@ -24,3 +24,9 @@ shadekit_add_gtest(ShadeKitNormalsCoreTests
 shadekit_add_gtest(ShadeKitImageIsosurfaceTests
   SOURCES TestImageIsosurface.cxx
   LIBRARIES ShadeKit::Geometry VTK::CommonDataModel VTK::CommonCore)
+
+# Projected texture coordinates (planar, cylindrical, spherical) against the analytic angles,
+# the seam and the poles, beside VTK's own sphere mapping.
+shadekit_add_gtest(ShadeKitTextureCoordinatesTests
+  SOURCES TestTextureCoordinates.cxx
+  LIBRARIES ShadeKit::Geometry VTK::FiltersSources VTK::FiltersCore VTK::FiltersTexture)

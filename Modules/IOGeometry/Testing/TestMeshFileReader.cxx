@@ -389,3 +389,25 @@ TEST(LegacyVTKReader, ReducesAnUnstructuredGridToItsSurface)
                         "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"),
               "cell 0 of type 10 has 3 points (expected 4)");
 }
+
+TEST(PLYReader, ReadsTextureCoordinatesUnderEachCommonName)
+{
+  for (const auto& [u, v] :
+       { std::make_pair("u", "v"), std::make_pair("s", "t"), std::make_pair("texture_u", "texture_v") })
+  {
+    const std::string path =
+      WriteText(std::string("uv-") + u + ".ply",
+                std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nproperty float ") +
+                  u + "\nproperty float " + v +
+                  "\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                  "0 0 0 0 0\n1 0 0 1 0.25\n0 1 0 0.5 1\n3 0 1 2\n");
+    vtkNew<vtkShadeKitMeshFileReader> reader;
+    reader->SetFileName(path);
+    ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+    vtkDataArray* t = reader->GetOutput()->GetPointData()->GetTCoords();
+    ASSERT_NE(t, nullptr) << u;
+    EXPECT_DOUBLE_EQ(t->GetComponent(1, 1), 0.25) << u;
+    EXPECT_DOUBLE_EQ(t->GetComponent(2, 0), 0.5) << u;
+  }
+}

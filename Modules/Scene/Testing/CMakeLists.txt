@@ -3,3 +3,11 @@ shadekit_add_gtest(ShadeKitSceneTests
   LIBRARIES ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::RenderingEGL VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::CommonDataModel
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+# Texture filtering against the analytic, area-averaged checkerboard; the screen-space anomaly.
+shadekit_add_gtest(ShadeKitTextureFilteringTests
+  SOURCES TestTextureFiltering.cxx
+  LIBRARIES ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::Phantom ShadeKit::IOImage ShadeKit::RenderingEGL
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::CommonDataModel
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

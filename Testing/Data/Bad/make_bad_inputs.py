@@ -449,6 +449,24 @@ def make_scenes():
           "A folder with a mesh's name: scene_mesh_is_a_directory.json names it as its mesh.\n")
     write("scene_mesh_is_a_directory.json", scene(objects=[{"mesh": "mesh_is_a_directory.off"}]))
     write("scene_mesh_is_bad.json", scene(objects=[{"name": "part", "mesh": "stl_ascii_nan.stl"}]))
+    # Textures: a missing file, a folder, the mesh's coordinates where the source has none, a
+    # zero scale, a texture on a volume, an unknown mode. (Every bad image is also tried as a
+    # texture: Testing/Bad/CMakeLists.txt.)
+    plane = {"type": "plane"}
+    write("scene_texture_missing.json", scene(objects=[{"source": plane,
+                                                        "material": {"texture": "no_such_texture.png"}}]))
+    write("scene_texture_is_a_directory.json", scene(objects=[{"source": plane,
+                                                               "material": {"texture": "mesh_is_a_directory.off"}}]))
+    write("scene_texture_no_coordinates.json", scene(objects=[{"name": "ball", "source": {"type": "sphere"},
+                                                               "material": {"texture": "image_valid_4x4.png"}}]))
+    write("scene_texture_scale_zero.json", scene(objects=[{"source": plane, "material": {
+        "texture": {"file": "image_valid_4x4.png", "scale": [0, 1]}}}]))
+    write("scene_texture_scale_nan.json", '{ "objects": [ { "source": { "type": "plane" }, "material": '
+          '{ "texture": { "file": "image_valid_4x4.png", "scale": NaN } } } ] }\n')
+    write("scene_texture_unknown_mode.json", scene(objects=[{"source": plane, "material": {
+        "texture": {"file": "image_valid_4x4.png", "mode": "blend"}}}]))
+    write("scene_texture_on_volume.json", scene(objects=[{"volume": {"phantom": {}, "opacity": [[0, 0.5]]},
+                                                          "material": {"texture": "image_valid_4x4.png"}}]))
     # Finite numbers whose products overflow a float in the shader: every pixel of the object
     # would be Inf or NaN. Must be refused, naming the object.
     write("scene_overflow_phong.json", scene(

@@ -1,0 +1,204 @@
+// Texture filtering measured: a receding checkerboard plane, each filter's image against the
+// exact area average of the checks under each pixel (vtkShadeKitCheckerboard), and the
+// lecture's anomaly: coordinates interpolated in screen space bend the checks.
+#include "vtkShadeKitCheckerboard.h"
+#include "vtkShadeKitOpenImageIOWriter.h"
+#include "vtkShadeKitScene.h"
+#include "vtkShadeKitSceneParser.h"
+#include "vtkShadeKitSceneRenderer.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <unistd.h>
+
+namespace
+{
+const std::string Scenes = SHADEKIT_DATA_DIR "/Scenes";
+const int Width = 160, Height = 100;
+
+vtkShadeKitCheckerboard::Camera View()
+{
+  vtkShadeKitCheckerboard::Camera camera;
+  camera.Position = { { 0.0, -6.0, 1.2 } };
+  camera.FocalPoint = { { 0.0, 3.0, 0.0 } };
+  camera.ViewUp = { { 0.0, 0.0, 1.0 } };
+  camera.ViewAngle = 40;
+  return camera;
+}
+
+// The plane z = 0, 8 by 8, its texture repeated `repeats` times: constant shading and GL_REPLACE,
+// so that each pixel is the filtered texel, with the image's values taken as they are.
+std::string Scene(const std::string& filter, double repeats, int resolution, const std::string& interpolation)
+{
+  return std::string(R"({"image": {"width": )") + std::to_string(Width) + R"(, "height": )" + std::to_string(Height) +
+    R"(}, "camera": {"position": [0, -6, 1.2], "focal_point": [0, 3, 0], "view_up": [0, 0, 1], "view_angle": 40},
+    "objects": [{"source": {"type": "plane", "width": 8, "height": 8, "x_resolution": )" +
+    std::to_string(resolution) + R"(, "y_resolution": )" + std::to_string(resolution) +
+    R"(}, "shading": "constant", "interpolation": ")" + interpolation +
+    R"(", "material": {"texture": {"file": "@textures/checkerboard.png", "mode": "replace", "filter": ")" + filter +
+    R"(", "colour_space": "linear", "scale": )" + std::to_string(repeats) + "}}}]}";
+}
+
+// The RMSE of the image's red channel against the reference over the pixels it covers whole.
+double Error(const std::string& filter, double repeats, int resolution = 1,
+             const std::string& interpolation = "perspective")
+{
+  vtkShadeKitSceneDescription description;
+  std::string error;
+  if (!vtkShadeKitSceneParser::ParseText(Scene(filter, repeats, resolution, interpolation), "filters.json", Scenes,
+                                         description, error))
+  {
+    ADD_FAILURE() << error;
+    return -1;
+  }
+  vtkNew<vtkShadeKitScene> scene;
+  scene->SetDescription(description);
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  if (!renderer->Render(scene))
+  {
+    ADD_FAILURE() << renderer->GetErrorMessage();
+    return -1;
+  }
+  vtkShadeKitCheckerboard::Plane plane;
+  plane.Origin = { { -4.0, -4.0, 0.0 } };
+  plane.U = { { 8.0, 0.0, 0.0 } };
+  plane.V = { { 0.0, 8.0, 0.0 } };
+  plane.Repeats = repeats;
+  static std::map<double, vtkShadeKitCheckerboard> references;
+  auto reference = references.find(repeats);
+  if (reference == references.end())
+  {
+    reference = references.emplace(repeats, vtkShadeKitCheckerboard(View(), plane, Width, Height, 24)).first;
+  }
+  vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+  double sum = 0;
+  int count = 0;
+  for (int y = 0; y < Height; ++y)
+  {
+    for (int x = 0; x < Width; ++x)
+    {
+      if (reference->second.Covered(x, y))
+      {
+        const double d = rgba->GetComponent(y * Width + x, 0) - reference->second.At(x, y);
+        sum += d * d;
+        ++count;
+      }
+    }
+  }
+  EXPECT_GT(count, Width * Height / 3);
+  return std::sqrt(sum / std::max(count, 1));
+}
+} // namespace
+
+TEST(TextureFiltering, MagnifiedChecksAreExactWithNearestTexels)
+{
+  // One repeat: each check spans many pixels, and nearest texels are the exact checks but at
+  // the pixels an edge crosses.
+  const double nearest = Error("nearest", 1);
+  std::cout << "one repeat, nearest: RMSE " << nearest << "\n";
+  EXPECT_LT(nearest, 0.12);
+}
+
+TEST(TextureFiltering, EachFilterAgainstTheAreaAveragedCheckerboard)
+{
+  // 64 by 64 checks: far away many checks fall in one pixel. Nearest aliases; mipmaps average
+  // (isotropically: too much across the plane's foreshortened direction); anisotropic sampling
+  // follows the footprint.
+  double errors[4];
+  const char* filters[] = { "nearest", "linear", "mipmap", "anisotropic" };
+  for (int i = 0; i < 4; ++i)
+  {
+    errors[i] = Error(filters[i], 8);
+    std::cout << filters[i] << ": RMSE " << errors[i] << " against the area-averaged checks\n";
+  }
+  EXPECT_LT(errors[2], 0.8 * errors[0]) << "mipmaps must beat nearest texels";
+  EXPECT_LT(errors[2], 0.8 * errors[1]) << "mipmaps must beat bilinear without them";
+  EXPECT_LE(errors[3], errors[2] * 1.01) << "anisotropic filtering is at least as close as trilinear";
+}
+
+TEST(TextureFiltering, ScreenSpaceCoordinatesBendTheChecks)
+{
+  // The lecture's anomaly: the plane as two triangles, coordinates interpolated linearly on the
+  // screen, not in depth. Perspective-correct coordinates stay exact, whatever the tessellation.
+  const double correct = Error("nearest", 1, 1, "perspective");
+  const double affine = Error("nearest", 1, 1, "screen-space");
+  const double affineFine = Error("nearest", 1, 5, "screen-space");
+  std::cout << "perspective-correct " << correct << ", screen-space " << affine << " (2 triangles), " << affineFine
+            << " (50 triangles)\n";
+  EXPECT_GT(affine, 3 * correct);
+  EXPECT_LT(affineFine, affine) << "smaller triangles bend less";
+  EXPECT_GT(affineFine, 1.5 * correct) << "but still bend";
+}
+
+namespace
+{
+// The value a plane textured with one grey `texel` renders (constant shading, GL_REPLACE), the
+// texture written as `file` in the test folder with `type` samples and read as `space`.
+double RenderedGrey(const std::string& file, int type, double texel, const std::string& space)
+{
+  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-" + file;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 1);
+  image->AllocateScalars(type, 3);
+  vtkDataArray* texels = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < 16; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      texels->SetComponent(i, c, type == VTK_UNSIGNED_CHAR ? std::round(255 * texel) : texel);
+    }
+  }
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path);
+  if (!writer->Write())
+  {
+    ADD_FAILURE() << "could not write " << path;
+    return -1;
+  }
+  vtkShadeKitSceneDescription description;
+  std::string error;
+  const std::string text = R"({"image": {"width": 16, "height": 16}, "camera": {"position": [0, 0, 3]},
+    "objects": [{"source": {"type": "plane", "width": 4, "height": 4}, "shading": "constant",
+    "material": {"texture": {"file": ")" +
+    path + R"(", "mode": "replace", "filter": "nearest", "colour_space": ")" + space + R"("}}}]})";
+  if (!vtkShadeKitSceneParser::ParseText(text, "grey.json", SHADEKIT_TEST_TEMP_DIR, description, error, true))
+  {
+    ADD_FAILURE() << error;
+    return -1;
+  }
+  vtkNew<vtkShadeKitScene> scene;
+  scene->SetDescription(description);
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  if (!renderer->Render(scene))
+  {
+    ADD_FAILURE() << renderer->GetErrorMessage();
+    return -1;
+  }
+  std::remove(path.c_str());
+  return renderer->GetImage()->GetPointData()->GetScalars()->GetComponent(8 * 16 + 8, 0);
+}
+} // namespace
+
+TEST(TextureColourSpace, SRGBTexelsAreDecodedBeforeLightingAndLinearOnesAreNot)
+{
+  // sRGB 0.5 is linear 0.2140; 8-bit images are decoded by the GPU, others on the CPU.
+  const double decoded = std::pow((0.5 + 0.055) / 1.055, 2.4);
+  EXPECT_NEAR(RenderedGrey("grey.png", VTK_UNSIGNED_CHAR, 0.5, "srgb"), std::pow((128 / 255.0 + 0.055) / 1.055, 2.4),
+              1.5 / 255);
+  EXPECT_NEAR(RenderedGrey("grey.png", VTK_UNSIGNED_CHAR, 0.5, "linear"), 128 / 255.0, 0.5 / 255);
+  EXPECT_NEAR(RenderedGrey("grey.exr", VTK_FLOAT, 0.5, "srgb"), decoded, 1e-3);
+  EXPECT_NEAR(RenderedGrey("grey.exr", VTK_FLOAT, 0.5, "linear"), 0.5, 1e-3);
+  // An EXR declares itself linear.
+  EXPECT_NEAR(RenderedGrey("grey-file.exr", VTK_FLOAT, 0.5, "file"), 0.5, 1e-3);
+}
