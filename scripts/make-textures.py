@@ -7,6 +7,8 @@ imaging library): run it again to remake them.
 - uv_grid.png: 256 x 256 RGB, hue by u and brightness by v, with a dark line every 32 texels
   and the four quadrants told apart, to show orientation, seams and stretching.
 - decal.png: 128 x 128 RGBA, a disc of colour with alpha 1 inside, 0 outside, for GL_DECAL.
+- ../Meshes/textured_quad.png: 8 x 8 RGB quadrants, the texture Data/Meshes/textured_quad.obj's
+  .mtl and textured_quad.gltf name.
 """
 import math
 import os
@@ -76,12 +78,28 @@ def decal():
     return rows
 
 
+def quadrants():
+    # Red lower left, green lower right, blue upper left, white upper right (PNG rows top-down).
+    n = 8
+    rows = []
+    for y in range(n):
+        row = []
+        for x in range(n):
+            top, right = y < n // 2, x >= n // 2
+            row += [(0, 0, 255), (255, 255, 255), (255, 0, 0), (0, 255, 0)][(0 if top else 2) + (1 if right else 0)]
+        rows.append(row)
+    return rows
+
+
 def main():
     out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Textures")
     os.makedirs(out, exist_ok=True)
     write_png(os.path.join(out, "checkerboard.png"), 256, 256, 1, checkerboard())
     write_png(os.path.join(out, "uv_grid.png"), 256, 256, 3, uv_grid())
     write_png(os.path.join(out, "decal.png"), 128, 128, 4, decal())
+    # The texture of Data/Meshes/textured_quad.obj and .gltf (written by make_meshes.py).
+    meshes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Meshes")
+    write_png(os.path.join(meshes, "textured_quad.png"), 8, 8, 3, quadrants())
     return 0
 
 

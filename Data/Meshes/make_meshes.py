@@ -158,7 +158,52 @@ def write_gltf(name, v, f):
         out.write("\n")
 
 
+def write_textured_quad():
+    """The square [-1, 1]^2 with texture coordinates from 0 to 1, as an OBJ whose .mtl names its
+    texture (map_Kd) and a glTF whose material does (baseColorTexture): textured_quad.png, its
+    quadrants red (lower left), green (lower right), blue (upper left) and white, is written by
+    scripts/make-textures.py."""
+    v = [(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)]
+    uv = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    with open("textured_quad.mtl", "w") as out:
+        out.write("# The quad's material: its texture, with an option before the file name.\n")
+        out.write("newmtl quadrants\nKd 1 1 1\nmap_Kd -s 1 1 1 textured_quad.png\n")
+    with open("textured_quad.obj", "w") as out:
+        out.write("mtllib textured_quad.mtl\n")
+        for p in v:
+            out.write("v %s\n" % " ".join(fmt(x) for x in p))
+        for t in uv:
+            out.write("vt %s\n" % " ".join(fmt(x) for x in t))
+        out.write("usemtl quadrants\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n")
+    positions = b"".join(struct.pack("<3f", *p) for p in v)
+    coordinates = b"".join(struct.pack("<2f", *t) for t in uv)
+    indices = struct.pack("<6H", 0, 1, 2, 0, 2, 3)
+    buffer = positions + coordinates + indices
+    doc = {
+        "asset": {"version": "2.0", "generator": "ShadeKit make_meshes.py"},
+        "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
+        "materials": [{"name": "quadrants", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        "textures": [{"source": 0}],
+        "images": [{"uri": "textured_quad.png"}],
+        "buffers": [{"byteLength": len(buffer),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(buffer).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(positions), "target": 34962},
+                        {"buffer": 0, "byteOffset": len(positions), "byteLength": len(coordinates), "target": 34962},
+                        {"buffer": 0, "byteOffset": len(positions) + len(coordinates), "byteLength": len(indices),
+                         "target": 34963}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                       "min": [-1, -1, 0], "max": [1, 1, 0]},
+                      {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+                      {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    }
+    with open("textured_quad.gltf", "w") as out:
+        json.dump(doc, out, indent=1)
+        out.write("\n")
+
+
 if __name__ == "__main__":
+    write_textured_quad()
     sphere_v, sphere_f = icosphere(2)
     cube_v, cube_f = cube()
     write_off("cube.off", cube_v, cube_f)

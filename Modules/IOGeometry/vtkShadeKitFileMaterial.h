@@ -1,6 +1,7 @@
 /**
  * @file vtkShadeKitFileMaterial.h
- * @brief The material a mesh file carries (an OBJ's .mtl: the first material its faces use).
+ * @brief The material a mesh file carries (an OBJ's .mtl: the first material its faces use; a
+ * glTF's first primitive's base colour texture).
  */
 #ifndef vtkShadeKitFileMaterial_h
 #define vtkShadeKitFileMaterial_h
@@ -16,6 +17,9 @@ struct vtkShadeKitFileMaterial
   std::array<double, 3> Ambient{}, Diffuse{}, Specular{}, Emission{};
   double Shininess = 0, Opacity = 1;
   std::string Name;
+  // The diffuse texture (an MTL's map_Kd, a glTF's baseColorTexture): its resolved path, within
+  // the folders the reader may read, checked to be a readable file; empty: none.
+  std::string DiffuseMap;
 };
 
 #endif

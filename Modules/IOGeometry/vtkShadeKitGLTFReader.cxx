@@ -480,6 +480,45 @@ bool vtkShadeKitGLTFReader::ReadBuffer(const std::string& written, std::string& 
 }
 
 //------------------------------------------------------------------------------
+bool vtkShadeKitGLTFReader::TakeMaterial(const tinygltf::Model& model, int index, const std::string& where)
+{
+  // The first drawn primitive's material, as an OBJ's first used one: its base colour texture,
+  // when it is an image file read with TEXCOORD_0 (an embedded data: image is not read).
+  if (index < 0 || static_cast<size_t>(index) >= model.materials.size())
+  {
+    return true;
+  }
+  this->Material.Present = true;
+  this->Material.Name = model.materials[static_cast<size_t>(index)].name;
+  const tinygltf::TextureInfo& base = model.materials[static_cast<size_t>(index)].pbrMetallicRoughness.baseColorTexture;
+  if (base.index < 0 || base.texCoord != 0)
+  {
+    return true;
+  }
+  if (static_cast<size_t>(base.index) >= model.textures.size() ||
+      model.textures[static_cast<size_t>(base.index)].source < 0 ||
+      static_cast<size_t>(model.textures[static_cast<size_t>(base.index)].source) >= model.images.size())
+  {
+    return this->Fail(where + "its material's base colour texture " + std::to_string(base.index) +
+                      " does not exist or has no image");
+  }
+  const std::string& uri =
+    model.images[static_cast<size_t>(model.textures[static_cast<size_t>(base.index)].source)].uri;
+  if (uri.empty() || uri.compare(0, 5, "data:") == 0)
+  {
+    return true;
+  }
+  std::string resolved, problem;
+  if (!this->ResolveNamedFile(tinygltf::dlib::urldecode(uri), resolved, problem) ||
+      !vtkShadeKitInputFile::Check(resolved, "texture image", vtkShadeKitInputFile::ImageLimit, problem))
+  {
+    return this->Fail(where + "its base colour texture '" + uri + "': " + problem);
+  }
+  this->Material.DiffuseMap = resolved;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* output)
 {
   if (size == 0)
@@ -724,6 +763,10 @@ bool vtkShadeKitGLTFReader::Parse(const char* data, size_t size, vtkPolyData* ou
       if (hasTextures && !ReadFloats(model, textureAttribute->second, "TEXCOORD_0", 2, texture, problem))
       {
         return this->Fail(where + problem);
+      }
+      if (!this->Material.Present && !this->TakeMaterial(model, primitive.material, where))
+      {
+        return false;
       }
       if ((hasNormals && normal.size() / 3 != vertices) || (hasTextures && texture.size() / 2 != vertices))
       {

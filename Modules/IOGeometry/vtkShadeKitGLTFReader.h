@@ -15,12 +15,23 @@
  * walked with their matrices or TRS (a mirroring node reverses its triangles' winding); POSITION,
  * NORMAL (kept when every primitive has one) and TEXCOORD_0 of triangle, strip and fan primitives
  * are merged into one mesh. Points and lines are skipped; sparse accessors are refused.
+ *
+ * GetMaterial() is the first drawn primitive's material: its base colour texture's image file
+ * (DiffuseMap), checked readable within the policy, when it is read with TEXCOORD_0. Embedded
+ * (data:) images and other texture coordinate sets are not used.
  */
 #ifndef vtkShadeKitGLTFReader_h
 #define vtkShadeKitGLTFReader_h
 
 #include "ShadeKitIOGeometryModule.h" // for the export macro
 #include "vtkShadeKitMeshReader.h"
+
+#include <string> // for messages
+
+namespace tinygltf
+{
+class Model;
+}
 
 class SHADEKITIOGEOMETRY_EXPORT vtkShadeKitGLTFReader : public vtkShadeKitMeshReader
 {
@@ -43,6 +54,7 @@ protected:
 
 private:
   vtkShadeKitGLTFReader(const vtkShadeKitGLTFReader&) = delete;
+  bool TakeMaterial(const tinygltf::Model& model, int index, const std::string& where);
   void operator=(const vtkShadeKitGLTFReader&) = delete;
 
   mutable std::string BufferProblem; // why the last buffer could not be read

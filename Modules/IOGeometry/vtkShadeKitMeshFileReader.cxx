@@ -252,7 +252,6 @@ bool vtkShadeKitMeshFileReader::Parse(const char* data, size_t size)
   vtkSmartPointer<vtkDataObject> result;
   {
     vtkSmartPointer<vtkShadeKitMeshReader> reader;
-    vtkShadeKitOBJReader* obj = nullptr;
     if (ext == "stl")
       reader = vtkSmartPointer<vtkShadeKitSTLReader>::New();
     else if (ext == "vtk")
@@ -264,11 +263,7 @@ bool vtkShadeKitMeshFileReader::Parse(const char* data, size_t size)
     else if (ext == "off")
       reader = vtkSmartPointer<vtkShadeKitOFFReader>::New();
     else if (ext == "obj")
-    {
-      auto objReader = vtkSmartPointer<vtkShadeKitOBJReader>::New();
-      obj = objReader;
-      reader = objReader;
-    }
+      reader = vtkSmartPointer<vtkShadeKitOBJReader>::New();
     else
       reader = vtkSmartPointer<vtkShadeKitGLTFReader>::New();
     reader->SetFileName(this->FileName);
@@ -284,10 +279,7 @@ bool vtkShadeKitMeshFileReader::Parse(const char* data, size_t size)
       this->ErrorMessage = reader->GetErrorMessage();
       return false;
     }
-    if (obj)
-    {
-      this->Material = obj->GetMaterial();
-    }
+    this->Material = reader->GetMaterial();
     result = reader->GetOutputDataObject(0);
   }
 

@@ -120,6 +120,7 @@ int vtkShadeKitMeshReader::RequestData(vtkInformation*, vtkInformationVector**, 
 {
   vtkPolyData* output = vtkPolyData::GetData(outputs);
   this->ErrorMessage.clear();
+  this->Material = vtkShadeKitFileMaterial();
   bool ok = false;
   try
   {

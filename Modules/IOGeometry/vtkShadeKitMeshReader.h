@@ -17,7 +17,8 @@
 
 #include "ShadeKitIOGeometryModule.h" // for the export macro
 #include "vtkPolyDataAlgorithm.h"
-#include "vtkShadeKitPathPolicy.h" // for the policy
+#include "vtkShadeKitFileMaterial.h" // for the material
+#include "vtkShadeKitPathPolicy.h"   // for the policy
 
 #include <cstdint> // for uint64_t
 #include <string>  // for names
@@ -49,6 +50,12 @@ public:
 
   /** Empty after a successful read; else "file[:line]: problem". */
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+  /**
+   * The material the file carries, of the last read (Present is false when it has none): an
+   * OBJ's .mtl, a glTF's base colour texture.
+   */
+  const vtkShadeKitFileMaterial& GetMaterial() const { return this->Material; }
 
 protected:
   vtkShadeKitMeshReader();
@@ -83,6 +90,7 @@ protected:
 
   std::string FileName;
   std::string ErrorMessage;
+  vtkShadeKitFileMaterial Material;
 
 private:
   vtkShadeKitMeshReader(const vtkShadeKitMeshReader&) = delete;

@@ -380,6 +380,25 @@ bool vtkShadeKitOBJReader::ParseMaterialLibrary(const std::string& reference, co
       }
       material.HasShininess = true;
     }
+    else if (key == "map_Kd")
+    {
+      // Options (-s 1 1 1, -clamp on, ...) come first: the file is the last word.
+      std::string_view word, last;
+      while (text.Word(word))
+      {
+        last = word;
+      }
+      std::string resolved, refusal;
+      if (last.empty() || !this->ResolveNamedFile(std::string(last), resolved, refusal) ||
+          !vtkShadeKitInputFile::Check(resolved, "texture image", vtkShadeKitInputFile::ImageLimit, refusal))
+      {
+        this->ErrorMessage = this->FileName + ":" + std::to_string(libraryLine) + ": its material library " + path +
+          ":" + std::to_string(line) + ": map_Kd " +
+          (last.empty() ? "names no file" : "'" + std::string(last) + "': " + refusal);
+        return false;
+      }
+      material.DiffuseMap = resolved;
+    }
     else if (key == "d" || key == "Tr")
     {
       double value = 1;

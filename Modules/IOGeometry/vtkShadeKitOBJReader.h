@@ -17,7 +17,6 @@
 #define vtkShadeKitOBJReader_h
 
 #include "ShadeKitIOGeometryModule.h" // for the export macro
-#include "vtkShadeKitFileMaterial.h"  // for the material
 #include "vtkShadeKitMeshReader.h"
 
 class SHADEKITIOGEOMETRY_EXPORT vtkShadeKitOBJReader : public vtkShadeKitMeshReader
@@ -33,9 +32,6 @@ public:
     this->Modified();
   }
 
-  /** The material of the last read (Present is false when the file names none). */
-  const vtkShadeKitFileMaterial& GetMaterial() const { return this->Material; }
-
 protected:
   vtkShadeKitOBJReader() = default;
   ~vtkShadeKitOBJReader() override = default;
@@ -49,7 +45,6 @@ private:
   bool ParseMaterialLibrary(const std::string& reference, const std::string& used, size_t libraryLine);
 
   bool ReadMaterial = true;
-  vtkShadeKitFileMaterial Material;
 };
 
 #endif

@@ -153,6 +153,13 @@ void MergeFileMaterial(const vtkShadeKitMeshFileReader::FileMaterial& file,
   {
     material.Opacity = file.Opacity;
   }
+  // The file's diffuse texture (map_Kd, baseColorTexture) with its own coordinates, unless the
+  // scene gives one.
+  if (!file.DiffuseMap.empty() && !material.Given.count("texture"))
+  {
+    material.Map = vtkShadeKitSceneDescription::Texture();
+    material.Map.File = file.DiffuseMap;
+  }
 }
 
 using Shading = vtkShadeKitSceneDescription::Shading;

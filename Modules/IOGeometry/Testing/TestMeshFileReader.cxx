@@ -411,3 +411,31 @@ TEST(PLYReader, ReadsTextureCoordinatesUnderEachCommonName)
     EXPECT_DOUBLE_EQ(t->GetComponent(2, 0), 0.5) << u;
   }
 }
+
+TEST(MeshFileReader, FindsTheTextureAnOBJsMaterialOrAGLTFsMaterialNames)
+{
+  for (const char* name : { "textured_quad.obj", "textured_quad.gltf" })
+  {
+    vtkNew<vtkShadeKitMeshFileReader> reader;
+    reader->SetFileName(std::string(SHADEKIT_DATA_DIR) + "/Meshes/" + name);
+    ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+    const std::string map = reader->GetMaterial().DiffuseMap;
+    EXPECT_EQ(map.substr(map.find_last_of('/') + 1), "textured_quad.png") << name;
+    EXPECT_NE(reader->GetOutput()->GetPointData()->GetTCoords(), nullptr) << name;
+  }
+}
+
+TEST(MeshFileReader, AMissingOrEscapingTextureIsAnError)
+{
+  const std::string mtl = Temp("maps.mtl");
+  std::ofstream(mtl) << "newmtl m\nmap_Kd -clamp on no_such.png\n";
+  const std::string library = mtl.substr(mtl.find_last_of('/') + 1);
+  ExpectError(WriteText("missing-map.obj", "mtllib " + library + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n"),
+              "map_Kd 'no_such.png': ");
+  const std::string escaping = Temp("escape.mtl");
+  std::ofstream(escaping) << "newmtl m\nmap_Kd ../../../../../../etc/passwd\n";
+  ExpectError(WriteText("escape-map.obj",
+                        "mtllib " + escaping.substr(escaping.find_last_of('/') + 1) +
+                          "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n"),
+              "refused");
+}

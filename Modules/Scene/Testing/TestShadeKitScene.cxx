@@ -331,3 +331,38 @@ TEST(ShadeKitScene, AnIsovalueOutsideTheDataIsAnError)
   EXPECT_NE(scene->GetErrorMessage().find("objects[0].isosurface: the surface is empty"), std::string::npos)
     << scene->GetErrorMessage();
 }
+
+TEST(ShadeKitScene, AMeshsOwnTextureIsDrawnWithItsCoordinates)
+{
+  // The quad's texture, named by the OBJ's .mtl (map_Kd) and by the glTF's material
+  // (baseColorTexture): red lower left, green lower right, blue upper left, white upper right.
+  for (const char* mesh : { "@meshes/textured_quad.obj", "@meshes/textured_quad.gltf" })
+  {
+    vtkNew<vtkShadeKitScene> scene;
+    ASSERT_TRUE(Load(scene,
+                     std::string(R"({"image": {"width": 64, "height": 64}, "camera": {"position": [0, 0, 5]},
+      "objects": [{"mesh": ")") +
+                       mesh + R"(", "shading": "constant",
+      "material": {"ambient": 0, "diffuse": 1}}]})"));
+    vtkNew<vtkShadeKitSceneRenderer> renderer;
+    ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+    ASSERT_NE(renderer->GetRenderer()->GetActors()->GetLastActor()->GetTexture(), nullptr) << mesh;
+    vtkImageData* image = renderer->GetImage();
+    const auto lowerLeft = Pixel(image, 26, 26), lowerRight = Pixel(image, 38, 26), upperLeft = Pixel(image, 26, 38);
+    EXPECT_GT(lowerLeft[0], 0.9) << mesh;
+    EXPECT_LT(lowerLeft[1] + lowerLeft[2], 0.1) << mesh;
+    EXPECT_GT(lowerRight[1], 0.9) << mesh;
+    EXPECT_LT(lowerRight[0] + lowerRight[2], 0.1) << mesh;
+    EXPECT_GT(upperLeft[2], 0.9) << mesh;
+    EXPECT_LT(upperLeft[0] + upperLeft[1], 0.1) << mesh;
+  }
+  // The scene's own texture key wins over the file's.
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"image": {"width": 64, "height": 64}, "camera": {"position": [0, 0, 5]},
+    "objects": [{"mesh": "@meshes/textured_quad.obj", "shading": "constant",
+    "material": {"ambient": 0, "diffuse": 1, "texture": {"file": "@textures/checkerboard.png", "colour_space": "linear"}}}]})"));
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+  const auto p = Pixel(renderer->GetImage(), 26, 26);
+  EXPECT_NEAR(p[0], p[2], 0.01) << "grey checks, not the quad's red";
+}
