@@ -50,6 +50,7 @@ shadekit_add_image_test(textured_shading_models)
 shadekit_add_image_test(texture_checkerboard_anomaly)
 shadekit_add_image_test(texture_filters)
 shadekit_add_image_test(texture_modes)
+shadekit_add_image_test(normal_map)
 # Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
 # phantom's projections and isosurface, a volume around a mesh.
 shadekit_add_image_test(volume_skull)

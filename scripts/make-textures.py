@@ -7,6 +7,8 @@ imaging library): run it again to remake them.
 - uv_grid.png: 256 x 256 RGB, hue by u and brightness by v, with a dark line every 32 texels
   and the four quadrants told apart, to show orientation, seams and stretching.
 - decal.png: 128 x 128 RGBA, a disc of colour with alpha 1 inside, 0 outside, for GL_DECAL.
+- ripples_normal.png: 256 x 256 RGB, the tangent-space normals of a rippled height field, a
+  normal map.
 - ../Meshes/textured_quad.png: 8 x 8 RGB quadrants, the texture Data/Meshes/textured_quad.obj's
   .mtl and textured_quad.gltf name.
 """
@@ -17,7 +19,7 @@ import sys
 import zlib
 
 
-def write_png(path, width, height, channels, rows):
+def write_png(path, width, height, channels, rows, srgb=True):
     colour_type = {1: 0, 2: 4, 3: 2, 4: 6}[channels]
     raw = b"".join(b"\x00" + bytes(row) for row in rows)
 
@@ -28,8 +30,10 @@ def write_png(path, width, height, channels, rows):
     with open(path, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\n")
         f.write(chunk(b"IHDR", header))
-        # Declared sRGB (rendering intent: perceptual), as a painted texture is.
-        f.write(chunk(b"sRGB", b"\x00"))
+        if srgb:
+            # Declared sRGB (rendering intent: perceptual), as a painted texture is; data (a
+            # normal map) is not.
+            f.write(chunk(b"sRGB", b"\x00"))
         f.write(chunk(b"IDAT", zlib.compress(raw, 9)))
         f.write(chunk(b"IEND", b""))
 
@@ -91,12 +95,31 @@ def quadrants():
     return rows
 
 
+def ripples_normal():
+    # The normals of the height h(u, v) = 0.02 sin(16 pi u) sin(12 pi v) on a unit square:
+    # n = (-dh/du, -dh/dv, 1), encoded as (n + 1) / 2 in RGB.
+    n = 256
+    rows = []
+    for y in range(n):
+        v = 1.0 - (y + 0.5) / n
+        row = []
+        for x in range(n):
+            u = (x + 0.5) / n
+            du = 0.02 * 16 * math.pi * math.cos(16 * math.pi * u) * math.sin(12 * math.pi * v)
+            dv = 0.02 * 12 * math.pi * math.sin(16 * math.pi * u) * math.cos(12 * math.pi * v)
+            length = math.sqrt(du * du + dv * dv + 1)
+            row += [int(round(255 * (0.5 + 0.5 * c / length))) for c in (-du, -dv, 1.0)]
+        rows.append(row)
+    return rows
+
+
 def main():
     out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Textures")
     os.makedirs(out, exist_ok=True)
     write_png(os.path.join(out, "checkerboard.png"), 256, 256, 1, checkerboard())
     write_png(os.path.join(out, "uv_grid.png"), 256, 256, 3, uv_grid())
     write_png(os.path.join(out, "decal.png"), 128, 128, 4, decal())
+    write_png(os.path.join(out, "ripples_normal.png"), 256, 256, 3, ripples_normal(), srgb=False)
     # The texture of Data/Meshes/textured_quad.obj and .gltf (written by make_meshes.py).
     meshes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Meshes")
     write_png(os.path.join(meshes, "textured_quad.png"), 8, 8, 3, quadrants())

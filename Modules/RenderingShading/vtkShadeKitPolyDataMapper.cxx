@@ -355,7 +355,9 @@ void vtkShadeKitPolyDataMapper::TextureFeatures(vtkActor* act, vtkShadeKitShader
   // through a texture, cube maps, VTK's seamless coordinates) is VTK's per-fragment modulation.
   vtkTexture* texture = act->GetTexture();
   const int coordinates = this->VBOs->GetNumberOfComponents(this->GetTextureCoordinateName("actortexture").c_str());
-  if (!texture || texture->GetCubeMap() || this->GetNumberOfTextures(act) != 1 || this->ColorTextureMap ||
+  // (A normal map is VTK's: it bends the interpolated normal, which ShadeKit then lights.)
+  const unsigned int normalMaps = act->GetProperty()->GetTexture("normalTex") ? 1 : 0;
+  if (!texture || texture->GetCubeMap() || this->GetNumberOfTextures(act) != 1 + normalMaps || this->ColorTextureMap ||
       this->SeamlessU || this->SeamlessV || (coordinates != 1 && coordinates != 2) || this->DrawingVertices)
   {
     return;

@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkCubeSource.h"
@@ -17,6 +18,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataTangents.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitImageIsosurface.h"
@@ -399,12 +401,22 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     {
       return false;
     }
-    vtkSmartPointer<vtkTexture> texture;
+    vtkSmartPointer<vtkTexture> texture, normalMap;
     if (!material.Map.File.empty() && !this->MakeTexture(index, material.Map, geometry, texture))
     {
       return false;
     }
-    actors.push_back(MakeActor(object, geometry, material, lightingModel, texture));
+    if (!material.NormalMap.File.empty() && !this->MakeNormalMap(index, material, geometry, normalMap))
+    {
+      return false;
+    }
+    auto actor = MakeActor(object, geometry, material, lightingModel, texture);
+    if (normalMap)
+    {
+      actor->GetProperty()->SetNormalTexture(normalMap);
+      actor->GetProperty()->SetNormalScale(material.NormalStrength);
+    }
+    actors.push_back(actor);
   }
 
   renderer->SetBackground(scene.Output.Background.data());
@@ -568,12 +580,13 @@ vtkSmartPointer<vtkImageData> TextureImage(vtkImageData* read, bool sRGB, std::s
 
 //------------------------------------------------------------------------------
 bool vtkShadeKitScene::MakeTexture(size_t index, const vtkShadeKitSceneDescription::Texture& map,
-                                   vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture)
+                                   vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture,
+                                   const char* key)
 {
   using Coordinates = vtkShadeKitSceneDescription::TextureCoordinates;
   const vtkShadeKitSceneDescription& scene = this->Description;
   const auto& object = scene.Objects[index];
-  const std::string where = scene.FileName + ": objects[" + std::to_string(index) + "].material.texture: ";
+  const std::string where = scene.FileName + ": objects[" + std::to_string(index) + "].material." + key + ": ";
   // The coordinates: the mesh's own, or projected; scaled for repeats.
   vtkNew<vtkShadeKitTextureCoordinates> coordinates;
   coordinates->SetInputData(geometry);
@@ -627,6 +640,38 @@ bool vtkShadeKitScene::MakeTexture(size_t index, const vtkShadeKitSceneDescripti
   texture->SetWrap(map.Wrap == Wrap::Clamp      ? vtkTexture::ClampToEdge
                      : map.Wrap == Wrap::Mirror ? vtkTexture::MirroredRepeat
                                                 : vtkTexture::Repeat);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitScene::MakeNormalMap(size_t index, const vtkShadeKitSceneDescription::Material& material,
+                                     vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture)
+{
+  // With a texture, its coordinates are already there (the parser made both maps' the same).
+  vtkShadeKitSceneDescription::Texture map = material.NormalMap;
+  if (!material.Map.File.empty())
+  {
+    map.Coordinates = vtkShadeKitSceneDescription::TextureCoordinates::Mesh;
+    map.Scale = { { 1.0, 1.0 } };
+  }
+  if (!this->MakeTexture(index, map, geometry, texture, "normal_map"))
+  {
+    return false;
+  }
+  // Tangents along u, from the coordinates (VTK's filter takes triangles); the mapper's normal
+  // mapping makes them orthogonal to the interpolated normal per fragment.
+  vtkSmartPointer<vtkPolyData> triangles = geometry;
+  if (geometry->GetPolys()->GetMaxCellSize() > 3 || geometry->GetNumberOfStrips() > 0)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(geometry);
+    triangulate->Update();
+    triangles = triangulate->GetOutput();
+  }
+  vtkNew<vtkPolyDataTangents> tangents;
+  tangents->SetInputData(triangles);
+  tangents->Update();
+  geometry = tangents->GetOutput();
   return true;
 }
 

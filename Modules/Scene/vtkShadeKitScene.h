@@ -81,7 +81,11 @@ private:
   bool ReadGrid(size_t index, vtkSmartPointer<vtkImageData>& grid);       // a volume file, or the phantom
   // The material's texture: its image read and made a vtkTexture, the coordinates it needs given.
   bool MakeTexture(size_t index, const vtkShadeKitSceneDescription::Texture& map,
-                   vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture);
+                   vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture,
+                   const char* key = "texture");
+  // The material's normal map, and the tangents it needs.
+  bool MakeNormalMap(size_t index, const vtkShadeKitSceneDescription::Material& material,
+                     vtkSmartPointer<vtkPolyData>& geometry, vtkSmartPointer<vtkTexture>& texture);
   bool ExtractIsosurface(size_t index, vtkImageData* grid, vtkSmartPointer<vtkPolyData>& geometry);
   bool MakeVolume(size_t index, vtkImageData* grid, const vtkShadeKitLightingModel& model,
                   vtkSmartPointer<vtkVolume>& volume); // ray cast by vtkShadeKitVolumeRayCastMapper

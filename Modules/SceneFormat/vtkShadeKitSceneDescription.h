@@ -160,6 +160,10 @@ struct vtkShadeKitSceneDescription
     double Roughness = 0.5;
     double Metallic = 0.0;
     Texture Map;
+    // A normal map ("material.normal_map"): tangent-space normals, its texels read as linear
+    // data; Strength scales their tilt (VTK's NormalScale). Uses the texture's coordinates.
+    Texture NormalMap;
+    double NormalStrength = 1.0;
     std::set<std::string> Given; // keys the scene set explicitly (a mesh's .mtl fills the others)
   };
 

@@ -314,9 +314,11 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
 std::string ResolveDataFile(std::string reference, const std::string& path, const std::string& baseDirectory,
                             vtkShadeKitPathPolicy& files);
 
-// "texture": a file name, or an object with the file and how it is applied.
+// "texture": a file name, or an object with the file and how it is applied. "normal_map" the
+// same without a mode or colour space (its texels are linear data) and with a strength.
 void ParseTexture(const json& value, const std::string& path, const std::string& baseDirectory,
-                  vtkShadeKitPathPolicy& files, vtkShadeKitSceneDescription::Texture& texture)
+                  vtkShadeKitPathPolicy& files, vtkShadeKitSceneDescription::Texture& texture,
+                  double* normalStrength = nullptr)
 {
   const auto resolve = [&](const json& file, const std::string& where)
   {
@@ -331,15 +333,24 @@ void ParseTexture(const json& value, const std::string& path, const std::string&
     resolve(value, path);
     return;
   }
+  Require(value.is_object(), path, "expected an image file path or an object, got " + TypeName(value));
   ObjectReader r(value, path);
   const json* file = r.Find("file");
   Require(file != nullptr, r.Child("file"), "missing: a texture needs its image file");
   resolve(*file, r.Child("file"));
-  texture.Mode = r.Choice("mode", texture.Mode);
+  if (normalStrength)
+  {
+    *normalStrength = r.Number("strength", *normalStrength);
+    Require(*normalStrength >= 0 && *normalStrength <= 100, r.Child("strength"), "must be from 0 to 100");
+  }
+  else
+  {
+    texture.Mode = r.Choice("mode", texture.Mode);
+    texture.Space = r.Choice("colour_space", texture.Space);
+  }
   texture.Filter = r.Choice("filter", texture.Filter);
   texture.Wrap = r.Choice("wrap", texture.Wrap);
   texture.Coordinates = r.Choice("coordinates", texture.Coordinates);
-  texture.Space = r.Choice("colour_space", texture.Space);
   if (const json* scale = r.Find("scale"))
   {
     const std::string where = r.Child("scale");
@@ -362,6 +373,18 @@ void ParseMaterial(const json& value, const std::string& path, const std::string
   if (const json* texture = r.Find("texture"))
   {
     ParseTexture(*texture, r.Child("texture"), baseDirectory, files, material.Map);
+  }
+  if (const json* normalMap = r.Find("normal_map"))
+  {
+    material.NormalMap.Space = vtkShadeKitSceneDescription::ColourSpace::Linear;
+    ParseTexture(*normalMap, r.Child("normal_map"), baseDirectory, files, material.NormalMap, &material.NormalStrength);
+    // One set of texture coordinates per mesh: the normal map's must be the texture's.
+    if (!material.Map.File.empty())
+    {
+      Require(material.NormalMap.Coordinates == material.Map.Coordinates &&
+                material.NormalMap.Scale == material.Map.Scale,
+              r.Child("normal_map"), "must have the texture's 'coordinates' and 'scale' (a mesh has one set)");
+    }
   }
   const std::pair<const char*, vtkShadeKitColor*> colours[] = { { "ambient", &material.Ambient },
                                                                 { "diffuse", &material.Diffuse },
@@ -803,8 +826,11 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   {
     if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
     {
-      Require(!material->is_object() || !material->contains("texture"), r.Child("material.texture"),
-              "does not apply to a volume (it has no surface)");
+      for (const char* key : { "texture", "normal_map" })
+      {
+        Require(!material->is_object() || !material->contains(key), r.Child("material") + "." + key,
+                "does not apply to a volume (it has no surface)");
+      }
     }
     ParseMaterial(*material, r.Child("material"), baseDirectory, files, object.Surface);
   }

@@ -14,12 +14,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace
 {
@@ -201,4 +203,91 @@ TEST(TextureColourSpace, SRGBTexelsAreDecodedBeforeLightingAndLinearOnesAreNot)
   EXPECT_NEAR(RenderedGrey("grey.exr", VTK_FLOAT, 0.5, "linear"), 0.5, 1e-3);
   // An EXR declares itself linear.
   EXPECT_NEAR(RenderedGrey("grey-file.exr", VTK_FLOAT, 0.5, "file"), 0.5, 1e-3);
+}
+
+namespace
+{
+// The normal of texel (i, j) of the test's normal map, in tangent space (not unit length: the
+// shader normalises it, as the texel decodes to).
+std::array<double, 3> BumpNormal(int i, int j)
+{
+  return { { 0.6 * std::sin(1.3 * i + 0.4), 0.5 * std::cos(0.9 * j + 1.1 * i), 1.0 } };
+}
+} // namespace
+
+TEST(NormalMaps, EachPixelIsLitWithItsTexelsNormal)
+{
+  // A plane (tangent +x, bitangent +y, normal +z, as its coordinates run) seen straight on in
+  // parallel projection, 8 by 8 texels over 64 by 64 pixels, nearest texels, Lambert: each pixel
+  // is kd max(N.L, 0) with N the texel's decoded normal, its tilt scaled by the strength.
+  const int texels = 8, size = 64;
+  const std::string path = std::string(SHADEKIT_TEST_TEMP_DIR) + "/" + std::to_string(getpid()) + "-normals.png";
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(texels, texels, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::vector<std::array<double, 3>> decoded(texels * texels);
+  for (int j = 0; j < texels; ++j)
+  {
+    for (int i = 0; i < texels; ++i)
+    {
+      auto n = BumpNormal(i, j);
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      auto* texel = static_cast<unsigned char*>(image->GetScalarPointer(i, j, 0));
+      for (int c = 0; c < 3; ++c)
+      {
+        texel[c] = static_cast<unsigned char>(std::lround(255 * (0.5 + 0.5 * n[c] / length)));
+        decoded[j * texels + i][c] = texel[c] / 255.0 * 2.0 - 1.0;
+      }
+    }
+  }
+  vtkNew<vtkShadeKitOpenImageIOWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path);
+  ASSERT_TRUE(writer->Write());
+  // Towards the light: minus its direction, normalised.
+  const double norm = std::sqrt(0.3 * 0.3 + 0.4 * 0.4 + 0.866 * 0.866);
+  const double light[3] = { -0.3 / norm, 0.4 / norm, 0.866 / norm };
+  for (double strength : { 1.0, 0.5, 0.0 })
+  {
+    for (const char* shading : { "phong", "gouraud" })
+    {
+      const std::string text = std::string(R"({"image": {"width": 64, "height": 64},
+        "camera": {"position": [0, 0, 5], "projection": "parallel", "parallel_scale": 2},
+        "lighting": {"global_ambient": 0},
+        "lights": [{"type": "directional", "direction": [0.3, -0.4, -0.866]}],
+        "objects": [{"source": {"type": "plane", "width": 4, "height": 4}, "shading": ")") +
+        shading + R"(", "reflection": "lambert", "material": {"ambient": 0, "diffuse": 1,
+        "normal_map": {"file": ")" +
+        path + R"(", "filter": "nearest", "strength": )" + std::to_string(strength) + "}}}]}";
+      vtkShadeKitSceneDescription description;
+      std::string error;
+      ASSERT_TRUE(
+        vtkShadeKitSceneParser::ParseText(text, "bumps.json", SHADEKIT_TEST_TEMP_DIR, description, error, true))
+        << error;
+      vtkNew<vtkShadeKitScene> scene;
+      scene->SetDescription(description);
+      vtkNew<vtkShadeKitSceneRenderer> renderer;
+      ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+      vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+      int close = 0;
+      double worst = 0;
+      for (int y = 0; y < size; ++y)
+      {
+        for (int x = 0; x < size; ++x)
+        {
+          const auto& t = decoded[(y * texels / size) * texels + x * texels / size];
+          std::array<double, 3> n = { { t[0] * strength, t[1] * strength, t[2] } };
+          const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          const double expected = std::max(0.0, (n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / length);
+          const double difference = std::fabs(rgba->GetComponent(y * size + x, 0) - expected);
+          worst = std::max(worst, difference);
+          close += difference <= 2.0 / 255 ? 1 : 0;
+        }
+      }
+      std::cout << shading << ", strength " << strength << ": " << close << " of " << size * size
+                << " pixels within 2/255, worst " << worst * 255 << "/255\n";
+      EXPECT_GE(close, size * size * 999 / 1000) << shading << " " << strength;
+    }
+  }
+  std::remove(path.c_str());
 }

@@ -524,3 +524,59 @@ TEST(SceneParser, RejectsBadTransferFunctionsAndGrids)
               .find("needs exactly one of 'mesh', 'source', 'volume' or 'isosurface'"),
             std::string::npos);
 }
+
+TEST(SceneParser, ReadsTexturesAndNormalMaps)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"}, "material": {"texture": {
+    "file": "@textures/uv_grid.png", "mode": "decal", "filter": "anisotropic", "wrap": "mirror",
+    "coordinates": "spherical", "colour_space": "linear", "scale": [2, 3]},
+    "normal_map": {"file": "@textures/ripples_normal.png", "strength": 0.5, "coordinates": "spherical",
+    "scale": [2, 3]}}},
+    {"source": {"type": "plane"}, "material": {"texture": "@textures/checkerboard.png"}}]})",
+                    scene, error))
+    << error;
+  using D = vtkShadeKitSceneDescription;
+  const auto& t = scene.Objects.at(0).Surface.Map;
+  EXPECT_EQ(t.File.substr(t.File.find_last_of('/') + 1), "uv_grid.png");
+  EXPECT_EQ(t.Mode, vtkShadeKitTextureEnvironment::Mode::Decal);
+  EXPECT_EQ(t.Filter, D::TextureFilter::Anisotropic);
+  EXPECT_EQ(t.Wrap, D::TextureWrap::Mirror);
+  EXPECT_EQ(t.Coordinates, D::TextureCoordinates::Spherical);
+  EXPECT_EQ(t.Space, D::ColourSpace::Linear);
+  EXPECT_EQ(t.Scale[1], 3.0);
+  EXPECT_EQ(scene.Objects.at(0).Surface.NormalStrength, 0.5);
+  EXPECT_EQ(scene.Objects.at(0).Surface.NormalMap.Space, D::ColourSpace::Linear) << "normals are data";
+  // A file name alone: OpenGL's GL_MODULATE, trilinear mipmaps, repeat, the mesh's coordinates.
+  const auto& plain = scene.Objects.at(1).Surface.Map;
+  EXPECT_EQ(plain.Mode, vtkShadeKitTextureEnvironment::Mode::Modulate);
+  EXPECT_EQ(plain.Filter, D::TextureFilter::Mipmap);
+  EXPECT_EQ(plain.Wrap, D::TextureWrap::Repeat);
+  EXPECT_EQ(plain.Coordinates, D::TextureCoordinates::Mesh);
+  EXPECT_EQ(plain.Space, D::ColourSpace::File);
+  EXPECT_EQ(plain.Scale[0], 1.0);
+
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "plane"}, "material": {"texture": {"mode": "decal"}}}]})")
+              .find("objects[0].material.texture.file: missing"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "plane"}, "material": {"texture": {
+    "file": "@textures/uv_grid.png", "filter": "cubic"}}}]})")
+              .find("objects[0].material.texture.filter: 'cubic' is not one of: nearest, linear, mipmap, anisotropic"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "plane"}, "material": {"normal_map": {
+    "file": "@textures/ripples_normal.png", "mode": "decal"}}}]})")
+              .find("objects[0].material.normal_map.mode: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "plane"}, "material": {
+    "texture": "@textures/uv_grid.png", "normal_map": {"file": "@textures/ripples_normal.png", "scale": 2}}}]})")
+              .find("objects[0].material.normal_map: must have the texture's 'coordinates' and 'scale'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "plane"}, "material": {"normal_map": {
+    "file": "@textures/ripples_normal.png", "strength": -1}}}]})")
+              .find("objects[0].material.normal_map.strength: must be from 0 to 100"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "plane"}, "material": {"texture": 7}}]})")
+              .find("objects[0].material.texture: expected an image file path or an object, got number"),
+            std::string::npos);
+}
