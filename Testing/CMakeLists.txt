@@ -239,6 +239,12 @@ shadekit_add_cli_test(Bench.QuickVolumes 0
   COMMAND ${sk} bench --quick --scenes skull --out "${bench_out}-volumes"
   STDOUT "volumes auto: budget met on 1 of 1 volumes"
   FILE_MATCHES "${bench_out}-volumes/volumes.csv|^volume,method,interpolation,sample_distance_voxels,chose,width,height,ms_median,ms_min,ms_max,first_ms,heap_bytes,rmse,max_error,baseline.skull_composite_128,vtk-fixed-point,trilinear,1,,128,128.*skull_composite_128,vtk-gpu,")
+# The texture part, quick: its columns, VTK's stock mapper as the first row of each scene, every
+# filter of ShadeKit's after it.
+shadekit_add_cli_test(Bench.QuickTextures 0
+  COMMAND ${sk} bench --quick --scenes checkerboard --out "${bench_out}-textures"
+  STDOUT "textures: 12 rows in "
+  FILE_MATCHES "${bench_out}-textures/textures.csv|^scene,method,size,repeats,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline.checkerboard_x1_128,vtk mipmap,.*checkerboard_x8_128,anisotropic,")
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
   STDERR "--budget '2': expected a number in \\(0, 1\\]")
 

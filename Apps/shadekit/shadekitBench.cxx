@@ -9,6 +9,7 @@
 //   bench/shadekitBenchReport      results.csv, results.md, how the automatic choice did
 //   bench/shadekitBenchPlot        error against time, with the Pareto front
 //   bench/shadekitBenchVolume      the volumes: ray casters, sample distances, the choice, the mesh
+//   bench/shadekitBenchTexture     texture filters against the exact checkerboard
 #include "shadekitArguments.h"
 
 #include "bench/shadekitBenchMatrix.h"
@@ -17,6 +18,7 @@
 #include "bench/shadekitBenchReport.h"
 #include "bench/shadekitBenchRun.h"
 #include "bench/shadekitBenchShapes.h"
+#include "bench/shadekitBenchTexture.h"
 #include "bench/shadekitBenchVolume.h"
 
 #include "vtkShadeKitSceneParser.h"
@@ -25,6 +27,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 #include <memory>
 
 namespace
@@ -42,7 +45,11 @@ the Pareto front drawn), then prints how the automatic choice did as its last tw
 Volumes first: the Shepp-Logan phantom and CGAL's skull and liver, each by ShadeKit's ray caster
 at several sample distances and interpolations, by VTK's fixed-point and GPU ray casters, by the
 automatic choice and (isosurfaces) as a mesh; their times, heap and error against the phantom's
-closed form or a fine reference in DIR/volumes.csv, DIR/volumes.md and DIR/plots/<volume>.png.)";
+closed form or a fine reference in DIR/volumes.csv, DIR/volumes.md and DIR/plots/<volume>.png.
+Textures next: a receding checkerboard plane, magnified and minified, by VTK's stock mapper and
+by ShadeKit's with each filter (nearest, bilinear, trilinear mipmaps, anisotropic) and with
+screen-space coordinates; times and the error against the exact area-averaged checks in
+DIR/textures.csv, DIR/textures.md and DIR/plots/checkerboard_*.png.)";
 
 struct Options
 {
@@ -70,7 +77,8 @@ int Run(const CLI::App& command, const Options& o)
     volumes.erase(std::remove_if(volumes.begin(), volumes.end(),
                                  [&](const VolumeSpec& spec) { return spec.Name.find(o.Only) == std::string::npos; }),
                   volumes.end());
-    if (scenes.empty() && volumes.empty())
+    if (scenes.empty() && volumes.empty() && o.Only.find("checkerboard") == std::string::npos &&
+        std::string("checkerboard").find(o.Only) == std::string::npos)
     {
       return Fail("bench", "--scenes '" + o.Only + "': no scene's or volume's name contains it");
     }
@@ -118,6 +126,39 @@ int Run(const CLI::App& command, const Options& o)
   if (!volumes.empty())
   {
     volumeReport.PrintSummary(std::cout, o.Out);
+  }
+  // The texture study, unless --scenes names something else.
+  if (o.Only.empty() || std::string("checkerboard").find(o.Only) != std::string::npos ||
+      o.Only.find("checkerboard") != std::string::npos)
+  {
+    const std::vector<TextureRow> textures = MeasureTextures(o.Quick, frames, error);
+    if (textures.empty())
+    {
+      return Fail("bench", "textures: " + error);
+    }
+    if (!WriteTextureReport(textures, o.Out, error))
+    {
+      return Fail("bench", error);
+    }
+    std::map<std::string, std::vector<Row>> points;
+    for (const TextureRow& t : textures)
+    {
+      Row point;
+      point.Scene = t.Scene;
+      point.Method = t.Method;
+      point.Median = t.Median;
+      point.Rmse = t.Rmse;
+      points[t.Scene].push_back(point);
+    }
+    for (const auto& [scene, rows] : points)
+    {
+      const std::string plot = o.Out + "/plots/" + scene + ".png";
+      if (!Plot(rows, plot))
+      {
+        return Fail("bench", plot + ": cannot write the plot");
+      }
+    }
+    std::cout << "textures: " << textures.size() << " rows in " << o.Out << "/textures.md\n";
   }
   if (scenes.empty())
   {
