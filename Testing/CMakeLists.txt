@@ -51,6 +51,10 @@ shadekit_add_image_test(texture_checkerboard_anomaly)
 shadekit_add_image_test(texture_filters)
 shadekit_add_image_test(texture_modes)
 shadekit_add_image_test(normal_map)
+# The lecture's transparency by interpolation, exact for any number of layers in any order
+shadekit_add_image_test(transparency)
+shadekit_add_image_test(transparency_one_peel)
+shadekit_add_image_test(transparency_weighted)
 # Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
 # phantom's projections and isosurface, a volume around a mesh.
 shadekit_add_image_test(volume_skull)

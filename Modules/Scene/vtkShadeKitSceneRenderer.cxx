@@ -3,6 +3,7 @@
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkFloatArray.h"
 #include "vtkFramebufferPass.h"
 #include "vtkHiddenLineRemovalPass.h"
@@ -12,14 +13,17 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkPointData.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitScene.h"
+#include "vtkShadeKitSortedTranslucentPass.h"
 #include "vtkShadeKitVolumeRayCastMapper.h"
 #include "vtkTextureObject.h"
+#include "vtkTranslucentPass.h"
 #include "vtkVolume.h"
 #include "vtkVolumeCollection.h"
 #include "vtk_glew.h"
@@ -90,19 +94,56 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
     }
   }
   this->FloatTarget = nullptr;
+  this->Sorted = nullptr;
+  auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+  if (renderer->GetUseHiddenLineRemoval())
+  {
+    // A pass of its own replaces VTK's renderer, which removes hidden lines only without one:
+    // the opaque step draws the wireframes as surfaces into the depth buffer first.
+    steps->SetOpaquePass(vtkNew<vtkHiddenLineRemovalPass>());
+  }
+  // The scene's transparency method is the steps' translucent pass (each draws nothing and costs
+  // nothing without translucent geometry).
+  using Method = vtkShadeKitSceneDescription::TransparencyMethod;
+  const auto& translucency = scene->GetDescription().Translucency;
+  this->SceneFile = scene->GetDescription().FileName;
+  switch (translucency.Method)
+  {
+    case Method::Exact:
+      this->Sorted = vtkSmartPointer<vtkShadeKitSortedTranslucentPass>::New();
+      steps->SetTranslucentPass(this->Sorted);
+      break;
+    case Method::Peeling:
+    {
+      vtkNew<vtkDualDepthPeelingPass> peeling;
+      peeling->SetTranslucentPass(vtkNew<vtkTranslucentPass>());
+      // (The dual pass stops after its maximum, 0 included: "until none is left" is a number
+      // no scene reaches, the peeling then ending when a peel writes no pixel.)
+      peeling->SetMaximumNumberOfPeels(translucency.Peels > 0 ? translucency.Peels : 1 << 20);
+      peeling->SetOcclusionRatio(0.0); // every pixel peeled to the end: no early stop
+      steps->SetTranslucentPass(peeling);
+      break;
+    }
+    case Method::Weighted:
+    {
+      vtkNew<vtkOrderIndependentTranslucentPass> weighted;
+      weighted->SetTranslucentPass(vtkNew<vtkTranslucentPass>());
+      steps->SetTranslucentPass(weighted);
+      break;
+    }
+    case Method::Unsorted:
+      break; // the steps' own vtkTranslucentPass
+  }
   if (image.MultiSamples == 0)
   {
-    auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
-    if (renderer->GetUseHiddenLineRemoval())
-    {
-      // A pass of its own replaces VTK's renderer, which removes hidden lines only without one:
-      // the opaque step draws the wireframes as surfaces into the depth buffer first.
-      steps->SetOpaquePass(vtkNew<vtkHiddenLineRemovalPass>());
-    }
     this->FloatTarget = vtkSmartPointer<vtkFramebufferPass>::New();
     this->FloatTarget->SetDelegatePass(steps);
     this->FloatTarget->SetColorFormat(vtkTextureObject::Float32);
     renderer->SetPass(this->FloatTarget);
+  }
+  else
+  {
+    renderer->SetPass(steps);
   }
   this->Window = window;
   this->Renderer = renderer;
@@ -214,6 +255,12 @@ bool vtkShadeKitSceneRenderer::RenderAgain()
     return false;
   }
   this->Window->Render();
+  if (this->Sorted && !this->Sorted->GetLastError().empty())
+  {
+    // An exact image or none: missing layers are an error.
+    this->ErrorMessage = this->SceneFile + ": transparency (exact): " + this->Sorted->GetLastError();
+    return false;
+  }
   return this->ReadBack();
 }
 

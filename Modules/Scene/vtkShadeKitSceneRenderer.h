@@ -31,6 +31,7 @@ class vtkImageData;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkShadeKitScene;
+class vtkShadeKitSortedTranslucentPass;
 
 class SHADEKITSCENE_EXPORT vtkShadeKitSceneRenderer : public vtkObject
 {
@@ -78,6 +79,8 @@ private:
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkImageData> Image;
   vtkSmartPointer<vtkFramebufferPass> FloatTarget;
+  vtkSmartPointer<vtkShadeKitSortedTranslucentPass> Sorted; // the exact transparency method's pass
+  std::string SceneFile;                                    // for messages
   std::string ErrorMessage;
 };
 

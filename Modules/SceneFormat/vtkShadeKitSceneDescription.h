@@ -306,6 +306,20 @@ struct vtkShadeKitSceneDescription
   // Wireframe lines hidden by the scene's surfaces are not drawn (VTK's hidden-line removal:
   // every wireframe object is drawn as a surface into the depth buffer first).
   bool HiddenLineRemoval = false;
+  // How translucent surfaces are blended ("transparency").
+  enum class TransparencyMethod
+  {
+    Exact,    // every fragment kept, sorted per pixel: the reference
+    Peeling,  // VTK's dual depth peeling, Peels layers (0: until none is left)
+    Weighted, // VTK's weighted-average order-independent transparency: one pass, approximate
+    Unsorted  // blended in the order drawn (VTK's plain translucent pass): wrong where they overlap
+  };
+  struct Transparency
+  {
+    TransparencyMethod Method = TransparencyMethod::Exact;
+    int Peels = 0;
+  };
+  Transparency Translucency;
 };
 
 /**
@@ -402,6 +416,11 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::ColourSpace,
                          { vtkShadeKitSceneDescription::ColourSpace::File, "file" },
                          { vtkShadeKitSceneDescription::ColourSpace::SRGB, "srgb" },
                          { vtkShadeKitSceneDescription::ColourSpace::Linear, "linear" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::TransparencyMethod,
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Exact, "exact" },
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Peeling, "peeling" },
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Weighted, "weighted" },
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Unsorted, "unsorted" });
 #undef VTK_SHADEKIT_SCENE_NAMES
 
 /** The file's name of `value`. */

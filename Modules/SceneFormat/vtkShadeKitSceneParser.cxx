@@ -897,6 +897,19 @@ void ParseScene(const json& root, const std::string& baseDirectory, vtkShadeKitS
     }
   }
   scene.HiddenLineRemoval = r.Boolean("hidden_line_removal", scene.HiddenLineRemoval);
+  if (const json* transparency = r.Find("transparency"))
+  {
+    ObjectReader t(*transparency, "transparency");
+    auto& translucency = scene.Translucency;
+    translucency.Method = t.Choice("method", translucency.Method);
+    if (const json* peels = t.Find("peels"))
+    {
+      Require(translucency.Method == vtkShadeKitSceneDescription::TransparencyMethod::Peeling, t.Child("peels"),
+              "applies to the 'peeling' method only");
+      translucency.Peels = WholeNumber(*peels, t.Child("peels"), 0, 1000);
+    }
+    t.Finish();
+  }
   const json* objects = r.Find("objects");
   Require(objects != nullptr, "objects", "missing (a scene needs at least one object)");
   Require(objects->is_array(), "objects", "expected a list of objects, got " + TypeName(*objects));

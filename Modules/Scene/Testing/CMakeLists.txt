@@ -11,3 +11,10 @@ shadekit_add_gtest(ShadeKitTextureFilteringTests
     VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::CommonDataModel
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
+
+# The transparency methods against the linear blend computed on the CPU, 2 to 16 layers.
+shadekit_add_gtest(ShadeKitTransparencyMethodTests
+  SOURCES TestTransparencyMethods.cxx
+  LIBRARIES ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::RenderingEGL VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::CommonDataModel
+  AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -465,6 +465,11 @@ def make_scenes():
           '{ "texture": { "file": "image_valid_4x4.png", "scale": NaN } } } ] }\n')
     write("scene_texture_unknown_mode.json", scene(objects=[{"source": plane, "material": {
         "texture": {"file": "image_valid_4x4.png", "mode": "blend"}}}]))
+    # 70 translucent layers over a pixel: more than the exact method holds (64), an error.
+    write("scene_transparency_70_layers.json", scene(objects=[
+        {"source": plane, "material": {"opacity": 0.5}, "transform": {"translate": [0, 0, 0.01 * i]}}
+        for i in range(70)]))
+    write("scene_transparency_peels_for_exact.json", scene(transparency={"method": "exact", "peels": 3}))
     write("scene_texture_on_volume.json", scene(objects=[{"volume": {"phantom": {}, "opacity": [[0, 0.5]]},
                                                           "material": {"texture": "image_valid_4x4.png"}}]))
     # Finite numbers whose products overflow a float in the shader: every pixel of the object

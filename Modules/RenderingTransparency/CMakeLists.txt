@@ -1,0 +1,3 @@
+vtk_module_add_module(ShadeKit::RenderingTransparency
+  CLASSES
+    vtkShadeKitSortedTranslucentPass)

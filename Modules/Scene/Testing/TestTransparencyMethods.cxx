@@ -1,0 +1,142 @@
+// The scene's transparency methods on 2 to 16 overlapping translucent squares, against the
+// lecture's linear blend computed back to front on the CPU: the exact method is exact to float
+// rounding, peeling to the last layer to the rounding of its half-float targets, the one-pass
+// weighted average is an approximation, and blending in drawing order is wrong unless the
+// squares happen to be drawn back to front.
+#include "vtkShadeKitScene.h"
+#include "vtkShadeKitSceneParser.h"
+#include "vtkShadeKitSceneRenderer.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const std::string Scenes = std::string(SHADEKIT_DATA_DIR) + "/Scenes";
+
+struct Square
+{
+  std::array<double, 3> Colour;
+  double Opacity, Z;
+};
+
+std::vector<Square> Squares(int count)
+{
+  std::vector<Square> squares;
+  for (int i = 0; i < count; ++i)
+  {
+    squares.push_back(
+      { { { 0.5 + 0.5 * std::sin(1.7 * i), 0.5 + 0.5 * std::cos(1.3 * i + 0.5), 0.5 + 0.5 * std::sin(0.7 * i + 2.0) } },
+        0.25 + 0.5 * ((i * 7) % 5) / 4.0,
+        0.1 * i });
+  }
+  return squares;
+}
+
+// The centre pixel's colour by `method`, the squares listed front first (drawn in that order:
+// the worst order for blending as drawn).
+std::array<double, 3> Centre(const std::vector<Square>& squares, const std::string& method, std::string& error)
+{
+  std::ostringstream text;
+  text << R"({"image": {"width": 32, "height": 32, "background": [0, 0, 0]},
+    "camera": {"position": [0, 0, 5], "projection": "parallel", "parallel_scale": 1.5},
+    "transparency": {"method": ")"
+       << method << "\"" << (method == "peeling" ? R"(, "peels": 0)" : "") << R"(}, "objects": [)";
+  for (size_t i = squares.size(); i-- > 0;)
+  {
+    const Square& s = squares[i];
+    text << (i + 1 == squares.size() ? "" : ",") << R"({"source": {"type": "plane", "width": 2, "height": 2},
+      "shading": "constant", "material": {"ambient": 0, "diffuse": [)"
+         << s.Colour[0] << ", " << s.Colour[1] << ", " << s.Colour[2] << "], \"opacity\": " << s.Opacity
+         << R"(}, "transform": {"translate": [0, 0, )" << s.Z << "]}}";
+  }
+  text << "]}";
+  vtkShadeKitSceneDescription description;
+  if (!vtkShadeKitSceneParser::ParseText(text.str(), "layers.json", Scenes, description, error))
+  {
+    return {};
+  }
+  vtkNew<vtkShadeKitScene> scene;
+  scene->SetDescription(description);
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  if (!renderer->Render(scene))
+  {
+    error = renderer->GetErrorMessage();
+    return {};
+  }
+  vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+  return { { rgba->GetComponent(16 * 32 + 16, 0), rgba->GetComponent(16 * 32 + 16, 1),
+             rgba->GetComponent(16 * 32 + 16, 2) } };
+}
+
+std::array<double, 3> BackToFront(const std::vector<Square>& squares)
+{
+  std::array<double, 3> c{ { 0, 0, 0 } };
+  for (const Square& s : squares) // listed far first: z increases towards the camera
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] = (1 - s.Opacity) * c[k] + s.Opacity * s.Colour[k];
+    }
+  }
+  return c;
+}
+
+double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return std::max({ std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]), std::fabs(a[2] - b[2]) });
+}
+} // namespace
+
+TEST(TransparencyMethods, ExactIsTheLinearBlendPeelingNearlyTheOthersApproximateIt)
+{
+  for (int count : { 2, 4, 8, 16 })
+  {
+    const auto squares = Squares(count);
+    const auto expected = BackToFront(squares);
+    double errors[4] = {};
+    const char* methods[] = { "exact", "peeling", "weighted", "unsorted" };
+    for (int m = 0; m < 4; ++m)
+    {
+      std::string error;
+      const auto centre = Centre(squares, methods[m], error);
+      ASSERT_TRUE(error.empty()) << methods[m] << ": " << error;
+      errors[m] = Distance(centre, expected);
+    }
+    std::cout << count << " layers: largest channel error exact " << errors[0] << ", peeling " << errors[1]
+              << ", weighted " << errors[2] << ", unsorted " << errors[3] << "\n";
+    EXPECT_LT(errors[0], 1e-5) << count << " layers"; // a float target: exact but for float rounding
+    // VTK's dual depth peeling blends in RGBA16F targets: 11-bit mantissas, layer after layer.
+    EXPECT_LT(errors[1], 0.01) << count << " layers";
+    EXPECT_GT(errors[1], errors[0]);
+    EXPECT_GT(errors[2], 0.01) << count << " layers: the weighted average is an approximation";
+    EXPECT_GT(errors[3], 0.05) << count << " layers drawn front to back and blended as drawn";
+  }
+}
+
+TEST(TransparencyMethods, PeelsAreOnlyForPeeling)
+{
+  vtkShadeKitSceneDescription description;
+  std::string error;
+  EXPECT_FALSE(vtkShadeKitSceneParser::ParseText(R"({"transparency": {"method": "exact", "peels": 4},
+    "objects": [{"source": {"type": "sphere"}}]})",
+                                                 "t.json", Scenes, description, error));
+  EXPECT_NE(error.find("transparency.peels: applies to the 'peeling' method only"), std::string::npos) << error;
+  EXPECT_FALSE(vtkShadeKitSceneParser::ParseText(R"({"transparency": {"method": "sorted"},
+    "objects": [{"source": {"type": "sphere"}}]})",
+                                                 "t.json", Scenes, description, error));
+  EXPECT_NE(error.find("transparency.method: 'sorted' is not one of: exact, peeling, weighted, unsorted"),
+            std::string::npos)
+    << error;
+}
