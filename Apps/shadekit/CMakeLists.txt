@@ -16,7 +16,8 @@ add_executable(shadekit
   bench/shadekitBenchReport.cxx
   bench/shadekitBenchPlot.cxx
   bench/shadekitBenchVolume.cxx
-  bench/shadekitBenchTexture.cxx)
+  bench/shadekitBenchTexture.cxx
+  bench/shadekitBenchTransparency.cxx)
 target_link_libraries(shadekit PRIVATE
   ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::IOCore ShadeKit::IOImage ShadeKit::IOGeometry ShadeKit::RenderingEGL ShadeKit::RenderingShading
   ShadeKit::Lighting ShadeKit::Geometry ShadeKit::RenderingVolume ShadeKit::IOVolume ShadeKit::Phantom

@@ -10,6 +10,7 @@
 //   bench/shadekitBenchPlot        error against time, with the Pareto front
 //   bench/shadekitBenchVolume      the volumes: ray casters, sample distances, the choice, the mesh
 //   bench/shadekitBenchTexture     texture filters against the exact checkerboard
+//   bench/shadekitBenchTransparency the transparency methods against the blend on the CPU
 #include "shadekitArguments.h"
 
 #include "bench/shadekitBenchMatrix.h"
@@ -19,6 +20,7 @@
 #include "bench/shadekitBenchRun.h"
 #include "bench/shadekitBenchShapes.h"
 #include "bench/shadekitBenchTexture.h"
+#include "bench/shadekitBenchTransparency.h"
 #include "bench/shadekitBenchVolume.h"
 
 #include "vtkShadeKitSceneParser.h"
@@ -49,7 +51,10 @@ closed form or a fine reference in DIR/volumes.csv, DIR/volumes.md and DIR/plots
 Textures next: a receding checkerboard plane, magnified and minified, by VTK's stock mapper and
 by ShadeKit's with each filter (nearest, bilinear, trilinear mipmaps, anisotropic) and with
 screen-space coordinates; times and the error against the exact area-averaged checks in
-DIR/textures.csv, DIR/textures.md and DIR/plots/checkerboard_*.png.)";
+DIR/textures.csv, DIR/textures.md and DIR/plots/checkerboard_*.png.
+Transparency then: 2 to 16 nested translucent squares drawn front first by each transparency
+method (exact, peeling, weighted, unsorted); times and the error against the linear blend
+computed on the CPU in DIR/transparency.csv, DIR/transparency.md and DIR/plots/squares_*.png.)";
 
 struct Options
 {
@@ -58,6 +63,12 @@ struct Options
   double Budget = 0.01;
   std::string Only; // --scenes
 };
+
+// Whether --scenes (`only`, empty: everything) selects the study whose scenes are named `family`_...
+bool Wanted(const std::string& only, const std::string& family)
+{
+  return only.empty() || family.find(only) != std::string::npos || only.find(family) != std::string::npos;
+}
 
 int Run(const CLI::App& command, const Options& o)
 {
@@ -77,8 +88,7 @@ int Run(const CLI::App& command, const Options& o)
     volumes.erase(std::remove_if(volumes.begin(), volumes.end(),
                                  [&](const VolumeSpec& spec) { return spec.Name.find(o.Only) == std::string::npos; }),
                   volumes.end());
-    if (scenes.empty() && volumes.empty() && o.Only.find("checkerboard") == std::string::npos &&
-        std::string("checkerboard").find(o.Only) == std::string::npos)
+    if (scenes.empty() && volumes.empty() && !Wanted(o.Only, "checkerboard") && !Wanted(o.Only, "squares"))
     {
       return Fail("bench", "--scenes '" + o.Only + "': no scene's or volume's name contains it");
     }
@@ -128,8 +138,7 @@ int Run(const CLI::App& command, const Options& o)
     volumeReport.PrintSummary(std::cout, o.Out);
   }
   // The texture study, unless --scenes names something else.
-  if (o.Only.empty() || std::string("checkerboard").find(o.Only) != std::string::npos ||
-      o.Only.find("checkerboard") != std::string::npos)
+  if (Wanted(o.Only, "checkerboard"))
   {
     const std::vector<TextureRow> textures = MeasureTextures(o.Quick, frames, error);
     if (textures.empty())
@@ -159,6 +168,37 @@ int Run(const CLI::App& command, const Options& o)
       }
     }
     std::cout << "textures: " << textures.size() << " rows in " << o.Out << "/textures.md\n";
+  }
+  if (Wanted(o.Only, "squares"))
+  {
+    const std::vector<TransparencyRow> transparency = MeasureTransparency(o.Quick, frames, error);
+    if (transparency.empty())
+    {
+      return Fail("bench", "transparency: " + error);
+    }
+    if (!WriteTransparencyReport(transparency, o.Out, error))
+    {
+      return Fail("bench", error);
+    }
+    std::map<std::string, std::vector<Row>> points;
+    for (const TransparencyRow& t : transparency)
+    {
+      Row point;
+      point.Scene = t.Scene;
+      point.Method = t.Method;
+      point.Median = t.Median;
+      point.Rmse = t.Rmse;
+      points[t.Scene].push_back(point);
+    }
+    for (const auto& [scene, rows] : points)
+    {
+      const std::string plot = o.Out + "/plots/" + scene + ".png";
+      if (!Plot(rows, plot))
+      {
+        return Fail("bench", plot + ": cannot write the plot");
+      }
+    }
+    std::cout << "transparency: " << transparency.size() << " rows in " << o.Out << "/transparency.md\n";
   }
   if (scenes.empty())
   {
