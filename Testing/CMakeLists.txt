@@ -55,6 +55,7 @@ shadekit_add_image_test(normal_map)
 shadekit_add_image_test(transparency)
 shadekit_add_image_test(transparency_one_peel)
 shadekit_add_image_test(transparency_weighted)
+shadekit_add_image_test(transparency_thin_shells)
 # Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
 # phantom's projections and isosurface, a volume around a mesh.
 shadekit_add_image_test(volume_skull)

@@ -30,6 +30,10 @@ struct vtkShadeKitMaterial
   vec3 Emission{ 0.0, 0.0, 0.0 };
   double Shininess = 0.0; // >= 0, no upper limit
   double Opacity = 1.0;   // the alpha of the result, as OpenGL's diffuse alpha
+  // Thin shells (Kay and Greenberg): the opacity at grazing angles, Opacity where the surface
+  // faces the viewer, between them by sk_thin_shell_opacity() with ShellExponent; < 0: none.
+  double EdgeOpacity = -1.0;
+  double ShellExponent = 2.0;
 
   Reflection Model = Reflection::Blinn;
   // Cook-Torrance only:

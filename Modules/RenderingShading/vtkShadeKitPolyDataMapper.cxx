@@ -231,6 +231,13 @@ void vtkShadeKitPolyDataMapper::SetShininess(double n)
   this->Modified();
 }
 
+void vtkShadeKitPolyDataMapper::SetThinShell(double edgeOpacity, double exponent)
+{
+  this->Extras.EdgeOpacity = edgeOpacity;
+  this->Extras.ShellExponent = exponent;
+  this->Modified();
+}
+
 void vtkShadeKitPolyDataMapper::SetReflection(Reflection model)
 {
   this->Extras.Model = model;
@@ -564,10 +571,18 @@ void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char
   {
     inputs += std::string(qualifier) + "in vec3 " + v + "VSOutput;\n";
   }
+  if (features.ThinShell || features.Texture)
+  {
+    // What the fragment itself computes (the texture environment, a thin shell's opacity) needs
+    // the variant's defines, formulas and uniforms here too.
+    inputs += vtkShadeKitShaderBuilder::Preamble(features) + vtkShadeKitShaderChunk("texture_environment") +
+      vtkShadeKitShaderChunk("thin_shell");
+  }
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", inputs);
   vtkShaderProgram::Substitute(
     fs, "//VTK::Light::Impl",
-    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, opacity);\n" +
+    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, " +
+      FragmentOpacity(features) + ");\n" +
       std::string(features.Texture
                     ? "  vec3 skSecondary = gl_FrontFacing ? skFrontSecondaryVSOutput : skBackSecondaryVSOutput;\n"
                     : "") +
@@ -583,6 +598,14 @@ std::string vtkShadeKitPolyDataMapper::EdgeBlend(const vtkShadeKitShaderFeatures
   return features.Edges && features.Texture == textured
     ? "  gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, skEdgeCoverage);\n"
     : "";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitPolyDataMapper::FragmentOpacity(const vtkShadeKitShaderFeatures& features)
+{
+  // VTK's opacity (the property's, times a scalar's alpha), or a thin shell's from it.
+  return features.ThinShell ? "sk_fragment_opacity(opacity, normalVCVSOutput, vertexVC.xyz, cameraParallel == 1)"
+                            : "opacity";
 }
 
 //------------------------------------------------------------------------------
@@ -613,7 +636,7 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderTCoord(std::map<vtkShader::Type, vt
     const std::string coordinates =
       this->VBOs->GetNumberOfComponents(name.c_str()) == 1 ? "vec2(" + name + "VCVSOutput, 0.0)" : name + "VCVSOutput";
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    // The per-fragment lighting code already has the chunk; elsewhere it comes with the defines.
+    // The lit paths have the chunk already; an unlit draw gets it with the defines.
     if (fs.find("vec4 sk_texture_environment(") == std::string::npos)
     {
       vtkShaderProgram::Substitute(
@@ -684,8 +707,8 @@ void vtkShadeKitPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSh
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
                                shadowFactors +
                                  "  gl_FragData[0] = vec4(sk_fragment_colour(vertexVC.xyz, normalVCVSOutput, "
-                                 "cameraParallel == 1, diffuseColor, ambientColor), opacity);\n" +
-                                 EdgeBlend(features) + "  //VTK::Light::Impl\n",
+                                 "cameraParallel == 1, diffuseColor, ambientColor), " +
+                                 FragmentOpacity(features) + ");\n" + EdgeBlend(features) + "  //VTK::Light::Impl\n",
                                false);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }

@@ -115,6 +115,12 @@ public:
   void SetEmission(double r, double g, double b);
   /** Shininess with no upper limit (vtkProperty clamps SpecularPower to 128); < 0: the property's. */
   void SetShininess(double n);
+  /**
+   * Thin-shell transparency (Kay and Greenberg): the opacity at grazing angles, the property's
+   * opacity where the surface faces the viewer, between them as 1 - (1 - |N.V|)^exponent;
+   * edgeOpacity < 0 switches it off (the default).
+   */
+  void SetThinShell(double edgeOpacity, double exponent = 2.0);
   void SetLightingModel(const vtkShadeKitLightingModel& model);
   /** Cook-Torrance's physical parameters (the rest of the material comes from vtkProperty). */
   void SetPhysicalMaterial(vtkShadeKitMaterial::Fresnel fresnel, double indexOfRefraction, double roughness,
@@ -189,6 +195,8 @@ private:
   // The colours the per-vertex and per-face paths pass to the fragments, without their stage's
   // suffix: front and back, and their specular sums where a texture comes between.
   static std::vector<std::string> FacingVaryings(const vtkShadeKitShaderFeatures& features);
+  // The fragment's alpha: VTK's opacity, or a thin shell's (glsl/thin_shell.glsl).
+  static std::string FragmentOpacity(const vtkShadeKitShaderFeatures& features);
   // The texture part of the draw's feature key: whether ShadeKit applies the actor's texture.
   void TextureFeatures(vtkActor* act, vtkShadeKitShaderFeatures& features);
 

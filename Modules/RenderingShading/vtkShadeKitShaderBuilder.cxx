@@ -83,8 +83,8 @@ const std::vector<const char*>& vtkShadeKitShaderBuilder::LightingChunks()
 {
   // Each chunk uses only what comes before it.
   static const std::vector<const char*> chunks = {
-    "light_terms",    "light_directional", "light_point",     "light_spot",         "shade",
-    "vertex_colours", "face_colours",      "fragment_colour", "texture_environment"
+    "light_terms",    "light_directional", "light_point",     "light_spot",          "shade",
+    "vertex_colours", "face_colours",      "fragment_colour", "texture_environment", "thin_shell"
   };
   return chunks;
 }

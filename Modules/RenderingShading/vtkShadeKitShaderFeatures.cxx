@@ -60,6 +60,11 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Metallic); } },
     { "skShininess", 1, 0, &F::Specular, +[](const F& f) { return f.Reflection != Reflection::CookTorrance; },
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Shininess); } },
+    // Thin shells: the opacity at the silhouette and the exponent of the angle.
+    { "skEdgeOpacity", 1, 0, &F::ThinShell, nullptr,
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.EdgeOpacity); } },
+    { "skShellExponent", 1, 0, &F::ThinShell, nullptr,
+      +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.ShellExponent); } },
     // Each light, in eye coordinates: towards a directional light, minus its travel direction.
     { "ToLight", 3, directional, nullptr, nullptr,
       +[](const Inputs&, const vtkShadeKitLight& light)
@@ -230,6 +235,7 @@ vtkShadeKitShaderFeatures vtkShadeKitShaderFeatures::FromScene(const vtkShadeKit
   f.Specular = material.Model == vtkShadeKitMaterial::Reflection::CookTorrance ||
     (material.Model != vtkShadeKitMaterial::Reflection::Lambert && NonZero(material.Specular));
   f.Emission = NonZero(material.Emission);
+  f.ThinShell = material.EdgeOpacity >= 0.0;
   f.GlobalAmbient = NonZero(material.Ambient * model.GlobalAmbient);
   f.LocalViewer = model.LocalViewer;
   f.LectureAttenuation = model.AttenuationConvention == vtkShadeKitLightingModel::Attenuation::Lecture;

@@ -86,6 +86,9 @@ public:
   // uploads images of 1 or 2 components as RGBA, which needs no conversion.)
   bool TextureLuminance = false;
   vtkShadeKitTextureEnvironment::Mode TextureMode = vtkShadeKitTextureEnvironment::Mode::Modulate;
+  // Thin-shell transparency (vtkShadeKitMaterial::EdgeOpacity): each fragment's opacity from the
+  // angle between its normal and the view (glsl/thin_shell.glsl).
+  bool ThinShell = false;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
                                              const std::vector<vtkShadeKitLight>& lights,
@@ -222,6 +225,7 @@ inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[]
   { "texture", &vtkShadeKitShaderFeatures::Texture, "SK_HAS_TEXTURE" },
   { "texture-alpha", &vtkShadeKitShaderFeatures::TextureAlpha, "SK_HAS_TEXTURE_ALPHA" },
   { "texture-luminance", &vtkShadeKitShaderFeatures::TextureLuminance, "SK_HAS_TEXTURE_LUMINANCE" },
+  { "thin-shell", &vtkShadeKitShaderFeatures::ThinShell, "SK_HAS_THIN_SHELL" },
 };
 
 #endif

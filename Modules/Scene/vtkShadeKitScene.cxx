@@ -258,6 +258,7 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   mapper->SetPhysicalMaterial(material.Fresnel, material.IndexOfRefraction, material.Roughness, material.Metallic);
   mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
   mapper->SetShininess(material.Shininess);
+  mapper->SetThinShell(material.EdgeOpacity, material.ShellExponent);
   mapper->SetLightingModel(lightingModel);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);

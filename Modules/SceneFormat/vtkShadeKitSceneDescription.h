@@ -164,6 +164,10 @@ struct vtkShadeKitSceneDescription
     // data; Strength scales their tilt (VTK's NormalScale). Uses the texture's coordinates.
     Texture NormalMap;
     double NormalStrength = 1.0;
+    // Thin-shell transparency ("thin_shell", Kay and Greenberg): the opacity at grazing angles
+    // (< 0: none) and the exponent of the angle's term.
+    double EdgeOpacity = -1.0;
+    double ShellExponent = 2.0;
     std::set<std::string> Given; // keys the scene set explicitly (a mesh's .mtl fills the others)
   };
 

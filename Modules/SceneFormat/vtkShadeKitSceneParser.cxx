@@ -374,6 +374,15 @@ void ParseMaterial(const json& value, const std::string& path, const std::string
   {
     ParseTexture(*texture, r.Child("texture"), baseDirectory, files, material.Map);
   }
+  if (const json* shell = r.Find("thin_shell"))
+  {
+    ObjectReader t(*shell, r.Child("thin_shell"));
+    material.EdgeOpacity = t.Number("edge_opacity", 1.0);
+    Require(material.EdgeOpacity >= 0 && material.EdgeOpacity <= 1, t.Child("edge_opacity"), "must be from 0 to 1");
+    material.ShellExponent = t.Number("exponent", material.ShellExponent);
+    Require(material.ShellExponent > 0 && material.ShellExponent <= 1000, t.Child("exponent"), "must be in (0, 1000]");
+    t.Finish();
+  }
   if (const json* normalMap = r.Find("normal_map"))
   {
     material.NormalMap.Space = vtkShadeKitSceneDescription::ColourSpace::Linear;
@@ -826,7 +835,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   {
     if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
     {
-      for (const char* key : { "texture", "normal_map" })
+      for (const char* key : { "texture", "normal_map", "thin_shell" })
       {
         Require(!material->is_object() || !material->contains(key), r.Child("material") + "." + key,
                 "does not apply to a volume (it has no surface)");

@@ -187,3 +187,13 @@ SK_INLINE real sk_cook_torrance_specular(vec3 N, vec3 L, vec3 V, real roughness)
   return SK_PI * sk_ggx_distribution(N, H, alpha) * sk_smith_ggx(NdotV, NdotL, alpha) /
     (4.0 * NdotV);
 }
+
+// Thin shells (Kay and Greenberg, 1979): a curved translucent shell is seen through more of its
+// thickness at grazing angles, so it transmits less there. Its transmission goes from
+// 1 - faceOpacity where it faces the viewer (|cosView| = 1) to 1 - edgeOpacity at its silhouette
+// (cosView = 0): t = t_edge + (t_face - t_edge) (1 - (1 - |cosView|)^exponent). The opacity, 1 - t.
+SK_INLINE real sk_thin_shell_opacity(real faceOpacity, real edgeOpacity, real cosView, real exponent)
+{
+  real through = 1.0 - sk_power(1.0 - min(abs(cosView), 1.0), exponent);
+  return mix(edgeOpacity, faceOpacity, through);
+}

@@ -18,7 +18,9 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitLightingEquation.h"
+#include "vtkShadeKitLightingFormulas.h"
 #include "vtkShadeKitTextureEnvironment.h"
+#include "vtkSphereSource.h"
 #include "vtkTexture.h"
 
 #include <gtest/gtest.h>
@@ -242,3 +244,83 @@ INSTANTIATE_TEST_SUITE_P(Textures, TexturedShading,
                                             ::testing::Values(Mode::Modulate, Mode::Replace, Mode::Decal),
                                             ::testing::Bool()),
                          VariantName);
+
+//------------------------------------------------------------------------------
+// Thin shells (Kay and Greenberg): a unit-bright sphere over black, its back faces culled, drawn
+// opaque so that each pixel is its front fragment's alpha; that alpha against the formula at
+// the pixel's exact normal (N.V = sqrt(1 - r^2) in parallel projection).
+TEST(ThinShells, EachFragmentsOpacityFollowsTheAngleToTheEye)
+{
+  for (Shading shading : { Shading::Phong, Shading::Gouraud, Shading::Flat })
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(96);
+    sphere->SetPhiResolution(48);
+    sphere->SetRadius(1);
+    vtkNew<vtkShadeKitPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    mapper->SetShadingModel(shading);
+    mapper->SetThinShell(1.0, 2.0);
+    vtkShadeKitLightingModel model;
+    model.GlobalAmbient = vec3(1.0);
+    mapper->SetLightingModel(model);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->ForceOpaqueOn();
+    vtkProperty* p = actor->GetProperty();
+    p->SetAmbient(1);
+    p->SetAmbientColor(1, 1, 1);
+    p->SetDiffuse(0);
+    p->SetOpacity(0.2);
+    p->BackfaceCullingOn();
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(actor);
+    renderer->AutomaticLightCreationOff();
+    // A light that adds nothing (VTK draws a scene without lights unlit).
+    vtkNew<vtkLight> dark;
+    dark->SetLightTypeToSceneLight();
+    dark->SetDiffuseColor(0, 0, 0);
+    dark->SetSpecularColor(0, 0, 0);
+    renderer->AddLight(dark);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(0, 0, 5);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(1.1);
+    camera->SetClippingRange(1, 10);
+    vtkNew<vtkShadeKitEGLRenderWindow> window;
+    window->SetSize(Size, Size);
+    window->SetMultiSamples(0);
+    window->AddRenderer(renderer);
+    window->Render();
+    ASSERT_TRUE(mapper->GetLastFeatures().ThinShell) << mapper->GetLastFeatures().Describe();
+    vtkNew<vtkFloatArray> pixels;
+    pixels->SetNumberOfComponents(4);
+    ASSERT_EQ(window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, pixels), VTK_OK);
+    int compared = 0, close = 0;
+    double worst = 0;
+    for (int j = 0; j < Size; ++j)
+    {
+      for (int i = 0; i < Size; ++i)
+      {
+        const double x = (i + 0.5 - Size / 2.0) * 2.2 / Size, y = (j + 0.5 - Size / 2.0) * 2.2 / Size;
+        const double r2 = x * x + y * y;
+        if (r2 > 0.9 * 0.9)
+        {
+          continue; // near the silhouette the tessellation's normals are not the sphere's
+        }
+        const double expected = vtkShadeKitGLSL::sk_thin_shell_opacity(0.2, 1.0, std::sqrt(1 - r2), 2.0);
+        // Flat shading: each face's one normal.
+        const double tolerance = shading == Shading::Flat ? 0.03 : 0.01;
+        const double difference = std::fabs(pixels->GetComponent(j * Size + i, 0) - expected);
+        ++compared;
+        close += difference <= tolerance ? 1 : 0;
+        worst = std::max(worst, difference);
+      }
+    }
+    std::cout << mapper->GetLastFeatures().Describe() << ": " << close << " of " << compared << " pixels, worst "
+              << worst << "\n";
+    EXPECT_GT(compared, Size * Size / 2);
+    EXPECT_GE(close, compared * 99 / 100);
+  }
+}

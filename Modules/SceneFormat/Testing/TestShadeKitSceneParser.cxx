@@ -580,3 +580,24 @@ TEST(SceneParser, ReadsTexturesAndNormalMaps)
               .find("objects[0].material.texture: expected an image file path or an object, got number"),
             std::string::npos);
 }
+
+TEST(SceneParser, ReadsThinShells)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"}, "material": {"opacity": 0.2,
+    "thin_shell": {"edge_opacity": 0.9, "exponent": 3}}}, {"source": {"type": "sphere"},
+    "material": {"thin_shell": {}}}, {"source": {"type": "sphere"}}]})",
+                    scene, error))
+    << error;
+  EXPECT_EQ(scene.Objects.at(0).Surface.EdgeOpacity, 0.9);
+  EXPECT_EQ(scene.Objects.at(0).Surface.ShellExponent, 3.0);
+  EXPECT_EQ(scene.Objects.at(1).Surface.EdgeOpacity, 1.0) << "opaque at the rim by default";
+  EXPECT_LT(scene.Objects.at(2).Surface.EdgeOpacity, 0.0) << "none without the key";
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"thin_shell": {"exponent": 0}}}]})")
+              .find("objects[0].material.thin_shell.exponent: must be in (0, 1000]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "material": {"thin_shell": {"edge_opacity": 2}}}]})")
+              .find("objects[0].material.thin_shell.edge_opacity: must be from 0 to 1"),
+            std::string::npos);
+}
