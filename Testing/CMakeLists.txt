@@ -254,7 +254,7 @@ shadekit_add_cli_test(Bench.QuickTextures 0
 # computed on the CPU (RMSE 0.00...).
 shadekit_add_cli_test(Bench.QuickTransparency 0
   COMMAND ${sk} bench --quick --scenes squares --out "${bench_out}-transparency"
-  STDOUT "transparency: 8 rows in "
+  STDOUT "transparency: 10 rows in "
   FILE_MATCHES "${bench_out}-transparency/transparency.csv|^scene,method,layers,size,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline.squares_2_96,exact,2,96,[^,]*,[^,]*,[^,]*,[^,]*,0\\.000[0-9]*,0\\.00[0-7][0-9]*,.*squares_8_96,exact,8,96,[^,]*,[^,]*,[^,]*,[^,]*,0\\.00[0-9]*,0\\.00[0-7][0-9]*,")
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
   STDERR "--budget '2': expected a number in \\(0, 1\\]")

@@ -53,7 +53,7 @@ by ShadeKit's with each filter (nearest, bilinear, trilinear mipmaps, anisotropi
 screen-space coordinates; times and the error against the exact area-averaged checks in
 DIR/textures.csv, DIR/textures.md and DIR/plots/checkerboard_*.png.
 Transparency then: 2 to 16 nested translucent squares drawn front first by each transparency
-method (exact, peeling, weighted, unsorted); times and the error against the linear blend
+method (exact, peeling, weighted, average, unsorted); times and the error against the linear blend
 computed on the CPU in DIR/transparency.csv, DIR/transparency.md and DIR/plots/squares_*.png.)";
 
 struct Options

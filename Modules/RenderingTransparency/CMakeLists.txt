@@ -1,3 +1,4 @@
 vtk_module_add_module(ShadeKit::RenderingTransparency
   CLASSES
-    vtkShadeKitSortedTranslucentPass)
+    vtkShadeKitSortedTranslucentPass
+    vtkShadeKitWeightedTranslucentPass)

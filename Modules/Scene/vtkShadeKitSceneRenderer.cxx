@@ -22,6 +22,7 @@
 #include "vtkShadeKitScene.h"
 #include "vtkShadeKitSortedTranslucentPass.h"
 #include "vtkShadeKitVolumeRayCastMapper.h"
+#include "vtkShadeKitWeightedTranslucentPass.h"
 #include "vtkTextureObject.h"
 #include "vtkTranslucentPass.h"
 #include "vtkVolume.h"
@@ -125,8 +126,12 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
       break;
     }
     case Method::Weighted:
+    case Method::Average:
     {
-      vtkNew<vtkOrderIndependentTranslucentPass> weighted;
+      auto weighted = translucency.Method == Method::Weighted
+        ? vtkSmartPointer<vtkOrderIndependentTranslucentPass>(
+            vtkSmartPointer<vtkShadeKitWeightedTranslucentPass>::New())
+        : vtkSmartPointer<vtkOrderIndependentTranslucentPass>::New();
       weighted->SetTranslucentPass(vtkNew<vtkTranslucentPass>());
       steps->SetTranslucentPass(weighted);
       break;

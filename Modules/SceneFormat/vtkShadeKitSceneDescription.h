@@ -315,7 +315,8 @@ struct vtkShadeKitSceneDescription
   {
     Exact,    // every fragment kept, sorted per pixel: the reference
     Peeling,  // VTK's dual depth peeling, Peels layers (0: until none is left)
-    Weighted, // VTK's weighted-average order-independent transparency: one pass, approximate
+    Weighted, // McGuire and Bavoil's weighted blended transparency: one pass, approximate
+    Average,  // VTK's weighted average (by alpha only): one pass, approximate
     Unsorted  // blended in the order drawn (VTK's plain translucent pass): wrong where they overlap
   };
   struct Transparency
@@ -424,6 +425,7 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::TransparencyMethod,
                          { vtkShadeKitSceneDescription::TransparencyMethod::Exact, "exact" },
                          { vtkShadeKitSceneDescription::TransparencyMethod::Peeling, "peeling" },
                          { vtkShadeKitSceneDescription::TransparencyMethod::Weighted, "weighted" },
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Average, "average" },
                          { vtkShadeKitSceneDescription::TransparencyMethod::Unsorted, "unsorted" });
 #undef VTK_SHADEKIT_SCENE_NAMES
 

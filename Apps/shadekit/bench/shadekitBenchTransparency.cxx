@@ -90,7 +90,7 @@ std::vector<TransparencyRow> MeasureTransparency(bool quick, int frames, std::st
     }
     const std::string scene = "squares_" + std::to_string(layers) + "_" + std::to_string(size);
     double baseline = 0;
-    for (const char* method : { "exact", "peeling", "weighted", "unsorted" })
+    for (const char* method : { "exact", "peeling", "weighted", "average", "unsorted" })
     {
       vtkShadeKitSceneDescription description;
       if (!vtkShadeKitSceneParser::ParseText(SceneText(squares, method, size), scene + ".json",

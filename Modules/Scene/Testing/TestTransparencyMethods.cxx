@@ -105,9 +105,9 @@ TEST(TransparencyMethods, ExactIsTheLinearBlendPeelingNearlyTheOthersApproximate
   {
     const auto squares = Squares(count);
     const auto expected = BackToFront(squares);
-    double errors[4] = {};
-    const char* methods[] = { "exact", "peeling", "weighted", "unsorted" };
-    for (int m = 0; m < 4; ++m)
+    double errors[5] = {};
+    const char* methods[] = { "exact", "peeling", "weighted", "unsorted", "average" };
+    for (int m = 0; m < 5; ++m)
     {
       std::string error;
       const auto centre = Centre(squares, methods[m], error);
@@ -115,12 +115,14 @@ TEST(TransparencyMethods, ExactIsTheLinearBlendPeelingNearlyTheOthersApproximate
       errors[m] = Distance(centre, expected);
     }
     std::cout << count << " layers: largest channel error exact " << errors[0] << ", peeling " << errors[1]
-              << ", weighted " << errors[2] << ", unsorted " << errors[3] << "\n";
+              << ", weighted " << errors[2] << ", VTK's average " << errors[4] << ", unsorted " << errors[3] << "\n";
     EXPECT_LT(errors[0], 1e-5) << count << " layers"; // a float target: exact but for float rounding
     // VTK's dual depth peeling blends in RGBA16F targets: 11-bit mantissas, layer after layer.
     EXPECT_LT(errors[1], 0.01) << count << " layers";
     EXPECT_GT(errors[1], errors[0]);
-    EXPECT_GT(errors[2], 0.01) << count << " layers: the weighted average is an approximation";
+    EXPECT_GT(errors[2], 0.01) << count << " layers: weighted blending is an approximation";
+    EXPECT_GT(errors[4], 0.01) << count << " layers: so is VTK's weighted average";
+    EXPECT_LT(errors[2], errors[4]) << count << " layers: the depth weight brings the front layers forward";
     EXPECT_GT(errors[3], 0.05) << count << " layers drawn front to back and blended as drawn";
   }
 }
@@ -136,7 +138,7 @@ TEST(TransparencyMethods, PeelsAreOnlyForPeeling)
   EXPECT_FALSE(vtkShadeKitSceneParser::ParseText(R"({"transparency": {"method": "sorted"},
     "objects": [{"source": {"type": "sphere"}}]})",
                                                  "t.json", Scenes, description, error));
-  EXPECT_NE(error.find("transparency.method: 'sorted' is not one of: exact, peeling, weighted, unsorted"),
+  EXPECT_NE(error.find("transparency.method: 'sorted' is not one of: exact, peeling, weighted, average, unsorted"),
             std::string::npos)
     << error;
 }
