@@ -16,6 +16,7 @@ add_executable(shadekit
   bench/shadekitBenchReport.cxx
   bench/shadekitBenchPlot.cxx
   bench/shadekitBenchVolume.cxx
+  bench/shadekitBenchStudy.cxx
   bench/shadekitBenchTexture.cxx
   bench/shadekitBenchTransparency.cxx)
 target_link_libraries(shadekit PRIVATE

@@ -29,7 +29,6 @@
 
 #include <algorithm>
 #include <iostream>
-#include <map>
 #include <memory>
 
 namespace
@@ -137,68 +136,31 @@ int Run(const CLI::App& command, const Options& o)
   {
     volumeReport.PrintSummary(std::cout, o.Out);
   }
-  // The texture study, unless --scenes names something else.
-  if (Wanted(o.Only, "checkerboard"))
+  // The smaller studies, unless --scenes names something else.
+  const struct
   {
-    const std::vector<TextureRow> textures = MeasureTextures(o.Quick, frames, error);
-    if (textures.empty())
+    const char* Family; // the start of their scenes' names
+    std::vector<StudyRow> (*Measure)(bool, int, std::string&);
+    StudyTable (*Table)();
+  } studies[] = { { "checkerboard", MeasureTextures, TextureTable },
+                  { "squares", MeasureTransparency, TransparencyTable } };
+  for (const auto& study : studies)
+  {
+    if (!Wanted(o.Only, study.Family))
     {
-      return Fail("bench", "textures: " + error);
+      continue;
     }
-    if (!WriteTextureReport(textures, o.Out, error))
+    const StudyTable table = study.Table();
+    const std::vector<StudyRow> rows = study.Measure(o.Quick, frames, error);
+    if (rows.empty())
+    {
+      return Fail("bench", table.Name + ": " + error);
+    }
+    if (!WriteStudy(rows, table, o.Out, error))
     {
       return Fail("bench", error);
     }
-    std::map<std::string, std::vector<Row>> points;
-    for (const TextureRow& t : textures)
-    {
-      Row point;
-      point.Scene = t.Scene;
-      point.Method = t.Method;
-      point.Median = t.Median;
-      point.Rmse = t.Rmse;
-      points[t.Scene].push_back(point);
-    }
-    for (const auto& [scene, rows] : points)
-    {
-      const std::string plot = o.Out + "/plots/" + scene + ".png";
-      if (!Plot(rows, plot))
-      {
-        return Fail("bench", plot + ": cannot write the plot");
-      }
-    }
-    std::cout << "textures: " << textures.size() << " rows in " << o.Out << "/textures.md\n";
-  }
-  if (Wanted(o.Only, "squares"))
-  {
-    const std::vector<TransparencyRow> transparency = MeasureTransparency(o.Quick, frames, error);
-    if (transparency.empty())
-    {
-      return Fail("bench", "transparency: " + error);
-    }
-    if (!WriteTransparencyReport(transparency, o.Out, error))
-    {
-      return Fail("bench", error);
-    }
-    std::map<std::string, std::vector<Row>> points;
-    for (const TransparencyRow& t : transparency)
-    {
-      Row point;
-      point.Scene = t.Scene;
-      point.Method = t.Method;
-      point.Median = t.Median;
-      point.Rmse = t.Rmse;
-      points[t.Scene].push_back(point);
-    }
-    for (const auto& [scene, rows] : points)
-    {
-      const std::string plot = o.Out + "/plots/" + scene + ".png";
-      if (!Plot(rows, plot))
-      {
-        return Fail("bench", plot + ": cannot write the plot");
-      }
-    }
-    std::cout << "transparency: " << transparency.size() << " rows in " << o.Out << "/transparency.md\n";
+    std::cout << table.Name << ": " << rows.size() << " rows in " << o.Out << "/" << table.Name << ".md\n";
   }
   if (scenes.empty())
   {

@@ -21,9 +21,6 @@
 #include "vtkTexture.h"
 
 #include <cmath>
-#include <fstream>
-#include <iomanip>
-#include <map>
 #include <sstream>
 
 namespace shadekit::bench
@@ -61,7 +58,7 @@ const std::vector<Method>& TextureMethods()
 }
 } // namespace
 
-std::vector<TextureRow> MeasureTextures(bool quick, int frames, std::string& error)
+std::vector<StudyRow> MeasureTextures(bool quick, int frames, std::string& error)
 {
   const std::string file = vtkShadeKitSceneParser::ExternalDataDirectory() + "/textures/checkerboard.png";
   vtkNew<vtkShadeKitOpenImageIOReader> reader;
@@ -73,7 +70,7 @@ std::vector<TextureRow> MeasureTextures(bool quick, int frames, std::string& err
     return {};
   }
   const int size = quick ? 128 : 384;
-  std::vector<TextureRow> rows;
+  std::vector<StudyRow> rows;
   for (double repeats : { 1.0, 8.0 })
   {
     const std::string scene = std::string("checkerboard_x") + (repeats == 1.0 ? "1" : "8") + "_" + std::to_string(size);
@@ -141,11 +138,12 @@ std::vector<TextureRow> MeasureTextures(bool quick, int frames, std::string& err
       window->AddRenderer(renderer);
       vtkNew<vtkFloatArray> pixels;
       const FrameTimes times = TimeFrames(window, size, frames, pixels);
-      TextureRow row;
+      StudyRow row;
       row.Scene = scene;
       row.Method = method.Name;
-      row.Size = size;
-      row.Repeats = repeats;
+      std::ostringstream repeated;
+      repeated << repeats;
+      row.Extra = { std::to_string(size), repeated.str() };
       row.First = times.First;
       row.Median = times.Median;
       row.Min = times.Min;
@@ -174,33 +172,11 @@ std::vector<TextureRow> MeasureTextures(bool quick, int frames, std::string& err
   return rows;
 }
 
-bool WriteTextureReport(const std::vector<TextureRow>& rows, const std::string& folder, std::string& error)
+StudyTable TextureTable()
 {
-  std::ostringstream csv, markdown;
-  csv << "scene,method,size,repeats,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n";
-  markdown << "# Texture filtering: each filter against the exact, area-averaged checkerboard\n\n"
-           << "| scene | method | ms (median) | of VTK's | first frame ms | RMSE | max error |\n"
-           << "|---|---|---|---|---|---|---|\n";
-  for (const TextureRow& r : rows)
-  {
-    csv << r.Scene << "," << r.Method << "," << r.Size << "," << r.Repeats << "," << r.Median << "," << r.Min << ","
-        << r.Max << "," << r.First << "," << r.Rmse << "," << r.MaxError << "," << r.Baseline << "\n";
-    markdown << "| " << r.Scene << " | " << r.Method << " | " << std::fixed << std::setprecision(2) << r.Median << " | "
-             << (r.Baseline > 0 ? r.Median / r.Baseline : 0.0) << " | " << r.First << " | " << std::setprecision(4)
-             << r.Rmse << " | " << r.MaxError << " |\n"
-             << std::defaultfloat;
-  }
-  for (const auto& [name, text] :
-       { std::make_pair("textures.csv", csv.str()), std::make_pair("textures.md", markdown.str()) })
-  {
-    std::ofstream out(folder + "/" + name);
-    out << text;
-    if (!out)
-    {
-      error = folder + "/" + name + ": cannot write it";
-      return false;
-    }
-  }
-  return true;
+  return { "textures",
+           "Texture filtering: each filter against the exact, area-averaged checkerboard",
+           { "size", "repeats" },
+           "VTK's" };
 }
 } // namespace shadekit::bench

@@ -5,26 +5,19 @@
 #ifndef shadekitBenchTexture_h
 #define shadekitBenchTexture_h
 
+#include "shadekitBenchStudy.h"
+
 #include <string>
 #include <vector>
 
 namespace shadekit::bench
 {
-struct TextureRow
-{
-  std::string Scene, Method;
-  int Size = 0;
-  double Repeats = 1;
-  double First = 0, Median = 0, Min = 0, Max = 0; // ms
-  double Rmse = 0, MaxError = 0;
-  double Baseline = 0; // the stock mapper's median on the same scene
-};
+// Every scene's rows (extra columns: size, repeats); empty with `error` if the checkerboard
+// cannot be read.
+std::vector<StudyRow> MeasureTextures(bool quick, int frames, std::string& error);
 
-// Every scene's rows; empty with `error` if the checkerboard cannot be read.
-std::vector<TextureRow> MeasureTextures(bool quick, int frames, std::string& error);
-
-// folder/textures.csv and folder/textures.md; false with `error` if one cannot be written.
-bool WriteTextureReport(const std::vector<TextureRow>& rows, const std::string& folder, std::string& error);
+// How the rows are written.
+StudyTable TextureTable();
 } // namespace shadekit::bench
 
 #endif

@@ -10,8 +10,6 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <sstream>
 
 namespace shadekit::bench
@@ -60,10 +58,10 @@ std::string SceneText(const std::vector<Square>& squares, const std::string& met
 }
 } // namespace
 
-std::vector<TransparencyRow> MeasureTransparency(bool quick, int frames, std::string& error)
+std::vector<StudyRow> MeasureTransparency(bool quick, int frames, std::string& error)
 {
   const int size = quick ? 96 : 384;
-  std::vector<TransparencyRow> rows;
+  std::vector<StudyRow> rows;
   for (int layers : quick ? std::vector<int>{ 2, 8 } : std::vector<int>{ 2, 4, 8, 16 })
   {
     const auto squares = Squares(layers);
@@ -108,11 +106,10 @@ std::vector<TransparencyRow> MeasureTransparency(bool quick, int frames, std::st
       }
       vtkNew<vtkFloatArray> pixels;
       const FrameTimes times = TimeFrames(renderer->GetRenderWindow(), size, frames, pixels);
-      TransparencyRow row;
+      StudyRow row;
       row.Scene = scene;
       row.Method = method;
-      row.Layers = layers;
-      row.Size = size;
+      row.Extra = { std::to_string(layers), std::to_string(size) };
       row.First = times.First;
       row.Median = times.Median;
       row.Min = times.Min;
@@ -136,33 +133,11 @@ std::vector<TransparencyRow> MeasureTransparency(bool quick, int frames, std::st
   return rows;
 }
 
-bool WriteTransparencyReport(const std::vector<TransparencyRow>& rows, const std::string& folder, std::string& error)
+StudyTable TransparencyTable()
 {
-  std::ostringstream csv, markdown;
-  csv << "scene,method,layers,size,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n";
-  markdown << "# Transparency: each method against the linear blend computed on the CPU\n\n"
-           << "| scene | method | ms (median) | of exact's | first frame ms | RMSE | max error |\n"
-           << "|---|---|---|---|---|---|---|\n";
-  for (const TransparencyRow& r : rows)
-  {
-    csv << r.Scene << "," << r.Method << "," << r.Layers << "," << r.Size << "," << r.Median << "," << r.Min << ","
-        << r.Max << "," << r.First << "," << r.Rmse << "," << r.MaxError << "," << r.Baseline << "\n";
-    markdown << "| " << r.Scene << " | " << r.Method << " | " << std::fixed << std::setprecision(2) << r.Median << " | "
-             << (r.Baseline > 0 ? r.Median / r.Baseline : 0.0) << " | " << r.First << " | " << std::setprecision(4)
-             << r.Rmse << " | " << r.MaxError << " |\n"
-             << std::defaultfloat;
-  }
-  for (const auto& [name, text] :
-       { std::make_pair("transparency.csv", csv.str()), std::make_pair("transparency.md", markdown.str()) })
-  {
-    std::ofstream out(folder + "/" + name);
-    out << text;
-    if (!out)
-    {
-      error = folder + "/" + name + ": cannot write it";
-      return false;
-    }
-  }
-  return true;
+  return { "transparency",
+           "Transparency: each method against the linear blend computed on the CPU",
+           { "layers", "size" },
+           "exact's" };
 }
 } // namespace shadekit::bench

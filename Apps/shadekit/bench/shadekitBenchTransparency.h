@@ -4,25 +4,18 @@
 #ifndef shadekitBenchTransparency_h
 #define shadekitBenchTransparency_h
 
+#include "shadekitBenchStudy.h"
+
 #include <string>
 #include <vector>
 
 namespace shadekit::bench
 {
-struct TransparencyRow
-{
-  std::string Scene, Method;
-  int Layers = 0, Size = 0;
-  double First = 0, Median = 0, Min = 0, Max = 0; // ms
-  double Rmse = 0, MaxError = 0;
-  double Baseline = 0; // the exact method's median on the same scene
-};
+// Every scene's rows (extra columns: layers, size); empty with `error` if a method fails.
+std::vector<StudyRow> MeasureTransparency(bool quick, int frames, std::string& error);
 
-// Every scene's rows; empty with `error` if a method fails.
-std::vector<TransparencyRow> MeasureTransparency(bool quick, int frames, std::string& error);
-
-// folder/transparency.csv and folder/transparency.md; false with `error` if one cannot be written.
-bool WriteTransparencyReport(const std::vector<TransparencyRow>& rows, const std::string& folder, std::string& error);
+// How the rows are written.
+StudyTable TransparencyTable();
 } // namespace shadekit::bench
 
 #endif

@@ -11,6 +11,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,28 @@ namespace
 {
 const std::string Scenes = SHADEKIT_DATA_DIR "/Scenes";
 const int Width = 160, Height = 100;
+
+// The image of the scene `text` (its files relative to `folder`); null, with a failure added, if
+// it does not parse or render.
+vtkSmartPointer<vtkImageData> RenderText(const std::string& text, const std::string& folder, bool allowAnyPath = false)
+{
+  vtkShadeKitSceneDescription description;
+  std::string error;
+  if (!vtkShadeKitSceneParser::ParseText(text, "test.json", folder, description, error, allowAnyPath))
+  {
+    ADD_FAILURE() << error;
+    return nullptr;
+  }
+  vtkNew<vtkShadeKitScene> scene;
+  scene->SetDescription(description);
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  if (!renderer->Render(scene))
+  {
+    ADD_FAILURE() << renderer->GetErrorMessage();
+    return nullptr;
+  }
+  return renderer->GetImage();
+}
 
 vtkShadeKitCheckerboard::Camera View()
 {
@@ -55,20 +78,9 @@ std::string Scene(const std::string& filter, double repeats, int resolution, con
 double Error(const std::string& filter, double repeats, int resolution = 1,
              const std::string& interpolation = "perspective")
 {
-  vtkShadeKitSceneDescription description;
-  std::string error;
-  if (!vtkShadeKitSceneParser::ParseText(Scene(filter, repeats, resolution, interpolation), "filters.json", Scenes,
-                                         description, error))
+  vtkSmartPointer<vtkImageData> image = RenderText(Scene(filter, repeats, resolution, interpolation), Scenes);
+  if (!image)
   {
-    ADD_FAILURE() << error;
-    return -1;
-  }
-  vtkNew<vtkShadeKitScene> scene;
-  scene->SetDescription(description);
-  vtkNew<vtkShadeKitSceneRenderer> renderer;
-  if (!renderer->Render(scene))
-  {
-    ADD_FAILURE() << renderer->GetErrorMessage();
     return -1;
   }
   vtkShadeKitCheckerboard::Plane plane;
@@ -82,7 +94,7 @@ double Error(const std::string& filter, double repeats, int resolution = 1,
   {
     reference = references.emplace(repeats, vtkShadeKitCheckerboard(View(), plane, Width, Height, 24)).first;
   }
-  vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+  vtkDataArray* rgba = image->GetPointData()->GetScalars();
   double sum = 0;
   int count = 0;
   for (int y = 0; y < Height; ++y)
@@ -168,27 +180,13 @@ double RenderedGrey(const std::string& file, int type, double texel, const std::
     ADD_FAILURE() << "could not write " << path;
     return -1;
   }
-  vtkShadeKitSceneDescription description;
-  std::string error;
   const std::string text = R"({"image": {"width": 16, "height": 16}, "camera": {"position": [0, 0, 3]},
     "objects": [{"source": {"type": "plane", "width": 4, "height": 4}, "shading": "constant",
     "material": {"texture": {"file": ")" +
     path + R"(", "mode": "replace", "filter": "nearest", "colour_space": ")" + space + R"("}}}]})";
-  if (!vtkShadeKitSceneParser::ParseText(text, "grey.json", SHADEKIT_TEST_TEMP_DIR, description, error, true))
-  {
-    ADD_FAILURE() << error;
-    return -1;
-  }
-  vtkNew<vtkShadeKitScene> scene;
-  scene->SetDescription(description);
-  vtkNew<vtkShadeKitSceneRenderer> renderer;
-  if (!renderer->Render(scene))
-  {
-    ADD_FAILURE() << renderer->GetErrorMessage();
-    return -1;
-  }
+  vtkSmartPointer<vtkImageData> rendered = RenderText(text, SHADEKIT_TEST_TEMP_DIR, true);
   std::remove(path.c_str());
-  return renderer->GetImage()->GetPointData()->GetScalars()->GetComponent(8 * 16 + 8, 0);
+  return rendered ? rendered->GetPointData()->GetScalars()->GetComponent(8 * 16 + 8, 0) : -1;
 }
 } // namespace
 
@@ -259,16 +257,9 @@ TEST(NormalMaps, EachPixelIsLitWithItsTexelsNormal)
         shading + R"(", "reflection": "lambert", "material": {"ambient": 0, "diffuse": 1,
         "normal_map": {"file": ")" +
         path + R"(", "filter": "nearest", "strength": )" + std::to_string(strength) + "}}}]}";
-      vtkShadeKitSceneDescription description;
-      std::string error;
-      ASSERT_TRUE(
-        vtkShadeKitSceneParser::ParseText(text, "bumps.json", SHADEKIT_TEST_TEMP_DIR, description, error, true))
-        << error;
-      vtkNew<vtkShadeKitScene> scene;
-      scene->SetDescription(description);
-      vtkNew<vtkShadeKitSceneRenderer> renderer;
-      ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
-      vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+      vtkSmartPointer<vtkImageData> rendered = RenderText(text, SHADEKIT_TEST_TEMP_DIR, true);
+      ASSERT_NE(rendered, nullptr);
+      vtkDataArray* rgba = rendered->GetPointData()->GetScalars();
       int close = 0;
       double worst = 0;
       for (int y = 0; y < size; ++y)
