@@ -556,6 +556,8 @@ def make_images():
     write("image_bad_crc.png", png(4, 4, rows, corrupt_crc=True))
     # IHDR says 100000 x 100000 (40 GB of RGBA), the data holds 4 x 4.
     write("image_huge_dimensions.png", png(4, 4, rows, ihdr_size=(100000, 100000)))
+    # A texture with 0 width: the header says so.
+    write("image_zero_width.png", png(4, 4, rows, ihdr_size=(0, 4)))
     write("image_nan.exr", exr(4, 4, lambda x, y: (NAN if (x, y) == (1, 2) else 0.5, 0.5, 0.5, 1.0)))
     write("image_inf.exr", exr(4, 4, lambda x, y: (0.5, INF if (x, y) == (3, 0) else 0.5, 0.5, 1.0)))
     write("image_valid_4x4.exr", exr(4, 4, lambda x, y: (0.25, 0.5, 0.75, 1.0)))
