@@ -127,8 +127,14 @@ while (NOT manifest STREQUAL "")
     endif ()
     if (SHADEKIT_SANITIZE)
       # OpenImageIO's own leak on a broken PNG is suppressed by its frame (Testing/Support/lsan.supp),
-      # which LeakSanitizer sees only with the slow unwinder.
-      set_tests_properties("Bad.${case}.compare" "Bad.${case}.compare_second" "Bad.${case}.texture" PROPERTIES
+      # which LeakSanitizer sees only with the slow unwinder. A valid texture renders, and the slow
+      # unwinder on each of the GL driver's allocations would take minutes: it keeps the fast one
+      # (a valid image does not leak).
+      set(slow "Bad.${case}.compare" "Bad.${case}.compare_second")
+      if (NOT status EQUAL 0)
+        list(APPEND slow "Bad.${case}.texture")
+      endif ()
+      set_tests_properties(${slow} PROPERTIES
         ENVIRONMENT "ASAN_OPTIONS=${SHADEKIT_ASAN_OPTIONS}:fast_unwind_on_malloc=0")
     endif ()
     continue()
