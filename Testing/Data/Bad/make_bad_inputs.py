@@ -178,6 +178,13 @@ def make_obj():
     write("obj_library.mtl", "# ShadeKit hostile-input corpus: a valid library\nnewmtl red\nKd 0.8 0.1 0.1\n")
     write("obj_material_not_in_library.obj", obj(["1 2 3"], extra="mtllib obj_library.mtl\nusemtl blue\n"))
     write("obj_mtl_nan.mtl", "newmtl bad\nKd 0.5 nan 0.5\n")
+    # map_Kd: a texture that does not exist, one outside the folder, one with no file.
+    write("obj_map_missing.mtl", "newmtl m\nmap_Kd -s 1 1 1 no_such_texture.png\n")
+    write("obj_map_missing.obj", obj(["1 2 3"], extra="mtllib obj_map_missing.mtl\nusemtl m\n"))
+    write("obj_map_escape.mtl", "newmtl m\nmap_Kd ../../../Data/Textures/uv_grid.png\n")
+    write("obj_map_escape.obj", obj(["1 2 3"], extra="mtllib obj_map_escape.mtl\nusemtl m\n"))
+    write("obj_map_no_file.mtl", "newmtl m\nmap_Kd\n")
+    write("obj_map_no_file.obj", obj(["1 2 3"], extra="mtllib obj_map_no_file.mtl\nusemtl m\n"))
     write("obj_mtl_nan.obj", obj(["1 2 3"], extra="mtllib obj_mtl_nan.mtl\nusemtl bad\n"))
     # VALID: an OBJ with its library beside it.
     write("obj_valid_with_material.obj", obj(["1 2 3"], extra="mtllib obj_library.mtl\nusemtl red\n"))
@@ -345,6 +352,18 @@ def make_gltf():
     write("gltf_not_json.gltf", "hello, this is not a mesh\n")
     doc, data = gltf_doc(uri="gltf_no_such_buffer.bin")
     write("gltf_missing_buffer.gltf", gltf_text(doc))
+    # A base colour texture: its image missing, or an index past the textures.
+    def with_texture(d, texture_index, uri):
+        d["meshes"][0]["primitives"][0]["material"] = 0
+        d["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": texture_index}}}]
+        d["textures"] = [{"source": 0}]
+        d["images"] = [{"uri": uri}]
+    doc, _ = gltf_doc()
+    with_texture(doc, 0, "no_such_texture.png")
+    write("gltf_texture_missing.gltf", gltf_text(doc))
+    doc, _ = gltf_doc()
+    with_texture(doc, 5, "image_valid_4x4.png")
+    write("gltf_texture_index_out_of_range.gltf", gltf_text(doc))
     # The buffer leaves the folder: ../ to a real file of the source tree, or an absolute path.
     doc, _ = gltf_doc(uri="../../../Data/Meshes/icosphere.gltf")
     write("gltf_buffer_uri_dotdot.gltf", gltf_text(doc))
