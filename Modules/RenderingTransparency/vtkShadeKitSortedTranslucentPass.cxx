@@ -167,7 +167,7 @@ void vtkShadeKitSortedTranslucentPass::ReleaseGraphicsResources(vtkWindow* w)
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitSortedTranslucentPass::Allocate(vtkOpenGLRenderWindow*, int width, int height, vtkIdType fragments)
+bool vtkShadeKitSortedTranslucentPass::Allocate(int width, int height, vtkIdType fragments)
 {
   if (width != this->Width || height != this->Height || !this->Heads)
   {
@@ -213,12 +213,21 @@ bool vtkShadeKitSortedTranslucentPass::Allocate(vtkOpenGLRenderWindow*, int widt
 //------------------------------------------------------------------------------
 void vtkShadeKitSortedTranslucentPass::Capture(const vtkRenderState* s)
 {
-  // Empty lists, counters at zero, everything bound where the shaders expect it.
-  const std::vector<GLuint> empty(static_cast<size_t>(this->Width) * this->Height, 0xFFFFFFFFu);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glBindTexture(GL_TEXTURE_2D, this->Heads);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->Width, this->Height, GL_RED_INTEGER, GL_UNSIGNED_INT, empty.data());
-  glBindTexture(GL_TEXTURE_2D, 0);
+  // Empty lists, counters at zero, everything bound where the shaders expect it. The heads are
+  // cleared on the GPU where the driver can (OpenGL 4.4); else a frame of end markers is uploaded.
+  const GLuint end = 0xFFFFFFFFu;
+  if (GLEW_ARB_clear_texture)
+  {
+    glClearTexImage(this->Heads, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &end);
+  }
+  else
+  {
+    const std::vector<GLuint> empty(static_cast<size_t>(this->Width) * this->Height, end);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, this->Heads);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->Width, this->Height, GL_RED_INTEGER, GL_UNSIGNED_INT, empty.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   const GLuint zeros[2] = { 0, 0 };
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Counters);
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zeros), zeros);
@@ -320,7 +329,7 @@ void vtkShadeKitSortedTranslucentPass::Render(const vtkRenderState* s)
     size[0] = this->Viewport[0] + this->Viewport[2];
     size[1] = this->Viewport[1] + this->Viewport[3];
   }
-  if (!this->Allocate(window, size[0], size[1], std::max(this->Capacity, this->InitialFragments)))
+  if (!this->Allocate(size[0], size[1], std::max(this->Capacity, this->InitialFragments)))
   {
     return;
   }
@@ -328,7 +337,7 @@ void vtkShadeKitSortedTranslucentPass::Render(const vtkRenderState* s)
   if (this->LastFragments > this->Capacity)
   {
     // Too many for the storage: once more with room for all of them, if they may have it.
-    if (this->LastFragments <= this->MaximumFragments && this->Allocate(window, size[0], size[1], this->LastFragments))
+    if (this->LastFragments <= this->MaximumFragments && this->Allocate(size[0], size[1], this->LastFragments))
     {
       this->Capture(s);
     }

@@ -81,7 +81,7 @@ private:
   vtkShadeKitSortedTranslucentPass(const vtkShadeKitSortedTranslucentPass&) = delete;
   void operator=(const vtkShadeKitSortedTranslucentPass&) = delete;
 
-  bool Allocate(vtkOpenGLRenderWindow* window, int width, int height, vtkIdType fragments);
+  bool Allocate(int width, int height, vtkIdType fragments);
   void Capture(const vtkRenderState* s);
   void Resolve(vtkOpenGLRenderWindow* window);
 
