@@ -132,6 +132,14 @@ shadekit_add_cli_test(LibrariesNotSearchedInTheCurrentFolder 0 COMMAND ${sk} inf
   ENVIRONMENT "LD_DEBUG=libs" "VTK_AUTOLOAD_PATH=${SHADEKIT_AUTOLOAD_DIR}"
   STDERR "calling init: /[^ ]*libShadeKitAutoload" STDERR_NOT "trying file=[^/]")
 
+# OpenImageIO (some 260 libraries) is loaded with the first image read or written, never at start:
+# shadekit info runs without it, and a compare loads it.
+shadekit_add_cli_test(OpenImageIONotLoadedAtStart 0 COMMAND ${sk} info
+  ENVIRONMENT "LD_DEBUG=libs" STDERR "calling init: /[^ ]*libShadeKitIOImage" STDERR_NOT "libOpenImageIO")
+shadekit_add_cli_test(OpenImageIOLoadedForAnImage 0
+  COMMAND ${sk} compare "${CMAKE_CURRENT_SOURCE_DIR}/Data/Bad/image_valid_4x4.png" "${CMAKE_CURRENT_SOURCE_DIR}/Data/Bad/image_valid_4x4.png"
+  ENVIRONMENT "LD_DEBUG=libs" STDERR "calling init: /[^ ]*libShadeKitOpenImageIO\\.so")
+
 # info
 shadekit_add_cli_test(Info 0 COMMAND ${sk} info
   STDOUT "window_class vtkShadeKitEGLRenderWindow.*egl_platform (device|surfaceless|default).*egl_vendor .*gl_vendor .*gl_renderer .*gl_version [0-9]")

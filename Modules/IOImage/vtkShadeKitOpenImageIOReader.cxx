@@ -1,5 +1,6 @@
 #include "vtkShadeKitOpenImageIOReader.h"
 
+#include "vtkShadeKitImageBackend.h"
 #include "vtkShadeKitInputFile.h"
 #include "vtkShadeKitStderrCapture.h"
 
@@ -10,8 +11,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
@@ -38,11 +37,18 @@ std::string ColourSpaceOf(const std::string& declared, bool floating)
 }
 
 // The VTK scalar type a stored sample type is read as: 8 and 16 bits as they are, else float.
-int ScalarTypeOf(const OIIO::TypeDesc& format)
+int ScalarTypeOf(vtkShadeKitImageBackend::Sample sample)
 {
-  return format.basetype == OIIO::TypeDesc::UINT8 ? VTK_UNSIGNED_CHAR
-    : format.basetype == OIIO::TypeDesc::UINT16   ? VTK_UNSIGNED_SHORT
-                                                  : VTK_FLOAT;
+  return sample == vtkShadeKitImageBackend::Sample::UInt8 ? VTK_UNSIGNED_CHAR
+    : sample == vtkShadeKitImageBackend::Sample::UInt16   ? VTK_UNSIGNED_SHORT
+                                                          : VTK_FLOAT;
+}
+
+std::size_t BytesOf(vtkShadeKitImageBackend::Sample sample)
+{
+  return sample == vtkShadeKitImageBackend::Sample::UInt8 ? 1
+    : sample == vtkShadeKitImageBackend::Sample::UInt16   ? 2
+                                                          : 4;
 }
 } // namespace
 
@@ -85,80 +91,74 @@ bool vtkShadeKitOpenImageIOReader::ReadWhole(vtkSmartPointer<vtkImageData>& resu
     problem = why;
     return false;
   };
+  vtkShadeKitImageBackend* backend = vtkShadeKitImageBackend::Get(problem);
+  if (!backend)
+  {
+    return false;
+  }
   // libpng and others print their own errors before OpenImageIO returns them: kept, not printed.
   vtkShadeKitStderrCapture quiet;
-  // The stored colours as they are: OpenImageIO would otherwise multiply them by alpha.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path, &config);
+  std::string reason;
+  std::unique_ptr<vtkShadeKitImageBackend::Input> input = backend->Open(path, reason);
   if (!input)
   {
-    const std::string why = OIIO::geterror();
-    return fail(why.empty() ? std::string("not a readable image") : why);
+    return fail(reason.empty() ? std::string("not a readable image") : reason);
   }
-  this->FormatName = input->format_name();
+  this->FormatName = input->FormatName();
   // The levels a multi-resolution file holds, then the one asked for.
-  int levels = 1;
-  while (levels < 64 && input->seek_subimage(0, levels))
-  {
-    ++levels;
-  }
+  const int levels = input->CountLevels(64);
   this->MipLevels = levels;
   if (this->MipLevel >= levels)
   {
     return fail("MIP level " + std::to_string(this->MipLevel) + " asked for; the file has " + std::to_string(levels));
   }
-  if (!input->seek_subimage(0, this->MipLevel))
-  {
-    const std::string why = input->geterror();
-    return fail(why.empty() ? std::string("cannot go to its MIP level") : why);
-  }
   // The header first: a small file may declare an enormous image.
-  const OIIO::ImageSpec spec = input->spec();
-  const double samples = static_cast<double>(spec.width) * spec.height * std::max(spec.depth, 1) * spec.nchannels;
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
+  vtkShadeKitImageBackend::Header spec;
+  if (!input->ReadHeader(this->MipLevel, spec, reason))
   {
-    return fail("the header declares an empty image (" + std::to_string(spec.width) + "x" +
-                std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+    return fail(reason.empty() ? std::string("cannot go to its MIP level") : reason);
   }
-  if (spec.depth > 1)
+  const double samples = static_cast<double>(spec.Width) * spec.Height * std::max(spec.Depth, 1) * spec.Channels;
+  if (spec.Width < 1 || spec.Height < 1 || spec.Channels < 1)
   {
-    return fail("a 3-D image (" + std::to_string(spec.depth) + " slices): read volumes as volumes");
+    return fail("the header declares an empty image (" + std::to_string(spec.Width) + "x" +
+                std::to_string(spec.Height) + ", " + std::to_string(spec.Channels) + " channels)");
   }
-  if (spec.nchannels > 4)
+  if (spec.Depth > 1)
   {
-    return fail("the image has " + std::to_string(spec.nchannels) + " channels; 1 to 4 are read");
+    return fail("a 3-D image (" + std::to_string(spec.Depth) + " slices): read volumes as volumes");
+  }
+  if (spec.Channels > 4)
+  {
+    return fail("the image has " + std::to_string(spec.Channels) + " channels; 1 to 4 are read");
   }
   if (samples > MaximumSamples)
   {
-    return fail("the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " with " +
-                std::to_string(spec.nchannels) + " channels, more than is read (" +
+    return fail("the image is " + std::to_string(spec.Width) + "x" + std::to_string(spec.Height) + " with " +
+                std::to_string(spec.Channels) + " channels, more than is read (" +
                 std::to_string(static_cast<long long>(MaximumSamples)) + " samples)");
   }
-  this->FileSampleType = spec.format.c_str();
-  this->FileColorSpace = spec.get_string_attribute("oiio:ColorSpace");
-  const int scalarType = ScalarTypeOf(spec.format);
+  this->FileSampleType = spec.StoredName;
+  this->FileColorSpace = spec.ColorSpace;
+  const int scalarType = ScalarTypeOf(spec.Stored);
   this->ColorSpace = ColourSpaceOf(this->FileColorSpace, scalarType == VTK_FLOAT);
 
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(spec.width, spec.height, 1);
-  image->AllocateScalars(scalarType, spec.nchannels);
+  image->SetDimensions(spec.Width, spec.Height, 1);
+  image->AllocateScalars(scalarType, spec.Channels);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   scalars->SetName("Pixels");
   // All at once, into VTK's bottom-up rows (a negative row stride from the last row), so that a
   // truncated or corrupt file fails here.
-  const OIIO::TypeDesc as = scalarType == VTK_UNSIGNED_CHAR ? OIIO::TypeDesc::UINT8
-    : scalarType == VTK_UNSIGNED_SHORT                      ? OIIO::TypeDesc::UINT16
-                                                            : OIIO::TypeDesc::FLOAT;
-  const OIIO::stride_t pixel = static_cast<OIIO::stride_t>(as.size()) * spec.nchannels;
-  const OIIO::stride_t row = pixel * spec.width;
-  auto* last = static_cast<unsigned char*>(scalars->GetVoidPointer(0)) + row * (spec.height - 1);
-  if (!input->read_image(0, this->MipLevel, 0, spec.nchannels, as, last, pixel, -row))
+  const vtkShadeKitImageBackend::Sample as = spec.Stored;
+  const std::ptrdiff_t pixel = static_cast<std::ptrdiff_t>(BytesOf(as)) * spec.Channels;
+  const std::ptrdiff_t row = pixel * spec.Width;
+  auto* last = static_cast<unsigned char*>(scalars->GetVoidPointer(0)) + row * (spec.Height - 1);
+  if (!input->ReadPixels(this->MipLevel, spec.Channels, as, last, pixel, -row, reason))
   {
-    const std::string why = input->geterror();
-    return fail(why.empty() ? std::string("the pixels cannot be read") : why);
+    return fail(reason.empty() ? std::string("the pixels cannot be read") : reason);
   }
-  input->close();
+  input.reset();
   vtkNew<vtkStringArray> colourSpace;
   colourSpace->SetName("ShadeKitColorSpace");
   colourSpace->InsertNextValue(this->ColorSpace);

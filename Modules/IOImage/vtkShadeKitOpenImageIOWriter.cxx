@@ -5,13 +5,11 @@
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkShadeKitImageBackend.h"
 #include "vtkShadeKitOutputFile.h"
 #include "vtkShadeKitStderrCapture.h"
 
 #include "vtksys/SystemTools.hxx"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <cstdio>
@@ -94,53 +92,35 @@ bool vtkShadeKitOpenImageIOWriter::Write()
       return false;
     }
   }
-  const OIIO::TypeDesc sampleType = bytes ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
-  const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(channels) * sampleType.size();
-  const OIIO::stride_t rowBytes = pixelBytes * width;
+  using Sample = vtkShadeKitImageBackend::Sample;
+  const Sample given = bytes ? Sample::UInt8 : Sample::Float;
+  const std::ptrdiff_t pixelBytes = static_cast<std::ptrdiff_t>(channels) * (bytes ? 1 : 4);
+  const std::ptrdiff_t rowBytes = pixelBytes * width;
   const char* lastRow = static_cast<const char*>(samples->GetVoidPointer(0)) + rowBytes * (height - 1);
+  const Sample stored = ext == "exr" ? Sample::Float : ext == "tif" || ext == "tiff" ? Sample::UInt16 : Sample::UInt8;
 
-  OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
-  if (ext == "exr")
+  std::string problem;
+  vtkShadeKitImageBackend* backend = vtkShadeKitImageBackend::Get(problem);
+  if (!backend)
   {
-    format = OIIO::TypeDesc::FLOAT;
+    this->ErrorMessage = this->FileName + ": " + problem;
+    return false;
   }
-  else if (ext == "tif" || ext == "tiff")
-  {
-    format = OIIO::TypeDesc::UINT16;
-  }
-  OIIO::ImageSpec spec(width, height, written, format);
-  spec.attribute("Software", "ShadeKit");
-  // The colours are what the window shows, not premultiplied by alpha: without this OpenImageIO
-  // would divide them by alpha on the way into a PNG wherever alpha is below 1.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-
   // An exclusive temporary file beside the target, written through an IOProxy where the format
   // supports one (so OpenImageIO never opens a path itself), renamed into place when complete.
   vtkShadeKitOutputFile file;
-  std::string problem;
   if (!file.Open(this->FileName, problem))
   {
     this->ErrorMessage = problem;
     return false;
   }
-  auto out = OIIO::ImageOutput::create(this->FileName);
-  if (!out)
-  {
-    this->ErrorMessage = this->FileName + ": OpenImageIO cannot write ." + ext + ": " + OIIO::geterror();
-    return false;
-  }
-  OIIO::Filesystem::IOFile proxy(file.GetStream(), OIIO::Filesystem::IOProxy::Write);
-  if (out->supports("ioproxy"))
-  {
-    out->set_ioproxy(&proxy);
-  }
+  vtkShadeKitImageBackend::Output output{ this->FileName, ext,     file.GetStream(), file.GetTemporaryPath(),
+                                          width,          height,  written,          stored,
+                                          given,          lastRow, pixelBytes,       -rowBytes };
   vtkShadeKitStderrCapture quiet; // the format libraries' own messages
-  bool ok = out->open(file.GetTemporaryPath(), spec) && out->write_image(sampleType, lastRow, pixelBytes, -rowBytes);
-  std::string why = ok ? "" : out->geterror();
-  ok = out->close() && ok;
-  if (!ok)
+  if (!backend->Write(output, problem))
   {
-    this->ErrorMessage = this->FileName + ": cannot write the image" + (why.empty() ? "" : ": " + why);
+    this->ErrorMessage = this->FileName + ": " + problem;
     return false;
   }
   if (!file.Commit(problem))
