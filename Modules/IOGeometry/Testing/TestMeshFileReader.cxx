@@ -325,6 +325,9 @@ TEST(VTPReader, ReadsEveryEncodingVTKWrites)
             writer->SetEncodeAppendedData(base64);
             writer->SetByteOrder(bigEndian ? vtkXMLWriter::BigEndian : vtkXMLWriter::LittleEndian);
             writer->SetBlockSize(96); // several compressed blocks per array
+            // LZMA at its default level 5 sets up a 16 MiB dictionary per block: under AddressSanitizer
+            // that made this test 45 s. Level 1 (1 MiB) is the same format to read.
+            writer->SetCompressionLevel(1);
             ASSERT_EQ(writer->Write(), 1) << what;
             vtkNew<vtkShadeKitMeshFileReader> reader;
             reader->SetFileName(path);
