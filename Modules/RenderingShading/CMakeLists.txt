@@ -19,6 +19,7 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitVTKAdapter
     vtkShadeKitPolyDataMapper
     vtkShadeKitShadingObjectFactory
+    vtkShadeKitShadowingPass
   HEADERS
     vtkShadeKitShaderChunks.h
   SOURCES

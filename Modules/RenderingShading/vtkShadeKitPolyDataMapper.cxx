@@ -20,6 +20,7 @@
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 #include "vtkShadeKitShadingPredictor.h"
+#include "vtkShadeKitShadowingPass.h"
 #include "vtkShadeKitVTKAdapter.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
@@ -38,23 +39,24 @@ using vtkShadeKitGLSL::vec3;
 
 namespace
 {
-// Whether vtkShadowMapPass draws this actor: it declares factor<i> (a vec2, .r the light's
-// share) for the renderer's i-th light in the fragment shader.
-bool ShadowMapped(vtkActor* act)
+// The pass that shadows this actor, if any: VTK's vtkShadowMapPass (which declares factor<i>, a
+// vec2 whose .r is the renderer's i-th light's share) or a ShadeKit shadowing pass.
+vtkOpenGLRenderPass* ShadowPassOf(vtkActor* act)
 {
   vtkInformation* info = act->GetPropertyKeys();
   if (!info || !info->Has(vtkOpenGLRenderPass::RenderPasses()))
   {
-    return false;
+    return nullptr;
   }
   for (int i = 0; i < info->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
   {
-    if (vtkShadowMapPass::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    vtkObjectBase* pass = info->Get(vtkOpenGLRenderPass::RenderPasses(), i);
+    if (vtkShadowMapPass::SafeDownCast(pass) || vtkShadeKitShadowingPass::SafeDownCast(pass))
     {
-      return true;
+      return static_cast<vtkOpenGLRenderPass*>(pass);
     }
   }
-  return false;
+  return nullptr;
 }
 
 // Whether vtkLightingMapPass draws this actor: its normal or luminance image is VTK's own
@@ -321,7 +323,7 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   // exist only per fragment (cell scalars, textures, a backface property) make flat and
   // Gouraud light per fragment, with the face's or the interpolated normal.
   // Shadow maps are looked up per fragment too.
-  f.Shadows = ShadowMapped(act);
+  f.Shadows = ShadowPassOf(act) != nullptr;
   // (The actor's texture, where ShadeKit applies it, is read per fragment but lit per vertex.)
   const bool otherTextures = this->GetNumberOfTextures(act) > (f.Texture ? 1u : 0u);
   const bool fragmentColours =
@@ -481,7 +483,7 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
   }
   else
   {
-    this->LightPerFragment(shaders, features, ren);
+    this->LightPerFragment(shaders, features, ren, act);
   }
 }
 
@@ -677,14 +679,17 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderEdges(std::map<vtkShader::Type, vtk
 
 //------------------------------------------------------------------------------
 void vtkShadeKitPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders,
-                                                 const vtkShadeKitShaderFeatures& features, vtkRenderer* ren)
+                                                 const vtkShadeKitShaderFeatures& features, vtkRenderer* ren,
+                                                 vtkActor* act)
 {
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   std::string shadowFactors;
   if (features.Shadows)
   {
-    // vtkShadowMapPass's factor of the renderer's i-th light (switched on or not) goes to that
-    // light's place in ShadeKit's per-type arrays, in the order LightsOf() lists them.
+    // The shadow pass's factor of the renderer's i-th light (switched on or not) goes to that
+    // light's place in ShadeKit's per-type arrays, in the order LightsOf() lists them; a light
+    // a ShadeKit pass does not shadow is lit in full.
+    auto* shadeKitPass = vtkShadeKitShadowingPass::SafeDownCast(ShadowPassOf(act));
     int counts[3] = { 0, 0, 0 };
     vtkMatrix4x4* view = ren->GetActiveCamera()->GetModelViewTransformMatrix();
     vtkCollectionSimpleIterator it;
@@ -698,8 +703,14 @@ void vtkShadeKitPolyDataMapper::LightPerFragment(std::map<vtkShader::Type, vtkSh
         continue;
       }
       const int loop = features.LoopOf(vtkShadeKitVTKAdapter::LightOf(light, view));
+      std::string factor = "factor" + std::to_string(index) + ".r";
+      if (shadeKitPass)
+      {
+        factor = shadeKitPass->GetShadowFactor(index);
+        factor = factor.empty() ? "1.0" : factor;
+      }
       shadowFactors += std::string("  ") + vtkShadeKitShaderFeatures::LoopPrefix(loop) + "Shadow[" +
-        std::to_string(counts[loop]++) + "] = factor" + std::to_string(index) + ".r;\n";
+        std::to_string(counts[loop]++) + "] = " + factor + ";\n";
     }
   }
   // (vtkShadowMapPass keeps the tag when it adds its declarations: ours come after them.)

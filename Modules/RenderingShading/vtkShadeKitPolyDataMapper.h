@@ -187,7 +187,7 @@ private:
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
-                        vtkRenderer* ren);
+                        vtkRenderer* ren, vtkActor* act);
   // The fragment shader of the per-vertex and per-face paths: their front or back colour.
   static void UseFacingColours(vtkShader* fragment, const char* qualifier, const vtkShadeKitShaderFeatures& features);
   // The end of every lit fragment: the edge colour blended over it where edges are drawn.

@@ -1,0 +1,3 @@
+#include "vtkShadeKitShadowingPass.h"
+
+// (Abstract: the interface between the mapper and shadow passes.)
