@@ -56,6 +56,9 @@ shadekit_add_image_test(transparency)
 shadekit_add_image_test(transparency_one_peel)
 shadekit_add_image_test(transparency_weighted)
 shadekit_add_image_test(transparency_thin_shells)
+# Shadows: hard (a directional, a filtered spot and a point light, one receiver translucent) and soft
+shadekit_add_image_test(shadows_hard)
+shadekit_add_image_test(shadows_soft)
 # Volume against surface rendering: the skull both ways, the liver's labels smoothed and not, the
 # phantom's projections and isosurface, a volume around a mesh.
 shadekit_add_image_test(volume_skull)

@@ -31,9 +31,6 @@ vtkStandardNewMacro(vtkShadeKitShadowMapPass);
 
 namespace
 {
-// A spot light's cone up to this half-angle is one perspective view; a wider one is a point light.
-constexpr double WidestSpot = 80.0;
-
 struct Caster
 {
   vtkWeakPointer<vtkLight> Light;
@@ -227,7 +224,7 @@ void vtkShadeKitShadowMapPass::Render(const vtkRenderState* s)
         map.LightIndex = index;
         map.Settings = caster.Settings;
         map.Perspective = light->GetPositional() != 0;
-        map.Faces = map.Perspective && light->GetConeAngle() >= WidestSpot ? 6 : 1;
+        map.Faces = map.Perspective && light->GetConeAngle() >= vtkShadeKitShadowMapPass::WidestSpot ? 6 : 1;
         map.Size = caster.Settings.MapSize;
         std::string problem;
         if (!CheckMapSize(map.Size, map.Faces == 6, problem))

@@ -63,6 +63,10 @@ public:
     double LightSize = 0.0; // world units for a disc (spot, point), radians for a directional light
   };
 
+  /** A spot light's cone up to this half-angle (degrees) is one perspective map; a wider one
+   * is mapped as a point light's six faces. */
+  static constexpr double WidestSpot = 80.0;
+
   /** What is drawn with the shadows. */
   void SetDelegatePass(vtkRenderPass* pass);
   vtkRenderPass* GetDelegatePass() const { return this->Delegate; }

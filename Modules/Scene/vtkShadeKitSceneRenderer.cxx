@@ -8,6 +8,9 @@
 #include "vtkFramebufferPass.h"
 #include "vtkHiddenLineRemovalPass.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -20,6 +23,7 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitScene.h"
+#include "vtkShadeKitShadowMapPass.h"
 #include "vtkShadeKitSortedTranslucentPass.h"
 #include "vtkShadeKitVolumeRayCastMapper.h"
 #include "vtkShadeKitWeightedTranslucentPass.h"
@@ -139,16 +143,54 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
     case Method::Unsorted:
       break; // the steps' own vtkTranslucentPass
   }
+  // Shadows: a pass around the steps (opaque and translucent surfaces receive them), for the
+  // lights that ask; each map's size checked against the driver first, naming the light.
+  this->Shadows = nullptr;
+  vtkSmartPointer<vtkRenderPass> top = steps;
+  const auto& lights = scene->GetDescription().Lights;
+  for (size_t i = 0; i < lights.size(); ++i)
+  {
+    const auto& shadow = lights[i].Shadow;
+    if (!shadow.On)
+    {
+      continue;
+    }
+    using LightType = vtkShadeKitSceneDescription::LightType;
+    const bool cube = lights[i].Type == LightType::Point ||
+      (lights[i].Type == LightType::Spot && lights[i].SpotCutoff >= vtkShadeKitShadowMapPass::WidestSpot);
+    std::string problem;
+    if (vtkShadeKitEGLRenderWindow::SafeDownCast(window) &&
+        !vtkShadeKitShadowMapPass::CheckMapSize(shadow.MapSize, cube, problem))
+    {
+      this->ErrorMessage =
+        scene->GetDescription().FileName + ": lights[" + std::to_string(i) + "].shadows.map_size: " + problem;
+      return false;
+    }
+    if (!this->Shadows)
+    {
+      this->Shadows = vtkSmartPointer<vtkShadeKitShadowMapPass>::New();
+      this->Shadows->SetDelegatePass(steps);
+      top = this->Shadows;
+    }
+    vtkShadeKitShadowMapPass::Settings settings;
+    settings.MapSize = shadow.MapSize;
+    settings.Filter = shadow.Filter;
+    settings.LightSize =
+      lights[i].Type == LightType::Directional ? vtkMath::RadiansFromDegrees(shadow.LightSize) : shadow.LightSize;
+    // The scene's lights are the renderer's, in order (vtkShadeKitScene::AddLights).
+    this->Shadows->CastShadows(vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(static_cast<int>(i))),
+                               settings);
+  }
   if (image.MultiSamples == 0)
   {
     this->FloatTarget = vtkSmartPointer<vtkFramebufferPass>::New();
-    this->FloatTarget->SetDelegatePass(steps);
+    this->FloatTarget->SetDelegatePass(top);
     this->FloatTarget->SetColorFormat(vtkTextureObject::Float32);
     renderer->SetPass(this->FloatTarget);
   }
   else
   {
-    renderer->SetPass(steps);
+    renderer->SetPass(top);
   }
   this->Window = window;
   this->Renderer = renderer;
@@ -264,6 +306,11 @@ bool vtkShadeKitSceneRenderer::RenderAgain()
   {
     // An exact image or none: missing layers are an error.
     this->ErrorMessage = this->SceneFile + ": transparency (exact): " + this->Sorted->GetLastError();
+    return false;
+  }
+  if (this->Shadows && !this->Shadows->GetLastError().empty())
+  {
+    this->ErrorMessage = this->SceneFile + ": shadows: " + this->Shadows->GetLastError();
     return false;
   }
   return this->ReadBack();

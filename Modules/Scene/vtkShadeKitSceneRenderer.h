@@ -31,6 +31,7 @@ class vtkImageData;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkShadeKitScene;
+class vtkShadeKitShadowMapPass;
 class vtkShadeKitSortedTranslucentPass;
 
 class SHADEKITSCENE_EXPORT vtkShadeKitSceneRenderer : public vtkObject
@@ -80,6 +81,7 @@ private:
   vtkSmartPointer<vtkImageData> Image;
   vtkSmartPointer<vtkFramebufferPass> FloatTarget;
   vtkSmartPointer<vtkShadeKitSortedTranslucentPass> Sorted; // the exact transparency method's pass
+  vtkSmartPointer<vtkShadeKitShadowMapPass> Shadows;        // where a light casts shadows
   std::string SceneFile;                                    // for messages
   std::string ErrorMessage;
 };

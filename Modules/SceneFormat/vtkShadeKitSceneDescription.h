@@ -107,6 +107,16 @@ struct vtkShadeKitSceneDescription
     std::array<double, 3> Attenuation{ { 1.0, 0.0, 0.0 } }; // c0, c1, c2
     double SpotCutoff = 180.0;
     double SpotExponent = 0.0;
+    // "shadows": a shadow map (vtkShadeKitShadowMapPass). LightSize is a spot or point light's
+    // disc diameter in world units, or a directional light's angular diameter in degrees; 0 is a
+    // point source (hard shadows, softened only by the filter).
+    struct Shadows
+    {
+      bool On = false;
+      int MapSize = 2048;
+      double Filter = 1.0; // the percentage-closer filter's radius, in texels
+      double LightSize = 0.0;
+    } Shadow;
   };
 
   enum class TextureFilter

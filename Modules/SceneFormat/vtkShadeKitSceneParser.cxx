@@ -264,6 +264,8 @@ void ParseLighting(const json& value, vtkShadeKitSceneDescription::Lighting& lig
   r.Finish();
 }
 
+int WholeNumber(const json& v, const std::string& path, int lo, int hi);
+
 vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::string& path)
 {
   ObjectReader r(value, path);
@@ -306,6 +308,41 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
             "must be from 0 to 90 degrees, or 180 (no cone), as in OpenGL");
     light.SpotExponent = r.Number("spot_exponent", light.SpotExponent);
     Require(light.SpotExponent >= 0, r.Child("spot_exponent"), "must be >= 0");
+  }
+  if (const json* shadows = r.Find("shadows"))
+  {
+    // true, false, or the map's settings (shadows on).
+    auto& shadow = light.Shadow;
+    const std::string where = r.Child("shadows");
+    Require(light.Type != Type::Headlight, where, "a headlight casts its shadows behind what it lights: none");
+    if (shadows->is_boolean())
+    {
+      shadow.On = shadows->get<bool>();
+    }
+    else
+    {
+      ObjectReader s(*shadows, where);
+      shadow.On = s.Boolean("on", true);
+      if (const json* size = s.Find("map_size"))
+      {
+        // (The driver's own limit, often 16384, is checked when the scene is rendered.)
+        shadow.MapSize = WholeNumber(*size, s.Child("map_size"), 1, 65536);
+      }
+      shadow.Filter = s.Number("filter", shadow.Filter);
+      Require(shadow.Filter >= 0 && shadow.Filter <= 64, s.Child("filter"), "must be from 0 to 64 texels");
+      shadow.LightSize = s.Number("light_size", shadow.LightSize);
+      if (light.Type == Type::Directional)
+      {
+        Require(shadow.LightSize >= 0 && shadow.LightSize <= 45, s.Child("light_size"),
+                "a directional light's angular diameter must be from 0 to 45 degrees");
+      }
+      else
+      {
+        Require(shadow.LightSize >= 0 && shadow.LightSize <= 1e6, s.Child("light_size"),
+                "must be from 0 (a point source) to 1e6, in the scene's units");
+      }
+      s.Finish();
+    }
   }
   r.Finish();
   return light;

@@ -601,3 +601,38 @@ TEST(SceneParser, ReadsThinShells)
               .find("objects[0].material.thin_shell.edge_opacity: must be from 0 to 1"),
             std::string::npos);
 }
+
+TEST(SceneParser, ReadsShadows)
+{
+  vtkShadeKitSceneDescription scene;
+  std::string error;
+  ASSERT_TRUE(Parse(std::string(R"({"lights": [
+      {"type": "directional", "direction": [0, 0, -1], "shadows": true},
+      {"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1],
+       "shadows": {"map_size": 512, "filter": 2.5, "light_size": 0.3}},
+      {"type": "point", "position": [0, 0, 3], "shadows": {"on": false, "map_size": 64}},
+      {"type": "point", "position": [0, 0, 3]}],
+    "objects": [)") + Sphere +
+                      "]}",
+                    scene, error))
+    << error;
+  ASSERT_EQ(scene.Lights.size(), 4u);
+  EXPECT_TRUE(scene.Lights[0].Shadow.On);
+  EXPECT_EQ(scene.Lights[0].Shadow.MapSize, 2048) << "the default";
+  EXPECT_EQ(scene.Lights[0].Shadow.Filter, 1.0);
+  EXPECT_EQ(scene.Lights[0].Shadow.LightSize, 0.0);
+  EXPECT_TRUE(scene.Lights[1].Shadow.On) << "settings mean shadows on";
+  EXPECT_EQ(scene.Lights[1].Shadow.MapSize, 512);
+  EXPECT_EQ(scene.Lights[1].Shadow.Filter, 2.5);
+  EXPECT_EQ(scene.Lights[1].Shadow.LightSize, 0.3);
+  EXPECT_FALSE(scene.Lights[2].Shadow.On);
+  EXPECT_EQ(scene.Lights[2].Shadow.MapSize, 64);
+  EXPECT_FALSE(scene.Lights[3].Shadow.On) << "none without the key";
+  const std::string sun = R"({"objects": [{"source": {"type": "sphere"}}], "lights": [{"type": "directional",
+    "direction": [0, 0, -1], "shadows": )";
+  EXPECT_NE(ErrorOf(sun + R"({"map_size": 1.5}}]})").find("lights[0].shadows.map_size: must be a whole number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(sun + R"({"filter": 65}}]})").find("lights[0].shadows.filter: must be from 0 to 64"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(sun + R"("yes"}]})").find("lights[0].shadows: expected an object"), std::string::npos);
+}

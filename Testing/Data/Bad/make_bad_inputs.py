@@ -489,6 +489,18 @@ def make_scenes():
         {"source": plane, "material": {"opacity": 0.5}, "transform": {"translate": [0, 0, 0.01 * i]}}
         for i in range(70)]))
     write("scene_transparency_peels_for_exact.json", scene(transparency={"method": "exact", "peels": 3}))
+    # Shadows: a map of 0 texels, one larger than any driver's textures (the parser allows up to
+    # 65536; the renderer asks the driver), a point light's 3x2 faces over the limit, a headlight's,
+    # a negative filter, a directional light 90 degrees wide, an unknown key.
+    sun = {"type": "directional", "direction": [0, 0, -1]}
+    write("scene_shadow_map_size_0.json", scene(lights=[dict(sun, shadows={"map_size": 0})]))
+    write("scene_shadow_map_size_65536.json", scene(lights=[dict(sun, shadows={"map_size": 65536})]))
+    write("scene_shadow_point_faces_too_large.json", scene(lights=[
+        {"type": "point", "position": [0, 0, 3], "shadows": {"map_size": 12000}}]))
+    write("scene_shadow_headlight.json", scene(lights=[{"type": "headlight", "shadows": True}]))
+    write("scene_shadow_filter_negative.json", scene(lights=[dict(sun, shadows={"filter": -1})]))
+    write("scene_shadow_sun_90_degrees.json", scene(lights=[dict(sun, shadows={"light_size": 90})]))
+    write("scene_shadow_unknown_key.json", scene(lights=[dict(sun, shadows={"bias": 0.1})]))
     write("scene_texture_on_volume.json", scene(objects=[{"volume": {"phantom": {}, "opacity": [[0, 0.5]]},
                                                           "material": {"texture": "image_valid_4x4.png"}}]))
     # Finite numbers whose products overflow a float in the shader: every pixel of the object
