@@ -2,4 +2,5 @@ vtk_module_add_module(ShadeKit::Phantom
   CLASSES
     vtkShadeKitSheppLoganPhantom
     vtkShadeKitSheppLoganSource
-    vtkShadeKitCheckerboard)
+    vtkShadeKitCheckerboard
+    vtkShadeKitShadowReference)

@@ -2,7 +2,7 @@
 # numerical integration) and closed forms (spheres, spheroids); its edge cases (tangent rays,
 # zero-length and missing rays, points at centres and on axes).
 shadekit_add_gtest(ShadeKitPhantomTests
-  SOURCES TestSheppLoganPhantom.cxx
+  SOURCES TestSheppLoganPhantom.cxx TestShadowReference.cxx
   LIBRARIES ShadeKit::Phantom)
 
 # The source: voxel values against the phantom at the physical points of the index-to-physical

@@ -3,5 +3,5 @@
 shadekit_add_gtest(ShadeKitShadowTests
   SOURCES TestShadowMapPass.cxx
   LIBRARIES ShadeKit::RenderingShadows ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
-    VTK::FiltersSources VTK::RenderingCore
+    ShadeKit::Phantom VTK::FiltersSources VTK::RenderingCore
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -16,6 +16,7 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitPolyDataMapper.h"
+#include "vtkShadeKitShadowReference.h"
 #include "vtkSphereSource.h"
 
 #include <gtest/gtest.h>
@@ -183,32 +184,8 @@ Vec World(const Scene& s, int i, int j)
 // Whether the ray from p towards the light meets the sphere: the exact umbra of a point source.
 bool InUmbra(const Scene& s, const Vec& p)
 {
-  Vec d;
-  double reach = 1e30;
-  if (s.Light == Kind::Directional)
-  {
-    d = s.LightPosition; // towards the light
-  }
-  else
-  {
-    d = { { s.LightPosition[0] - p[0], s.LightPosition[1] - p[1], s.LightPosition[2] - p[2] } };
-    reach = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  }
-  const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  for (double& c : d)
-  {
-    c /= n;
-  }
-  const Vec m{ { p[0] - s.SphereCentre[0], p[1] - s.SphereCentre[1], p[2] - s.SphereCentre[2] } };
-  const double b = m[0] * d[0] + m[1] * d[1] + m[2] * d[2];
-  const double c = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] - s.SphereRadius * s.SphereRadius;
-  const double disc = b * b - c;
-  if (disc < 0)
-  {
-    return false;
-  }
-  const double t = -b - std::sqrt(disc);
-  return t > 0 && t < reach;
+  return vtkShadeKitShadowReference::InSphereUmbra(p.data(), s.LightPosition.data(), s.Light == Kind::Directional,
+                                                   s.SphereCentre.data(), s.SphereRadius);
 }
 
 // Whether the camera sees the plane at p (within it, and not the sphere in front of it).
@@ -400,7 +377,7 @@ TEST(Shadows, ThePenumbraOfADiscLightIsItsSimilarTriangles)
     s.LightSize = D;
     s.Filter = 0.0;
     const double centre = 2.0 * h / (H - h);
-    const double width = D * h / (H - h);
+    const double width = vtkShadeKitShadowReference::PenumbraWidth(0.5 * D, H, h);
     const Frame soft = Draw(s);
     ASSERT_EQ(soft.Error, "");
     const double from = Crossing(s, soft, 0.01), to = Crossing(s, soft, 0.99), half = Crossing(s, soft, 0.5);
