@@ -11,6 +11,7 @@
 //   bench/shadekitBenchVolume      the volumes: ray casters, sample distances, the choice, the mesh
 //   bench/shadekitBenchTexture     texture filters against the exact checkerboard
 //   bench/shadekitBenchTransparency the transparency methods against the blend on the CPU
+//   bench/shadekitBenchShadows      shadow maps (ShadeKit's, VTK's) against exact shadows
 #include "shadekitArguments.h"
 
 #include "bench/shadekitBenchMatrix.h"
@@ -18,6 +19,7 @@
 #include "bench/shadekitBenchReference.h"
 #include "bench/shadekitBenchReport.h"
 #include "bench/shadekitBenchRun.h"
+#include "bench/shadekitBenchShadows.h"
 #include "bench/shadekitBenchShapes.h"
 #include "bench/shadekitBenchTexture.h"
 #include "bench/shadekitBenchTransparency.h"
@@ -53,7 +55,11 @@ screen-space coordinates; times and the error against the exact area-averaged ch
 DIR/textures.csv, DIR/textures.md and DIR/plots/checkerboard_*.png.
 Transparency then: 2 to 16 nested translucent squares drawn front first by each transparency
 method (exact, peeling, weighted, average, unsorted); times and the error against the linear blend
-computed on the CPU in DIR/transparency.csv, DIR/transparency.md and DIR/plots/squares_*.png.)";
+computed on the CPU in DIR/transparency.csv, DIR/transparency.md and DIR/plots/squares_*.png.
+Shadows last: a sphere over a plane under a directional light and a disc light over a straight
+edge, by ShadeKit's shadow maps (map sizes, filter radii, soft shadows) and VTK's vtkShadowMapPass;
+times, the plane's brightness error against the exact shadows, the umbra's boundary displacement
+and the penumbra's width in DIR/shadows.csv, DIR/shadows.md and DIR/plots/shadow_*.png.)";
 
 struct Options
 {
@@ -87,7 +93,8 @@ int Run(const CLI::App& command, const Options& o)
     volumes.erase(std::remove_if(volumes.begin(), volumes.end(),
                                  [&](const VolumeSpec& spec) { return spec.Name.find(o.Only) == std::string::npos; }),
                   volumes.end());
-    if (scenes.empty() && volumes.empty() && !Wanted(o.Only, "checkerboard") && !Wanted(o.Only, "squares"))
+    if (scenes.empty() && volumes.empty() && !Wanted(o.Only, "checkerboard") && !Wanted(o.Only, "squares") &&
+        !Wanted(o.Only, "shadow"))
     {
       return Fail("bench", "--scenes '" + o.Only + "': no scene's or volume's name contains it");
     }
@@ -143,7 +150,8 @@ int Run(const CLI::App& command, const Options& o)
     std::vector<StudyRow> (*Measure)(bool, int, std::string&);
     StudyTable (*Table)();
   } studies[] = { { "checkerboard", MeasureTextures, TextureTable },
-                  { "squares", MeasureTransparency, TransparencyTable } };
+                  { "squares", MeasureTransparency, TransparencyTable },
+                  { "shadow", MeasureShadows, ShadowTable } };
   for (const auto& study : studies)
   {
     if (!Wanted(o.Only, study.Family))

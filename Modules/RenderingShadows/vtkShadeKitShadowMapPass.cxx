@@ -31,6 +31,36 @@ vtkStandardNewMacro(vtkShadeKitShadowMapPass);
 
 namespace
 {
+// Renders the casters into a map: only depth is kept, so every mapper's fragment shader becomes
+// one that writes nothing else (a lit shader would cost a frame of lighting per map).
+class DepthOnlyPass : public vtkOpenGLRenderPass
+{
+public:
+  static DepthOnlyPass* New() { VTK_STANDARD_NEW_BODY(DepthOnlyPass); }
+  vtkTypeMacro(DepthOnlyPass, vtkOpenGLRenderPass);
+
+  void Render(const vtkRenderState* s) override
+  {
+    this->NumberOfRenderedProps = 0;
+    this->PreRender(s);
+    this->Opaque->Render(s);
+    this->NumberOfRenderedProps = this->Opaque->GetNumberOfRenderedProps();
+    this->PostRender(s);
+  }
+
+  bool PostReplaceShaderValues(std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*,
+                               vtkProp*) override
+  {
+    fragmentShader = "//VTK::System::Dec\n//VTK::Output::Dec\nvoid main()\n{\n  gl_FragData[0] = vec4(1.0);\n}\n";
+    return true;
+  }
+
+  void ReleaseGraphicsResources(vtkWindow* window) override { this->Opaque->ReleaseGraphicsResources(window); }
+
+private:
+  vtkNew<vtkOpaquePass> Opaque;
+};
+
 struct Caster
 {
   vtkWeakPointer<vtkLight> Light;
@@ -128,10 +158,14 @@ struct vtkShadeKitShadowMapPass::Internals
   std::vector<LightMap> Maps;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkLightsPass> Lights;
-  vtkNew<vtkOpaquePass> Opaque;
+  vtkNew<DepthOnlyPass> Opaque;
   vtkTimeStamp ShaderTime;
   std::string Layout; // what the shaders' code depends on: the lights' indices and kinds
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
+  // What the maps were last baked from.
+  vtkMTimeType BakeStamp = 0;
+  std::vector<vtkProp*> BakedProps;
+  std::string BakedLayout;
 };
 
 vtkShadeKitShadowMapPass::vtkShadeKitShadowMapPass()
@@ -252,7 +286,10 @@ void vtkShadeKitShadowMapPass::Render(const vtkRenderState* s)
     {
       if (old.LightIndex == map.LightIndex && old.Size == map.Size && old.Faces == map.Faces && old.Texture)
       {
-        map.Texture = old.Texture;
+        // Its texture, cameras and views, for a frame that need not bake again.
+        const Settings settings = map.Settings;
+        map = old;
+        map.Settings = settings;
       }
     }
   }
@@ -283,6 +320,35 @@ void vtkShadeKitShadowMapPass::Render(const vtkRenderState* s)
   // (The lights first, as the delegate's steps would: VTK's mappers take their lighting's
   // complexity from the renderer's last update.)
   st.Lights->Render(s);
+  // The maps are baked again only when what they show may have changed: a visible prop (its
+  // geometry, transform or visibility), a light, the settings, or for a camera light the camera.
+  vtkMTimeType stamp = std::max(this->GetMTime(), ren->GetLights()->GetMTime());
+  ren->GetLights()->InitTraversal(it);
+  for (vtkLight* light = ren->GetLights()->GetNextLight(it); light; light = ren->GetLights()->GetNextLight(it))
+  {
+    stamp = std::max(stamp, light->GetMTime());
+    if (!light->LightTypeIsSceneLight())
+    {
+      stamp = std::max(stamp, ren->GetActiveCamera()->GetMTime());
+    }
+  }
+  for (vtkProp* prop : props)
+  {
+    stamp = std::max(stamp, prop->GetRedrawMTime());
+  }
+  bool current = stamp == st.BakeStamp && props == st.BakedProps && layout == st.BakedLayout;
+  for (const LightMap& map : st.Maps)
+  {
+    current = current && map.Texture;
+  }
+  st.BakeStamp = stamp;
+  st.BakedProps = props;
+  st.BakedLayout = layout;
+  if (current)
+  {
+    this->Receive(s);
+    return;
+  }
   vtkRenderState bake(ren);
   bake.SetPropArrayAndCount(props.data(), static_cast<int>(props.size()));
   bake.SetFrameBuffer(st.Framebuffer);
@@ -416,7 +482,14 @@ void vtkShadeKitShadowMapPass::Render(const vtkRenderState* s)
   }
   ren->SetActiveCamera(camera);
   camera->UnRegister(this);
+  this->Receive(s);
+}
 
+void vtkShadeKitShadowMapPass::Receive(const vtkRenderState* s)
+{
+  Internals& st = *this->State;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkCamera* camera = ren->GetActiveCamera();
   // The receivers' view coordinates into each face's view, and into the world about a point light.
   vtkNew<vtkMatrix4x4> worldFromView;
   worldFromView->DeepCopy(camera->GetModelViewTransformMatrix());

@@ -7,7 +7,10 @@
  * opaque and translucent surfaces both receive them; CastShadows() names the lights that cast
  * them, each with its settings. Every frame the pass first renders the opaque geometry of every
  * visible prop (culled by the camera or not: what is off screen can still cast a shadow into
- * view) from each such light into its map, then renders the delegate with the maps bound.
+ * view) from each such light into its map, depth only, then renders the delegate with the maps
+ * bound. The maps are kept while nothing they show changes (the visible props' geometry,
+ * transforms and visibility, the lights, the settings; the camera for a camera light): a frame
+ * that only moves the camera draws the scene once.
  *
  * The lights' views, by type (a light keeps its own type: switched-off lights cast nothing):
  * - directional: an orthographic box fitted to the visible props' bounds;
@@ -100,6 +103,9 @@ protected:
 private:
   vtkShadeKitShadowMapPass(const vtkShadeKitShadowMapPass&) = delete;
   void operator=(const vtkShadeKitShadowMapPass&) = delete;
+
+  // Renders the delegate with the maps bound.
+  void Receive(const vtkRenderState* s);
 
   struct Internals;
   std::unique_ptr<Internals> State;

@@ -20,9 +20,17 @@ bool WriteStudy(const std::vector<StudyRow>& rows, const StudyTable& table, cons
     csv << "," << column;
   }
   csv << ",ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n";
+  // The study's own columns after the method's name, in both files.
+  std::string extraHeader, extraRule;
+  for (const std::string& column : table.ExtraColumns)
+  {
+    extraHeader += " " + column + " |";
+    extraRule += "---|";
+  }
   markdown << "# " << table.Title << "\n\n"
-           << "| scene | method | ms (median) | of " << table.Baseline << " | first frame ms | RMSE | max error |\n"
-           << "|---|---|---|---|---|---|---|\n";
+           << "| scene | method |" << extraHeader << " ms (median) | of " << table.Baseline
+           << " | first frame ms | RMSE | max error |\n"
+           << "|---|---|" << extraRule << "---|---|---|---|---|\n";
   std::map<std::string, std::vector<Row>> points; // the plots': one point a row
   for (const StudyRow& r : rows)
   {
@@ -33,7 +41,12 @@ bool WriteStudy(const std::vector<StudyRow>& rows, const StudyTable& table, cons
     }
     csv << "," << r.Median << "," << r.Min << "," << r.Max << "," << r.First << "," << r.Rmse << "," << r.MaxError
         << "," << r.Baseline << "\n";
-    markdown << "| " << r.Scene << " | " << r.Method << " | " << std::fixed << std::setprecision(2) << r.Median << " | "
+    markdown << "| " << r.Scene << " | " << r.Method << " |";
+    for (const std::string& value : r.Extra)
+    {
+      markdown << " " << value << " |";
+    }
+    markdown << " " << std::fixed << std::setprecision(2) << r.Median << " | "
              << (r.Baseline > 0 ? r.Median / r.Baseline : 0.0) << " | " << r.First << " | " << std::setprecision(4)
              << r.Rmse << " | " << r.MaxError << " |\n"
              << std::defaultfloat;

@@ -54,6 +54,7 @@ struct Scene
   double SphereRadius = 0.5;
   bool Constant = false;
   bool Shadows = true;
+  Vec MoveAfterFirstFrame{ { 0.0, 0.0, 0.0 } }; // the sphere, after a first frame
 };
 
 struct Frame
@@ -104,9 +105,10 @@ Frame Draw(const Scene& setup)
   edge->SetOrigin(-4, -4, setup.EdgeHeight);
   edge->SetPoint1(0, -4, setup.EdgeHeight);
   edge->SetPoint2(-4, 4, setup.EdgeHeight);
+  vtkSmartPointer<vtkActor> ball = Actor(sphere, 1.0, setup.Constant);
   if (setup.Sphere)
   {
-    renderer->AddActor(Actor(sphere, 1.0, setup.Constant));
+    renderer->AddActor(ball);
   }
   else
   {
@@ -156,6 +158,11 @@ Frame Draw(const Scene& setup)
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
   window->Render();
+  if (setup.MoveAfterFirstFrame != Vec{ { 0.0, 0.0, 0.0 } })
+  {
+    ball->SetPosition(setup.MoveAfterFirstFrame[0], setup.MoveAfterFirstFrame[1], setup.MoveAfterFirstFrame[2]);
+    window->Render();
+  }
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);
   window->GetRGBAPixelData(0, 0, setup.Width - 1, setup.Height - 1, 1, pixels);
@@ -402,4 +409,16 @@ TEST(Shadows, AMapSizeTheDriverCannotHoldIsRefused)
   s.MapSize = 1 << 20;
   f = Draw(s);
   EXPECT_NE(f.Error.find("larger than the OpenGL driver allows"), std::string::npos) << f.Error;
+}
+
+TEST(Shadows, MapsFollowAPropThatMoves)
+{
+  // The maps are kept between frames while nothing changes: a moved caster must bake them again.
+  Scene s;
+  s.MoveAfterFirstFrame = { { 0.4, -0.3, 0.2 } };
+  const Frame f = Draw(s);
+  s.SphereCentre = { { 0.4, -0.3, 1.2 } };
+  const Boundary b = Compare(s, f, Lit(s, { { 1.0, 0.0, 0.0 } }));
+  ASSERT_GT(b.Umbra, 500);
+  EXPECT_LT(b.Displacement, TexelAtPlane(s) * 2.0 + PixelSize(s)) << b.Wrong << " pixels wrong";
 }
