@@ -56,6 +56,7 @@ shadekit_add_image_test(transparency)
 shadekit_add_image_test(transparency_one_peel)
 shadekit_add_image_test(transparency_weighted)
 shadekit_add_image_test(transparency_thin_shells)
+shadekit_add_image_test(transparency_auto)
 # Shadows: hard (a directional, a filtered spot and a point light, one receiver translucent) and soft
 shadekit_add_image_test(shadows_hard)
 shadekit_add_image_test(shadows_soft)
@@ -265,14 +266,14 @@ shadekit_add_cli_test(Bench.QuickTextures 0
 # computed on the CPU (RMSE 0.00...).
 shadekit_add_cli_test(Bench.QuickTransparency 0
   COMMAND ${sk} bench --quick --scenes squares --out "${bench_out}-transparency"
-  STDOUT "transparency: 10 rows in "
+  STDOUT "transparency: 12 rows in "
   FILE_MATCHES "${bench_out}-transparency/transparency.csv|^scene,method,layers,size,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline.squares_2_96,exact,2,96,[^,]*,[^,]*,[^,]*,[^,]*,0\\.000[0-9]*,0\\.00[0-7][0-9]*,.*squares_8_96,exact,8,96,[^,]*,[^,]*,[^,]*,[^,]*,0\\.00[0-9]*,0\\.00[0-7][0-9]*,")
 # Shadows: the umbra's boundary within 0.003 at 2048 texels; soft shadows of the disc light
 # 0.30 to 0.45 wide (exactly 0.4 between its 0% and 100% points) with an RMSE under 0.05, where
 # hard shadows are off by over 0.09.
 shadekit_add_cli_test(Bench.QuickShadows 0
   COMMAND ${sk} bench --quick --scenes shadow --out "${bench_out}-shadows"
-  STDOUT "shadows: 14 rows in "
+  STDOUT "shadows: 16 rows in "
   FILE_MATCHES "${bench_out}-shadows/shadows.csv|^scene,method,map,filter,light_size,boundary,penumbra,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline.*shadow_sphere_128,shadekit,2048,0,0,0\\.00[0-2][0-9]*,,.*shadow_edge_128,shadekit,2048,0,0,,0,[^,]*,[^,]*,[^,]*,[^,]*,0\\.(09|1)[0-9]*,.*shadow_edge_128,shadekit pcss,2048,0,0\\.4,,0\\.(3[0-9]|4[0-4])[0-9]*,[^,]*,[^,]*,[^,]*,[^,]*,0\\.0[0-4][0-9]*,")
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
   STDERR "--budget '2': expected a number in \\(0, 1\\]")

@@ -150,6 +150,45 @@ void Aim(vtkCamera* camera, const double position[3], const double direction[3])
   camera->SetFocalPoint(position[0] + d[0], position[1] + d[1], position[2] + d[2]);
   camera->SetViewUp(up);
 }
+// "auto": the smallest power of two whose texel, at the visible props' centre, is no wider than a
+// pixel of the image there (the boundary then errs by less than a pixel), within 64 to 8192 and
+// the driver's limit.
+int AutomaticSize(vtkRenderer* ren, vtkLight* light, int faces)
+{
+  double bounds[6];
+  ren->ComputeVisiblePropBounds(bounds);
+  const int* size = ren->GetSize();
+  if (!vtkMath::AreBoundsInitialized(bounds) || size[1] < 1)
+  {
+    return 1024;
+  }
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+                             0.5 * (bounds[4] + bounds[5]) };
+  const double low[3] = { bounds[0], bounds[2], bounds[4] }, high[3] = { bounds[1], bounds[3], bounds[5] };
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double pixel =
+    (camera->GetParallelProjection() ? 2.0 * camera->GetParallelScale()
+                                     : 2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(camera->GetPosition(), centre)) *
+         std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()))) /
+    size[1];
+  double extent = std::sqrt(vtkMath::Distance2BetweenPoints(low, high)); // the directional box, at most
+  if (light->GetPositional())
+  {
+    const double r = std::sqrt(vtkMath::Distance2BetweenPoints(light->GetTransformedPosition(), centre));
+    const double half =
+      faces == 6 ? 1.0 : std::tan(vtkMath::RadiansFromDegrees(std::min(light->GetConeAngle() * 1.02 + 0.5, 85.0)));
+    extent = 2.0 * r * half;
+  }
+  GLint most = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &most);
+  const int limit = std::min(8192, most > 0 ? static_cast<int>(most) / (faces == 6 ? 3 : 1) : 8192);
+  int chosen = 64;
+  while (chosen < limit && extent / chosen > pixel)
+  {
+    chosen *= 2;
+  }
+  return std::min(chosen, limit);
+}
 } // namespace
 
 struct vtkShadeKitShadowMapPass::Internals
@@ -259,7 +298,7 @@ void vtkShadeKitShadowMapPass::Render(const vtkRenderState* s)
         map.Settings = caster.Settings;
         map.Perspective = light->GetPositional() != 0;
         map.Faces = map.Perspective && light->GetConeAngle() >= vtkShadeKitShadowMapPass::WidestSpot ? 6 : 1;
-        map.Size = caster.Settings.MapSize;
+        map.Size = caster.Settings.MapSize != 0 ? caster.Settings.MapSize : AutomaticSize(ren, light, map.Faces);
         std::string problem;
         if (!CheckMapSize(map.Size, map.Faces == 6, problem))
         {
@@ -527,6 +566,18 @@ void vtkShadeKitShadowMapPass::Receive(const vtkRenderState* s)
       map.Texture->Deactivate();
     }
   }
+}
+
+int vtkShadeKitShadowMapPass::GetLastMapSize(int lightIndex) const
+{
+  for (const LightMap& map : this->State->Maps)
+  {
+    if (map.LightIndex == lightIndex)
+    {
+      return map.Size;
+    }
+  }
+  return 0;
 }
 
 std::string vtkShadeKitShadowMapPass::GetShadowFactor(int lightIndex) const

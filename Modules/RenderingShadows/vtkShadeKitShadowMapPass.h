@@ -35,6 +35,10 @@
  * `2 (receiver - blocker) tan(size / 2)` (a directional light, size its angular diameter in
  * radians), which is the filter's width. Exact for a planar blocker parallel to a planar receiver.
  *
+ * MapSize 0 chooses the size: the smallest power of two whose texel, at the visible props'
+ * centre, is no wider than a pixel of the image there, from 64 to 8192 texels and within the
+ * driver's limit. The boundary's error, about half a texel, then stays under a pixel.
+ *
  * Only surfaces cast shadows (volumes and translucent surfaces do not); constant shading has no
  * lighting and so no shadow. Errors (a map size of 0, or above the driver's texture size, or
  * an incomplete framebuffer) are kept in GetLastError(); those lights then cast no shadow.
@@ -78,6 +82,9 @@ public:
   void CastShadows(vtkLight* light, const Settings& settings);
   /** No light casts shadows any more. */
   void ClearShadows();
+
+  /** The map size the last frame used for the renderer's `lightIndex`-th light (0 if none). */
+  int GetLastMapSize(int lightIndex) const;
 
   /** The last frame's problem ("" if none). */
   const std::string& GetLastError() const { return this->LastError; }

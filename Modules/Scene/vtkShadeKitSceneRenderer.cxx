@@ -25,6 +25,7 @@
 #include "vtkShadeKitScene.h"
 #include "vtkShadeKitShadowMapPass.h"
 #include "vtkShadeKitSortedTranslucentPass.h"
+#include "vtkShadeKitTransparencyPredictor.h"
 #include "vtkShadeKitVolumeRayCastMapper.h"
 #include "vtkShadeKitWeightedTranslucentPass.h"
 #include "vtkTextureObject.h"
@@ -112,7 +113,20 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
   using Method = vtkShadeKitSceneDescription::TransparencyMethod;
   const auto& translucency = scene->GetDescription().Translucency;
   this->SceneFile = scene->GetDescription().FileName;
-  switch (translucency.Method)
+  Method method = translucency.Method;
+  this->TransparencyLayers = -1;
+  if (method == Method::Auto)
+  {
+    // The cheapest method whose predicted error fits the budget, from the layers estimated.
+    using Predictor = vtkShadeKitTransparencyPredictor;
+    this->TransparencyLayers = Predictor::LayerEstimate(renderer);
+    const Predictor::Choice choice = Predictor::Choose(this->TransparencyLayers, translucency.ErrorBudget);
+    method = choice == Predictor::Choice::Unsorted ? Method::Unsorted
+      : choice == Predictor::Choice::Weighted      ? Method::Weighted
+                                                   : Method::Exact;
+  }
+  this->TransparencyChoice = vtkShadeKitSceneName(method);
+  switch (method)
   {
     case Method::Exact:
       this->Sorted = vtkSmartPointer<vtkShadeKitSortedTranslucentPass>::New();
@@ -141,7 +155,8 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
       break;
     }
     case Method::Unsorted:
-      break; // the steps' own vtkTranslucentPass
+    case Method::Auto: // (chosen above)
+      break;           // the steps' own vtkTranslucentPass
   }
   // Shadows: a pass around the steps (opaque and translucent surfaces receive them), for the
   // lights that ask; each map's size checked against the driver first, naming the light.
@@ -159,7 +174,7 @@ bool vtkShadeKitSceneRenderer::Render(vtkShadeKitScene* scene)
     const bool cube = lights[i].Type == LightType::Point ||
       (lights[i].Type == LightType::Spot && lights[i].SpotCutoff >= vtkShadeKitShadowMapPass::WidestSpot);
     std::string problem;
-    if (vtkShadeKitEGLRenderWindow::SafeDownCast(window) &&
+    if (shadow.MapSize > 0 && vtkShadeKitEGLRenderWindow::SafeDownCast(window) &&
         !vtkShadeKitShadowMapPass::CheckMapSize(shadow.MapSize, cube, problem))
     {
       this->ErrorMessage =

@@ -62,6 +62,11 @@ public:
   /** True when the last image came from the float target (no multisampling). */
   bool IsFloatImage() const { return this->FloatTarget != nullptr; }
 
+  /** The transparency method the last Render() used ("exact", ..., the automatic choice's
+   * result for "auto"), and for "auto" the layers it estimated (else -1). */
+  const std::string& GetTransparencyChoice() const { return this->TransparencyChoice; }
+  int GetTransparencyLayers() const { return this->TransparencyLayers; }
+
 protected:
   vtkShadeKitSceneRenderer();
   ~vtkShadeKitSceneRenderer() override;
@@ -82,7 +87,9 @@ private:
   vtkSmartPointer<vtkFramebufferPass> FloatTarget;
   vtkSmartPointer<vtkShadeKitSortedTranslucentPass> Sorted; // the exact transparency method's pass
   vtkSmartPointer<vtkShadeKitShadowMapPass> Shadows;        // where a light casts shadows
-  std::string SceneFile;                                    // for messages
+  std::string TransparencyChoice;
+  int TransparencyLayers = -1;
+  std::string SceneFile; // for messages
   std::string ErrorMessage;
 };
 

@@ -113,7 +113,7 @@ struct vtkShadeKitSceneDescription
     struct Shadows
     {
       bool On = false;
-      int MapSize = 2048;
+      int MapSize = 2048;  // 0: "auto", a texel no wider than a pixel at the scene's centre
       double Filter = 1.0; // the percentage-closer filter's radius, in texels
       double LightSize = 0.0;
     } Shadow;
@@ -327,12 +327,14 @@ struct vtkShadeKitSceneDescription
     Peeling,  // VTK's dual depth peeling, Peels layers (0: until none is left)
     Weighted, // McGuire and Bavoil's weighted blended transparency: one pass, approximate
     Average,  // VTK's weighted average (by alpha only): one pass, approximate
-    Unsorted  // blended in the order drawn (VTK's plain translucent pass): wrong where they overlap
+    Unsorted, // blended in the order drawn (VTK's plain translucent pass): wrong where they overlap
+    Auto      // the cheapest of unsorted, weighted and exact whose predicted error fits ErrorBudget
   };
   struct Transparency
   {
     TransparencyMethod Method = TransparencyMethod::Exact;
     int Peels = 0;
+    double ErrorBudget = 0.01; // "auto": the RMSE the choice must stay within
   };
   Transparency Translucency;
 };
@@ -436,7 +438,8 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::TransparencyMethod,
                          { vtkShadeKitSceneDescription::TransparencyMethod::Peeling, "peeling" },
                          { vtkShadeKitSceneDescription::TransparencyMethod::Weighted, "weighted" },
                          { vtkShadeKitSceneDescription::TransparencyMethod::Average, "average" },
-                         { vtkShadeKitSceneDescription::TransparencyMethod::Unsorted, "unsorted" });
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Unsorted, "unsorted" },
+                         { vtkShadeKitSceneDescription::TransparencyMethod::Auto, "auto" });
 #undef VTK_SHADEKIT_SCENE_NAMES
 
 /** The file's name of `value`. */

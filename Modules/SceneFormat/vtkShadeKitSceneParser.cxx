@@ -326,7 +326,9 @@ vtkShadeKitSceneDescription::Light ParseLight(const json& value, const std::stri
       if (const json* size = s.Find("map_size"))
       {
         // (The driver's own limit, often 16384, is checked when the scene is rendered.)
-        shadow.MapSize = WholeNumber(*size, s.Child("map_size"), 1, 65536);
+        const bool automatic = size->is_string() && size->get<std::string>() == "auto";
+        Require(automatic || !size->is_string(), s.Child("map_size"), "expected a whole number or \"auto\"");
+        shadow.MapSize = automatic ? 0 : WholeNumber(*size, s.Child("map_size"), 1, 65536);
       }
       shadow.Filter = s.Number("filter", shadow.Filter);
       Require(shadow.Filter >= 0 && shadow.Filter <= 64, s.Child("filter"), "must be from 0 to 64 texels");
@@ -953,6 +955,14 @@ void ParseScene(const json& root, const std::string& baseDirectory, vtkShadeKitS
       Require(translucency.Method == vtkShadeKitSceneDescription::TransparencyMethod::Peeling, t.Child("peels"),
               "applies to the 'peeling' method only");
       translucency.Peels = WholeNumber(*peels, t.Child("peels"), 0, 1000);
+    }
+    if (const json* budget = t.Find("error_budget"))
+    {
+      Require(translucency.Method == vtkShadeKitSceneDescription::TransparencyMethod::Auto, t.Child("error_budget"),
+              "applies to the 'auto' method only");
+      translucency.ErrorBudget = ObjectReader::AsNumber(*budget, t.Child("error_budget"));
+      Require(translucency.ErrorBudget > 0 && translucency.ErrorBudget <= 1, t.Child("error_budget"),
+              "must be in (0, 1]");
     }
     t.Finish();
   }

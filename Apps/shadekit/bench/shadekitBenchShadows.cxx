@@ -200,6 +200,8 @@ std::vector<StudyRow> MeasureShadows(bool quick, int frames, std::string& error)
         cases.push_back({ edge, "shadekit pcss", map, 0, EdgeDiameter });
       }
     }
+    // The automatic size: a texel no wider than a pixel at the scene's centre.
+    cases.push_back({ edge, "shadekit auto", 0, 1, edge ? EdgeDiameter : 0.0 });
     const std::string scene = std::string(edge ? "shadow_edge_" : "shadow_sphere_") + std::to_string(size);
     const double half = edge ? 0.5 : 2.5, centreX = edge ? 2.0 : 0.0;
     double baseline = 0;
@@ -263,7 +265,8 @@ std::vector<StudyRow> MeasureShadows(bool quick, int frames, std::string& error)
       const double boundary =
         edge ? 0.0 : wrong * pixel * pixel / (std::max<long long>(crossings, 1) * pixel * M_PI / 4.0);
       const double penumbra = edge ? std::max(to - from + pixel, 0.0) : 0.0;
-      row.Extra = { std::to_string(c.MapSize), Number(c.Filter), Number(c.LightSize), edge ? "" : Number(boundary),
+      const int used = built.Pass ? built.Pass->GetLastMapSize(0) : c.MapSize;
+      row.Extra = { std::to_string(used), Number(c.Filter), Number(c.LightSize), edge ? "" : Number(boundary),
                     edge ? Number(penumbra) : "" };
       if (c.Method == "vtk" && c.MapSize == 1024)
       {

@@ -88,7 +88,7 @@ std::vector<StudyRow> MeasureTransparency(bool quick, int frames, std::string& e
     }
     const std::string scene = "squares_" + std::to_string(layers) + "_" + std::to_string(size);
     double baseline = 0;
-    for (const char* method : { "exact", "peeling", "weighted", "average", "unsorted" })
+    for (const char* method : { "exact", "peeling", "weighted", "average", "unsorted", "auto" })
     {
       vtkShadeKitSceneDescription description;
       if (!vtkShadeKitSceneParser::ParseText(SceneText(squares, method, size), scene + ".json",
@@ -108,7 +108,8 @@ std::vector<StudyRow> MeasureTransparency(bool quick, int frames, std::string& e
       const FrameTimes times = TimeFrames(renderer->GetRenderWindow(), size, frames, pixels);
       StudyRow row;
       row.Scene = scene;
-      row.Method = method;
+      // (The automatic choice's row names what it chose, within the default budget of 0.01.)
+      row.Method = std::string(method) == "auto" ? "auto: " + renderer->GetTransparencyChoice() : method;
       row.Extra = { std::to_string(layers), std::to_string(size) };
       row.First = times.First;
       row.Median = times.Median;

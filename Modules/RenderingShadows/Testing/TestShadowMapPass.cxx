@@ -61,6 +61,7 @@ struct Frame
 {
   std::vector<float> Red; // the plane's brightness per pixel, bottom row first
   std::string Error;
+  int MapSize = 0; // the one used
 };
 
 vtkSmartPointer<vtkActor> Actor(vtkAlgorithm* source, double opacity, bool constant)
@@ -173,6 +174,7 @@ Frame Draw(const Scene& setup)
     f.Red[i] = pixels->GetValue(4 * static_cast<vtkIdType>(i));
   }
   f.Error = shadows->GetLastError();
+  f.MapSize = shadows->GetLastMapSize(0);
   return f;
 }
 
@@ -403,9 +405,9 @@ TEST(Shadows, ThePenumbraOfADiscLightIsItsSimilarTriangles)
 TEST(Shadows, AMapSizeTheDriverCannotHoldIsRefused)
 {
   Scene s;
-  s.MapSize = 0;
+  s.MapSize = -1; // (0 is the automatic size)
   Frame f = Draw(s);
-  EXPECT_NE(f.Error.find("a shadow map of 0 texels"), std::string::npos) << f.Error;
+  EXPECT_NE(f.Error.find("a shadow map of -1 texels"), std::string::npos) << f.Error;
   s.MapSize = 1 << 20;
   f = Draw(s);
   EXPECT_NE(f.Error.find("larger than the OpenGL driver allows"), std::string::npos) << f.Error;
@@ -421,4 +423,20 @@ TEST(Shadows, MapsFollowAPropThatMoves)
   const Boundary b = Compare(s, f, Lit(s, { { 1.0, 0.0, 0.0 } }));
   ASSERT_GT(b.Umbra, 500);
   EXPECT_LT(b.Displacement, TexelAtPlane(s) * 2.0 + PixelSize(s)) << b.Wrong << " pixels wrong";
+}
+
+TEST(Shadows, AnAutomaticMapHasTexelsNoWiderThanAPixel)
+{
+  // 240 pixels over 5 units: 0.0208 each; the directional box spans the bounds' 11.4-unit
+  // diagonal at most, so 1024 texels (0.011) and not 512 (0.022).
+  Scene s;
+  s.MapSize = 0;
+  const Frame f = Draw(s);
+  ASSERT_EQ(f.Error, "");
+  EXPECT_EQ(f.MapSize, 1024);
+  const Boundary b = Compare(s, f, Lit(s, { { 1.0, 0.0, 0.0 } }));
+  EXPECT_LT(b.Displacement, PixelSize(s));
+  // A window four times as wide and high: four times the texels.
+  s.Width = s.Height = 960;
+  EXPECT_EQ(Draw(s).MapSize, 4096);
 }

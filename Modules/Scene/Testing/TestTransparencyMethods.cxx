@@ -142,3 +142,52 @@ TEST(TransparencyMethods, PeelsAreOnlyForPeeling)
             std::string::npos)
     << error;
 }
+
+// "auto": unsorted where one layer is all a pixel holds (it is then exact), the weighted blend
+// where its predicted error fits the budget, else the exact method; its image is the chosen
+// method's.
+TEST(TransparencyMethods, AutoChoosesTheCheapestWithinTheBudget)
+{
+  const auto choice = [](const std::string& transparency, int count, std::string& method, int& layers)
+  {
+    std::ostringstream text;
+    text << R"({"image": {"width": 32, "height": 32}, "camera": {"position": [0, 0, 5], "projection": "parallel",
+      "parallel_scale": 1.5}, "transparency": )"
+         << transparency << R"(, "objects": [)";
+    for (int i = 0; i < count; ++i)
+    {
+      text << (i ? "," : "") << R"({"source": {"type": "plane", "width": 2, "height": 2}, "shading": "constant",
+        "material": {"opacity": 0.5}, "transform": {"translate": [0, 0, )"
+           << 0.1 * i << "]}}";
+    }
+    text << "]}";
+    vtkShadeKitSceneDescription description;
+    std::string error;
+    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text.str(), "auto.json", Scenes, description, error)) << error;
+    vtkNew<vtkShadeKitScene> scene;
+    scene->SetDescription(description);
+    vtkNew<vtkShadeKitSceneRenderer> renderer;
+    ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+    method = renderer->GetTransparencyChoice();
+    layers = renderer->GetTransparencyLayers();
+  };
+  std::string method;
+  int layers = 0;
+  choice(R"({"method": "auto"})", 1, method, layers);
+  EXPECT_EQ(method, "unsorted");
+  EXPECT_EQ(layers, 1);
+  choice(R"({"method": "auto"})", 3, method, layers);
+  EXPECT_EQ(method, "exact") << "3 layers: the weighted blend's 0.021 is over the default 0.01";
+  EXPECT_EQ(layers, 3);
+  choice(R"({"method": "auto", "error_budget": 0.03})", 3, method, layers);
+  EXPECT_EQ(method, "weighted");
+  choice(R"({"method": "weighted"})", 3, method, layers);
+  EXPECT_EQ(method, "weighted");
+  EXPECT_EQ(layers, -1) << "no estimate without auto";
+  std::string error;
+  vtkShadeKitSceneDescription description;
+  EXPECT_FALSE(vtkShadeKitSceneParser::ParseText(R"({"transparency": {"method": "exact", "error_budget": 0.1},
+    "objects": [{"source": {"type": "sphere"}}]})",
+                                                 "budget.json", Scenes, description, error));
+  EXPECT_NE(error.find("transparency.error_budget: applies to the 'auto' method only"), std::string::npos) << error;
+}
