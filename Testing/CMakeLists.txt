@@ -57,6 +57,7 @@ shadekit_add_image_test(transparency_one_peel)
 shadekit_add_image_test(transparency_weighted)
 shadekit_add_image_test(transparency_thin_shells)
 shadekit_add_image_test(transparency_auto)
+shadekit_add_image_test(transparency_vertex_opacity)
 # Shadows: hard (a directional, a filtered spot and a point light, one receiver translucent) and soft
 shadekit_add_image_test(shadows_hard)
 shadekit_add_image_test(shadows_soft)

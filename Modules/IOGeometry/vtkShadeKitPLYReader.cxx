@@ -10,7 +10,9 @@
 #include "vtkPolyData.h"
 #include "vtkShadeKitPolygonBuilder.h"
 #include "vtkShadeKitTextScanner.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -184,6 +186,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
   }
   Encoding encoding = Encoding::Ascii;
   bool haveFormat = false, ended = false;
+  size_t headerLines = 0; // the body's first line follows them: its messages count from there
   std::vector<Element> elements;
   while (header.NextLine())
   {
@@ -199,6 +202,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     if (word == "end_header")
     {
       ended = true;
+      headerLines = line;
       header.NextLine();
       break;
     }
@@ -334,6 +338,8 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     return this->Fail("no 'vertex' element in the header");
   }
   int xyz[3] = { -1, -1, -1 }, normal[3] = { -1, -1, -1 }, uv[2] = { -1, -1 };
+  int rgba[4] = { -1, -1, -1, -1 }; // red, green, blue, alpha: 0 to 255 as integers, 0 to 1 as floats
+  bool floatColour[4] = { false, false, false, false };
   bool doublePrecision = false;
   for (size_t i = 0; i < vertexElement->Properties.size(); ++i)
   {
@@ -356,6 +362,15 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
         normal[a] = static_cast<int>(i);
       }
     }
+    const char* const colourNames[] = { "red", "green", "blue", "alpha" };
+    for (int a = 0; a < 4; ++a)
+    {
+      if (p.Name == colourNames[a] && rgba[a] < 0 && !p.CountType)
+      {
+        rgba[a] = static_cast<int>(i);
+        floatColour[a] = IsFloat(p.Type->Type);
+      }
+    }
     // Texture coordinates under the names PLY writers use (Blender's s t, MeshLab's texture_u).
     for (int a = 0; a < 2; ++a)
     {
@@ -375,6 +390,9 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
   }
   const bool hasNormals = normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0;
   const bool hasTextures = uv[0] >= 0 && uv[1] >= 0;
+  // Colours: red, green and blue together, alpha with them or not.
+  const bool hasColours = rgba[0] >= 0 && rgba[1] >= 0 && rgba[2] >= 0;
+  const int colourComponents = hasColours ? (rgba[3] >= 0 ? 4 : 3) : 0;
   int faceList = -1;
   if (faceElement)
   {
@@ -423,6 +441,13 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
   {
     textures->SetNumberOfTuples(static_cast<vtkIdType>(vertexCount));
   }
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("Colors");
+  colours->SetNumberOfComponents(std::max(colourComponents, 1));
+  if (hasColours)
+  {
+    colours->SetNumberOfTuples(static_cast<vtkIdType>(vertexCount));
+  }
   vtkShadeKitPolygonBuilder faces(vertexCount);
   if (faceElement)
   {
@@ -444,7 +469,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
   { return currentElement->Name + " " + std::to_string(currentEntry) + ", property '" + currentProperty->Name + "'"; };
   auto position = [&]()
   {
-    return encoding == Encoding::Ascii ? "line " + std::to_string(text.GetLine())
+    return encoding == Encoding::Ascii ? "line " + std::to_string(headerLines + text.GetLine())
                                        : "byte " + std::to_string(binary.Offset());
   };
   // One value of `type`: false with a message if it is missing or malformed.
@@ -492,7 +517,7 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
     {
       continue; // entries with no properties take no bytes
     }
-    double vertex[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 }, t[2] = { 0, 0 };
+    double vertex[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 }, t[2] = { 0, 0 }, c[4] = { 0, 0, 0, 255 };
     for (std::uint64_t e = 0; e < element.Count; ++e)
     {
       for (size_t pi = 0; pi < element.Properties.size(); ++pi)
@@ -541,6 +566,21 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
                                     position() + ")");
                 }
                 t[a] = value;
+              }
+            }
+            for (int a = 0; a < colourComponents; ++a)
+            {
+              if (static_cast<int>(pi) == rgba[a])
+              {
+                // As stored: 0 to 255, or 0 to 1 for a float property (scaled to bytes).
+                const double most = floatColour[a] ? 1.0 : 255.0;
+                if (!(value >= 0 && value <= most))
+                {
+                  return this->Fail("vertex " + std::to_string(e) + "'s " + p.Name + " is " +
+                                    vtkShadeKitTextScanner::FormatNumber(value) + " (" + position() +
+                                    "), outside 0 to " + (floatColour[a] ? "1" : "255"));
+                }
+                c[a] = std::round(value * 255.0 / most);
               }
             }
           }
@@ -606,10 +646,18 @@ bool vtkShadeKitPLYReader::Parse(const char* data, size_t size, vtkPolyData* out
         {
           textures->SetTuple(static_cast<vtkIdType>(e), t);
         }
+        if (hasColours)
+        {
+          colours->SetTuple(static_cast<vtkIdType>(e), c);
+        }
       }
     }
   }
   Assemble(output, coordinates, faces, nullptr, hasNormals ? normals.Get() : nullptr,
            hasTextures ? textures.Get() : nullptr);
+  if (hasColours && vertexCount > 0)
+  {
+    output->GetPointData()->SetScalars(colours); // a scene draws them with material.vertex_colours
+  }
   return true;
 }

@@ -20,7 +20,10 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitPolyDataMapper
     vtkShadeKitShadingObjectFactory
     vtkShadeKitShadowingPass
+    vtkShadeKitMipmapTexture
   HEADERS
     vtkShadeKitShaderChunks.h
   SOURCES
     "${CMAKE_CURRENT_BINARY_DIR}/vtkShadeKitShaderChunks.cxx")
+# The mipmap texture calls OpenGL itself (core functions from libOpenGL, later ones through GLEW).
+vtk_module_link(ShadeKit::RenderingShading PRIVATE OpenGL::OpenGL GLEW::GLEW)

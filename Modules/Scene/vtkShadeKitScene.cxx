@@ -23,6 +23,7 @@
 #include "vtkRenderer.h"
 #include "vtkShadeKitImageIsosurface.h"
 #include "vtkShadeKitMeshFileReader.h"
+#include "vtkShadeKitMipmapTexture.h"
 #include "vtkShadeKitOpenImageIOReader.h"
 #include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitPolyDataNormals.h"
@@ -254,6 +255,13 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   vtkNew<vtkShadeKitPolyDataMapper> mapper;
   mapper->SetInputData(geometry);
   mapper->ScalarVisibilityOff();
+  if (material.VertexColours)
+  {
+    // The mesh's bytes as they are: colour for ambient and diffuse, alpha times the opacity.
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointData();
+    mapper->SetColorModeToDirectScalars();
+  }
   mapper->SetReflection(object.Reflection);
   mapper->SetPhysicalMaterial(material.Fresnel, material.IndexOfRefraction, material.Roughness, material.Metallic);
   mapper->SetEmission(material.Emission[0], material.Emission[1], material.Emission[2]);
@@ -273,6 +281,12 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   {
     case Shading::Constant:
       mapper->SetShadingModelToConstant(); // VTK's unlit colour: ambient + diffuse
+      if (material.VertexColours)
+      {
+        // Lit, a vertex's colour is its ambient and diffuse colour (OpenGL's colour material);
+        // unlit, it is the colour, once.
+        property->SetAmbient(0.0);
+      }
       break;
     case Shading::Auto:
       property->SetInterpolationToPhong();
@@ -410,6 +424,17 @@ bool vtkShadeKitScene::Populate(vtkRenderer* renderer)
     if (!material.NormalMap.File.empty() && !this->MakeNormalMap(index, material, geometry, normalMap))
     {
       return false;
+    }
+    if (material.VertexColours)
+    {
+      vtkDataArray* colours = geometry->GetPointData()->GetScalars();
+      if (!colours || colours->GetDataType() != VTK_UNSIGNED_CHAR || colours->GetNumberOfComponents() < 3)
+      {
+        this->ErrorMessage = scene.FileName + ": objects[" + std::to_string(index) +
+          "].material.vertex_colours: " + (object.Mesh.empty() ? "the " + object.SourceType + " source" : object.Mesh) +
+          " has no per-vertex colours (a PLY file's red, green, blue and alpha)";
+        return false;
+      }
     }
     auto actor = MakeActor(object, geometry, material, lightingModel, texture);
     if (normalMap)
@@ -623,8 +648,43 @@ bool vtkShadeKitScene::MakeTexture(size_t index, const vtkShadeKitSceneDescripti
     this->ErrorMessage = where + map.File + ": " + problem;
     return false;
   }
-  texture = vtkSmartPointer<vtkTexture>::New();
-  texture->SetInputData(image);
+  using Filter = vtkShadeKitSceneDescription::TextureFilter;
+  const bool mipmaps = map.Filter == Filter::Mipmap || map.Filter == Filter::Anisotropic;
+  if (mipmaps && reader->GetNumberOfMipLevels() > 1)
+  {
+    // A multi-resolution file's own levels are its mipmaps (each prepared as level 0 is).
+    auto stored = vtkSmartPointer<vtkShadeKitMipmapTexture>::New();
+    stored->SetInputData(image);
+    std::vector<vtkSmartPointer<vtkImageData>> levels;
+    for (int level = 1; level < reader->GetNumberOfMipLevels(); ++level)
+    {
+      vtkNew<vtkShadeKitOpenImageIOReader> below;
+      below->SetFileName(map.File);
+      below->SetMipLevel(level);
+      below->Update();
+      vtkSmartPointer<vtkImageData> converted =
+        below->GetErrorMessage().empty() ? TextureImage(below->GetOutput(), sRGB, problem) : nullptr;
+      if (!converted)
+      {
+        this->ErrorMessage = where +
+          (below->GetErrorMessage().empty() ? map.File + ": MIP level " + std::to_string(level) + ": " + problem
+                                            : below->GetErrorMessage());
+        return false;
+      }
+      levels.push_back(converted);
+    }
+    if (!stored->SetLevels(levels, problem))
+    {
+      this->ErrorMessage = where + map.File + ": " + problem;
+      return false;
+    }
+    texture = stored;
+  }
+  else
+  {
+    texture = vtkSmartPointer<vtkTexture>::New();
+    texture->SetInputData(image);
+  }
   const bool eightBit = image->GetScalarType() == VTK_UNSIGNED_CHAR;
   // 8-bit sRGB is decoded by the GPU's sRGB formats, before filtering, as it should be.
   texture->SetUseSRGBColorSpace(sRGB && eightBit);
@@ -632,7 +692,6 @@ bool vtkShadeKitScene::MakeTexture(size_t index, const vtkShadeKitSceneDescripti
   {
     texture->SetColorModeToDirectScalars(); // float texels as they are, above 1 included
   }
-  using Filter = vtkShadeKitSceneDescription::TextureFilter;
   texture->SetInterpolate(map.Filter != Filter::Nearest);
   texture->SetMipmap(map.Filter == Filter::Mipmap || map.Filter == Filter::Anisotropic);
   // (VTK's default is 4 samples: plain trilinear filtering asks for one.)

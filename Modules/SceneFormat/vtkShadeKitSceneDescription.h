@@ -178,6 +178,9 @@ struct vtkShadeKitSceneDescription
     // (< 0: none) and the exponent of the angle's term.
     double EdgeOpacity = -1.0;
     double ShellExponent = 2.0;
+    // "vertex_colours": the mesh's own per-vertex colours (PLY red, green, blue) replace the
+    // ambient and diffuse colours, and their alpha multiplies the opacity.
+    bool VertexColours = false;
     std::set<std::string> Given; // keys the scene set explicitly (a mesh's .mtl fills the others)
   };
 

@@ -447,6 +447,7 @@ void ParseMaterial(const json& value, const std::string& path, const std::string
   Require(material.Shininess >= 0, r.Child("shininess"), "must be >= 0");
   material.Opacity = r.Number("opacity", material.Opacity);
   Require(material.Opacity >= 0 && material.Opacity <= 1, r.Child("opacity"), "must be from 0 to 1");
+  material.VertexColours = r.Boolean("vertex_colours", material.VertexColours);
   material.Fresnel = r.Choice("fresnel", material.Fresnel);
   material.IndexOfRefraction = r.Number("index_of_refraction", material.IndexOfRefraction);
   Require(material.IndexOfRefraction > 0, r.Child("index_of_refraction"), "must be > 0");
@@ -874,7 +875,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   {
     if (object.Kind == vtkShadeKitSceneDescription::ObjectKind::Volume)
     {
-      for (const char* key : { "texture", "normal_map", "thin_shell" })
+      for (const char* key : { "texture", "normal_map", "thin_shell", "vertex_colours" })
       {
         Require(!material->is_object() || !material->contains(key), r.Child("material") + "." + key,
                 "does not apply to a volume (it has no surface)");

@@ -415,6 +415,56 @@ TEST(PLYReader, ReadsTextureCoordinatesUnderEachCommonName)
   }
 }
 
+TEST(PLYReader, ReadsVertexColoursAndAlphaAsBytes)
+{
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  // Bytes with alpha: as they are.
+  std::string path = WriteText("rgba.ply",
+                               header +
+                                 "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                                 "property uchar alpha\n" +
+                                 face + "0 0 0 255 0 0 128\n1 0 0 0 255 0 64\n0 1 0 0 0 255 255\n3 0 1 2\n");
+  vtkNew<vtkShadeKitMeshFileReader> reader;
+  reader->SetFileName(path);
+  ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+  vtkDataArray* c = reader->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->GetDataType(), VTK_UNSIGNED_CHAR);
+  ASSERT_EQ(c->GetNumberOfComponents(), 4);
+  EXPECT_EQ(c->GetComponent(0, 0), 255);
+  EXPECT_EQ(c->GetComponent(0, 3), 128);
+  EXPECT_EQ(c->GetComponent(1, 3), 64);
+  EXPECT_EQ(c->GetComponent(2, 2), 255);
+  // Floats from 0 to 1, without alpha: scaled to bytes, three components.
+  path = WriteText("rgb-float.ply",
+                   header + "property float red\nproperty float green\nproperty float blue\n" + face +
+                     "0 0 0 1 0.5 0\n1 0 0 0 0 0\n0 1 0 0 0 1\n3 0 1 2\n");
+  reader->SetFileName(path);
+  ASSERT_TRUE(reader->Read()) << reader->GetErrorMessage();
+  c = reader->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->GetNumberOfComponents(), 3);
+  EXPECT_EQ(c->GetComponent(0, 1), 128);
+  // Out of range, and NaN: refused, naming the vertex.
+  path = WriteText("alpha-300.ply",
+                   header +
+                     "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                     "property ushort alpha\n" +
+                     face + "0 0 0 1 1 1 300\n1 0 0 0 0 0 0\n0 1 0 0 0 0 0\n3 0 1 2\n");
+  reader->SetFileName(path);
+  EXPECT_FALSE(reader->Read());
+  EXPECT_NE(reader->GetErrorMessage().find("vertex 0's alpha is 300 (line 14), outside 0 to 255"), std::string::npos)
+    << reader->GetErrorMessage();
+  path = WriteText("red-nan.ply",
+                   header + "property float red\nproperty float green\nproperty float blue\n" + face +
+                     "0 0 0 nan 0 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n");
+  reader->SetFileName(path);
+  EXPECT_FALSE(reader->Read());
+  EXPECT_NE(reader->GetErrorMessage().find("vertex 0"), std::string::npos) << reader->GetErrorMessage();
+}
+
 TEST(MeshFileReader, FindsTheTextureAnOBJsMaterialOrAGLTFsMaterialNames)
 {
   for (const char* name : { "textured_quad.obj", "textured_quad.gltf" })

@@ -8,6 +8,7 @@ shadekit_add_gtest(ShadeKitSceneTests
 shadekit_add_gtest(ShadeKitTextureFilteringTests
   SOURCES TestTextureFiltering.cxx
   LIBRARIES ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::Phantom ShadeKit::IOImage ShadeKit::RenderingEGL
+    PkgConfig::OpenImageIO
     VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::CommonDataModel
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)

@@ -1,6 +1,7 @@
 // Texture filtering measured: a receding checkerboard plane, each filter's image against the
 // exact area average of the checks under each pixel (vtkShadeKitCheckerboard), and the
-// lecture's anomaly: coordinates interpolated in screen space bend the checks.
+// lecture's anomaly: coordinates interpolated in screen space bend the checks; a file's own MIP
+// levels as the mipmaps.
 #include "vtkShadeKitCheckerboard.h"
 #include "vtkShadeKitOpenImageIOWriter.h"
 #include "vtkShadeKitScene.h"
@@ -13,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -281,4 +283,65 @@ TEST(NormalMaps, EachPixelIsLitWithItsTexelsNormal)
     }
   }
   std::remove(path.c_str());
+}
+
+// A multi-resolution file's own MIP levels are the texture's mipmaps: level 0 green, every level
+// below it red. Minified 32 times, a trilinear texture shows the file's red levels; generated
+// mipmaps (from the green level 0) and a bilinear texture would show green.
+TEST(TextureFiltering, AFilesOwnMipLevelsAreItsMipmaps)
+{
+  const std::string folder = SHADEKIT_TEST_TEMP_DIR;
+  const std::string file = "own-mip-levels-" + std::to_string(getpid()) + ".exr";
+  {
+    auto out = OIIO::ImageOutput::create(folder + "/" + file);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(256, 256, 3, OIIO::TypeDesc::FLOAT);
+    spec.tile_width = spec.tile_height = 64;
+    spec.attribute("textureformat", "Plain Texture"); // what makes the writer keep MIP levels
+    spec.attribute("openexr:levelmode", 1);           // MIPMAP_LEVELS
+    spec.attribute("oiio:ColorSpace", "linear");
+    ASSERT_TRUE(out->open(folder + "/" + file, spec, OIIO::ImageOutput::Create)) << out->geterror();
+    for (int level = 0; level < 9; ++level)
+    {
+      if (level > 0)
+      {
+        spec.width = spec.full_width = std::max(1, spec.width / 2);
+        spec.height = spec.full_height = std::max(1, spec.height / 2);
+        ASSERT_TRUE(out->open(folder + "/" + file, spec, OIIO::ImageOutput::AppendMIPLevel)) << out->geterror();
+      }
+      std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * 3, 0.0f);
+      for (size_t i = 0; i < pixels.size(); i += 3)
+      {
+        pixels[i + (level == 0 ? 1 : 0)] = 1.0f; // green, then red
+      }
+      ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data())) << out->geterror();
+    }
+    out->close();
+  }
+  const auto centre = [&](const std::string& filter)
+  {
+    // 256 texels over 8 pixels: about level 5.
+    const std::string text = R"({"image": {"width": 8, "height": 8, "background": [0, 0, 0]},
+      "camera": {"position": [0, 0, 5], "projection": "parallel", "parallel_scale": 1},
+      "objects": [{"source": {"type": "plane", "width": 2, "height": 2}, "shading": "constant",
+        "material": {"ambient": 0, "diffuse": 1, "texture": {"file": ")" +
+      file + R"(", "filter": ")" + filter + R"(", "mode": "replace"}}}]})";
+    vtkSmartPointer<vtkImageData> image = RenderText(text, folder);
+    std::array<double, 3> c{ { -1, -1, -1 } };
+    if (image)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = image->GetPointData()->GetScalars()->GetComponent(4 * 8 + 4, k);
+      }
+    }
+    return c;
+  };
+  const auto trilinear = centre("mipmap");
+  EXPECT_NEAR(trilinear[0], 1.0, 1e-3) << "the file's own red levels";
+  EXPECT_NEAR(trilinear[1], 0.0, 1e-3);
+  const auto bilinear = centre("linear");
+  EXPECT_NEAR(bilinear[0], 0.0, 1e-3) << "level 0 only";
+  EXPECT_NEAR(bilinear[1], 1.0, 1e-3);
+  std::remove((folder + "/" + file).c_str());
 }

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -190,4 +191,54 @@ TEST(TransparencyMethods, AutoChoosesTheCheapestWithinTheBudget)
     "objects": [{"source": {"type": "sphere"}}]})",
                                                  "budget.json", Scenes, description, error));
   EXPECT_NE(error.find("transparency.error_budget: applies to the 'auto' method only"), std::string::npos) << error;
+}
+
+// Opacity from per-vertex scalars: a PLY quad's vertices carry red with alpha 128 (and the
+// material's opacity 0.5 multiplies it): over black, unlit (a vertex's colour, once), the centre
+// is red times 128/255, or 0.5 x 128/255.
+TEST(TransparencyMethods, VertexAlphaMultipliesTheOpacity)
+{
+  const std::string folder = SHADEKIT_TEST_TEMP_DIR;
+  const std::string mesh = folder + "/vertex-alpha-quad.ply";
+  {
+    std::ofstream out(mesh);
+    out << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+           "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n"
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+           "-1 -1 0 255 0 0 128\n1 -1 0 255 0 0 128\n1 1 0 255 0 0 128\n-1 1 0 255 0 0 128\n4 0 1 2 3\n";
+  }
+  for (const double opacity : { 1.0, 0.5 })
+  {
+    const std::string text = R"({"image": {"width": 32, "height": 32, "background": [0, 0, 0]},
+      "camera": {"position": [0, 0, 5], "projection": "parallel", "parallel_scale": 1.5},
+      "objects": [{"mesh": "vertex-alpha-quad.ply", "shading": "constant",
+        "material": {"vertex_colours": true, "ambient": 0, "diffuse": 1, "opacity": )" +
+      std::to_string(opacity) + "}}]}";
+    vtkShadeKitSceneDescription description;
+    std::string error;
+    ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(text, folder + "/alpha.json", folder, description, error)) << error;
+    vtkNew<vtkShadeKitScene> scene;
+    scene->SetDescription(description);
+    vtkNew<vtkShadeKitSceneRenderer> renderer;
+    ASSERT_TRUE(renderer->Render(scene)) << renderer->GetErrorMessage();
+    vtkDataArray* rgba = renderer->GetImage()->GetPointData()->GetScalars();
+    const double expected = opacity * 128.0 / 255.0;
+    EXPECT_NEAR(rgba->GetComponent(16 * 32 + 16, 0), expected, 2e-3) << "opacity " << opacity;
+    EXPECT_NEAR(rgba->GetComponent(16 * 32 + 16, 1), 0.0, 1e-6);
+  }
+  // A source has no per-vertex colours: refused, naming the key.
+  vtkShadeKitSceneDescription description;
+  std::string error;
+  ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(
+    R"({"objects": [{"source": {"type": "sphere"}, "material": {"vertex_colours": true}}]})", folder + "/none.json",
+    folder, description, error))
+    << error;
+  vtkNew<vtkShadeKitScene> scene;
+  scene->SetDescription(description);
+  vtkNew<vtkShadeKitSceneRenderer> renderer;
+  EXPECT_FALSE(renderer->Render(scene));
+  EXPECT_NE(renderer->GetErrorMessage().find("objects[0].material.vertex_colours: the sphere source has no per-vertex "
+                                             "colours"),
+            std::string::npos)
+    << renderer->GetErrorMessage();
 }

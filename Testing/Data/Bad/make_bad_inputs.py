@@ -133,6 +133,15 @@ def make_ply():
     ring = [(math.cos(2 * math.pi * k / 255), math.sin(2 * math.pi * k / 255), 0.0) for k in range(255)]
     write("ply_list_255_valid.ply", ply_binary("<", ring, [tuple(range(255))]))
     write("ply_list_255_past_end.ply", ply_binary("<", TRI_V, [(0, 1, 2)], counts=[255]))
+    # Per-vertex colours: a float red above 1, a ushort alpha above 255 (a scene's
+    # material.vertex_colours reads them; the reader refuses them in any case).
+    coloured = [v + c for v, c in zip(TRI_V, [(1.5, 0, 0), (0, 1, 0), (0, 0, 1)])]
+    write("ply_colour_above_1.ply", ply_ascii(coloured, TRI_F, vertex_props=("x", "y", "z", "red", "green", "blue")))
+    alpha = ply_ascii([v + (255, 255, 255, a) for v, a in zip(TRI_V, (300, 0, 0))], TRI_F,
+                      vertex_props=("x", "y", "z")).replace(
+        "element face", "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty ushort alpha\n"
+        "element face")
+    write("ply_alpha_above_255.ply", alpha)
     write("ply_list_negative_count.ply", ply_ascii(TRI_V, []) .replace("element face 0", "element face 1")
           + "-3 0 1 2\n")
     write("ply_face_2_corners.ply", ply_ascii(TRI_V, [(0, 1)]))
@@ -501,6 +510,11 @@ def make_scenes():
     write("scene_shadow_filter_negative.json", scene(lights=[dict(sun, shadows={"filter": -1})]))
     write("scene_shadow_sun_90_degrees.json", scene(lights=[dict(sun, shadows={"light_size": 90})]))
     write("scene_shadow_unknown_key.json", scene(lights=[dict(sun, shadows={"bias": 0.1})]))
+    # Per-vertex colours asked of a mesh without them, and of a source.
+    write("scene_vertex_colours_without_colours.json", scene(objects=[{"mesh": "ply_list_255_valid.ply",
+                                                                       "material": {"vertex_colours": True}}]))
+    write("scene_vertex_colours_on_source.json", scene(objects=[{"source": {"type": "sphere"},
+                                                                 "material": {"vertex_colours": True}}]))
     write("scene_texture_on_volume.json", scene(objects=[{"volume": {"phantom": {}, "opacity": [[0, 0.5]]},
                                                           "material": {"texture": "image_valid_4x4.png"}}]))
     # Finite numbers whose products overflow a float in the shader: every pixel of the object
