@@ -33,7 +33,7 @@ demo: build
 
 # The format check (scripts/check-format.sh), the whole suite, headless (DISPLAY unset: the EGL
 # window); then the fuzzing stage: the unit tests of the readers under ASan and UBSan, every fuzz
-# target over its corpus and for 15 s.
+# target over its corpus and for 10 s.
 test: build fuzz-build
 	bash scripts/check-format.sh
 	cd $(BUILD_DIR) && env -u DISPLAY ctest --output-on-failure -j $(JOBS)

@@ -53,6 +53,11 @@ function (shadekit_add_gtest name)
   add_executable("${name}" ${arg_SOURCES})
   target_link_libraries("${name}" PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_options("${name}" PRIVATE ${SHADEKIT_WARNING_FLAGS})
+  if (SHADEKIT_SANITIZE)
+    # The tests' own code unoptimised (still instrumented): a quarter less compile time for the
+    # sanitizer build, and the code under test keeps the build's -O1.
+    target_compile_options("${name}" PRIVATE -O0)
+  endif ()
   target_include_directories("${name}" PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
   target_compile_definitions("${name}" PRIVATE
     SHADEKIT_DATA_DIR="${SHADEKIT_DATA_DIR}" SHADEKIT_TEST_TEMP_DIR="${SHADEKIT_UNIT_TEMP_DIR}")

@@ -245,12 +245,15 @@ shadekit_add_cli_test(Render.DumpShadersNoAbsentFeatures 0
 # The speed/accuracy study, quick: its files and columns, and how the automatic choice did (at
 # least 95% of the scenes within the budget, at most 1.2 times the cheapest method's cost).
 set(bench_out "${cli_out}/bench")
-shadekit_add_cli_test(Bench.Quick 0
-  COMMAND ${sk} bench --quick --out "${bench_out}"
-  STDOUT "auto: budget met on (9[5-9]|100)\\.[0-9]% of scenes.auto: cost ratio (0\\.[0-9]+|1\\.[01][0-9]|1\\.20) \\(median, against the cheapest method within budget\\).$"
-  FILE_MATCHES "${bench_out}/results.csv|^scene,method,chose,triangles,width,height,samples,ms_median,ms_min,ms_max,build_ms,gpu_bytes,rmse,max_error,highlight_error,baseline"
-  THEN ${sk} compare "${bench_out}/plots/sphere64_n10_l1_blinn_256.png" "${bench_out}/plots/sphere64_n10_l1_blinn_256.png"
-  THEN_STDOUT "of 268800 ")
+# (The whole quick study, not in the sanitizer build: 48 s there, and its parts run below.)
+if (NOT SHADEKIT_SANITIZE)
+  shadekit_add_cli_test(Bench.Quick 0
+    COMMAND ${sk} bench --quick --out "${bench_out}"
+    STDOUT "auto: budget met on (9[5-9]|100)\\.[0-9]% of scenes.auto: cost ratio (0\\.[0-9]+|1\\.[01][0-9]|1\\.20) \\(median, against the cheapest method within budget\\).$"
+    FILE_MATCHES "${bench_out}/results.csv|^scene,method,chose,triangles,width,height,samples,ms_median,ms_min,ms_max,build_ms,gpu_bytes,rmse,max_error,highlight_error,baseline"
+    THEN ${sk} compare "${bench_out}/plots/sphere64_n10_l1_blinn_256.png" "${bench_out}/plots/sphere64_n10_l1_blinn_256.png"
+    THEN_STDOUT "of 268800 ")
+endif ()
 # The volume part, quick, on the skull: its files and columns, VTK's two ray casters as rows, and
 # the automatic choice within the budget (against ShadeKit's own fine reference).
 shadekit_add_cli_test(Bench.QuickVolumes 0

@@ -27,3 +27,12 @@ vtk_module_link(ShadeKit::Geometry PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
 # GCC's -Wmaybe-uninitialized misfires inside Mesh_3's boost::optional once it is inlined at -O1
 # with the sanitizers (the sanitizer build): a false positive in CGAL's headers, not our code.
 set_source_files_properties(vtkShadeKitCGALIsosurface.cxx PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+# The sanitizer build compiles the three files that are CGAL's templates (Mesh_3, subdivision,
+# remeshing) without instrumentation: instrumented, they took 290 of its 1130 compiler-seconds
+# (CGALIsosurface alone 150 s, the end of the build on 2 cores), and what runs in them is CGAL's
+# code. ASan still checks everything ShadeKit does with what they return; it reports no false
+# errors across the boundary, it only cannot see inside them.
+if (SHADEKIT_SANITIZE)
+  set_property(SOURCE vtkShadeKitCGALIsosurface.cxx vtkShadeKitCGALMesh.cxx vtkShadeKitIsotropicRemeshing.cxx
+    APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=address,undefined)
+endif ()

@@ -102,9 +102,13 @@ while (NOT manifest STREQUAL "")
     bad_add_test("${case}.compare" ${status} TIMEOUT ${timeout}
       COMMAND ${bad_sk} compare "${file}" "${file}"
       DEFINES -DTOOL=compare "-DNAMES=${case}" "-DWORK_DIR=${bad_out}/${id}_compare" ${expect})
-    bad_add_test("${case}.compare_second" ${status} TIMEOUT ${timeout}
-      COMMAND ${bad_sk} compare "${bad_reference_image}" "${file}"
-      DEFINES -DTOOL=compare "-DNAMES=${case}" "-DWORK_DIR=${bad_out}/${id}_compare_second" ${expect})
+    # (The sanitizer build reads each image once for compare, and as a texture only when it is
+    # valid: the same reader on the same bytes, each run a second under the sanitizers.)
+    if (NOT SHADEKIT_SANITIZE)
+      bad_add_test("${case}.compare_second" ${status} TIMEOUT ${timeout}
+        COMMAND ${bad_sk} compare "${bad_reference_image}" "${file}"
+        DEFINES -DTOOL=compare "-DNAMES=${case}" "-DWORK_DIR=${bad_out}/${id}_compare_second" ${expect})
+    endif ()
     # The same image as a texture, on a plane of a one-object scene: an image compare refuses
     # is refused with the reader's message; one with NaN or infinite samples, which compare
     # reports, is refused as a texture (it would make the surface NaN); a valid one renders.
@@ -115,7 +119,7 @@ while (NOT manifest STREQUAL "")
       bad_add_test("${case}.texture" 0 TIMEOUT ${timeout}
         COMMAND ${bad_sk} render "${bad_scenes}/texture-of-${id}.json" -o "${dir}/image.exr"
         DEFINES "-DWORK_DIR=${dir}" "-DCLEAN=image.exr" "-DEXPECT_FILE=image.exr" "-DFINITE=image.exr")
-    else ()
+    elseif (NOT SHADEKIT_SANITIZE)
       set(texture_regex "${regex}")
       if (status EQUAL 1)
         set(texture_regex "(texel \\([0-9]+, [0-9]+\\) is (NaN|infinite))")
@@ -127,14 +131,10 @@ while (NOT manifest STREQUAL "")
     endif ()
     if (SHADEKIT_SANITIZE)
       # OpenImageIO's own leak on a broken PNG is suppressed by its frame (Testing/Support/lsan.supp),
-      # which LeakSanitizer sees only with the slow unwinder. A valid texture renders, and the slow
-      # unwinder on each of the GL driver's allocations would take minutes: it keeps the fast one
-      # (a valid image does not leak).
-      set(slow "Bad.${case}.compare" "Bad.${case}.compare_second")
-      if (NOT status EQUAL 0)
-        list(APPEND slow "Bad.${case}.texture")
-      endif ()
-      set_tests_properties(${slow} PROPERTIES
+      # which LeakSanitizer sees only with the slow unwinder: compare has it. A valid texture renders,
+      # and the slow unwinder on each of the GL driver's allocations would take minutes: it keeps
+      # the fast one (a valid image does not leak).
+      set_tests_properties("Bad.${case}.compare" PROPERTIES
         ENVIRONMENT "ASAN_OPTIONS=${SHADEKIT_ASAN_OPTIONS}:fast_unwind_on_malloc=0")
     endif ()
     continue()

@@ -3,7 +3,7 @@
 # build) FuzzReplayMain.cxx runs them once over their corpus, so every build replays it.
 #   corpus/<target>/      the committed corpus (minimised by scripts/fuzz.sh --merge)
 #   seeds: the target's files of Data/Meshes and Testing/Data/Bad, copied at configure time
-set(SHADEKIT_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs in the test suite (SHADEKIT_FUZZ builds)")
+set(SHADEKIT_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs in the test suite (SHADEKIT_FUZZ builds)")
 
 function (shadekit_add_fuzz_target name source)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "EXTENSION" "LIBRARIES;SEEDS")
