@@ -53,10 +53,13 @@ function (shadekit_add_gtest name)
   add_executable("${name}" ${arg_SOURCES})
   target_link_libraries("${name}" PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_options("${name}" PRIVATE ${SHADEKIT_WARNING_FLAGS})
+  # The tests' own code is compiled for the compiler's time, not for speed: -O1 (-O0 in the
+  # sanitizer build, still instrumented), which saves a quarter of each test file's compile time;
+  # the code under test keeps the build's own optimisation.
   if (SHADEKIT_SANITIZE)
-    # The tests' own code unoptimised (still instrumented): a quarter less compile time for the
-    # sanitizer build, and the code under test keeps the build's -O1.
     target_compile_options("${name}" PRIVATE -O0)
+  elseif (CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options("${name}" PRIVATE -O1)
   endif ()
   target_include_directories("${name}" PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
   target_compile_definitions("${name}" PRIVATE
