@@ -200,7 +200,6 @@ struct vtkShadeKitShadowMapPass::Internals
   vtkNew<DepthOnlyPass> Opaque;
   vtkTimeStamp ShaderTime;
   std::string Layout; // what the shaders' code depends on: the lights' indices and kinds
-  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   // What the maps were last baked from.
   vtkMTimeType BakeStamp = 0;
   std::vector<vtkProp*> BakedProps;
@@ -276,7 +275,6 @@ void vtkShadeKitShadowMapPass::Render(const vtkRenderState* s)
   {
     return;
   }
-  st.Window = window;
 
   // The lights that cast shadows this frame, and the props that may cast them.
   std::vector<LightMap> maps;
