@@ -296,7 +296,8 @@ bool vtkShadeKitSceneRenderer::Trace(vtkShadeKitScene* scene, vtkRenderer* rende
 //------------------------------------------------------------------------------
 namespace
 {
-// RMSE over the RGB channels of two images of the same size.
+// RMSE over the RGB channels of two images of the same size, as displayed: each channel clamped to [0, 1] (a visible
+// light's radiance, or a highlight's, counts as white, as on the screen and in the benchmark).
 double RMSE(vtkImageData* a, vtkImageData* b)
 {
   vtkDataArray* pa = a->GetPointData()->GetScalars();
@@ -307,11 +308,25 @@ double RMSE(vtkImageData* a, vtkImageData* b)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const double e = pa->GetComponent(i, c) - pb->GetComponent(i, c);
+      const double e = std::clamp(pa->GetComponent(i, c), 0.0, 1.0) - std::clamp(pb->GetComponent(i, c), 0.0, 1.0);
       sum += e * e;
     }
   }
   return n > 0 ? std::sqrt(sum / (3.0 * n)) : 0.0;
+}
+
+// The mean of two images, into the first.
+void Average(vtkImageData* into, vtkImageData* other)
+{
+  vtkDataArray* a = into->GetPointData()->GetScalars();
+  vtkDataArray* b = other->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      a->SetComponent(i, c, 0.5 * (a->GetComponent(i, c) + b->GetComponent(i, c)));
+    }
+  }
 }
 } // namespace
 
@@ -321,23 +336,27 @@ bool vtkShadeKitSceneRenderer::ChooseRenderer(const vtkShadeKitSceneDescription&
   using Method = vtkShadeKitSceneDescription::Renderer;
   const int width = this->Size[0] > 0 ? this->Size[0] : scene.Output.Width;
   const int height = this->Size[1] > 0 ? this->Size[1] : scene.Output.Height;
-  // A pilot a quarter as wide and high, drawn by each candidate and by the path tracer twice.
-  const int pilotWidth = std::min(width, std::max(16, width / 4));
-  const int pilotHeight = std::min(height, std::max(16, height / 4));
-  auto pilot = [&](Method method, int samples, unsigned long long seed, std::string* error)
+  // `size`: the image's width and height; `centres`: every pixel sampled at its centre only;
+  // `multisamples`: the raster renderer's, -1 for the scene's.
+  struct Pilot
+  {
+    int Width, Height;
+    bool Centres;
+    int MultiSamples;
+  };
+  auto pilot = [&](Method method, int samples, unsigned long long seed, const Pilot& how, std::string* error)
   {
     vtkShadeKitSceneDescription d = scene;
     d.Global.Method = method;
     d.Global.SamplesPerPixel = samples;
     d.Global.Seed = seed;
+    d.Output.MultiSamples = how.MultiSamples >= 0 ? how.MultiSamples : d.Output.MultiSamples;
     vtkNew<vtkShadeKitScene> s;
     s->SetDescription(d);
     vtkNew<vtkShadeKitSceneRenderer> r;
-    r->SetSize(pilotWidth, pilotHeight);
+    r->SetSize(how.Width, how.Height);
     r->SetAbortFlag(this->AbortFlag);
-    // Light transport alone: the raster and Whitted pilots sample pixel centres, so does the
-    // reference (the final image's edges are antialiased or not as the scene says).
-    r->SetPixelCentres(true);
+    r->SetPixelCentres(how.Centres);
     vtkSmartPointer<vtkImageData> image;
     if (r->Render(s))
     {
@@ -350,49 +369,62 @@ bool vtkShadeKitSceneRenderer::ChooseRenderer(const vtkShadeKitSceneDescription&
     }
     return image;
   };
+  // A candidate's error in the final image has two parts. Its bias, the light it misses or gets
+  // wrong, does not depend on the size: measured on a pilot a quarter as wide and high, through
+  // pixel centres, against the path tracer's (twice, with different seeds: their difference is
+  // sqrt(2) times one's noise, their mean has half of it). Its aliasing, against the same
+  // renderer sampling each pixel densely (8 multisamples; 16 jittered rays), at half the width
+  // and height: edges cover a share of the pixels that falls as the inverse of the width, so the
+  // final image's square is half of that. It is an estimate: a straight edge's error depends on
+  // where it falls in its pixels, and features thinner than a pilot's pixel (a light seen
+  // edge-on) are undercounted.
+  const Pilot centres = { std::min(width, std::max(16, width / 4)), std::min(height, std::max(16, height / 4)), true,
+                          0 };
+  const Pilot half = { std::min(width, std::max(16, width / 2)), std::min(height, std::max(16, height / 2)), false,
+                       -1 };
+  Pilot supersampled = half;
+  supersampled.MultiSamples = 8;
+  const double scale = double(half.Width) / width;
   std::string error;
-  constexpr int ReferenceSamples = 32;
-  auto first = pilot(Method::PathTrace, ReferenceSamples, scene.Global.Seed, &error);
-  auto second = first ? pilot(Method::PathTrace, ReferenceSamples, scene.Global.Seed + 1, &error) : nullptr;
+  constexpr int ReferenceSamples = 32, Supersamples = 16;
+  auto first = pilot(Method::PathTrace, ReferenceSamples, scene.Global.Seed, centres, &error);
+  auto second = first ? pilot(Method::PathTrace, ReferenceSamples, scene.Global.Seed + 1, centres, &error) : nullptr;
   if (!first || !second)
   {
     this->ErrorMessage = error;
     return false;
   }
-  // The two halves differ by sqrt(2) times one's noise; their mean, the reference, has half of it.
   const double halves = RMSE(first, second);
   const double noise = halves / 2.0;
-  auto reference = vtkSmartPointer<vtkImageData>::New();
-  reference->DeepCopy(first);
-  vtkDataArray* ref = reference->GetPointData()->GetScalars();
-  vtkDataArray* other = second->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < ref->GetNumberOfTuples(); ++i)
+  Average(first, second);
+  auto estimate = [&](vtkImageData* centred, vtkImageData* sampled, vtkImageData* dense)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      ref->SetComponent(i, c, 0.5 * (ref->GetComponent(i, c) + other->GetComponent(i, c)));
-    }
-  }
-  auto bias = [&](vtkImageData* image)
-  {
-    const double e = RMSE(image, reference);
-    return std::sqrt(std::max(0.0, e * e - noise * noise));
+    const double e = RMSE(centred, first);
+    const double bias2 = std::max(0.0, e * e - noise * noise);
+    const double aliasing = RMSE(sampled, dense);
+    return std::sqrt(bias2 + aliasing * aliasing * scale);
   };
   RendererChoice choice;
   choice.ReferenceNoise = noise;
-  if (auto raster = pilot(Method::Raster, 0, 0, nullptr))
+  auto raster = pilot(Method::Raster, 0, 0, centres, nullptr);
+  auto rasterSampled = raster ? pilot(Method::Raster, 0, 0, half, nullptr) : nullptr;
+  auto rasterDense = rasterSampled ? pilot(Method::Raster, 0, 0, supersampled, nullptr) : nullptr;
+  if (rasterDense)
   {
-    choice.RasterError = bias(raster);
+    choice.RasterError = estimate(raster, rasterSampled, rasterDense);
   }
-  if (auto whitted = pilot(Method::RayTrace, scene.Global.SamplesPerPixel, scene.Global.Seed, &error))
-  {
-    choice.RayTraceError = bias(whitted);
-  }
-  else
+  const int samples = scene.Global.SamplesPerPixel;
+  auto whitted = pilot(Method::RayTrace, samples, scene.Global.Seed, centres, &error);
+  auto whittedSampled = whitted ? pilot(Method::RayTrace, samples, scene.Global.Seed, half, &error) : nullptr;
+  auto whittedDense = whittedSampled
+    ? pilot(Method::RayTrace, std::max(Supersamples, samples), scene.Global.Seed + 1, half, &error)
+    : nullptr;
+  if (!whittedDense)
   {
     this->ErrorMessage = error;
     return false;
   }
+  choice.RayTraceError = estimate(whitted, whittedSampled, whittedDense);
   // One path's noise, and the paths a pixel that bring it within the budget.
   const double perPath = (halves / std::sqrt(2.0)) * std::sqrt(static_cast<double>(ReferenceSamples));
   const double needed = std::ceil(std::pow(perPath / scene.Global.ErrorBudget, 2.0));

@@ -80,9 +80,11 @@ public:
 
   /**
    * For "renderer": "auto", what the last Render() measured on its pilot images and chose: the
-   * raster and Whitted images' RMSE against the path-traced pilot (-1 where that renderer could
-   * not draw it), the pilot reference's own noise, and the samples per pixel the path tracer
-   * needs to fit the budget. Choice is "" after a Render() that chose nothing.
+   * raster and Whitted images' estimated RMSE in the final image against the converged path
+   * tracer (-1 where that renderer could not draw it: their bias at pixel centres, plus their
+   * aliasing scaled to the final size), the jittered pilot reference's own noise, and the samples
+   * per pixel the path tracer needs to fit the budget. Choice is "" after a Render() that chose
+   * nothing.
    */
   struct RendererChoice
   {

@@ -276,8 +276,11 @@ TEST(RayTracedScenes, AutoPicksTheCheapestRendererWithinTheBudget)
   EXPECT_EQ(lone.Choice, "raster");
   EXPECT_LT(lone.RasterError, 0.02);
 
-  // The mirror fills a small part of the view: raster's RMSE is under 0.01, so the budget is 0.005.
-  auto mirror = Choose("{" + common + R"("error_budget": 0.005, )" + outside + light + R"("objects": [
+  // The mirror fills a small part of the view: raster's RMSE is under 0.02, so the budget is 0.005.
+  // Under that budget, the edges' aliasing counts: Whitted samples 4x4 a pixel (at one ray a pixel
+  // its RMSE is 0.009 here, against the path tracer at 4096; at 16, 0.004).
+  auto mirror = Choose("{" + common + R"("error_budget": 0.005, "samples_per_pixel": 16, )" + outside + light +
+                         R"("objects": [
       {"source": {"type": "sphere", "theta_resolution": 64, "phi_resolution": 32}, "reflection": "lambert",
        "shading": "phong", "material": {"ambient": 0, "diffuse": 0.05, "reflectivity": 0.9},
        "transform": {"translate": [-1.2, 0, 0]}},
