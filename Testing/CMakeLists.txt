@@ -293,17 +293,20 @@ shadekit_add_cli_test(Bench.QuickShadows 0
   COMMAND ${sk} bench --quick --scenes shadow --out "${bench_out}-shadows"
   STDOUT "shadows: 16 rows in "
   FILE_MATCHES "${bench_out}-shadows/shadows.csv|^scene,method,map,filter,light_size,boundary,penumbra,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline.*shadow_sphere_128,shadekit,2048,0,0,0\\.00[0-2][0-9]*,,.*shadow_edge_128,shadekit,2048,0,0,,0,[^,]*,[^,]*,[^,]*,[^,]*,0\\.(09|1)[0-9]*,.*shadow_edge_128,shadekit pcss,2048,0,0\\.4,,0\\.(3[0-9]|4[0-4])[0-9]*,[^,]*,[^,]*,[^,]*,[^,]*,0\\.0[0-4][0-9]*,")
-# Global effects: 3 scenes of 6 rows (raster; Whitted at 1 and 4 samples a pixel; the path tracer
-# at 4, 16 and 64) against the path tracer at 256, every number finite, the path tracer's error
-# falling about as 1/sqrt(spp) (1.84 expected from 16 to 64 against that reference; the images are
-# the seeds', so the errors are the same every run). (The CPU tracers under the sanitizers take
-# several times as long: not in that build, as the whole quick study.)
+# Global effects: 4 scenes (shadows, reflections, transparency, the Cornell box) of 7 rows (raster;
+# Whitted at 1 and 4 samples a pixel; the path tracer at 4, 16 and 64; the automatic choice), and
+# 2 of radiosity on the Cornell box (120 and 80 mm patches), against the path tracer at 256, every
+# number finite, the path tracer's error falling about as 1/sqrt(spp) (1.84 expected from 16 to 64
+# against that reference; the images are the seeds', so the errors are the same every run), the
+# radiosity rows within 0.02 of it on the box's surfaces, where the raster's direct light alone is
+# over 0.03 off. (The CPU renderers under the sanitizers take several times as long: not in that
+# build, as the whole quick study.)
 if (NOT SHADEKIT_SANITIZE)
-  string(REPEAT "[^\n]+\n" 18 global_rows)
+  set(global_cells "[^,]*,[^,]*,[^,]*,[^,]*")
   shadekit_add_cli_test(Bench.QuickGlobal 0
     COMMAND ${sk} bench --quick --scenes global --out "${bench_out}-global"
-    STDOUT "path tracer RMSE at 16 over 64 spp: 1\\.[6-9][0-9]* .*global: 18 rows in "
-    FILE_MATCHES "${bench_out}-global/global.csv|^scene,method,settings,spp,depth,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n${global_rows}$"
+    STDOUT "path tracer RMSE at 16 over 64 spp: 1\\.[6-9][0-9]* .*global_cornell_96: .*auto 0\\.05 chose (raster|raytrace|pathtrace) .*global: 30 rows in "
+    FILE_MATCHES "${bench_out}-global/global.csv|^scene,method,settings,spp,depth,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n.*global_cornell_96,raster,[^,\n]*,,,${global_cells},0\\.(0[3-9]|[1-9])[0-9]*,.*global_cornell_96,radiosity 120 mm,\"hemicube: [0-9]+ elements, [0-9]+ shots, unshot share 0\\.00[0-5][0-9]*\",,,${global_cells},0\\.0[01][0-9]*,.*global_cornell_96,radiosity 80 mm,\"[^\"\n]*\",,,${global_cells},0\\.0[01][0-9]*,"
     FILE_DOES_NOT_MATCH "${bench_out}-global/global.csv|[Nn][Aa][Nn]|[Ii][Nn][Ff]")
 endif ()
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"

@@ -26,7 +26,7 @@ target_link_libraries(shadekit PRIVATE
   ShadeKit::Lighting ShadeKit::Geometry ShadeKit::RenderingVolume ShadeKit::RenderingShadows ShadeKit::RenderingRayTraced ShadeKit::IOVolume ShadeKit::Phantom
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::CommonCore VTK::FiltersGeneral VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
   VTK::CommonComputationalGeometry VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
-  VTK::RenderingContextOpenGL2 VTK::CommonDataModel CLI11::CLI11)
+  VTK::RenderingContextOpenGL2 VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(shadekit PRIVATE ${SHADEKIT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS shadekit MODULES
   ShadeKit::RenderingEGL VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingVolumeOpenGL2)

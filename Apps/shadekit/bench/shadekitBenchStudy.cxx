@@ -10,6 +10,24 @@
 
 namespace shadekit::bench
 {
+namespace
+{
+// A CSV field, quoted where it holds a comma, a quote or a line break (RFC 4180).
+std::string Field(const std::string& value)
+{
+  if (value.find_first_of(",\"\n") == std::string::npos)
+  {
+    return value;
+  }
+  std::string quoted = "\"";
+  for (char c : value)
+  {
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return quoted + "\"";
+}
+} // namespace
+
 bool WriteStudy(const std::vector<StudyRow>& rows, const StudyTable& table, const std::string& folder,
                 std::string& error)
 {
@@ -34,10 +52,10 @@ bool WriteStudy(const std::vector<StudyRow>& rows, const StudyTable& table, cons
   std::map<std::string, std::vector<Row>> points; // the plots': one point a row
   for (const StudyRow& r : rows)
   {
-    csv << r.Scene << "," << r.Method;
+    csv << Field(r.Scene) << "," << Field(r.Method);
     for (const std::string& value : r.Extra)
     {
-      csv << "," << value;
+      csv << "," << Field(value);
     }
     csv << "," << r.Median << "," << r.Min << "," << r.Max << "," << r.First << "," << r.Rmse << "," << r.MaxError
         << "," << r.Baseline << "\n";
