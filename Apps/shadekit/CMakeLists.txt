@@ -1,4 +1,5 @@
 # CLI11 (Debian's libcli11-dev, header-only): the command line's parser and its generated help.
+# nlohmann-json (already the scene parser's): the benchmark reads the Cornell box's colours.json.
 find_package(CLI11 2.1 CONFIG REQUIRED)
 
 add_executable(shadekit

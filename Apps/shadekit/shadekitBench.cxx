@@ -12,7 +12,7 @@
 //   bench/shadekitBenchTexture     texture filters against the exact checkerboard
 //   bench/shadekitBenchTransparency the transparency methods against the blend on the CPU
 //   bench/shadekitBenchShadows      shadow maps (ShadeKit's, VTK's) against exact shadows
-//   bench/shadekitBenchGlobal       raster, Whitted and path tracing against the converged path tracer
+//   bench/shadekitBenchGlobal       raster, radiosity, Whitted, path tracing, the automatic choice
 #include "shadekitArguments.h"
 
 #include "bench/shadekitBenchGlobal.h"
@@ -62,10 +62,12 @@ Shadows next: a sphere over a plane under a directional light and a disc light o
 edge, by ShadeKit's shadow maps (map sizes, filter radii, soft shadows) and VTK's vtkShadowMapPass;
 times, the plane's brightness error against the exact shadows, the umbra's boundary displacement
 and the penumbra's width in DIR/shadows.csv, DIR/shadows.md and DIR/plots/shadow_*.png.
-Global effects last: shadows, reflections and transparency scenes by the raster renderer (shadow
-maps, PCSS, exact transparency), Whitted ray tracing (1, 4 samples a pixel) and the path tracer (4,
-16, 64), against the path tracer at 1024 (--quick: 256); times, errors and the cheapest method
-within an RMSE of 0.01 and 0.05 in DIR/global.csv, DIR/global.md and DIR/plots/global_*.png.)";
+Global effects last: shadows, reflections, transparency and the Cornell box by the raster renderer
+(shadow maps, PCSS, exact transparency), radiosity (the Cornell box: 120 to 50 mm patches; --quick:
+120, 80), Whitted ray tracing (1, 4 samples a pixel), the path tracer (4, 16, 64) and the automatic
+choice within 0.05, against the path tracer at 1024 (--quick: 256); times, errors and the cheapest
+method within an RMSE of 0.01 and 0.05 in DIR/global.csv, DIR/global.md and
+DIR/plots/global_*.png.)";
 
 struct Options
 {

@@ -276,7 +276,7 @@ int Run(const CLI::App& command, const Options& o)
   if (!choice.Choice.empty())
   {
     // What "auto" measured on its pilot images, against the path-traced reference.
-    std::cout << "renderer auto: " << choice.Choice << " (RMSE against the path tracer: raster "
+    std::cout << "renderer auto: " << choice.Choice << " (estimated RMSE against the path tracer: raster "
               << (choice.RasterError < 0 ? std::string("none") : std::to_string(choice.RasterError)) << ", raytrace "
               << choice.RayTraceError << "; pathtrace needs " << choice.PathSamples << " samples a pixel)\n";
   }

@@ -339,7 +339,7 @@ bool Draw(const Scene& scene, const Method& method, unsigned seed, int size, int
   const vtkShadeKitSceneRenderer::RendererChoice& choice = draw->GetRendererChoice();
   if (method.Renderer == "auto")
   {
-    drawn.Report = "chose " + choice.Choice + " (pilot RMSE: raster " +
+    drawn.Report = "chose " + choice.Choice + " (estimated RMSE: raster " +
       (choice.RasterError < 0 ? std::string("none") : Number(choice.RasterError, 3)) + ", whitted " +
       Number(choice.RayTraceError, 3) + ")";
     drawn.Chose = choice.Choice;
@@ -562,7 +562,8 @@ std::vector<StudyRow> MeasureGlobal(bool quick, int frames, const std::string& o
 StudyTable GlobalTable()
 {
   return { "global",
-           "Global effects: raster, Whitted ray tracing and path tracing against the path tracer converged",
+           "Global effects: raster, radiosity, Whitted, path tracing and the automatic choice against the converged "
+           "path tracer",
            { "settings", "spp", "depth" },
            "the raster's" };
 }

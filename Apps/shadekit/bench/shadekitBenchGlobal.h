@@ -1,10 +1,13 @@
-// shadekit bench: the global effects' study. Three scenes of the scene format, built as JSON
+// shadekit bench: the global effects' study. Four scenes of the scene format, built as JSON
 // text: spheres on a floor under a point light and a disc area light (shadows), a mirror sphere
 // beside a diffuse box (reflections), a glass and a translucent sphere over a checked floor
-// (transparency); each drawn by the raster renderer (shadow maps, PCSS for the area light's
-// stand-in, the exact transparency method), by Whitted ray tracing at 1 and 4 samples a pixel and
-// by the path tracer at 4, 16 and 64; times, and the error against the path tracer at 1024
-// samples a pixel (256 in a quick run), rendered once with a seed of its own.
+// (transparency), and the Cornell box (its data root's meshes and colours). Each is drawn by the
+// raster renderer (shadow maps, PCSS for the area lights' stand-ins, the exact transparency
+// method), by Whitted ray tracing at 1 and 4 samples a pixel, by the path tracer at 4, 16 and 64,
+// and by the automatic choice within an RMSE of 0.05; the Cornell box by radiosity too, at
+// several patch sizes. Times, and the error against the path tracer at 1024 samples a pixel (256
+// in a quick run), rendered once with a seed of its own (the Cornell box's on its surfaces, its
+// light's pixels left out).
 #ifndef shadekitBenchGlobal_h
 #define shadekitBenchGlobal_h
 
@@ -17,7 +20,7 @@
 namespace shadekit::bench
 {
 // Every scene's rows (extra columns: settings, spp, depth) of the scenes whose name holds `only`
-// (all three when none does); empty with `error` if a render fails.
+// (all four when none does); empty with `error` if a render fails.
 std::vector<StudyRow> MeasureGlobal(bool quick, int frames, const std::string& only, std::string& error);
 
 // How the rows are written.
