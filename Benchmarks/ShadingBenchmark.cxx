@@ -1,9 +1,10 @@
 // Frame time of each ShadeKit shading model against VTK's stock vtkOpenGLPolyDataMapper, on the
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
 // and machine; and of ShadeKit's specialised shaders against its all-features variant (the
-// same image); and what keeping the light counts in the feature key costs and saves. One
-// iteration = Render() + reading the pixels back (which waits for the GPU); first_frame_ms is
-// the first frame of a new window, shader compilation included.
+// same image); and what keeping the light counts in the feature key costs and saves. A frame is
+// Render() and reading the pixels back (which waits for the driver). The contenders of a
+// benchmark draw in turn in one window, frame for frame, and each is reported as its ratio to
+// the first in the same rounds: see MeasureInTurn.
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitPolyDataMapper.h"
 
@@ -11,6 +12,7 @@
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
@@ -21,7 +23,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
+#include <malloc.h>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -40,70 +47,138 @@ vtkSmartPointer<vtkLight> Light(bool positional)
   return light;
 }
 
-// Renders a sphere of resolution r (2 r (r - 1) triangles) drawn by `mapper` in a size x size
-// window, one frame per iteration.
-void Measure(benchmark::State& state, vtkOpenGLPolyDataMapper* mapper, int interpolation,
-             const std::vector<vtkSmartPointer<vtkLight>>& lights, int size, int resolution)
+// What one contender draws: its mapper, with the actor's interpolation.
+struct Contender
+{
+  std::string Name;
+  vtkSmartPointer<vtkOpenGLPolyDataMapper> Mapper;
+  int Interpolation;
+};
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Draws a sphere of resolution r (2 r (r - 1) triangles) with each contender in turn, in one
+// size x size window: each contender's actor alone visible for one frame (Render() and reading
+// the pixels back, which waits for the driver), round after round, every actor turned 1 degree a
+// round. The machine is shared and noisy: a slow spell slows every contender of its round alike,
+// so each is reported as the median over the rounds of its frame time over the first
+// contender's in the same round (<name>_ratio), beside its median frame time (<name>_ms) and its
+// first frame (<name>_first_ms: shaders and buffers). The rounds fill about 3 s, at least 9.
+void MeasureInTurn(benchmark::State& state, const std::vector<Contender>& contenders,
+                   const std::vector<vtkSmartPointer<vtkLight>>& lights, int size, int resolution)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(resolution);
   sphere->SetPhiResolution(resolution);
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetSpecular(0.5);
-  actor->GetProperty()->SetSpecularPower(30);
-  actor->GetProperty()->SetInterpolation(interpolation);
+  sphere->Update();
   vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
   renderer->AutomaticLightCreationOff();
   for (const auto& light : lights)
   {
     renderer->AddLight(light);
   }
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  for (const Contender& c : contenders)
+  {
+    // A copy each, as separate scenes would have (VTK shares the buffer objects of the same
+    // arrays between mappers).
+    vtkNew<vtkPolyData> mesh;
+    mesh->DeepCopy(sphere->GetOutput());
+    c.Mapper->SetInputData(mesh);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(c.Mapper);
+    actor->GetProperty()->SetSpecular(0.5);
+    actor->GetProperty()->SetSpecularPower(30);
+    actor->GetProperty()->SetInterpolation(c.Interpolation);
+    actor->SetVisibility(false);
+    renderer->AddActor(actor);
+    actors.push_back(actor);
+  }
   vtkNew<vtkShadeKitEGLRenderWindow> window;
   window->SetMultiSamples(0);
   window->SetSize(size, size);
   window->AddRenderer(renderer);
+  renderer->ResetCamera(sphere->GetOutput()->GetBounds());
   vtkNew<vtkUnsignedCharArray> pixels;
-  const auto start = std::chrono::steady_clock::now();
-  window->Render();
-  window->GetPixelData(0, 0, size - 1, size - 1, 1, pixels, 0);
-  state.counters["first_frame_ms"] =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  for (int i = 0; i < 3; ++i) // warm-up: shaders, buffers
+  const auto frame = [&](size_t c)
   {
-    window->Render();
-    window->GetPixelData(0, 0, size - 1, size - 1, 1, pixels, 0);
-  }
-  for (auto _ : state)
-  {
-    actor->RotateY(1.0);
+    for (size_t i = 0; i < actors.size(); ++i)
+    {
+      actors[i]->SetVisibility(i == c);
+    }
+    const auto start = std::chrono::steady_clock::now();
     window->Render();
     window->GetPixelData(0, 0, size - 1, size - 1, 1, pixels, 0);
     benchmark::DoNotOptimize(pixels->GetPointer(0));
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::vector<double> first(contenders.size());
+  double round = 0.0;
+  for (size_t c = 0; c < contenders.size(); ++c)
+  {
+    first[c] = frame(c);
+    frame(c); // warm-up: whatever the first frame left for the second
+    round += frame(c);
   }
+  const int rounds = std::clamp(static_cast<int>(3000.0 / std::max(round, 1e-3)), 9, 200);
+  std::vector<std::vector<double>> times(contenders.size()), ratios(contenders.size());
+  for (auto _ : state)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    for (int r = 0; r < rounds; ++r)
+    {
+      for (auto& actor : actors)
+      {
+        actor->RotateY(1.0);
+      }
+      for (size_t c = 0; c < contenders.size(); ++c)
+      {
+        times[c].push_back(frame(c));
+        ratios[c].push_back(times[c].back() / times[0].back());
+      }
+    }
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  for (size_t c = 0; c < contenders.size(); ++c)
+  {
+    const std::string& name = contenders[c].Name;
+    state.counters[name + "_ms"] = Median(times[c]);
+    state.counters[name + "_first_ms"] = first[c];
+    if (c > 0)
+    {
+      state.counters[name + "_ratio"] = Median(ratios[c]);
+    }
+  }
+  state.counters["rounds"] = rounds;
   state.counters["triangles"] = 2.0 * resolution * (resolution - 1);
 }
 
-// range(0): 0 stock VTK, 1 constant, 2 flat, 3 Gouraud, 4 Phong; range(1): image size;
-// range(2): sphere resolution.
-void ShadingModel(benchmark::State& state)
+vtkSmartPointer<vtkOpenGLPolyDataMapper> ShadeKitMapper(vtkShadeKitPolyDataMapper::Shading model, bool specialised)
 {
-  const int model = static_cast<int>(state.range(0));
-  vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper;
-  if (model == 0)
+  auto mapper = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
+  mapper->SetShadingModel(model);
+  mapper->SetShaderSpecialization(specialised);
+  return mapper;
+}
+
+const int Interpolations[] = { VTK_FLAT, VTK_FLAT, VTK_GOURAUD, VTK_PHONG }; // (of Models)
+
+// Stock VTK (Phong interpolation: its per-fragment lighting) and each ShadeKit model, in turn;
+// range(0): image size; range(1): sphere resolution.
+void ShadingModels(benchmark::State& state)
+{
+  std::vector<Contender> contenders = { { "stock", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG } };
+  const char* names[] = { "constant", "flat", "gouraud", "phong" };
+  for (int m = 0; m < 4; ++m)
   {
-    mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    contenders.push_back({ names[m], ShadeKitMapper(Models[m], true), Interpolations[m] });
   }
-  else
-  {
-    auto shading = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
-    shading->SetShadingModel(Models[model - 1]);
-    mapper = shading;
-  }
-  Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG), { Light(false) },
-          static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  MeasureInTurn(state, contenders, { Light(false) }, static_cast<int>(state.range(0)),
+                static_cast<int>(state.range(1)));
 }
 
 void Matrix(benchmark::internal::Benchmark* b)
@@ -112,26 +187,25 @@ void Matrix(benchmark::internal::Benchmark* b)
   {
     for (int resolution : { 32, 320, 1000 }) // 2e3, 2e5, 2e6 triangles
     {
-      for (int model = 0; model <= 4; ++model)
-      {
-        b->Args({ model, size, resolution });
-      }
+      b->Args({ size, resolution });
     }
   }
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+  b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 }
 
-// range(0): 2 flat, 3 Gouraud, 4 Phong; range(1): 1 specialised, 0 all-features; range(2): image
-// size; range(3): sphere resolution. A directional and a point light with Blinn specular: the
-// all-features variant adds attenuation, the spot cone, emission and the ambient terms.
+// Each model's all-features variant, then its specialised shaders, in turn; range(0): 2 flat, 3
+// Gouraud, 4 Phong; range(1): image size; range(2): sphere resolution. A directional and a
+// point light with Blinn specular: the all-features variant adds attenuation, the spot cone,
+// emission and the ambient terms.
 void Specialisation(benchmark::State& state)
 {
-  vtkNew<vtkShadeKitPolyDataMapper> mapper;
-  const int model = static_cast<int>(state.range(0));
-  mapper->SetShadingModel(Models[model - 1]);
-  mapper->SetShaderSpecialization(state.range(1) != 0);
-  Measure(state, mapper, model == 2 ? VTK_FLAT : (model == 3 ? VTK_GOURAUD : VTK_PHONG), { Light(false), Light(true) },
-          static_cast<int>(state.range(2)), static_cast<int>(state.range(3)));
+  const int model = static_cast<int>(state.range(0)) - 1;
+  const std::vector<Contender> contenders = {
+    { "general", ShadeKitMapper(Models[model], false), Interpolations[model] },
+    { "specialised", ShadeKitMapper(Models[model], true), Interpolations[model] },
+  };
+  MeasureInTurn(state, contenders, { Light(false), Light(true) }, static_cast<int>(state.range(1)),
+                static_cast<int>(state.range(2)));
 }
 
 void SpecialisationMatrix(benchmark::internal::Benchmark* b)
@@ -142,15 +216,13 @@ void SpecialisationMatrix(benchmark::internal::Benchmark* b)
     {
       for (int model = 2; model <= 4; ++model)
       {
-        for (int specialised : { 1, 0 })
-        {
-          b->Args({ model, specialised, size, resolution });
-        }
+        b->Args({ model, size, resolution });
       }
     }
   }
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+  b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 }
+
 // Light counts in the key (a program per count, loops of exactly N) against one program for
 // every count: range(0) N point lights, lit; range(1) 0: N in the key, 1: always 16 lights, the
 // 16 - N others black, the cost of fixed arrays looped over in full (a count uniform would stop
@@ -168,9 +240,8 @@ void LightCount(benchmark::State& state)
     light->SetSpecularColor(i < lit ? vtkVector3d(0.1, 0.1, 0.1).GetData() : vtkVector3d(0, 0, 0).GetData());
     lights.push_back(light);
   }
-  vtkNew<vtkShadeKitPolyDataMapper> mapper;
-  mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Phong);
-  Measure(state, mapper, VTK_PHONG, lights, 512, 32);
+  MeasureInTurn(state, { { "phong", ShadeKitMapper(vtkShadeKitPolyDataMapper::Shading::Phong, true), VTK_PHONG } },
+                lights, 512, 32);
 }
 
 void LightCountMatrix(benchmark::internal::Benchmark* b)
@@ -182,11 +253,28 @@ void LightCountMatrix(benchmark::internal::Benchmark* b)
       b->Args({ lit, fixed });
     }
   }
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+  b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 }
 } // namespace
 
-BENCHMARK(ShadingModel)->Apply(Matrix);
+BENCHMARK(ShadingModels)->Apply(Matrix);
 BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
 BENCHMARK(LightCount)->Apply(LightCountMatrix);
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+  // Every large allocation from the heap, kept once freed. By default glibc maps each one afresh
+  // and unmaps it when freed; llvmpipe allocates per draw, sized by the draw, so contenders
+  // drawing in turn made it fault in and zero fresh pages every frame (20% of the time in the
+  // kernel): two identical stock mappers among the five measured 53 and 110 ms a frame, against
+  // 31 alone. With this, 31.0 and 30.5.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+  {
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

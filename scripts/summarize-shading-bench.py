@@ -1,48 +1,51 @@
 #!/usr/bin/env python3
-"""Prints the shading benchmark: median ms per frame of each model, and its ratio to stock VTK's
-mapper on the same scene, per image size and triangle count; then each model's specialised
-shaders against its all-features variant."""
+"""Prints the shading benchmark: for each image size and triangle count, stock VTK's median ms per
+frame and each ShadeKit model's, with its ratio to stock VTK measured frame for frame in the same
+rounds; then each model's specialised shaders against its all-features variant, the same way.
+Where the file holds repetitions, their medians."""
 import json
 import re
 import sys
 
-names = ["stock VTK", "constant", "flat", "gouraud", "phong"]
-medians = {}
+models = ["constant", "flat", "gouraud", "phong"]
+names = {2: "flat", 3: "gouraud", 4: "phong"}
+rows = {}
 variants = {}
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
-    if b.get("aggregate_name") != "median":
+    if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
         continue
-    m = re.match(r"ShadingModel/(\d+)/(\d+)/(\d+)", b["run_name"])
+    m = re.match(r"ShadingModels/(\d+)/(\d+)", b["run_name"])
+    if m:
+        rows[tuple(map(int, m.groups()))] = b
+        continue
+    m = re.match(r"Specialisation/(\d+)/(\d+)/(\d+)", b["run_name"])
     if m:
         model, size, resolution = map(int, m.groups())
-        medians[(size, resolution, model)] = (b["real_time"], b.get("triangles", 0))
-        continue
-    m = re.match(r"Specialisation/(\d+)/(\d+)/(\d+)/(\d+)", b["run_name"])
-    if m:
-        model, specialised, size, resolution = map(int, m.groups())
-        variants[(size, resolution, model, specialised)] = (b["real_time"], b.get("triangles", 0))
+        variants[(size, resolution, model)] = b
 
-if medians:
-    print("| image | triangles | " + " | ".join(names) + " |")
-    print("|---|---|" + "---|" * len(names))
-    for size, resolution in sorted({(s, r) for s, r, _ in medians}):
-        stock, triangles = medians[(size, resolution, 0)]
-        cells = [f"{stock:.1f} ms"] + [
-            f"{medians[(size, resolution, m)][0]:.1f} ({medians[(size, resolution, m)][0] / stock:.2f})"
-            for m in range(1, len(names))]
-        print(f"| {size}x{size} | {triangles:.2g} | " + " | ".join(cells) + " |")
+if rows:
+    print("| image | triangles | stock VTK | " + " | ".join(models) + " |")
+    print("|---|---|---|" + "---|" * len(models))
+    for (size, resolution), b in sorted(rows.items()):
+        cells = [f"{b['stock_ms']:.1f} ms"] + [f"{b[m + '_ms']:.1f} ({b[m + '_ratio']:.2f})" for m in models]
+        print(f"| {size}x{size} | {b['triangles']:.2g} | " + " | ".join(cells) + " |")
+    print()
+    print("First frames (shaders and buffers), ms: "
+          + "; ".join(f"{size}x{size} {b['triangles']:.2g}: stock {b['stock_first_ms']:.0f}, "
+                      + ", ".join(f"{m} {b[m + '_first_ms']:.0f}" for m in models)
+                      for (size, resolution), b in sorted(rows.items())))
 
 if variants:
-    models = sorted({m for _, _, m, _ in variants})
+    present = sorted({m for _, _, m in variants})
     print()
     print("Specialised shaders against the all-features variant, ms per frame (specialised / all-features):")
     print()
-    print("| image | triangles | " + " | ".join(names[m] for m in models) + " |")
-    print("|---|---|" + "---|" * len(models))
-    for size, resolution in sorted({(s, r) for s, r, _, _ in variants}):
+    print("| image | triangles | " + " | ".join(names[m] for m in present) + " |")
+    print("|---|---|" + "---|" * len(present))
+    for size, resolution in sorted({(s, r) for s, r, _ in variants}):
         cells = []
-        for m in models:
-            special, triangles = variants[(size, resolution, m, 1)]
-            general, _ = variants[(size, resolution, m, 0)]
-            cells.append(f"{special:.1f} / {general:.1f} ({special / general:.2f})")
+        for m in present:
+            b = variants[(size, resolution, m)]
+            cells.append(f"{b['specialised_ms']:.1f} / {b['general_ms']:.1f} ({b['specialised_ratio']:.2f})")
+        triangles = variants[(size, resolution, present[0])]["triangles"]
         print(f"| {size}x{size} | {triangles:.2g} | " + " | ".join(cells) + " |")
