@@ -506,15 +506,18 @@ void vtkShadeKitPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShad
   }
   if (features.Texture)
   {
-    copies = "  skFrontSecondaryVSOutput = skFrontSecondary;\n  skBackSecondaryVSOutput = skBackSecondary;\n";
+    copies = "  skFrontSecondaryVSOutput = skFrontSecondary;\n" +
+      std::string(features.TwoSided ? "  skBackSecondaryVSOutput = skBackSecondary;\n" : "");
   }
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
                                vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + outputs);
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
-                               std::string("  sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput, ") +
+                               std::string(features.TwoSided ? "" : "  vec3 skBackColour;\n") +
+                                 "  sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput, " +
                                  (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") +
-                                 ", skFrontColourVSOutput, skBackColourVSOutput);\n" + copies);
+                                 ", skFrontColourVSOutput, " +
+                                 (features.TwoSided ? "skBackColourVSOutput" : "skBackColour") + ");\n" + copies);
   shaders[vtkShader::Vertex]->SetSource(vs);
   // VTK's edge geometry shader, where edges are drawn, passes the colours on to the fragments.
   std::string gs = shaders[vtkShader::Geometry]->GetSource();
@@ -553,10 +556,10 @@ void vtkShadeKitPolyDataMapper::LightPerFace(std::map<vtkShader::Type, vtkShader
       corner(2) + ", skFaceFront, skFaceBack);");
   vtkShaderProgram::Substitute(
     gs, "//VTK::Light::Impl",
-    std::string("skFrontColourGSOutput = skFaceFront;\n    skBackColourGSOutput = skFaceBack;\n") +
-      (features.Texture ? "    skFrontSecondaryGSOutput = skFrontSecondary;\n"
-                          "    skBackSecondaryGSOutput = skBackSecondary;\n"
-                        : ""));
+    std::string("skFrontColourGSOutput = skFaceFront;\n") +
+      (features.TwoSided ? "    skBackColourGSOutput = skFaceBack;\n" : "") +
+      (features.Texture ? "    skFrontSecondaryGSOutput = skFrontSecondary;\n" : "") +
+      (features.Texture && features.TwoSided ? "    skBackSecondaryGSOutput = skBackSecondary;\n" : ""));
   shaders[vtkShader::Geometry]->SetSource(gs);
   // (VTK's shader cache renames the fragment shader's VSOutput inputs to GSOutput.)
   UseFacingColours(shaders[vtkShader::Fragment], "flat ", features);
@@ -583,11 +586,14 @@ void vtkShadeKitPolyDataMapper::UseFacingColours(vtkShader* fragment, const char
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", inputs);
   vtkShaderProgram::Substitute(
     fs, "//VTK::Light::Impl",
-    "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : skBackColourVSOutput, " +
+    std::string(features.TwoSided ? "  gl_FragData[0] = vec4(gl_FrontFacing ? skFrontColourVSOutput : "
+                                    "skBackColourVSOutput, "
+                                  : "  gl_FragData[0] = vec4(skFrontColourVSOutput, ") +
       FragmentOpacity(features) + ");\n" +
-      std::string(features.Texture
+      std::string(!features.Texture ? ""
+                    : features.TwoSided
                     ? "  vec3 skSecondary = gl_FrontFacing ? skFrontSecondaryVSOutput : skBackSecondaryVSOutput;\n"
-                    : "") +
+                    : "  vec3 skSecondary = skFrontSecondaryVSOutput;\n") +
       EdgeBlend(features) + "  //VTK::Light::Impl\n",
     false);
   fragment->SetSource(fs);
@@ -613,10 +619,20 @@ std::string vtkShadeKitPolyDataMapper::FragmentOpacity(const vtkShadeKitShaderFe
 //------------------------------------------------------------------------------
 std::vector<std::string> vtkShadeKitPolyDataMapper::FacingVaryings(const vtkShadeKitShaderFeatures& features)
 {
-  std::vector<std::string> names = { "skFrontColour", "skBackColour" };
+  // Back colours differ from the front ones only under two-sided lighting: else one set, a
+  // varying less to interpolate (or for the geometry shader to emit) at every vertex.
+  std::vector<std::string> names = { "skFrontColour" };
   if (features.Texture)
   {
-    names.insert(names.end(), { "skFrontSecondary", "skBackSecondary" });
+    names.emplace_back("skFrontSecondary");
+  }
+  if (features.TwoSided)
+  {
+    names.emplace_back("skBackColour");
+    if (features.Texture)
+    {
+      names.emplace_back("skBackSecondary");
+    }
   }
   return names;
 }
