@@ -170,6 +170,12 @@ void vtkShadeKitPolyDataMapper::SetFlatShadingRule(FlatShadingRule rule)
   this->Modified();
 }
 
+void vtkShadeKitPolyDataMapper::SetFlatLighting(FlatLighting where)
+{
+  this->FlatWhere = where;
+  this->Modified();
+}
+
 void vtkShadeKitPolyDataMapper::SetShaderSpecialization(bool on)
 {
   this->Specialize = on;
@@ -340,7 +346,8 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   {
     case Shading::Flat:
       // Lines and points are lit per vertex with the mesh's normals; without them, per fragment.
-      f.LitPerFragment = fragmentColours || (!triangles && !vertexNormals);
+      f.LitPerFragment = fragmentColours || (!triangles && !vertexNormals) ||
+        (triangles && !pointColours && this->FlatPerFragment(f, ren, act));
       break;
     case Shading::Gouraud:
       f.LitPerFragment = fragmentColours || !vertexNormals;
@@ -354,6 +361,27 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
     f = vtkShadeKitShaderFeatures::AllFeaturesOf(f);
   }
   return d;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitPolyDataMapper::FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act)
+{
+  // The same colour at every fragment of a face only where it depends on the normal alone.
+  const bool sameColour = f.PointLights == 0 && f.SpotLights == 0 && !f.LocalViewer && !f.ProvokingVertex &&
+    !f.Texture && !f.ThinShell && !f.Edges;
+  if (!sameColour || this->FlatWhere == FlatLighting::PerFace)
+  {
+    return false;
+  }
+  if (this->FlatWhere == FlatLighting::PerFragment)
+  {
+    return true;
+  }
+  const double radius = this->CurrentInput ? vtkShadeKitShadingPredictor::ScreenRadius(act, ren) : 0.0;
+  const double pixels = 3.14159265358979323846 * radius * radius;
+  const vtkIdType triangles = this->CurrentInput ? this->CurrentInput->GetNumberOfPolys() : 0;
+  constexpr double PixelsPerTriangle = 2.0;
+  return triangles > 0 && static_cast<double>(triangles) * PixelsPerTriangle >= pixels;
 }
 
 //------------------------------------------------------------------------------

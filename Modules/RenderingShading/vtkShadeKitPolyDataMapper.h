@@ -96,6 +96,26 @@ public:
   FlatShadingRule GetFlatShadingRule() const { return this->FlatRule; }
 
   /**
+   * Where flat shading evaluates a face's colour. PerFace: once per triangle, in a geometry
+   * shader. PerFragment: at each fragment, with the face's normal from the surface's screen
+   * derivatives, which is the same colour where it depends on the normal alone (directional
+   * lights, an infinite viewer, the centroid rule, no vertex colours, textures or edges); else
+   * per face. Auto (the default): per fragment where that holds and the mesh has at least one
+   * triangle for every 2 pixels it covers, where a geometry shader's cost per triangle (on
+   * llvmpipe, 1.7 times stock VTK's frame at 2e6 triangles in 512x512) exceeds the lighting of
+   * the few fragments; per face otherwise, where it is the cheapest model (at 8 pixels a
+   * triangle, per face is 0.8 of stock VTK and per fragment 1.0).
+   */
+  enum class FlatLighting
+  {
+    Auto,
+    PerFace,
+    PerFragment
+  };
+  void SetFlatLighting(FlatLighting where);
+  FlatLighting GetFlatLighting() const { return this->FlatWhere; }
+
+  /**
    * Perspective-correct interpolation of colours and normals (the default). Off, they are
    * interpolated linearly in screen space (GLSL noperspective), the lecture's anomaly.
    */
@@ -184,6 +204,8 @@ private:
 
   // Where the lighting equation is evaluated: one of these replaces VTK's light code.
   static bool LitPerFace(const vtkShadeKitShaderFeatures& features);
+  // Flat shading's choice (SetFlatLighting) for triangles without colours of their own.
+  bool FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act);
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
@@ -207,6 +229,7 @@ private:
   vtkShadeKitLightingModel Model;
   bool ModelGiven = false; // else global ambient from the renderer, two-sided as VTK's renderer
   FlatShadingRule FlatRule = FlatShadingRule::FaceCentroid;
+  FlatLighting FlatWhere = FlatLighting::Auto;
   bool PerspectiveCorrect = true;
   TextureMode EnvironmentMode = TextureMode::Modulate;
   bool Specialize = true;

@@ -302,6 +302,65 @@ TEST(ShadingAccuracy, FlatIsOneColourPerFaceWhateverThePropertySays)
   EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos) << "no lighting per fragment";
 }
 
+// Flat shading lit per fragment, with the face's normal from the screen derivatives, is the
+// face's one colour wherever that colour depends on the normal alone (directional lights, an
+// infinite viewer): the same image as lighting each face once, without the geometry shader.
+// Elsewhere (a point light) it stays per face. Auto takes it for a mesh of at least a triangle
+// every 2 pixels, the per-face geometry shader for a coarser one.
+TEST(ShadingAccuracy, FlatPerFragmentIsTheFacesColour)
+{
+  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
+  Scene scene(Sphere(20));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("directional");
+  scene.Mapper->SetShadingModelToFlat();
+  scene.Mapper->SetFlatLighting(Where::PerFragment);
+  for (auto reflection : { Reflection::Lambert, Reflection::Phong, Reflection::Blinn, Reflection::CookTorrance })
+  {
+    scene.Mapper->SetReflection(reflection);
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999)
+      << Name(reflection) << ": worst " << worst * 255 << "/255";
+    EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerFragment);
+    EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
+    EXPECT_NE(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos);
+  }
+  scene.Mapper->SetReflection(Reflection::Blinn);
+  scene.SetLight("point");
+  double worst = 0;
+  int covered = 0;
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment) << "a point light: per face";
+
+  // Auto: 760 triangles over some 6600 pixels, per face; 79600, per fragment, and there the same
+  // image as per face, pixel for pixel (its triangles are smaller than the pixels, so the
+  // reference's face at a pixel's centre is not always the one rasterised there).
+  scene.SetLight("directional");
+  scene.Mapper->SetFlatLighting(Where::Auto);
+  scene.FractionWithin(2.0 / 255, &worst, &covered);
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+  Scene dense(Sphere(200));
+  dense.LookFrom(vec3(0, 0, 5), true);
+  dense.SetLight("directional");
+  dense.Mapper->SetShadingModelToFlat();
+  const auto automatic = dense.Render();
+  EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
+  dense.Mapper->SetFlatLighting(Where::PerFace);
+  const auto perFace = dense.Render();
+  EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerFragment);
+  ASSERT_EQ(automatic->GetNumberOfValues(), perFace->GetNumberOfValues());
+  double largest = 0.0;
+  int lit = 0;
+  for (vtkIdType i = 0; i < perFace->GetNumberOfValues(); ++i)
+  {
+    largest = std::max(largest, std::fabs(double(automatic->GetValue(i)) - perFace->GetValue(i)));
+    lit += perFace->GetValue(i) > 0.05f ? 1 : 0;
+  }
+  EXPECT_GT(lit, 6000);
+  EXPECT_LE(largest, 2.0 / 255) << "per fragment against per face, largest difference " << largest * 255 << "/255";
+}
+
 TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
 {
   Scene scene(Sphere(12));

@@ -25,6 +25,11 @@ vec3 sk_fragment_colour(vec3 P, vec3 normal, bool parallelProjection, vec3 diffu
   skDiffuse = diffuse;
   skAmbient = ambient;
 #endif
+#if SK_SHADING == SK_SHADING_FLAT
+  // A face's colour, clamped as OpenGL clamps a lit colour (and as the per-face path does).
+  return clamp(sk_shade(P, N, V), 0.0, 1.0);
+#else
   return sk_shade(P, N, V);
+#endif
 }
 #endif
