@@ -309,6 +309,13 @@ if (NOT SHADEKIT_SANITIZE)
     FILE_MATCHES "${bench_out}-global/global.csv|^scene,method,settings,spp,depth,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n.*global_cornell_96,raster,[^,\n]*,,,${global_cells},0\\.(0[3-9]|[1-9])[0-9]*,.*global_cornell_96,radiosity 120 mm,\"hemicube: [0-9]+ elements, [0-9]+ shots, unshot share 0\\.00[0-5][0-9]*\",,,${global_cells},0\\.0[01][0-9]*,.*global_cornell_96,radiosity 80 mm,\"[^\"\n]*\",,,${global_cells},0\\.0[01][0-9]*,"
     FILE_DOES_NOT_MATCH "${bench_out}-global/global.csv|[Nn][Aa][Nn]|[Ii][Nn][Ff]")
 endif ()
+# The two longest tests start first. A fresh build has no timings of ctest's own, and these two
+# (60 to 80 s each on CI's two cores) starting among the last tests ran on their own at the end:
+# the same suite took 245 s in one fresh-clone run and 325 s in the next.
+set_tests_properties(CLI.Bench.Quick PROPERTIES COST 80)
+if (NOT SHADEKIT_SANITIZE)
+  set_tests_properties(CLI.Bench.QuickGlobal PROPERTIES COST 60)
+endif ()
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
   STDERR "--budget '2': expected a number in \\(0, 1\\]")
 
