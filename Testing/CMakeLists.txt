@@ -312,8 +312,9 @@ endif ()
 # The two longest tests start first. A fresh build has no timings of ctest's own, and these two
 # (60 to 80 s each on CI's two cores) starting among the last tests ran on their own at the end:
 # the same suite took 245 s in one fresh-clone run and 325 s in the next.
-set_tests_properties(CLI.Bench.Quick PROPERTIES COST 80)
+# Neither is in the sanitizer build.
 if (NOT SHADEKIT_SANITIZE)
+  set_tests_properties(CLI.Bench.Quick PROPERTIES COST 80)
   set_tests_properties(CLI.Bench.QuickGlobal PROPERTIES COST 60)
 endif ()
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
