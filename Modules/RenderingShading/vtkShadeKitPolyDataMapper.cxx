@@ -320,6 +320,10 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   this->TextureFeatures(act, f);
   // (Constant shading interpolates texture coordinates too.)
   f.ScreenSpaceInterpolation = !this->PerspectiveCorrect;
+  // VTK's test of the opacity, the actor's texture and the colours. (A forced-opaque actor may
+  // still have an opacity of 0, a property's texture alpha, a thin shell computes its own.)
+  f.Opaque = !act->GetForceOpaque() && act->HasOpaqueGeometry() &&
+    this->GetNumberOfTextures(act) == (act->GetTexture() ? 1u : 0u) && !f.ThinShell;
   if (f.ShadingModel == Shading::Constant)
   {
     return d;
@@ -355,7 +359,9 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
     default:
       break;
   }
-  f.ExternalColours = f.ShadingModel == Shading::Phong || f.LitPerFragment || pointColours;
+  // VTK's colours where they vary over the surface (point scalars; per fragment: cell scalars,
+  // textures, a backface property); else the material's, multiplied into the lights' uniforms.
+  f.ExternalColours = pointColours || ((f.ShadingModel == Shading::Phong || f.LitPerFragment) && fragmentColours);
   if (!this->Specialize)
   {
     f = vtkShadeKitShaderFeatures::AllFeaturesOf(f);
@@ -494,6 +500,7 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
     this->LastFeatures.TextureLuminance = drawn.TextureLuminance;
     this->LastFeatures.TextureMode = drawn.TextureMode;
     this->LastFeatures.ScreenSpaceInterpolation = drawn.ScreenSpaceInterpolation;
+    this->LastFeatures.Opaque = drawn.Opaque;
     return;
   }
   // GetNeedToRebuildShaders() has just gathered this draw (VTK calls it first).
@@ -774,6 +781,14 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   const auto draw = this->Draws.find(this->LastBoundBO);
+  if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.Opaque)
+  {
+    // VTK's template discards fragments of alpha 0, which an opaque draw has none of. (Left
+    // as it is if VTK's text differs.)
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(fs, "  if (gl_FragData[0].a <= 0.0)\n    {\n    discard;\n    }\n", "");
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
   if (draw != this->Draws.end() && draw->second.Owned && draw->second.Features.ScreenSpaceInterpolation)
   {
     // The lecture's anomaly: every varying interpolated linearly in screen space.

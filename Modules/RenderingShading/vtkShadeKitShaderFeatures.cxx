@@ -28,17 +28,25 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
   const Condition litOnce = [](const F& f)
   { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); };
   const Condition cookTorrance = [](const F& f) { return f.Reflection == Reflection::CookTorrance; };
+  // The material's colours are VTK's per-vertex or per-fragment ones, or the uniforms' own.
+  const Condition external = [](const F& f) { return f.ExternalColours; };
+  const Condition own = [](const F& f) { return !f.ExternalColours; };
   constexpr int directional = 1, point = 2, spot = 4, positional = point | spot, all = 7;
   // One row per uniform: name, components, light loops, owning feature, further condition, value.
   static const std::vector<Uniform> table = {
-    // The material's colours: uniforms, or set per vertex or fragment by the calling code from
-    // VTK's colours (scalars, textures) when the variant takes them (vtk-colours).
-    { "skDiffuse", 3, 0, nullptr, +[](const F& f) { return !f.ExternalColours || f.ShadingModel == Shading::Constant; },
+    // The material's colours. Where they are the material's own (not VTK's per-vertex or
+    // per-fragment colours: scalars, textures), the lights' uniforms hold their products with
+    // them, as OpenGL's gl_FrontLightProduct: the shader multiplies nothing a draw has the same
+    // everywhere. Else the calling code sets skDiffuse and skAmbient (vtk-colours).
+    { "skDiffuse", 3, 0, nullptr,
+      +[](const F& f)
+      {
+        return f.ShadingModel == Shading::Constant ||
+          (!f.ExternalColours && f.Specular && f.Reflection == Reflection::CookTorrance); // a metal's F0
+      },
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Diffuse; } },
     { "skDiffuse", 3, 0, &F::ExternalColours, lit, nullptr },
-    { "skAmbient", 3, 0, nullptr,
-      +[](const F& f)
-      { return f.ShadingModel == Shading::Constant || (!f.ExternalColours && (f.GlobalAmbient || f.LightAmbient)); },
+    { "skAmbient", 3, 0, nullptr, +[](const F& f) { return f.ShadingModel == Shading::Constant; },
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Ambient; } },
     { "skAmbient", 3, 0, &F::ExternalColours, lit, nullptr },
     // Point scalars lit per vertex or per face scale by the property's coefficients.
@@ -46,12 +54,13 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.AmbientCoefficient); } },
     { "skDiffuseCoefficient", 1, 0, &F::ExternalColours, litOnce,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.DiffuseCoefficient); } },
-    { "skGlobalAmbient", 3, 0, &F::GlobalAmbient, nullptr,
+    // The light model's ambient, times the material's where that is a uniform.
+    { "skGlobalAmbient", 3, 0, &F::GlobalAmbient, external,
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Model.GlobalAmbient; } },
+    { "skGlobalAmbient", 3, 0, &F::GlobalAmbient, own,
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Ambient * in.Model.GlobalAmbient; } },
     { "skEmission", 3, 0, &F::Emission, nullptr,
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Emission; } },
-    { "skSpecular", 3, 0, &F::Specular, nullptr,
-      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Specular; } },
     { "skRoughness", 1, 0, &F::Specular, cookTorrance,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.Material.Roughness); } },
     { "skIndexOfRefraction", 1, 0, &F::Specular, cookTorrance,
@@ -69,14 +78,28 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
     { "ToLight", 3, directional, nullptr, nullptr,
       +[](const Inputs&, const vtkShadeKitLight& light)
       { return vtkShadeKitGLSL::sk_normalize_or(-light.Direction, vec3(0.0, 0.0, 1.0)); } },
+    // Blinn's half vector of a directional light seen from infinity: the same at every point.
+    { "Half", 3, directional, &F::Specular,
+      +[](const F& f) { return f.Reflection == Reflection::Blinn && !f.LocalViewer; },
+      +[](const Inputs&, const vtkShadeKitLight& light)
+      {
+        const vec3 toLight = vtkShadeKitGLSL::sk_normalize_or(-light.Direction, vec3(0.0, 0.0, 1.0));
+        return vtkShadeKitGLSL::sk_half_vector(toLight, vec3(0.0, 0.0, 1.0));
+      } },
     { "Position", 3, positional, nullptr, nullptr,
       +[](const Inputs&, const vtkShadeKitLight& light) { return light.Position; } },
-    { "Diffuse", 3, all, nullptr, nullptr,
+    // A light's colours, times the material's where that is a uniform; the specular colour
+    // always is.
+    { "Diffuse", 3, all, nullptr, external,
       +[](const Inputs&, const vtkShadeKitLight& light) { return light.Diffuse; } },
+    { "Diffuse", 3, all, nullptr, own,
+      +[](const Inputs& in, const vtkShadeKitLight& light) { return in.Material.Diffuse * light.Diffuse; } },
     { "Specular", 3, all, &F::Specular, nullptr,
-      +[](const Inputs&, const vtkShadeKitLight& light) { return light.Specular; } },
-    { "Ambient", 3, all, &F::LightAmbient, nullptr,
+      +[](const Inputs& in, const vtkShadeKitLight& light) { return in.Material.Specular * light.Specular; } },
+    { "Ambient", 3, all, &F::LightAmbient, external,
       +[](const Inputs&, const vtkShadeKitLight& light) { return light.Ambient; } },
+    { "Ambient", 3, all, &F::LightAmbient, own,
+      +[](const Inputs& in, const vtkShadeKitLight& light) { return in.Material.Ambient * light.Ambient; } },
     { "Attenuation", 3, positional, &F::Attenuation, nullptr,
       +[](const Inputs&, const vtkShadeKitLight& light) { return light.Attenuation; } },
     // vtkShadowMapPass's factor of each light, set by the fragment shader before sk_shade.

@@ -89,6 +89,10 @@ public:
   // Thin-shell transparency (vtkShadeKitMaterial::EdgeOpacity): each fragment's opacity from the
   // angle between its normal and the view (glsl/thin_shell.glsl).
   bool ThinShell = false;
+  // No fragment can have an alpha of 0 (an opaque actor, not forced: its opacity, colours and
+  // texture have none under 1): VTK's discard of fully transparent fragments is left out, which
+  // on a software rasteriser also lets the depth test write early.
+  bool Opaque = false;
 
   static vtkShadeKitShaderFeatures FromScene(const vtkShadeKitLightingModel& model,
                                              const std::vector<vtkShadeKitLight>& lights,
@@ -226,6 +230,7 @@ inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[]
   { "texture-alpha", &vtkShadeKitShaderFeatures::TextureAlpha, "SK_HAS_TEXTURE_ALPHA" },
   { "texture-luminance", &vtkShadeKitShaderFeatures::TextureLuminance, "SK_HAS_TEXTURE_LUMINANCE" },
   { "thin-shell", &vtkShadeKitShaderFeatures::ThinShell, "SK_HAS_THIN_SHELL" },
+  { "opaque", &vtkShadeKitShaderFeatures::Opaque, "SK_HAS_OPAQUE" },
 };
 
 #endif

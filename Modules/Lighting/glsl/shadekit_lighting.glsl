@@ -77,17 +77,29 @@ SK_INLINE real sk_phong_specular(vec3 N, vec3 L, vec3 V, real n)
   return sk_power(dot(R, V), n);
 }
 
-// OpenGL's Blinn-Phong specular, (N.H)^n with H = normalize(L + V); 0 where the surface faces
-// away from the light. When L = -V the half vector is undefined: it is taken as 0 (no highlight,
-// except that n = 0 still gives 1 as everywhere else the surface faces the light).
-SK_INLINE real sk_blinn_specular(vec3 N, vec3 L, vec3 V, real n)
+// Blinn's half vector, normalize(L + V). When L = -V it is undefined: it is taken as 0.
+SK_INLINE vec3 sk_half_vector(vec3 L, vec3 V)
+{
+  return sk_normalize_or(L + V, vec3(0.0, 0.0, 0.0));
+}
+
+// OpenGL's Blinn-Phong specular, (N.H)^n with H the half vector of L and V
+// (sk_half_vector(L, V), which a directional light seen from infinity has the same at every
+// point); 0 where the surface faces away from the light. A zero H (L = -V) gives no highlight,
+// except that n = 0 still gives 1 as everywhere else the surface faces the light.
+SK_INLINE real sk_blinn_specular_half(vec3 N, vec3 L, vec3 H, real n)
 {
   if (dot(N, L) <= 0.0)
   {
     return 0.0;
   }
-  vec3 H = sk_normalize_or(L + V, vec3(0.0, 0.0, 0.0));
   return sk_power(dot(N, H), n);
+}
+
+// The same with H made from L and V here.
+SK_INLINE real sk_blinn_specular(vec3 N, vec3 L, vec3 V, real n)
+{
+  return sk_blinn_specular_half(N, L, sk_half_vector(L, V), n);
 }
 
 // F0 of a dielectric of relative index of refraction eta: ((eta - 1) / (eta + 1))^2.

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace ShaderTest;
 using Shading = vtkShadeKitShaderFeatures::Shading;
 using Reflection = vtkShadeKitMaterial::Reflection;
@@ -64,7 +66,7 @@ TEST(ShaderBuilder, EachReflectionModelBringsOnlyItsFormula)
   EXPECT_FALSE(Has(phong, "sk_blinn_specular("));
   EXPECT_FALSE(Has(phong, "fresnel"));
   const std::string blinn = Source(lights, Material(Reflection::Blinn, vec3(0.5), 10));
-  EXPECT_TRUE(Has(blinn, "sk_blinn_specular("));
+  EXPECT_TRUE(Has(blinn, "sk_blinn_specular_half("));
   EXPECT_FALSE(Has(blinn, "sk_phong_specular("));
   vtkShadeKitMaterial ct = Material(Reflection::CookTorrance, vec3(1), 0);
   ct.FresnelModel = vtkShadeKitMaterial::Fresnel::Schlick;
@@ -100,15 +102,85 @@ TEST(ShaderBuilder, AmbientConventions)
   vtkShadeKitLightingModel lecture;
   lecture.AttenuationConvention = vtkShadeKitLightingModel::Attenuation::Lecture;
   const std::string opengl = Source({ light }, vtkShadeKitMaterial());
-  EXPECT_TRUE(Has(opengl, "colour += scale * skAmbient * lightAmbient;"));
+  EXPECT_TRUE(Has(opengl, "return scale * (lightAmbient);"));
   EXPECT_TRUE(Has(opengl, "skPointAmbient[i]"));
   const std::string unattenuated = Source({ light }, vtkShadeKitMaterial(), Shading::Phong, lecture);
-  EXPECT_TRUE(Has(unattenuated, "colour += skAmbient * lightAmbient;"));
-  EXPECT_FALSE(Has(unattenuated, "scale * skAmbient"));
+  EXPECT_TRUE(Has(unattenuated, "return (lightAmbient);"));
+  EXPECT_FALSE(Has(unattenuated, "scale * (lightAmbient)"));
   vtkShadeKitLightingModel dark;
   dark.GlobalAmbient = vec3(0.0);
   EXPECT_FALSE(
     Has(Source({ Directional(vec3(0, 0, -1)) }, vtkShadeKitMaterial(), Shading::Phong, dark), "skGlobalAmbient"));
+}
+
+TEST(ShaderBuilder, TheMaterialsOwnColoursAreMultipliedIntoTheLights)
+{
+  // Where the colours are the material's, the lights' uniforms hold the products (OpenGL's
+  // gl_FrontLightProduct) and the shader multiplies by no material colour; VTK's colours, set per
+  // vertex or fragment, multiply the lights' own.
+  vtkShadeKitLight point = Point(vec3(0, 0, 1));
+  point.Ambient = vec3(0.5);
+  const vtkShadeKitMaterial shiny = Material(Reflection::Blinn, vec3(0.5), 10);
+  auto f = vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(), { point }, shiny, Shading::Phong);
+  const std::string own = vtkShadeKitShaderBuilder::LightingSource(f);
+  for (const char* absent : { "skDiffuse", "skAmbient", "skSpecular" })
+  {
+    EXPECT_FALSE(Has(own, absent)) << absent;
+  }
+  EXPECT_TRUE(Has(own, "vec3 diffuse = (lightDiffuse) * sk_lambert(N, L);"));
+  EXPECT_TRUE(Has(own, "colour += (skGlobalAmbient);"));
+  f.ExternalColours = true;
+  const std::string vtk = vtkShadeKitShaderBuilder::LightingSource(f);
+  EXPECT_TRUE(Has(vtk, "vec3 diffuse = (skDiffuse * (lightDiffuse)) * sk_lambert(N, L);"));
+  EXPECT_TRUE(Has(vtk, "return scale * (skAmbient * (lightAmbient));"));
+  EXPECT_FALSE(Has(vtk, "skSpecular")) << "the specular colour is always the material's";
+  // The values: products where the colours are the material's.
+  vtkShadeKitMaterial m = shiny;
+  m.Diffuse = vec3(0.5, 0.25, 1.0);
+  point.Diffuse = vec3(0.5);
+  for (bool external : { false, true })
+  {
+    f.ExternalColours = external;
+    for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(f, vtkShadeKitLightingModel(), { point }, m))
+    {
+      if (u.Name == "skPointDiffuse")
+      {
+        ASSERT_EQ(u.Values.size(), 3u);
+        EXPECT_FLOAT_EQ(u.Values[1], external ? 0.5f : 0.125f);
+      }
+    }
+  }
+}
+
+TEST(ShaderBuilder, BlinnSeenFromInfinityTakesEachDirectionalLightsHalfVectorFromAUniform)
+{
+  const std::vector<vtkShadeKitLight> lights = { Directional(vec3(0, 0, -1)) };
+  const vtkShadeKitMaterial m = Material(Reflection::Blinn, vec3(0.5), 10);
+  const std::string infinite = Source(lights, m);
+  EXPECT_TRUE(Has(infinite, "uniform vec3 skDirectionalHalf[SK_DIRECTIONAL_LIGHTS];"));
+  EXPECT_FALSE(Has(infinite, "sk_half_vector("));
+  vtkShadeKitLightingModel local;
+  local.LocalViewer = true;
+  const std::string near = Source(lights, m, Shading::Phong, local);
+  EXPECT_FALSE(Has(near, "skDirectionalHalf"));
+  EXPECT_TRUE(Has(near, "sk_half_vector(skDirectionalToLight[i], V)"));
+  // The value: normalize(L + V) with V = +z, in double on the CPU.
+  auto f = vtkShadeKitShaderFeatures::FromScene(vtkShadeKitLightingModel(), { Directional(vec3(-1, 0, 0)) }, m,
+                                                Shading::Phong);
+  bool found = false;
+  for (const auto& u :
+       vtkShadeKitShaderBuilder::Uniforms(f, vtkShadeKitLightingModel(), { Directional(vec3(-1, 0, 0)) }, m))
+  {
+    if (u.Name == "skDirectionalHalf")
+    {
+      found = true;
+      ASSERT_EQ(u.Values.size(), 3u);
+      EXPECT_FLOAT_EQ(u.Values[0], static_cast<float>(std::sqrt(0.5)));
+      EXPECT_FLOAT_EQ(u.Values[1], 0.0f);
+      EXPECT_FLOAT_EQ(u.Values[2], static_cast<float>(std::sqrt(0.5)));
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST(ShaderBuilder, ConstantShadingHasNoLighting)

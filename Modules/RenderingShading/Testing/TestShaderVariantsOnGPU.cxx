@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -24,10 +25,8 @@ const int Size = 32;
 
 // Cell (i, j): a normal on the sphere (polar angle up to 171 degrees, so back faces too), the
 // point on a sphere of radius 0.5 at (0.3, -0.2, -3) with that normal, and the view direction.
-const char* const Main = R"(
-out vec4 colour;
-void main()
-{
+// The cell's normal N, point P and view direction V.
+const char* const CellGeometry = R"(
   float theta = (float(int(gl_FragCoord.x)) + 0.5) / 32.0 * 0.95 * 3.14159265358979;
   float phi = (float(int(gl_FragCoord.y)) + 0.5) / 32.0 * 2.0 * 3.14159265358979;
   vec3 N = vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
@@ -37,9 +36,19 @@ void main()
 #else
   vec3 V = vec3(0.0, 0.0, 1.0);
 #endif
-  colour = vec4(sk_shade(P, N, V), 1.0);
-}
 )";
+
+const std::string Main =
+  std::string("out vec4 colour;\nvoid main()\n{\n") + CellGeometry + "  colour = vec4(sk_shade(P, N, V), 1.0);\n}\n";
+
+// The same cell in double precision.
+void CellGeometryOf(int i, int j, vec3& N, vec3& P)
+{
+  const double theta = (i + 0.5) / 32.0 * 0.95 * 3.14159265358979;
+  const double phi = (j + 0.5) / 32.0 * 2.0 * 3.14159265358979;
+  N = vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+  P = vec3(0.3, -0.2, -3.0) + 0.5 * N;
+}
 
 struct Case
 {
@@ -96,6 +105,27 @@ std::vector<Case> Cases()
   return cases;
 }
 
+// Runs a variant's source on the grid with the uniforms of case `c`; the names of those the
+// program does not use are added to `unused`.
+std::vector<float> RunCase(ShadeKitGPUGrid& grid, const std::string& source, const vtkShadeKitShaderFeatures& features,
+                           const Case& c, std::string& unused)
+{
+  return grid.Run(source,
+                  [&](GLuint program)
+                  {
+                    for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, c.Model, c.Lights, c.Material))
+                    {
+                      const GLint location = glGetUniformLocation(program, u.Name.c_str());
+                      if (location == -1)
+                      {
+                        unused += u.Name + " ";
+                      }
+                      const GLsizei count = static_cast<GLsizei>(u.Values.size() / u.Components);
+                      (u.Components == 3 ? glUniform3fv : glUniform1fv)(location, count, u.Values.data());
+                    }
+                  });
+}
+
 } // namespace
 
 TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
@@ -110,21 +140,7 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
       (c.Model.LocalViewer ? "#define SK_TEST_LOCAL_VIEWER\n" : "") +
       vtkShadeKitShaderBuilder::LightingSource(features) + Main;
     std::string unused;
-    const std::vector<float> pixels =
-      grid.Run(source,
-               [&](GLuint program)
-               {
-                 for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(features, c.Model, c.Lights, c.Material))
-                 {
-                   const GLint location = glGetUniformLocation(program, u.Name.c_str());
-                   if (location == -1)
-                   {
-                     unused += u.Name + " ";
-                   }
-                   const GLsizei count = static_cast<GLsizei>(u.Values.size() / u.Components);
-                   (u.Components == 3 ? glUniform3fv : glUniform1fv)(location, count, u.Values.data());
-                 }
-               });
+    const std::vector<float> pixels = RunCase(grid, source, features, c, unused);
     ASSERT_FALSE(pixels.empty()) << features.Describe() << " does not compile:\n" << grid.GetError();
     EXPECT_TRUE(unused.empty()) << "declared but unused in " << features.Describe() << ": " << unused;
 
@@ -136,10 +152,8 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
     {
       for (int i = 0; i < Size; ++i)
       {
-        const double theta = (i + 0.5) / 32.0 * 0.95 * 3.14159265358979;
-        const double phi = (j + 0.5) / 32.0 * 2.0 * 3.14159265358979;
-        const vec3 N(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-        const vec3 P = vec3(0.3, -0.2, -3.0) + 0.5 * N;
+        vec3 N, P;
+        CellGeometryOf(i, j, N, P);
         const vec3 expected = c.ShadingModel == Shading::Constant
           ? c.Material.Ambient + c.Material.Diffuse
           : vtkShadeKitLightingEquation::Colour(c.Model, c.Lights, c.Material, P, N, viewer);
@@ -152,6 +166,72 @@ TEST(ShaderVariantsOnGPU, EveryVariantMatchesTheReference)
       }
     }
     EXPECT_LT(worst, 2e-4) << features.Describe();
+  }
+}
+
+TEST(ShaderVariantsOnGPU, TwoSidedColoursLitOncePerVertexMatchTheReferenceOnEachSide)
+{
+  // Gouraud (and flat, by the same function) light both sides at once under two-sided lighting:
+  // a light reaches the side its N.L is positive on. Each side against the reference lit with N
+  // and with -N; with a texture, the primary and secondary sums apart, added, where neither was
+  // clamped (the reference's sum under 1).
+  ShadeKitGPUGrid grid(Size);
+  ASSERT_TRUE(grid.Ready()) << grid.GetError();
+  for (const Case& c : Cases())
+  {
+    if (c.ShadingModel == Shading::Constant)
+    {
+      continue;
+    }
+    vtkShadeKitLightingModel twoSided = c.Model;
+    twoSided.TwoSided = true;
+    for (bool texture : { false, true })
+    {
+      for (bool back : { false, true })
+      {
+        SCOPED_TRACE(c.Name + (texture ? ", textured" : "") + (back ? ", back" : ", front"));
+        auto features = vtkShadeKitShaderFeatures::FromScene(twoSided, c.Lights, c.Material, Shading::Gouraud);
+        features.Texture = texture;
+        ASSERT_TRUE(features.TwoSided);
+        const std::string source = std::string("#version 150\n") +
+          (c.Model.LocalViewer ? "#define SK_TEST_LOCAL_VIEWER\n" : "") +
+          vtkShadeKitShaderBuilder::LightingSource(features) + "out vec4 colour;\nvoid main()\n{\n" + CellGeometry +
+          "  vec3 front, back;\n  sk_front_and_back(P, N, V, vec3(0.0), front, back);\n" +
+          (texture ? "  front += skFrontSecondary;\n  back += skBackSecondary;\n" : "") + "  colour = vec4(" +
+          (back ? "back" : "front") + ", 1.0);\n}\n";
+        std::string unused;
+        const std::vector<float> pixels = RunCase(grid, source, features, c, unused);
+        ASSERT_FALSE(pixels.empty()) << features.Describe() << " does not compile:\n" << grid.GetError();
+        vtkShadeKitLightingEquation::Viewer viewer;
+        viewer.Position = vec3(0.0);
+        viewer.Direction = vec3(0, 0, 1);
+        double worst = 0;
+        int compared = 0;
+        for (int j = 0; j < Size; ++j)
+        {
+          for (int i = 0; i < Size; ++i)
+          {
+            vec3 N, P;
+            CellGeometryOf(i, j, N, P);
+            const vec3 expected =
+              vtkShadeKitLightingEquation::Colour(c.Model, c.Lights, c.Material, P, back ? -N : N, viewer);
+            if (texture && std::max({ expected.x, expected.y, expected.z }) >= 0.999)
+            {
+              continue;
+            }
+            ++compared;
+            for (int k = 0; k < 3; ++k)
+            {
+              const double gpu = pixels[(j * Size + i) * 4 + k];
+              ASSERT_TRUE(std::isfinite(gpu)) << "cell " << i << ", " << j;
+              worst = std::max(worst, std::fabs(gpu - std::clamp(expected[k], 0.0, 1.0)));
+            }
+          }
+        }
+        EXPECT_GT(compared, Size * Size / 4);
+        EXPECT_LT(worst, 2e-4) << features.Describe();
+      }
+    }
   }
 }
 

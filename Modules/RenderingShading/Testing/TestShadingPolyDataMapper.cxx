@@ -13,6 +13,8 @@
 #include "vtkLightingMapPass.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPropPicker.h"
 #include "vtkProperty.h"
@@ -21,6 +23,7 @@
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
 
@@ -366,6 +369,57 @@ TEST(ShadingPolyDataMapper, WorksWithDepthPeelingOITAndPicking)
       EXPECT_EQ(picker->GetActor(), r.Actor.GetPointer());
       EXPECT_FALSE(picker->Pick(2, 2, 0, r.Renderer)) << "a corner shows only background";
     }
+}
+
+TEST(ShadingPolyDataMapper, DiscardsTransparentFragmentsOnlyWhereTheyCanOccur)
+{
+  // VTK discards fragments of alpha 0; an opaque draw has none, and leaves the test out. Forced
+  // opaque at opacity 0, or coloured by scalars of alpha 0, a draw keeps it, and shows nothing.
+  for (int c = 0; c < 4; ++c)
+  {
+    SCOPED_TRACE(c);
+    Rendered r(vtkShadeKitPolyDataMapper::Shading::Phong, 32, true);
+    r.Renderer->SetBackground(0, 1, 0);
+    if (c == 1)
+    {
+      r.Actor->GetProperty()->SetOpacity(0.5);
+    }
+    if (c == 2)
+    {
+      r.Actor->GetProperty()->SetOpacity(0.0);
+      r.Actor->ForceOpaqueOn();
+    }
+    if (c == 3)
+    {
+      r.Mapper->Update();
+      vtkNew<vtkPolyData> sphere;
+      sphere->ShallowCopy(r.Mapper->GetInput());
+      vtkNew<vtkUnsignedCharArray> colours;
+      colours->SetName("colours");
+      colours->SetNumberOfComponents(4);
+      for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+      {
+        colours->InsertNextTuple4(255, 0, 0, 0);
+      }
+      sphere->GetPointData()->SetScalars(colours);
+      r.Mapper->SetInputData(sphere);
+      r.Mapper->SetColorModeToDirectScalars();
+    }
+    r.Window->Render();
+    r.Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 1, r.Pixels);
+    const bool discards = r.Mapper->GetLastFragmentShader().find("discard;") != std::string::npos;
+    EXPECT_EQ(discards, c != 0);
+    EXPECT_EQ(r.Mapper->GetLastFeatures().Opaque, c == 0);
+    const double green = r.Pixels->GetComponent((Size / 2) * Size + Size / 2, 1);
+    if (c >= 2)
+    {
+      EXPECT_NEAR(green, 1.0, 1.0 / 255) << "every fragment discarded";
+    }
+    else
+    {
+      EXPECT_LT(green, 0.95);
+    }
+  }
 }
 
 // ShadeKit's mapper or VTK's stock one, drawing `sphere`: the two sides of a drop-in comparison.

@@ -27,7 +27,7 @@ void sk_add_point_lights(inout vec3 colour, vec3 P, vec3 N, vec3 V)
   {
     real scale;
     vec3 L = sk_to_light(P, N, skPointPosition[i], SK_IF_ATTENUATION(skPointAttenuation[i]), scale);
-    sk_add_light(colour, N, L, V, scale, SK_IF_SHADOWS(skPointShadow[i]), skPointDiffuse[i],
+    sk_light(colour, N, L, V, sk_half_vector(L, V), scale, SK_IF_SHADOWS(skPointShadow[i]), skPointDiffuse[i],
       SK_IF_SPECULAR(skPointSpecular[i]), SK_IF_LIGHT_AMBIENT(skPointAmbient[i]));
   }
 }

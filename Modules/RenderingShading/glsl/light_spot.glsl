@@ -7,7 +7,7 @@ void sk_add_spot_lights(inout vec3 colour, vec3 P, vec3 N, vec3 V)
     real attenuation;
     vec3 L = sk_to_light(P, N, skSpotPosition[i], SK_IF_ATTENUATION(skSpotAttenuation[i]), attenuation);
     real scale = sk_spot(L, skSpotAxis[i], skSpotCosCutoff[i], skSpotExponent[i]) * attenuation;
-    sk_add_light(colour, N, L, V, scale, SK_IF_SHADOWS(skSpotShadow[i]), skSpotDiffuse[i],
+    sk_light(colour, N, L, V, sk_half_vector(L, V), scale, SK_IF_SHADOWS(skSpotShadow[i]), skSpotDiffuse[i],
       SK_IF_SPECULAR(skSpotSpecular[i]), SK_IF_LIGHT_AMBIENT(skSpotAmbient[i]));
   }
 }

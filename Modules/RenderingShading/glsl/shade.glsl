@@ -27,7 +27,14 @@ vec3 sk_shade(vec3 P, vec3 N, vec3 V)
 #endif
 #if SK_HAS_GLOBAL_AMBIENT
   // The light model's ambient (GL_LIGHT_MODEL_AMBIENT) times the material's ambient colour.
-  colour += skAmbient * skGlobalAmbient;
+  colour += SK_TIMES_AMBIENT(skGlobalAmbient);
+#endif
+#if SK_LIGHTS_ONE_SIDE
+  // The back side's sums start from the terms that do not depend on the normal.
+  skBackSum = colour;
+#if SK_HAS_TEXTURE
+  skBackSecondarySum = vec3(0.0);
+#endif
 #endif
 #if SK_DIRECTIONAL_LIGHTS > 0
   sk_add_directional_lights(colour, P, N, V);
@@ -63,9 +70,10 @@ void sk_front_and_back(vec3 P, vec3 N, vec3 V, vec3 scalar, out vec3 front, out 
   skFrontSecondary = clamp(skSecondary, 0.0, 1.0);
 #endif
 #if SK_HAS_TWO_SIDED
-  back = clamp(sk_shade(P, -N, V), 0.0, 1.0);
+  // sk_shade() lit both sides at once (SK_LIGHTS_ONE_SIDE): the back side's sums, with -N.
+  back = clamp(skBackSum, 0.0, 1.0);
 #if SK_HAS_TEXTURE
-  skBackSecondary = clamp(skSecondary, 0.0, 1.0);
+  skBackSecondary = clamp(skBackSecondarySum, 0.0, 1.0);
 #endif
 #else
   back = front;
