@@ -5,8 +5,10 @@
 void sk_vertex_colours(vec3 P, vec3 normal, vec3 scalar, out vec3 front, out vec3 back)
 {
   vec3 V = sk_view_direction(P);
-  // A zero-length normal (a degenerate mesh's) is lit as if it faced the viewer.
-  vec3 N = length(normal) > 0.0 ? normalize(normal) : V;
+  // A zero-length normal (a degenerate mesh's) is lit as if it faced the viewer. (normalize() by
+  // hand: one square root, not two.)
+  real squared = dot(normal, normal);
+  vec3 N = squared > 0.0 ? normal * inversesqrt(squared) : V;
   sk_front_and_back(P, N, V, scalar, front, back);
 }
 #endif
