@@ -334,6 +334,14 @@ shadekit_add_cli_test(Render.DumpShadersConstantHasNoNormals 0
 shadekit_add_cli_test(Render.DumpShadersConstantFragment 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models8.png" --dump-shaders "${dump}8"
   FILE_DOES_NOT_MATCH "${dump}8/0_constant.frag|normalVC|sk_shade|sk_lambert")
+# Its colour is one uniform, ambient plus diffuse; an opaque draw discards nothing (the only
+# "discard" left is in a comment of VTK's, "discard.").
+shadekit_add_cli_test(Render.DumpShadersConstantColourIsOneUniform 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models9.png" --dump-shaders "${dump}9"
+  FILE_MATCHES "${dump}9/0_constant.frag|gl_FragData\\[0\\] = vec4\\(skUnlitColour, opacity\\)")
+shadekit_add_cli_test(Render.DumpShadersOpaqueDiscardsNothing 0
+  COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models10.png" --dump-shaders "${dump}10"
+  FILE_DOES_NOT_MATCH "${dump}10/3_phong.frag|discard[^.]")
 shadekit_add_cli_test(Render.ShadingOverride 0
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${cli_out}/flat.png" --shading flat --reflection phong
     --dump-shaders "${cli_out}/override"

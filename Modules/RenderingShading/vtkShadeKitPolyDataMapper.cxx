@@ -324,21 +324,23 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   // still have an opacity of 0, a property's texture alpha, a thin shell computes its own.)
   f.Opaque = !act->GetForceOpaque() && act->HasOpaqueGeometry() &&
     this->GetNumberOfTextures(act) == (act->GetTexture() ? 1u : 0u) && !f.ThinShell;
-  if (f.ShadingModel == Shading::Constant)
-  {
-    return d;
-  }
-  f.ProvokingVertex = f.ShadingModel == Shading::Flat && this->FlatRule == FlatShadingRule::ProvokingVertex;
   // Where the colours come from decides where the lighting can be evaluated: colours that
   // exist only per fragment (cell scalars, textures, a backface property) make flat and
   // Gouraud light per fragment, with the face's or the interpolated normal.
-  // Shadow maps are looked up per fragment too.
-  f.Shadows = ShadowPassOf(act) != nullptr;
   // (The actor's texture, where ShadeKit applies it, is read per fragment but lit per vertex.)
   const bool otherTextures = this->GetNumberOfTextures(act) > (f.Texture ? 1u : 0u);
-  const bool fragmentColours =
-    this->HaveCellScalars || otherTextures || act->GetBackfaceProperty() != nullptr || f.Shadows;
   const bool pointColours = this->VBOs->GetNumberOfComponents("scalarColor") != 0;
+  const bool perFragmentColours = this->HaveCellScalars || otherTextures || act->GetBackfaceProperty() != nullptr;
+  if (f.ShadingModel == Shading::Constant)
+  {
+    // VTK's colours where they vary, else the material's one colour, a uniform.
+    f.ExternalColours = pointColours || perFragmentColours;
+    return d;
+  }
+  f.ProvokingVertex = f.ShadingModel == Shading::Flat && this->FlatRule == FlatShadingRule::ProvokingVertex;
+  // Shadow maps are looked up per fragment too.
+  f.Shadows = ShadowPassOf(act) != nullptr;
+  const bool fragmentColours = perFragmentColours || f.Shadows;
   const bool vertexNormals = this->VBOs->GetNumberOfComponents("normalMC") == 3;
   // What the draw rasterises: polygons drawn as a wireframe or as points are lines or points.
   const bool triangles =
@@ -501,6 +503,19 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
     this->LastFeatures.TextureMode = drawn.TextureMode;
     this->LastFeatures.ScreenSpaceInterpolation = drawn.ScreenSpaceInterpolation;
     this->LastFeatures.Opaque = drawn.Opaque;
+    this->LastFeatures.ExternalColours = drawn.ExternalColours;
+    if (drawn.ShadingModel == Shading::Constant && !drawn.ExternalColours)
+    {
+      // The material's colour, one uniform (skUnlitColour, what sk_shade() returns), rather than
+      // VTK's sum of two products of uniforms, which a software rasteriser computes at every
+      // fragment.
+      std::string fs = shaders[vtkShader::Fragment]->GetSource();
+      vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec",
+                                   vtkShadeKitShaderBuilder::Declarations(this->LastFeatures) + "\n//VTK::TCoord::Dec");
+      vtkShaderProgram::Substitute(fs, "gl_FragData[0] = vec4(ambientColor + diffuseColor, opacity);",
+                                   "gl_FragData[0] = vec4(skUnlitColour, opacity);");
+      shaders[vtkShader::Fragment]->SetSource(fs);
+    }
     return;
   }
   // GetNeedToRebuildShaders() has just gathered this draw (VTK calls it first).
@@ -809,12 +824,14 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
 //------------------------------------------------------------------------------
 void vtkShadeKitPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
-  if (this->PrimitiveInfo[&cellBO].LastLightComplexity == 0 || !this->Draws[&cellBO].Owned)
+  const Draw& draw = this->Draws[&cellBO]; // gathered this frame by GetNeedToRebuildShaders()
+  const bool ownConstant = draw.Owned && draw.Features.ShadingModel == Shading::Constant &&
+    !draw.Features.ExternalColours && this->PrimitiveInfo[&cellBO].LastLightComplexity == 0;
+  if ((this->PrimitiveInfo[&cellBO].LastLightComplexity == 0 || !draw.Owned) && !ownConstant)
   {
     this->Superclass::SetLightingShaderParameters(cellBO, ren, act);
     return;
   }
-  const Draw& draw = this->Draws[&cellBO]; // gathered this frame by GetNeedToRebuildShaders()
   vtkShaderProgram* program = cellBO.Program;
   vtkProperty* property = act->GetProperty();
   for (const auto& u : vtkShadeKitShaderBuilder::Uniforms(draw.Features, draw.Model, draw.Lights, draw.Material,

@@ -36,7 +36,7 @@ void ForEachUniformRead(const Features& f, Visit visit)
   }
 }
 
-std::string Declarations(const Features& f)
+std::string DeclarationsOf(const Features& f)
 {
   std::ostringstream out;
   ForEachUniformRead(f,
@@ -75,7 +75,13 @@ std::map<std::uint64_t, std::string>& Cache()
 std::string vtkShadeKitShaderBuilder::Preamble(const vtkShadeKitShaderFeatures& features)
 {
   return "// ShadeKit lighting variant: " + features.Describe() + "\n" + features.Defines() +
-    vtkShadeKitLightingFormulas::GLSLSource() + Declarations(features);
+    vtkShadeKitLightingFormulas::GLSLSource() + DeclarationsOf(features);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkShadeKitShaderBuilder::Declarations(const vtkShadeKitShaderFeatures& features)
+{
+  return DeclarationsOf(features);
 }
 
 //------------------------------------------------------------------------------

@@ -41,6 +41,13 @@ public:
                                        double ambientCoefficient = 1.0, double diffuseCoefficient = 1.0);
 
   /**
+   * The declarations of the uniforms a variant reads (and of the globals its caller sets), part
+   * of Preamble(); alone, for code that reads a uniform without the lighting code (constant
+   * shading's colour).
+   */
+  static std::string Declarations(const vtkShadeKitShaderFeatures& features);
+
+  /**
    * What comes before the chunks in LightingSource(): the variant's #defines, the formulas and
    * the declarations of the uniforms it reads.
    */

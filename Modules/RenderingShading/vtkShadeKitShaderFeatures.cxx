@@ -23,7 +23,6 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
   using vtkShadeKitGLSL::vec3;
   using Reflection = vtkShadeKitMaterial::Reflection;
   using Condition = bool (*)(const F&);
-  const Condition lit = [](const F& f) { return f.ShadingModel != Shading::Constant; };
   // Lit once per vertex or face, where point scalars are scaled by the property's coefficients.
   const Condition litOnce = [](const F& f)
   { return !f.LitPerFragment && (f.ShadingModel == Shading::Flat || f.ShadingModel == Shading::Gouraud); };
@@ -38,17 +37,16 @@ const std::vector<vtkShadeKitShaderFeatures::Uniform>& vtkShadeKitShaderFeatures
     // per-fragment colours: scalars, textures), the lights' uniforms hold their products with
     // them, as OpenGL's gl_FrontLightProduct: the shader multiplies nothing a draw has the same
     // everywhere. Else the calling code sets skDiffuse and skAmbient (vtk-colours).
+    // Constant shading's one colour, ambient plus diffuse.
+    { "skUnlitColour", 3, 0, nullptr,
+      +[](const F& f) { return f.ShadingModel == Shading::Constant && !f.ExternalColours; },
+      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Ambient + in.Material.Diffuse; } },
     { "skDiffuse", 3, 0, nullptr,
       +[](const F& f)
-      {
-        return f.ShadingModel == Shading::Constant ||
-          (!f.ExternalColours && f.Specular && f.Reflection == Reflection::CookTorrance); // a metal's F0
-      },
+      { return !f.ExternalColours && f.Specular && f.Reflection == Reflection::CookTorrance; }, // a metal's F0
       +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Diffuse; } },
-    { "skDiffuse", 3, 0, &F::ExternalColours, lit, nullptr },
-    { "skAmbient", 3, 0, nullptr, +[](const F& f) { return f.ShadingModel == Shading::Constant; },
-      +[](const Inputs& in, const vtkShadeKitLight&) { return in.Material.Ambient; } },
-    { "skAmbient", 3, 0, &F::ExternalColours, lit, nullptr },
+    { "skDiffuse", 3, 0, &F::ExternalColours, nullptr, nullptr },
+    { "skAmbient", 3, 0, &F::ExternalColours, nullptr, nullptr },
     // Point scalars lit per vertex or per face scale by the property's coefficients.
     { "skAmbientCoefficient", 1, 0, &F::ExternalColours, litOnce,
       +[](const Inputs& in, const vtkShadeKitLight&) { return vec3(in.AmbientCoefficient); } },

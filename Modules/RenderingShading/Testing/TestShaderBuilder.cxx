@@ -187,7 +187,10 @@ TEST(ShaderBuilder, ConstantShadingHasNoLighting)
 {
   const std::string s =
     Source({ Point(vec3(0, 0, 1), vec3(0, 0, 1)) }, Material(Reflection::Blinn, vec3(1), 30), Shading::Constant);
-  EXPECT_TRUE(Has(s, "return skAmbient + skDiffuse;"));
+  EXPECT_TRUE(Has(s, "return skUnlitColour;"));
+  EXPECT_EQ(vtkShadeKitShaderBuilder::Declarations(vtkShadeKitShaderFeatures::FromScene(
+              vtkShadeKitLightingModel(), {}, vtkShadeKitMaterial(), Shading::Constant)),
+            "uniform vec3 skUnlitColour;\n");
   EXPECT_FALSE(Has(s, "sk_lambert("));
   EXPECT_FALSE(Has(s, "skPoint"));
   EXPECT_TRUE(Defines(s, "SK_POINT_LIGHTS", 0));

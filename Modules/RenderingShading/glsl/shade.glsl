@@ -15,7 +15,11 @@ vec3 sk_shade(vec3 P, vec3 N, vec3 V)
 {
 #if SK_SHADING == SK_SHADING_CONSTANT
   // Constant shading: ambient plus diffuse colour, unlit (VTK's colour with lighting off).
+#if SK_HAS_VTK_COLOURS
   return skAmbient + skDiffuse;
+#else
+  return skUnlitColour;
+#endif
 #else
   vec3 colour = vec3(0.0);
 #if SK_HAS_TEXTURE
