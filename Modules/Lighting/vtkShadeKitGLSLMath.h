@@ -106,6 +106,10 @@ inline real sqrt(real x)
 {
   return std::sqrt(x);
 }
+inline real inversesqrt(real x)
+{
+  return 1.0 / std::sqrt(x);
+}
 inline real abs(real x)
 {
   return std::fabs(x);

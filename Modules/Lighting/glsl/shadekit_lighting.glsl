@@ -1,9 +1,9 @@
 // ShadeKit's lighting formulas, written once.
 //
 // This file is both GLSL and C++: it uses only what the two languages share (vec3, dot, cross,
-// max, min, pow, sqrt, normalize, clamp, length, reflect, mix, ?:, if). C++ includes it from
-// vtkShadeKitLightingFormulas.h with `real` = double and a small vec3 of doubles; the shader
-// builder embeds it with `real` = float. So the CPU reference and the GPU cannot disagree on a
+// max, min, pow, sqrt, inversesqrt, normalize, clamp, length, reflect, mix, ?:, if). C++
+// includes it from vtkShadeKitLightingFormulas.h with `real` = double and a small vec3 of
+// doubles; the shader builder embeds it with `real` = float. So the CPU reference and the GPU cannot disagree on a
 // formula, only on precision.
 //
 // Conventions: every vector is unit length unless its name says otherwise; L points from the
@@ -32,11 +32,12 @@ SK_INLINE real sk_power(real x, real e)
   return pow(min(x, 1.0), e);
 }
 
-// normalize(v), or `fallback` when v has no direction.
+// normalize(v), or `fallback` when v has no direction. (One reciprocal square root, not a
+// square root and a division.)
 SK_INLINE vec3 sk_normalize_or(vec3 v, vec3 fallback)
 {
-  real l = length(v);
-  return l > SK_TINY_LENGTH ? v * (1.0 / l) : fallback;
+  real squared = dot(v, v);
+  return squared > SK_TINY_LENGTH * SK_TINY_LENGTH ? v * inversesqrt(squared) : fallback;
 }
 
 // OpenGL's 1 / (c0 + c1 d + c2 d^2), k = (c0, c1, c2); capped when the denominator vanishes.
