@@ -36,23 +36,6 @@ void ForEachUniformRead(const Features& f, Visit visit)
   }
 }
 
-std::string DeclarationsOf(const Features& f)
-{
-  std::ostringstream out;
-  ForEachUniformRead(f,
-                     [&](const Features::Uniform& u, const std::string& name, int loop)
-                     {
-                       // A uniform, or a plain global the calling code sets before sk_shade.
-                       out << (u.Value ? "uniform " : "") << (u.Components == 3 ? "vec3 " : "real ") << name;
-                       if (loop >= 0)
-                       {
-                         out << "[" << Features::LoopCountDefine(loop) << "]";
-                       }
-                       out << ";\n";
-                     });
-  return out.str();
-}
-
 std::string Build(const Features& f)
 {
   std::string source = vtkShadeKitShaderBuilder::Preamble(f);
@@ -75,13 +58,25 @@ std::map<std::uint64_t, std::string>& Cache()
 std::string vtkShadeKitShaderBuilder::Preamble(const vtkShadeKitShaderFeatures& features)
 {
   return "// ShadeKit lighting variant: " + features.Describe() + "\n" + features.Defines() +
-    vtkShadeKitLightingFormulas::GLSLSource() + DeclarationsOf(features);
+    vtkShadeKitLightingFormulas::GLSLSource() + Declarations(features);
 }
 
 //------------------------------------------------------------------------------
-std::string vtkShadeKitShaderBuilder::Declarations(const vtkShadeKitShaderFeatures& features)
+std::string vtkShadeKitShaderBuilder::Declarations(const vtkShadeKitShaderFeatures& f)
 {
-  return DeclarationsOf(features);
+  std::ostringstream out;
+  ForEachUniformRead(f,
+                     [&](const Features::Uniform& u, const std::string& name, int loop)
+                     {
+                       // A uniform, or a plain global the calling code sets before sk_shade.
+                       out << (u.Value ? "uniform " : "") << (u.Components == 3 ? "vec3 " : "real ") << name;
+                       if (loop >= 0)
+                       {
+                         out << "[" << Features::LoopCountDefine(loop) << "]";
+                       }
+                       out << ";\n";
+                     });
+  return out.str();
 }
 
 //------------------------------------------------------------------------------
