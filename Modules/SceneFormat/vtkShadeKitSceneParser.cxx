@@ -532,8 +532,13 @@ void ParseMaterial(const json& value, const std::string& path, const std::string
   Require(material.Opacity >= 0 && material.Opacity <= 1, r.Child("opacity"), "must be from 0 to 1");
   material.VertexColours = r.Boolean("vertex_colours", material.VertexColours);
   material.Fresnel = r.Choice("fresnel", material.Fresnel);
-  material.IndexOfRefraction = r.Number("index_of_refraction", material.IndexOfRefraction);
-  Require(material.IndexOfRefraction > 0, r.Child("index_of_refraction"), "must be > 0");
+  // `ior` is the renderers' short name for the same number: one of the two may be given.
+  const bool shortName = r.Find("ior") != nullptr;
+  Require(!(shortName && r.Find("index_of_refraction")), r.Child("ior"),
+          "is another name of index_of_refraction: give one of the two");
+  const char* iorKey = shortName ? "ior" : "index_of_refraction";
+  material.IndexOfRefraction = r.Number(iorKey, material.IndexOfRefraction);
+  Require(material.IndexOfRefraction > 0, r.Child(iorKey), "must be > 0");
   material.Roughness = r.Number("roughness", material.Roughness);
   Require(material.Roughness >= 0 && material.Roughness <= 1, r.Child("roughness"), "must be from 0 to 1");
   material.Metallic = r.Number("metallic", material.Metallic);
@@ -555,7 +560,7 @@ void ParseMaterial(const json& value, const std::string& path, const std::string
           r.Child("absorption"), "each component must be >= 0 (Beer's law coefficient, per world unit)");
   for (auto it = value.begin(); it != value.end(); ++it)
   {
-    material.Given.insert(it.key());
+    material.Given.insert(it.key() == "ior" ? std::string("index_of_refraction") : it.key());
   }
   r.Finish();
 }

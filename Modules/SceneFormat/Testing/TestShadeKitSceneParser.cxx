@@ -935,6 +935,9 @@ TEST(SceneParser, ReadsTheGlobalMaterialKeys)
     { R"({"index_of_refraction": -1.5})", "objects[0].material.index_of_refraction: must be > 0" },
     { R"({"index_of_refraction": "nan"})", "objects[0].material.index_of_refraction: expected a number, got string" },
     { R"({"transmision": 0.5})", "objects[0].material.transmision: unknown key" },
+    { R"({"ior": 0})", "objects[0].material.ior: must be > 0" },
+    { R"({"ior": 1.33, "index_of_refraction": 1.5})",
+      "objects[0].material.ior: is another name of index_of_refraction: give one of the two" },
   };
   for (const auto& c : cases)
   {
@@ -951,6 +954,11 @@ TEST(SceneParser, ReadsTheGlobalMaterialKeys)
               std::string::npos)
       << message;
   }
+  // `ior` is the same number as index_of_refraction, given as that.
+  ASSERT_TRUE(Parse(R"({"objects": [{"source": {"type": "sphere"}, "material": {"ior": 2.4}}]})", scene, error))
+    << error;
+  EXPECT_EQ(scene.Objects.at(0).Surface.IndexOfRefraction, 2.4);
+  EXPECT_EQ(scene.Objects.at(0).Surface.Given.count("index_of_refraction"), 1u);
   // The index of refraction keeps its old bound (> 0, finite, within a float): the hostile corpus
   // renders 3e38 (Fresnel tends to 1 without overflowing).
   EXPECT_TRUE(
