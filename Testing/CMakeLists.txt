@@ -353,6 +353,42 @@ shadekit_add_cli_test(Render.BadReflection 2
   COMMAND ${sk} render "${scenes}/sphere_directional.json" -o "${never}" --reflection mirror
   STDERR "--reflection 'mirror': expected phong, blinn, lambert or cook-torrance" NO_FILE "${never}")
 
+# The CPU renderers from the command line: --renderer overrides the scene's (its progress line
+# shows a trace ran), progress only when asked for or on a terminal (stderr is a pipe here), the
+# overrides' bad values refused; Ctrl-C or SIGTERM during a long path trace or radiosity solve
+# stops it within seconds with 128 + the signal's number and no image (Cli/interrupt_render.py).
+# Not in the sanitizer build, where a trace takes minutes.
+if (NOT SHADEKIT_SANITIZE)
+  shadekit_add_cli_test(Render.RendererOverrideWithProgress 0
+    COMMAND ${sk} render "${scenes}/global_local.json" -o "${cli_out}/traced.png" --size 32x24
+      --renderer pathtrace --samples 4 --max-depth 3 --seed 7 --progress
+    STDERR "tracing: +100%" FILE "${cli_out}/traced.png")
+  shadekit_add_cli_test(Render.NoProgressOffATerminal 0
+    COMMAND ${sk} render "${scenes}/global_local.json" -o "${cli_out}/traced-quiet.png" --size 32x24
+      --renderer raytrace
+    STDERR_NOT "tracing" FILE "${cli_out}/traced-quiet.png")
+  foreach (interrupt "pathtrace|global_local|SIGINT" "radiosity|cornell_box_radiosity|SIGTERM")
+    string(REPLACE "|" ";" interrupt "${interrupt}")
+    list(GET interrupt 0 kind)
+    list(GET interrupt 1 scene)
+    list(GET interrupt 2 signal)
+    add_test(NAME "CLI.Render.Interrupted.${kind}.${signal}"
+      COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Cli/interrupt_render.py"
+        "$<TARGET_FILE:shadekit>" "${scenes}/${scene}.json" "${cli_out}/interrupted" "${kind}" "${signal}")
+    set_tests_properties("CLI.Render.Interrupted.${kind}.${signal}" PROPERTIES
+      ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS cli)
+  endforeach ()
+endif ()
+shadekit_add_cli_test(Render.BadRenderer 2
+  COMMAND ${sk} render "${scenes}/global_local.json" -o "${never}" --renderer scanline
+  STDERR "--renderer 'scanline': expected raster, raytrace, pathtrace, radiosity or auto" NO_FILE "${never}")
+shadekit_add_cli_test(Render.BadSamples 2
+  COMMAND ${sk} render "${scenes}/global_local.json" -o "${never}" --renderer pathtrace --samples 0
+  STDERR "--samples: Value 0 not in range 1 to 65536" NO_FILE "${never}")
+shadekit_add_cli_test(Render.BadMaxDepth 2
+  COMMAND ${sk} render "${scenes}/global_local.json" -o "${never}" --renderer raytrace --max-depth 65
+  STDERR "--max-depth: Value 65 not in range 1 to 64" NO_FILE "${never}")
+
 # render: every error path exits 2, says what is wrong on stderr, and writes nothing
 shadekit_add_cli_test(Render.NoOutput 2 COMMAND ${sk} render "${scenes}/sphere_directional.json"
   STDERR "no output file")
@@ -425,6 +461,14 @@ add_test(NAME Scenes.MatchTheSchema
     "${SHADEKIT_DATA_DIR}/Scenes/scene.schema.json" "${SHADEKIT_DATA_DIR}/Scenes"
     --invalid "${invalid}/unknown_key.json" "${invalid}/wrong_type.json" "${invalid}/empty_objects.json")
 set_tests_properties(Scenes.MatchTheSchema PROPERTIES LABELS scenes)
+# The Cornell box's data: its meshes face the room (blocks outward), its colours.json is what the
+# published spectra give, and its scenes use those colours.
+add_test(NAME Scenes.CornellBoxGeometry
+  COMMAND "${Python3_EXECUTABLE}" "${SHADEKIT_DATA_DIR}/Cornell/check_geometry.py")
+add_test(NAME Scenes.CornellBoxColoursFromTheSpectra
+  COMMAND "${Python3_EXECUTABLE}" "${SHADEKIT_DATA_DIR}/Cornell/spectra.py" --check
+    "${SHADEKIT_DATA_DIR}/Scenes/cornell_box_path.json" "${SHADEKIT_DATA_DIR}/Scenes/cornell_box_radiosity.json")
+set_tests_properties(Scenes.CornellBoxGeometry Scenes.CornellBoxColoursFromTheSpectra PROPERTIES LABELS scenes)
 
 # --- An outside project: find_package(ShadeKit) against this build tree, built and run as a user would
 # (A sanitizer build's libraries need the sanitizer runtime in the program that loads them.)

@@ -65,7 +65,8 @@ std::string Alternatives()
   return out;
 }
 
-// --shading, --reflection: one of the scene format's names of `Enum`.
+// --shading, --reflection, --renderer: one of the scene format's names of `Enum`; the help lists
+// them from the same table, followed by `description`.
 template <typename Enum>
 CLI::Option* AddChoice(CLI::App& command, const std::string& name, std::optional<Enum>& target,
                        const std::string& description)
@@ -80,7 +81,7 @@ CLI::Option* AddChoice(CLI::App& command, const std::string& name, std::optional
     target = value;
     return std::string();
   };
-  return shadekit::AddValue(command, name, "MODEL", parse, description);
+  return shadekit::AddValue(command, name, "MODEL", parse, Alternatives<Enum>() + " " + description);
 }
 
 // The image's folder exists and is writable, and `output` is not a folder: checked before
@@ -180,11 +181,14 @@ bool DumpShaders(vtkRenderer* renderer, const vtkShadeKitSceneDescription& scene
   return true;
 }
 
-// Set by SIGINT and SIGTERM while a scene renders (a lock-free atomic: safe in a handler).
+// Set by SIGINT and SIGTERM while a scene renders (lock-free atomics: safe in a handler).
 std::atomic<bool> Interrupted{ false };
-static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler must not lock");
-void Interrupt(int)
+std::atomic<int> InterruptSignal{ 0 };
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "a signal handler must not lock");
+void Interrupt(int signal)
 {
+  InterruptSignal = signal;
   Interrupted = true;
 }
 
@@ -259,6 +263,14 @@ int Run(const CLI::App& command, const Options& o)
   const bool rendered = renderer->Render(scene);
   std::signal(SIGINT, previousInt);
   std::signal(SIGTERM, previousTerm);
+  if (Interrupted)
+  {
+    // As a shell reports a command its signal stopped: 128 + the signal's number.
+    const int signal = InterruptSignal.load();
+    return Fail("render",
+                o.Input + ": interrupted by " + (signal == SIGINT ? "SIGINT" : "SIGTERM") + ", no image written",
+                128 + signal);
+  }
   if (!rendered)
   {
     const bool contextFailed = renderer->GetErrorMessage().rfind("no OpenGL context", 0) == 0;
@@ -315,9 +327,9 @@ shadekit::Command shadekitRender(CLI::App& shadekit)
       return tooLarge.empty() ? tooLarge : "--size " + tooLarge;
     },
     "image size in pixels, overriding the scene's image.width/height");
-  AddChoice(*command, "--shading", o->Shading, "constant, flat, gouraud, phong or auto for every object");
-  AddChoice(*command, "--reflection", o->Reflection, "phong, blinn, lambert or cook-torrance for every object");
-  AddChoice(*command, "--renderer", o->Renderer, "raster, raytrace, pathtrace or radiosity, overriding the scene's");
+  AddChoice(*command, "--shading", o->Shading, "for every object");
+  AddChoice(*command, "--reflection", o->Reflection, "for every object");
+  AddChoice(*command, "--renderer", o->Renderer, "(overriding the scene's)");
   command->add_option("--samples", o->Samples, "samples per pixel of the CPU renderers, overriding the scene's")
     ->type_name("N")
     ->check(CLI::Range(1, 65536));

@@ -147,6 +147,11 @@ bool vtkShadeKitRayTracer::Render(const vtkShadeKitRayScene& scene, const Settin
       {
         for (int x = x0; x < std::min(x0 + TileSize, scene.Width); ++x)
         {
+          // A tile of thousands of samples a pixel takes seconds: an abort stops at the next pixel.
+          if (stopped.load(std::memory_order_relaxed))
+          {
+            return;
+          }
           const std::uint64_t pixel = static_cast<std::uint64_t>(y) * scene.Width + x;
           vtkShadeKitRandom::Generator random(vtkShadeKitRandom::Hash(settings.Seed, pixel), pixel);
           vec3 sum(0.0);

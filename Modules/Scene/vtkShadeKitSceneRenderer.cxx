@@ -574,7 +574,35 @@ bool vtkShadeKitSceneRenderer::SolveRadiosity(vtkShadeKitScene* scene, vtkRender
   solver->SetSubdivisionThreshold(settings.Subdivision);
   solver->SetConvergence(settings.Convergence);
   solver->SetMaxIterations(settings.MaxIterations);
+  // Progress on the terminal and the caller's abort flag (Ctrl-C), checked between shots, as the
+  // tracers have them between tiles.
+  struct Watch
+  {
+    const std::atomic<bool>* Abort;
+    bool Print;
+  } watch{ this->AbortFlag, this->Progress };
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&watch);
+  progress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void* data)
+    {
+      const auto* w = static_cast<const Watch*>(client);
+      if (w->Print)
+      {
+        std::fprintf(stderr, "\rradiosity: %3.0f%%", 100.0 * *static_cast<double*>(data));
+        std::fflush(stderr);
+      }
+      if (w->Abort && w->Abort->load())
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
+  solver->AddObserver(vtkCommand::ProgressEvent, progress);
   solver->Update();
+  if (this->Progress)
+  {
+    std::fprintf(stderr, "\r%*s\r", 16, ""); // the progress line, cleared
+  }
   vtkPolyData* solved = solver->GetOutput();
   if (!solver->GetErrorMessage().empty() || !solved || solved->GetNumberOfCells() == 0)
   {
