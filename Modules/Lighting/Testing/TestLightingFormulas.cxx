@@ -111,6 +111,34 @@ TEST(LightingFormulas, SchlickAgainstExactFresnelForGlass)
   EXPECT_NEAR(glass.RelativeAt, 55.0, 1.0);
 }
 
+TEST(LightingFormulas, ExactFresnelIsFresnelsSineAndTangentLaws)
+{
+  // An independent form of the same equations: Rs = sin^2(i - t) / sin^2(i + t) and
+  // Rp = tan^2(i - t) / tan^2(i + t), the refracted angle t from Snell's law, into glass and out
+  // of it (below the critical angle).
+  for (double eta : { 1.5, 1.0 / 1.5, 1.33, 2.4 })
+  {
+    for (double degrees : { 5.0, 20.0, 30.0, 41.0, 60.0, 75.0, 85.0 })
+    {
+      const double i = Radians(degrees);
+      const double sinT = std::sin(i) / eta;
+      if (sinT >= 1.0)
+      {
+        continue;
+      }
+      const double t = std::asin(sinT);
+      const double rs = std::pow(std::sin(i - t) / std::sin(i + t), 2.0);
+      const double rp = std::pow(std::tan(i - t) / std::tan(i + t), 2.0);
+      EXPECT_NEAR(sk_fresnel_exact(std::cos(i), eta), 0.5 * (rs + rp), 1e-12) << eta << " at " << degrees;
+    }
+  }
+  // Glass at 45 degrees (Rs 0.0920, Rp 0.0085 in the textbooks' tables), and at Brewster's angle,
+  // where the p-polarised part vanishes and what is left is half of Rs = cos^2(2 atan n).
+  EXPECT_NEAR(sk_fresnel_exact(std::cos(Radians(45.0)), 1.5), 0.5 * (0.0920 + 0.0085), 5e-5);
+  const double brewster = std::atan(1.5);
+  EXPECT_NEAR(sk_fresnel_exact(std::cos(brewster), 1.5), 0.5 * std::pow(std::cos(2.0 * brewster), 2.0), 1e-12);
+}
+
 TEST(LightingFormulas, SchlickAgainstExactFresnelForWater)
 {
   const Worst water = SchlickError(1.33);

@@ -493,7 +493,7 @@ TEST(RayTracers, AnAreaLightGivesTheInverseSquareIrradiance)
     Look(scene, vec3(0.0, -1e-3, 1.0), vec3(0.0), 1e-3);
     // A sphere shows the receiver the disc pi r^2 (its projected area).
     const double A = shape == vtkShadeKitRayScene::AreaLight::Shape::Rectangle ? 0.04 : Pi * 0.01;
-    const double h = shape == vtkShadeKitRayScene::AreaLight::Shape::Sphere ? 2.0 : 2.0;
+    const double h = 2.0; // the light's height (a sphere's centre's)
     const double expected = 3.0 * A / (h * h) / Pi;
     for (Method method : { Method::Whitted, Method::PathTracing })
     {
@@ -501,6 +501,96 @@ TEST(RayTracers, AnAreaLightGivesTheInverseSquareIrradiance)
       EXPECT_NEAR(rgba[0], expected, 0.01 * expected)
         << static_cast<int>(shape) << (method == Method::Whitted ? " Whitted" : " path");
     }
+  }
+}
+
+// A penumbra against its closed form: a 1 x 1 square light at height 2, half hidden by an opaque
+// half-plane (x < 0) at height 1. A floor point at x0 sees the part of the light with x > -x0, a
+// rectangle, whose irradiance is Lambert's polygon formula E = (L / 2) |sum of the edges' angles
+// times the floor normal's cosine with each edge's plane|: nothing at x0 <= -0.5 (the umbra),
+// half of the whole below the edge, the whole light at x0 >= 0.5. Whitted's stratified samples
+// and the path tracer must both follow it across the penumbra.
+TEST(RayTracers, AnAreaLightsPenumbraIsLambertsFormulaOverItsVisiblePart)
+{
+  const double L = 2.0;
+  auto irradiance = [L](double x0, bool hidden)
+  {
+    const double lo = hidden ? std::max(-x0, -0.5) : -0.5;
+    if (lo >= 0.5)
+    {
+      return 0.0;
+    }
+    const vec3 p(x0, 0.0, 0.0);
+    const vec3 corners[4] = { vec3(lo, -0.5, 2.0), vec3(0.5, -0.5, 2.0), vec3(0.5, 0.5, 2.0), vec3(lo, 0.5, 2.0) };
+    double sum = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const vec3 a = normalize(corners[k] - p), b = normalize(corners[(k + 1) % 4] - p);
+      const vec3 c = cross(a, b);
+      sum += std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * c.z / length(c);
+    }
+    return 0.5 * L * std::fabs(sum);
+  };
+  EXPECT_NEAR(irradiance(0.0, true), 0.5 * irradiance(0.0, false), 1e-12); // below the edge: half, by symmetry
+  vtkShadeKitMaterial white = Black();
+  white.Diffuse = vec3(1.0);
+  for (double x0 : { -0.7, -0.3, -0.1, 0.0, 0.2, 0.4, 0.7 })
+  {
+    vtkShadeKitRayScene scene;
+    scene.Meshes.push_back(Floor(0.0, 10.0, white));
+    scene.Meshes.push_back(
+      Quad(vec3(-10.0, -10.0, 1.0), vec3(0.0, -10.0, 1.0), vec3(0.0, 10.0, 1.0), vec3(-10.0, 10.0, 1.0), Black()));
+    vtkShadeKitRayScene::AreaLight light;
+    light.Kind = vtkShadeKitRayScene::AreaLight::Shape::Rectangle;
+    light.Centre = vec3(0.0, 0.0, 2.0);
+    light.U = vec3(0.5, 0.0, 0.0);
+    light.V = vec3(0.0, 0.5, 0.0);
+    light.Normal = vec3(0.0, 0.0, -1.0);
+    light.Radiance = vec3(L);
+    scene.AreaLights.push_back(light);
+    scene.Model.GlobalAmbient = vec3(0.0);
+    scene.Width = scene.Height = 1;
+    Look(scene, vec3(x0, -1e-3, 0.5), vec3(x0, 0.0, 0.0), 1e-3); // under the half-plane
+    const double expected = irradiance(x0, true) / Pi;
+    const double unoccluded = irradiance(x0, false) / Pi;
+    for (Method method : { Method::Whitted, Method::PathTracing })
+    {
+      auto settings = With(method, method == Method::Whitted ? 1 : 4096, 2);
+      settings.AreaLightSamples = 1024; // Whitted: a 32 x 32 stratified grid
+      const auto rgba = Render(scene, settings);
+      EXPECT_NEAR(rgba[0], expected, 0.01 * unoccluded) << x0 << (method == Method::Whitted ? " Whitted" : " path");
+    }
+  }
+}
+
+// The lecture's transparency as a linear blend, in both tracers: a surface of opacity a over what
+// lies behind shows a times its own colour plus (1 - a) times the rest. Three emitting layers
+// facing the camera (red 0.3, green 0.5, blue opaque): (0.3, 0.7 x 0.5, 0.7 x 0.5 x 1). Whitted
+// blends exactly; the path tracer lets each ray through with probability 1 - a, so it agrees to
+// its noise.
+TEST(RayTracers, OpacityBlendsLinearlyWithWhatIsBehind)
+{
+  vtkShadeKitRayScene scene;
+  const vec3 colours[3] = { vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), vec3(0.0, 0.0, 1.0) };
+  const double opacities[3] = { 0.3, 0.5, 1.0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkShadeKitMaterial m = Black();
+    m.Emission = colours[k];
+    m.Opacity = opacities[k];
+    const double z = -1.0 * k;
+    scene.Meshes.push_back(Quad(vec3(-1.0, -1.0, z), vec3(1.0, -1.0, z), vec3(1.0, 1.0, z), vec3(-1.0, 1.0, z), m));
+  }
+  scene.Model.GlobalAmbient = vec3(0.0);
+  scene.Width = scene.Height = 1;
+  Look(scene, vec3(0.0, 0.0, 3.0), vec3(0.0), 1e-3);
+  const vec3 expected(0.3, 0.35, 0.35);
+  const auto whitted = Render(scene, With(Method::Whitted, 1, 2));
+  const auto path = Render(scene, With(Method::PathTracing, 4096, 2));
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(whitted[c], expected[c], 1e-6) << c;
+    EXPECT_NEAR(path[c], expected[c], 0.03) << c; // 4 standard deviations of 4096 coin tosses
   }
 }
 

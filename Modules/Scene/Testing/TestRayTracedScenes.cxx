@@ -7,10 +7,12 @@
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitSceneRenderer.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
@@ -166,6 +168,83 @@ TEST(RayTracedScenes, WhittedTexturesAsTheRasterRendererDoes)
   EXPECT_LT(d.RMSE, 2e-3);
   EXPECT_LT(d.Over, 128 * 96 / 200);
   EXPECT_EQ(d.Interior, 0);
+}
+
+// vtkShadeKitRayTracedView is a VTK caller's tracer: StartEvent, ProgressEvent with the share of
+// tiles done (rising to 1), EndEvent; an abort from a progress observer stops it with no image,
+// and the next Render() draws again.
+TEST(RayTracedScenes, TheViewReportsProgressAndStopsWhenAborted)
+{
+  std::string error;
+  vtkShadeKitSceneDescription description;
+  ASSERT_TRUE(vtkShadeKitSceneParser::ParseText(LitScene("raytrace"), "traced.json", Scenes, description, error))
+    << error;
+  vtkNew<vtkShadeKitScene> scene;
+  scene->SetDescription(description);
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
+  vtkNew<vtkShadeKitRayTracedView> view;
+  view->SetRenderer(renderer);
+  view->SetSize(96, 64); // 6 x 4 tiles
+  view->SetThreads(1);
+  struct Seen
+  {
+    std::vector<double> Progress;
+    int Starts = 0, Ends = 0;
+    bool AbortAtFirst = false;
+  } seen;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&seen);
+  observer->SetCallback(
+    [](vtkObject* caller, unsigned long event, void* client, void* data)
+    {
+      auto* s = static_cast<Seen*>(client);
+      if (event == vtkCommand::StartEvent)
+      {
+        ++s->Starts;
+      }
+      else if (event == vtkCommand::EndEvent)
+      {
+        ++s->Ends;
+      }
+      else
+      {
+        s->Progress.push_back(*static_cast<double*>(data));
+        if (s->AbortAtFirst)
+        {
+          static_cast<vtkShadeKitRayTracedView*>(caller)->SetAbort(true);
+        }
+      }
+    });
+  for (unsigned long event : { vtkCommand::StartEvent, vtkCommand::ProgressEvent, vtkCommand::EndEvent })
+  {
+    view->AddObserver(event, observer);
+  }
+  ASSERT_TRUE(view->Render()) << view->GetErrorMessage();
+  ASSERT_TRUE(view->GetImage());
+  EXPECT_EQ(seen.Starts, 1);
+  EXPECT_EQ(seen.Ends, 1);
+  ASSERT_FALSE(seen.Progress.empty());
+  EXPECT_EQ(seen.Progress.back(), 1.0);
+  for (size_t i = 0; i < seen.Progress.size(); ++i)
+  {
+    EXPECT_GE(seen.Progress[i], i ? seen.Progress[i - 1] : 0.0) << i;
+    EXPECT_LE(seen.Progress[i], 1.0) << i;
+  }
+
+  // Aborted by the observer at its first report (a tenth of a second in; the whole would take
+  // minutes): no image, "aborted", and nothing left over for the next one.
+  view->SetSamplesPerPixel(4096);
+  seen = Seen();
+  seen.AbortAtFirst = true;
+  EXPECT_FALSE(view->Render());
+  EXPECT_EQ(view->GetErrorMessage(), "aborted");
+  EXPECT_FALSE(view->GetImage());
+  EXPECT_LT(seen.Progress.back(), 1.0);
+  view->SetSamplesPerPixel(1);
+  seen = Seen();
+  EXPECT_TRUE(view->Render()) << view->GetErrorMessage();
+  EXPECT_TRUE(view->GetImage());
 }
 
 // Shadows only where the file asks: the same scene with the directional light's "shadows" on
