@@ -6,6 +6,12 @@ Run it with plain python3 (standard library only):
     python3 Data/Cornell/spectra.py
 
 It prints the converted colours and writes colours.json next to this file.
+
+    python3 Data/Cornell/spectra.py --check [SCENE.json ...]
+
+writes nothing: it checks that colours.json is what the spectra give (to its six decimals), and
+that every object's diffuse colour in each scene is one of its surfaces' and every light's its
+lamp's radiance; the exit status is 1 if not (the test suite runs it on the Cornell scenes).
 README.md in this folder gives the provenance of every table and spells out
 the conversion; the short version:
 
@@ -818,7 +824,46 @@ def fmt(v):
     return " ".join("%9.4f" % x for x in v)
 
 
+def colours_of(res):
+    """What colours.json holds: the balanced reflectances and the lamp's radiance, rounded."""
+    out = {name: [round(v, 6) for v in res["surfaces"][name]["balanced"]]
+           for name in ("white", "red", "green")}
+    out["light_radiance"] = [round(v, 6) for v in res["light_radiance"]]
+    out["light_radiance_y1"] = [round(v, 6) for v in res["light_radiance_y1"]]
+    return out
+
+
+def check(scenes):
+    """colours.json against the spectra, and the scenes' colours against colours.json."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "colours.json")
+    with open(path) as f:
+        stored = json.load(f)
+    wanted = colours_of(compute())
+    failures = ["%s: %s is %s, the spectra give %s" % (path, key, stored.get(key), value)
+                for key, value in wanted.items() if stored.get(key) != value]
+    surfaces = [stored[name] for name in ("white", "red", "green")]
+    for scene in scenes:
+        with open(scene) as f:
+            description = json.load(f)
+        for k, obj in enumerate(description.get("objects", [])):
+            diffuse = obj.get("material", {}).get("diffuse")
+            if diffuse not in surfaces:
+                failures.append("%s: objects[%d].material.diffuse %s is none of the box's surfaces"
+                                % (scene, k, diffuse))
+        for k, light in enumerate(description.get("lights", [])):
+            if light.get("diffuse") != stored["light_radiance"]:
+                failures.append("%s: lights[%d].diffuse %s is not the lamp's radiance %s"
+                                % (scene, k, light.get("diffuse"), stored["light_radiance"]))
+    for failure in failures:
+        print("FAIL " + failure)
+    if not failures:
+        print("colours.json is the spectra's; %d scene(s) use its colours" % len(scenes))
+    return 1 if failures else 0
+
+
 def main():
+    if sys.argv[1:2] == ["--check"]:
+        return check(sys.argv[2:])
     res = compute()
     m = res["matrix"]
     print("XYZ -> linear sRGB (from Rec. 709 primaries, D65 white):")
@@ -851,13 +896,7 @@ def main():
     print("  luminance %.0f cd/m^2 if the table is in W/(m^2 sr nm)"
           % res["light_luminance_cd_m2"])
 
-    out = {
-        "white": [round(v, 6) for v in res["surfaces"]["white"]["balanced"]],
-        "red": [round(v, 6) for v in res["surfaces"]["red"]["balanced"]],
-        "green": [round(v, 6) for v in res["surfaces"]["green"]["balanced"]],
-        "light_radiance": [round(v, 6) for v in res["light_radiance"]],
-        "light_radiance_y1": [round(v, 6) for v in res["light_radiance_y1"]],
-    }
+    out = colours_of(res)
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "colours.json")
     with open(path, "w") as f:
         json.dump(out, f, indent=2)
