@@ -1,6 +1,9 @@
 # Image-regression tests, command-line tests, the scene schema, and the outside example project.
 # Every test runs headless: DISPLAY is removed from its environment.
 
+# The scripts of the CLI and scene tests.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 # --- Image tests: one line each, a scene of Data/Scenes and its baseline in Data/Baseline ------
 add_executable(shadekit-image-test Cxx/ShadeKitImageTest.cxx)
 target_link_libraries(shadekit-image-test PRIVATE
@@ -373,7 +376,7 @@ if (NOT SHADEKIT_SANITIZE)
     list(GET interrupt 1 scene)
     list(GET interrupt 2 signal)
     add_test(NAME "CLI.Render.Interrupted.${kind}.${signal}"
-      COMMAND "${SHADEKIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Cli/interrupt_render.py"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Cli/interrupt_render.py"
         "$<TARGET_FILE:shadekit>" "${scenes}/${scene}.json" "${cli_out}/interrupted" "${kind}" "${signal}")
     set_tests_properties("CLI.Render.Interrupted.${kind}.${signal}" PROPERTIES
       ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS cli)
@@ -455,7 +458,6 @@ shadekit_add_cli_test(Compare.BadThreshold 2 COMMAND ${sk} compare "${b1}" "${b1
   STDERR "--threshold needs a number")
 
 # --- The scene format: every scene and the schema agree -----------------------------------------
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Scenes.MatchTheSchema
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/validate_scenes.py"
     "${SHADEKIT_DATA_DIR}/Scenes/scene.schema.json" "${SHADEKIT_DATA_DIR}/Scenes"
