@@ -1,6 +1,7 @@
 // vtkShadeKitPolyDataMapper: a unit sphere seen from +z under parallel projection, so that each
 // pixel's exact surface point and normal are known; its colour against vtkShadeKitLightingEquation.
 #include "vtkShadeKitPolyDataMapper.h"
+#include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShadingObjectFactory.h"
 
 #include "vtkActor.h"
@@ -12,6 +13,8 @@
 #include "vtkLightCollection.h"
 #include "vtkLightingMapPass.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLHelper.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -30,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <set>
 
 using vtkShadeKitGLSL::vec3;
 
@@ -263,6 +267,95 @@ TEST(ShadingPolyDataMapper, OneSidedLightingLeavesBackFacesUnlit)
       EXPECT_NEAR(red, 0.1 * 0.2, 1.0 / 255); // Ka * global ambient
     }
   }
+}
+
+namespace
+{
+// The shading mapper, recording which OpenGL program each draw is given: a program that VTK's
+// shader cache already holds for the window comes back as the same object, a new one is compiled.
+class ProgramRecordingMapper : public vtkShadeKitPolyDataMapper
+{
+public:
+  static ProgramRecordingMapper* New();
+  vtkTypeMacro(ProgramRecordingMapper, vtkShadeKitPolyDataMapper);
+  std::set<vtkShaderProgram*> Programs;
+
+protected:
+  void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
+  {
+    this->Superclass::UpdateShaders(cellBO, ren, act);
+    this->Programs.insert(cellBO.Program);
+  }
+};
+vtkStandardNewMacro(ProgramRecordingMapper);
+} // namespace
+
+// Issue 16's cache: a scene drawn again builds nothing. What changes only uniforms (the camera, a
+// light's direction and colour, the material's colours and exponent) reuses the window's program
+// and ShadeKit's variant; a new kind of light builds one variant and one program, and going back
+// reuses both. A new window compiles its own program (OpenGL programs belong to a context) from
+// the variant already built.
+TEST(ShadingPolyDataMapper, DrawingAgainBuildsNothing)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(24);
+  auto draw = [&sphere](vtkShadeKitEGLRenderWindow* window, ProgramRecordingMapper* mapper, vtkLight* light)
+  {
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Phong);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetSpecular(0.5);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AutomaticLightCreationOff();
+    renderer->AddLight(light);
+    renderer->AddActor(actor);
+    window->SetSize(32, 32);
+    window->AddRenderer(renderer);
+    window->Render();
+    return std::make_pair(renderer.Get(), actor.Get());
+  };
+  vtkNew<vtkShadeKitEGLRenderWindow> window;
+  vtkNew<ProgramRecordingMapper> mapper;
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOff();
+  light->SetPosition(-1, 1, 1);
+  auto [renderer, actor] = draw(window, mapper, light);
+  ASSERT_EQ(mapper->Programs.size(), 1u);
+  vtkShaderProgram* first = *mapper->Programs.begin();
+  const std::size_t variants = vtkShadeKitShaderBuilder::CachedVariants();
+
+  renderer->GetActiveCamera()->Azimuth(30);
+  light->SetPosition(1, 2, 1);
+  light->SetDiffuseColor(0.2, 0.9, 0.4);
+  actor->GetProperty()->SetDiffuseColor(0.1, 0.2, 0.8);
+  actor->GetProperty()->SetSpecularPower(77);
+  window->Render();
+  window->Render();
+  EXPECT_EQ(mapper->Programs, std::set<vtkShaderProgram*>{ first }) << "a uniform's change compiled a program";
+  EXPECT_EQ(vtkShadeKitShaderBuilder::CachedVariants(), variants);
+
+  light->PositionalOn(); // a point light: another variant
+  light->SetConeAngle(180);
+  window->Render();
+  EXPECT_EQ(mapper->Programs.size(), 2u);
+  EXPECT_LE(vtkShadeKitShaderBuilder::CachedVariants(), variants + 1);
+  const std::size_t both = vtkShadeKitShaderBuilder::CachedVariants();
+  light->PositionalOff();
+  window->Render();
+  light->PositionalOn();
+  window->Render();
+  EXPECT_EQ(mapper->Programs.size(), 2u) << "going back to a variant compiled it again";
+  EXPECT_EQ(vtkShadeKitShaderBuilder::CachedVariants(), both);
+
+  vtkNew<vtkShadeKitEGLRenderWindow> other;
+  vtkNew<ProgramRecordingMapper> otherMapper;
+  draw(other, otherMapper, light);
+  EXPECT_EQ(otherMapper->Programs.size(), 1u);
+  EXPECT_EQ(mapper->Programs.count(*otherMapper->Programs.begin()), 0u) << "a program shared between contexts";
+  EXPECT_EQ(vtkShadeKitShaderBuilder::CachedVariants(), both) << "the new window built a variant again";
 }
 
 TEST(ShadingPolyDataMapper, EveryShadingWithOneDirectionalLight)
