@@ -357,9 +357,10 @@ shadekit_add_cli_test(Render.BadReflection 2
   STDERR "--reflection 'mirror': expected phong, blinn, lambert or cook-torrance" NO_FILE "${never}")
 
 # The CPU renderers from the command line: --renderer overrides the scene's (its progress line
-# shows a trace ran), progress only when asked for or on a terminal (stderr is a pipe here), the
-# overrides' bad values refused; Ctrl-C or SIGTERM during a long path trace or radiosity solve
-# stops it within seconds with 128 + the signal's number and no image (Cli/interrupt_render.py).
+# shows a trace ran); progress when asked for, or by default on a terminal (stderr is a pipe
+# here: a pseudo-terminal in Cli/progress_on_a_terminal.py); the overrides' bad values refused;
+# Ctrl-C or SIGTERM during a long path trace or radiosity solve stops it within seconds with
+# 128 + the signal's number and no image (Cli/interrupt_render.py).
 # Not in the sanitizer build, where a trace takes minutes.
 if (NOT SHADEKIT_SANITIZE)
   shadekit_add_cli_test(Render.RendererOverrideWithProgress 0
@@ -370,6 +371,11 @@ if (NOT SHADEKIT_SANITIZE)
     COMMAND ${sk} render "${scenes}/global_local.json" -o "${cli_out}/traced-quiet.png" --size 32x24
       --renderer raytrace
     STDERR_NOT "tracing" FILE "${cli_out}/traced-quiet.png")
+  add_test(NAME CLI.Render.ProgressOnATerminalByDefault
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Cli/progress_on_a_terminal.py"
+      "$<TARGET_FILE:shadekit>" "${scenes}/global_local.json" "${cli_out}/traced-terminal.png")
+  set_tests_properties(CLI.Render.ProgressOnATerminalByDefault PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS cli)
   foreach (interrupt "pathtrace|global_local|SIGINT" "radiosity|cornell_box_radiosity|SIGTERM")
     string(REPLACE "|" ";" interrupt "${interrupt}")
     list(GET interrupt 0 kind)

@@ -338,8 +338,13 @@ shadekit::Command shadekitRender(CLI::App& shadekit)
     ->check(CLI::Range(1, 64));
   command->add_option("--seed", o->Seed, "the CPU renderers' random seed (the same seed, the same image)")
     ->type_name("N");
-  command->add_flag("--progress,!--no-progress", o->Progress,
-                    "show how far a CPU render is, on standard error (default: when it is a terminal)");
+  // Two callbacks, not one flag on the optional: CLI11 gives a flag bound to a variable its
+  // default (false) when absent, which turned the terminal's default off.
+  command->add_flag_callback(
+    "--progress", [o]() { o->Progress = true; },
+    "show how far a CPU render is, on standard error (default: when it is a terminal)");
+  command->add_flag_callback(
+    "--no-progress", [o]() { o->Progress = false; }, "do not show it, even on a terminal");
   command
     ->add_option("--dump-shaders", o->DumpFolder,
                  "write each object's generated shaders to DIR/<n>_<name>.vert, .frag\n"
