@@ -302,15 +302,16 @@ shadekit_add_cli_test(Bench.QuickShadows 0
 # number finite, the path tracer's error falling about as 1/sqrt(spp) (1.84 expected from 16 to 64
 # against that reference; the images are the seeds', so the errors are the same every run), the
 # radiosity rows within 0.02 of it on the box's surfaces, where the raster's direct light alone is
-# over 0.03 off. (The CPU renderers under the sanitizers take several times as long: not in that
-# build, as the whole quick study.)
+# over 0.03 off, and each scene's automatic choice delivering its budget of 0.05 (no auto row's
+# RMSE from 0.05 up). (The CPU renderers under the sanitizers take several times as long: not in
+# that build, as the whole quick study.)
 if (NOT SHADEKIT_SANITIZE)
   set(global_cells "[^,]*,[^,]*,[^,]*,[^,]*")
   shadekit_add_cli_test(Bench.QuickGlobal 0
     COMMAND ${sk} bench --quick --scenes global --out "${bench_out}-global"
     STDOUT "path tracer RMSE at 16 over 64 spp: 1\\.[6-9][0-9]* .*global_cornell_96: .*auto 0\\.05 chose (raster|raytrace|pathtrace) .*global: 30 rows in "
     FILE_MATCHES "${bench_out}-global/global.csv|^scene,method,settings,spp,depth,ms_median,ms_min,ms_max,first_ms,rmse,max_error,baseline\n.*global_cornell_96,raster,[^,\n]*,,,${global_cells},0\\.(0[3-9]|[1-9])[0-9]*,.*global_cornell_96,radiosity 120 mm,\"hemicube: [0-9]+ elements, [0-9]+ shots, unshot share 0\\.00[0-5][0-9]*\",,,${global_cells},0\\.0[01][0-9]*,.*global_cornell_96,radiosity 80 mm,\"[^\"\n]*\",,,${global_cells},0\\.0[01][0-9]*,"
-    FILE_DOES_NOT_MATCH "${bench_out}-global/global.csv|[Nn][Aa][Nn]|[Ii][Nn][Ff]")
+    FILE_DOES_NOT_MATCH "${bench_out}-global/global.csv|[Nn][Aa][Nn]|[Ii][Nn][Ff]|,auto 0\\.05,\"[^\"\n]*\",[^,\n]*,[^,\n]*,[^,\n]*,[^,\n]*,[^,\n]*,[^,\n]*,(0\\.(0[5-9]|[1-9])|[1-9])")
 endif ()
 # The two longest tests start first. A fresh build has no timings of ctest's own, and these two
 # (60 to 80 s each on CI's two cores) starting among the last tests ran on their own at the end:
