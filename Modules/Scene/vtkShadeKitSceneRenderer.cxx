@@ -52,6 +52,22 @@
 
 vtkStandardNewMacro(vtkShadeKitSceneRenderer);
 
+namespace
+{
+// The CPU renderers' progress line on standard error ("tracing: 42%"), rewritten in place, and
+// cleared when the render ends.
+void ShowProgress(const char* what, double share)
+{
+  std::fprintf(stderr, "\r%s: %3.0f%%", what, 100.0 * share);
+  std::fflush(stderr);
+}
+
+void ClearProgress()
+{
+  std::fprintf(stderr, "\r%*s\r", 16, "");
+}
+} // namespace
+
 vtkShadeKitSceneRenderer::vtkShadeKitSceneRenderer() = default;
 vtkShadeKitSceneRenderer::~vtkShadeKitSceneRenderer() = default;
 
@@ -278,12 +294,8 @@ bool vtkShadeKitSceneRenderer::Trace(vtkShadeKitScene* scene, vtkRenderer* rende
   if (this->Progress)
   {
     vtkNew<vtkCallbackCommand> progress;
-    progress->SetCallback(
-      [](vtkObject*, unsigned long, void*, void* data)
-      {
-        std::fprintf(stderr, "\rtracing: %3.0f%%", 100.0 * *static_cast<double*>(data));
-        std::fflush(stderr);
-      });
+    progress->SetCallback([](vtkObject*, unsigned long, void*, void* data)
+                          { ShowProgress("tracing", *static_cast<double*>(data)); });
     this->Tracer->AddObserver(vtkCommand::ProgressEvent, progress);
   }
   this->Renderer = renderer;
@@ -589,8 +601,7 @@ bool vtkShadeKitSceneRenderer::SolveRadiosity(vtkShadeKitScene* scene, vtkRender
       const auto* w = static_cast<const Watch*>(client);
       if (w->Print)
       {
-        std::fprintf(stderr, "\rradiosity: %3.0f%%", 100.0 * *static_cast<double*>(data));
-        std::fflush(stderr);
+        ShowProgress("radiosity", *static_cast<double*>(data));
       }
       if (w->Abort && w->Abort->load())
       {
@@ -601,7 +612,7 @@ bool vtkShadeKitSceneRenderer::SolveRadiosity(vtkShadeKitScene* scene, vtkRender
   solver->Update();
   if (this->Progress)
   {
-    std::fprintf(stderr, "\r%*s\r", 16, ""); // the progress line, cleared
+    ClearProgress();
   }
   vtkPolyData* solved = solver->GetOutput();
   if (!solver->GetErrorMessage().empty() || !solved || solved->GetNumberOfCells() == 0)
@@ -756,7 +767,7 @@ bool vtkShadeKitSceneRenderer::RenderAgain()
     const bool ok = this->Tracer->Render();
     if (this->Progress)
     {
-      std::fprintf(stderr, "\r%*s\r", 16, ""); // the progress line, cleared
+      ClearProgress();
     }
     if (!ok)
     {
