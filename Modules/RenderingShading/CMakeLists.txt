@@ -21,6 +21,7 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitShadingObjectFactory
     vtkShadeKitShadowingPass
     vtkShadeKitMipmapTexture
+    vtkShadeKitProvokingMesh
   HEADERS
     vtkShadeKitShaderChunks.h
   SOURCES

@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
@@ -17,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadeKitProvokingMesh.h"
 #include "vtkShadeKitShaderBuilder.h"
 #include "vtkShadeKitShaderChunks.h"
 #include "vtkShadeKitShadingPredictor.h"
@@ -161,7 +163,12 @@ std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type stage
 
 } // namespace
 
-vtkShadeKitPolyDataMapper::vtkShadeKitPolyDataMapper() = default;
+vtkShadeKitPolyDataMapper::vtkShadeKitPolyDataMapper()
+{
+  // Uploaded where the input has it: only the provoking-vertex copy does.
+  this->MapDataArrayToVertexAttribute("skFaceNormalMC", vtkShadeKitProvokingMesh::FaceNormalArrayName(),
+                                      vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+}
 
 //------------------------------------------------------------------------------
 void vtkShadeKitPolyDataMapper::SetFlatShadingRule(FlatShadingRule rule)
@@ -300,10 +307,12 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   Draw d{ this->LightingModelOf(ren), this->LightsOf(ren), this->MaterialOf(act), {} };
   if (this->AutoShading)
   {
-    if (this->CurrentInput && this->CurrentInput->GetMTime() != this->DeviationTime)
+    // (Of the input as given, not of the provoking-vertex copy drawn in its place.)
+    vtkPolyData* input = this->UserInput ? this->UserInput : this->CurrentInput;
+    if (input && input->GetMTime() != this->DeviationTime)
     {
-      this->NormalDeviation = vtkShadeKitShadingPredictor::MeanNormalDeviation(this->CurrentInput);
-      this->DeviationTime = this->CurrentInput->GetMTime();
+      this->NormalDeviation = vtkShadeKitShadingPredictor::MeanNormalDeviation(input);
+      this->DeviationTime = input->GetMTime();
     }
     // The object's radius on screen, for the silhouette's share of the error.
     const double radiusPixels =
@@ -354,6 +363,7 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
       // Lines and points are lit per vertex with the mesh's normals; without them, per fragment.
       f.LitPerFragment = fragmentColours || (!triangles && !vertexNormals) ||
         (triangles && !pointColours && this->FlatPerFragment(f, ren, act));
+      f.LitPerVertex = triangles && !f.LitPerFragment && this->FlatPerVertex(f, pointColours, vertexNormals);
       break;
     case Shading::Gouraud:
       f.LitPerFragment = fragmentColours || !vertexNormals;
@@ -372,24 +382,124 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
 }
 
 //------------------------------------------------------------------------------
-bool vtkShadeKitPolyDataMapper::FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act)
+bool vtkShadeKitPolyDataMapper::NormalAlone(const vtkShadeKitShaderFeatures& f)
 {
-  // The same colour at every fragment of a face only where it depends on the normal alone.
-  const bool sameColour = f.PointLights == 0 && f.SpotLights == 0 && !f.LocalViewer && !f.ProvokingVertex &&
-    !f.Texture && !f.ThinShell && !f.Edges;
-  if (!sameColour || this->FlatWhere == FlatLighting::PerFace)
-  {
-    return false;
-  }
-  if (this->FlatWhere == FlatLighting::PerFragment)
-  {
-    return true;
-  }
+  return f.PointLights == 0 && f.SpotLights == 0 && !f.LocalViewer && !f.ProvokingVertex && !f.Texture &&
+    !f.ThinShell && !f.Edges;
+}
+
+bool vtkShadeKitPolyDataMapper::DenseOnScreen(vtkRenderer* ren, vtkActor* act) const
+{
   const double radius = this->CurrentInput ? vtkShadeKitShadingPredictor::ScreenRadius(act, ren) : 0.0;
   const double pixels = 3.14159265358979323846 * radius * radius;
   const vtkIdType triangles = this->CurrentInput ? this->CurrentInput->GetNumberOfPolys() : 0;
   constexpr double PixelsPerTriangle = 2.0;
   return triangles > 0 && static_cast<double>(triangles) * PixelsPerTriangle >= pixels;
+}
+
+bool vtkShadeKitPolyDataMapper::FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act)
+{
+  // The same colour at every fragment of a face only where it depends on the normal alone.
+  if (!NormalAlone(f) || this->FlatWhere == FlatLighting::PerFace || this->FlatWhere == FlatLighting::PerVertex)
+  {
+    return false;
+  }
+  return this->FlatWhere == FlatLighting::PerFragment || this->DenseOnScreen(ren, act);
+}
+
+bool vtkShadeKitPolyDataMapper::FlatPerVertex(const vtkShadeKitShaderFeatures& f, bool pointColours,
+                                              bool vertexNormals) const
+{
+  if (this->FlatWhere == FlatLighting::PerFace)
+  {
+    return false;
+  }
+  if (f.ProvokingVertex)
+  {
+    // OpenGL's GL_FLAT is this: each vertex lit with its own normal, the last one's colour kept.
+    return vertexNormals;
+  }
+  // The centroid rule, on the copy whose provoking vertices carry the faces' normals: the same
+  // colour where it depends on the normal alone (the copy's vertex is not the centroid) and no
+  // vertex colours are averaged.
+  return NormalAlone(f) && !pointColours && this->CurrentInput != nullptr &&
+    this->CurrentInput == this->ProvokingCopy.Get() && this->BuffersSource == this->CurrentInput &&
+    this->VBOs->GetNumberOfComponents("skFaceNormalMC") == 3;
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* act) const
+{
+  // What FlatPerVertex() will ask of the draw, as far as it can be told before the buffers are
+  // built. (A wrong guess costs only memory: the copy is the same surface, and draws the same
+  // image by every path.)
+  if (this->GetShadingModelFor(act) != Shading::Flat || this->FlatRule != FlatShadingRule::FaceCentroid ||
+      this->FlatWhere == FlatLighting::PerFace || this->FlatWhere == FlatLighting::PerFragment ||
+      !vtkShadeKitProvokingMesh::Accepts(this->CurrentInput) || ren->GetSelector() || LightingMapped(act) ||
+      ShadowPassOf(act))
+  {
+    return false;
+  }
+  vtkProperty* property = act->GetProperty();
+  if (property->GetRepresentation() != VTK_SURFACE || property->GetEdgeVisibility() || !property->GetLighting() ||
+      act->GetTexture() || property->GetNumberOfTextures() > 0 || act->GetBackfaceProperty() ||
+      this->Extras.EdgeOpacity >= 0.0 ||
+      (this->ScalarVisibility &&
+       (this->CurrentInput->GetPointData()->GetScalars() || this->CurrentInput->GetCellData()->GetScalars())))
+  {
+    return false;
+  }
+  if (this->LightingModelOf(ren).LocalViewer)
+  {
+    return false;
+  }
+  for (const vtkShadeKitLight& light : this->LightsOf(ren))
+  {
+    if (light.IsPositional())
+    {
+      return false;
+    }
+  }
+  return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkShadeKitPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
+{
+  this->UserInput = this->CurrentInput;
+  if (this->WantsProvokingCopy(ren, act))
+  {
+    if (!this->ProvokingCopy || this->ProvokingSource != this->CurrentInput ||
+        this->ProvokingSourceTime != this->CurrentInput->GetMTime())
+    {
+      this->ProvokingCopy = vtkShadeKitProvokingMesh::Build(this->CurrentInput);
+      this->ProvokingSource = this->CurrentInput;
+      this->ProvokingSourceTime = this->CurrentInput->GetMTime();
+    }
+    if (this->ProvokingCopy)
+    {
+      this->CurrentInput = this->ProvokingCopy;
+    }
+  }
+  else if (this->ProvokingCopy)
+  {
+    // Not kept for later: it is about as large as the input.
+    this->ProvokingCopy = nullptr;
+    this->ProvokingSource = nullptr;
+  }
+  this->Superclass::RenderPieceStart(ren, act);
+}
+
+bool vtkShadeKitPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  // Going from the input to its copy or back rebuilds them whatever the times say.
+  return this->Superclass::GetNeedToRebuildBufferObjects(ren, act) || this->BuffersSource != this->CurrentInput;
+}
+
+void vtkShadeKitPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::BuildBufferObjects(ren, act);
+  this->BuffersSource = this->CurrentInput;
 }
 
 //------------------------------------------------------------------------------
@@ -460,7 +570,7 @@ bool vtkShadeKitPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
 //------------------------------------------------------------------------------
 bool vtkShadeKitPolyDataMapper::LitPerFace(const vtkShadeKitShaderFeatures& f)
 {
-  return f.ShadingModel == Shading::Flat && !f.LitPerFragment && !f.LinesOrPoints;
+  return f.ShadingModel == Shading::Flat && !f.LitPerFragment && !f.LinesOrPoints && !f.LitPerVertex;
 }
 
 //------------------------------------------------------------------------------
@@ -526,7 +636,7 @@ void vtkShadeKitPolyDataMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtk
     this->LightPerFace(shaders, features);
   }
   else if ((features.ShadingModel == Shading::Gouraud ||
-            (features.ShadingModel == Shading::Flat && features.LinesOrPoints)) &&
+            (features.ShadingModel == Shading::Flat && (features.LinesOrPoints || features.LitPerVertex))) &&
            !features.LitPerFragment)
   {
     this->LightPerVertex(shaders, features);
@@ -560,14 +670,24 @@ void vtkShadeKitPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShad
       std::string(features.TwoSided ? "  skBackSecondaryVSOutput = skBackSecondary;\n" : "");
   }
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  // Flat triangles under the centroid rule: the provoking-vertex copy's face normals.
+  const bool faceNormals = features.ShadingModel == Shading::Flat && features.LitPerVertex && !features.ProvokingVertex;
+  if (faceNormals)
+  {
+    outputs += "in vec3 skFaceNormalMC;\n";
+    if (vs.find("uniform mat3 normalMatrix;") == std::string::npos)
+    {
+      outputs += "uniform mat3 normalMatrix;\n";
+    }
+  }
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
                                vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + outputs);
-  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
-                               std::string(features.TwoSided ? "" : "  vec3 skBackColour;\n") +
-                                 "  sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput, " +
-                                 (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") +
-                                 ", skFrontColourVSOutput, " +
-                                 (features.TwoSided ? "skBackColourVSOutput" : "skBackColour") + ");\n" + copies);
+  vtkShaderProgram::Substitute(
+    vs, "//VTK::Light::Impl",
+    std::string(features.TwoSided ? "" : "  vec3 skBackColour;\n") + "  sk_vertex_colours(vertexVCVSOutput.xyz, " +
+      (faceNormals ? "normalMatrix * skFaceNormalMC" : "normalVCVSOutput") + ", " +
+      (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") + ", skFrontColourVSOutput, " +
+      (features.TwoSided ? "skBackColourVSOutput" : "skBackColour") + ");\n" + copies);
   shaders[vtkShader::Vertex]->SetSource(vs);
   // VTK's edge geometry shader, where edges are drawn, passes the colours on to the fragments.
   std::string gs = shaders[vtkShader::Geometry]->GetSource();

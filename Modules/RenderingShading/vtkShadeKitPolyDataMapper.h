@@ -41,6 +41,7 @@
 #include "ShadeKitRenderingShadingModule.h" // for the export macro
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkShadeKitShaderFeatures.h" // for the feature key
+#include "vtkSmartPointer.h"           // for the provoking-vertex copy
 
 #include <array>
 #include <map>
@@ -103,14 +104,22 @@ public:
    * per face. Auto (the default): per fragment where that holds and the mesh has at least one
    * triangle for every 2 pixels it covers, where a geometry shader's cost per triangle (on
    * llvmpipe, 1.7 times stock VTK's frame at 2e6 triangles in 512x512) exceeds the lighting of
-   * the few fragments; per face otherwise, where it is the cheapest model (at 8 pixels a
-   * triangle, per face is 0.8 of stock VTK and per fragment 1.0).
+   * the few fragments; per vertex otherwise, where the colour depends on the normal alone and
+   * the mesh is made of triangles, else per face. PerVertex: in the vertex shader, at each
+   * triangle's provoking vertex, the colour a flat varying, with no geometry shader: for the
+   * centroid rule the mapper draws a copy of the mesh in which every triangle has a provoking
+   * vertex of its own carrying the face's normal (vtkShadeKitProvokingMesh; about one more
+   * vertex per vertex, the same triangles in the same order), where the colour depends on the
+   * normal alone and the mesh is triangles only; for the ProvokingVertex rule the mesh itself,
+   * where it has normals. Else per face. On llvmpipe, at 8 pixels a triangle per vertex is 0.70
+   * of stock VTK, per face 0.83 and per fragment 1.0.
    */
   enum class FlatLighting
   {
     Auto,
     PerFace,
-    PerFragment
+    PerFragment,
+    PerVertex
   };
   void SetFlatLighting(FlatLighting where);
   FlatLighting GetFlatLighting() const { return this->FlatWhere; }
@@ -177,6 +186,11 @@ protected:
   ~vtkShadeKitPolyDataMapper() override = default;
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  // Draws the provoking-vertex copy of the input in its place where flat shading lights per
+  // vertex (SetFlatLighting).
+  void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
@@ -206,6 +220,13 @@ private:
   static bool LitPerFace(const vtkShadeKitShaderFeatures& features);
   // Flat shading's choice (SetFlatLighting) for triangles without colours of their own.
   bool FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act);
+  bool FlatPerVertex(const vtkShadeKitShaderFeatures& f, bool pointColours, bool vertexNormals) const;
+  // Whether a flat face's colour depends on its normal alone, the same at each of its points.
+  static bool NormalAlone(const vtkShadeKitShaderFeatures& f);
+  // Auto's test for lighting flat triangles per fragment: at least one for every 2 pixels.
+  bool DenseOnScreen(vtkRenderer* ren, vtkActor* act) const;
+  // Whether this draw of the actor is one for the provoking-vertex copy (RenderPieceStart).
+  bool WantsProvokingCopy(vtkRenderer* ren, vtkActor* act) const;
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
@@ -238,6 +259,13 @@ private:
   Shading AutoChoice = Shading::Phong;
   std::array<double, 4> PredictedErrors{ { 0.0, 0.0, 0.0, 0.0 } };
   double NormalDeviation = 0.0; // of the input, at DeviationTime
+  // The input as given, and its provoking-vertex copy (drawn instead, as CurrentInput) with the
+  // input and modification time it was made from; the buffers' last source.
+  vtkPolyData* UserInput = nullptr;
+  vtkSmartPointer<vtkPolyData> ProvokingCopy;
+  vtkPolyData* ProvokingSource = nullptr;
+  vtkMTimeType ProvokingSourceTime = 0;
+  vtkPolyData* BuffersSource = nullptr;
   vtkMTimeType DeviationTime = 0;
   vtkShadeKitShaderFeatures LastFeatures;
   std::string LastVertexShader, LastGeometryShader, LastFragmentShader;

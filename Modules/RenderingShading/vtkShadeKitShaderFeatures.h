@@ -61,6 +61,12 @@ public:
   // Flat: the colour of the triangle's provoking (last) vertex, lit with its own normal, as
   // OpenGL's GL_FLAT; otherwise the face lit once at its centroid with its geometric normal.
   bool ProvokingVertex = false;
+  // Flat triangles lit in the vertex shader at each triangle's provoking vertex, the colour a
+  // flat varying, with no geometry shader: under the ProvokingVertex rule the mesh's own
+  // vertices and normals (OpenGL's GL_FLAT exactly); under the centroid rule a copy of the mesh
+  // in which every triangle has a provoking vertex of its own carrying the face's normal
+  // (vtkShadeKitProvokingMesh), where the colour depends on the normal alone.
+  bool LitPerVertex = false;
   // Varyings interpolated linearly in screen space (GLSL noperspective), not perspective-correct.
   bool ScreenSpaceInterpolation = false;
   // Each light's diffuse and specular terms times a shadow factor the caller sets per fragment
@@ -159,7 +165,7 @@ public:
   static constexpr int ReflectionBits = 2;  // vtkShadeKitMaterial::Reflection's 4
   static constexpr int FresnelBits = 1;     // vtkShadeKitMaterial::Fresnel's 2
   static constexpr int TextureModeBits = 2; // vtkShadeKitTextureEnvironment::Mode's 3
-  static constexpr int LightCountBits = 12;
+  static constexpr int LightCountBits = 11; // 2047 lights of a type: past every driver's uniform limits
   static constexpr int MaxLightsPerType = (1 << LightCountBits) - 1;
   bool operator==(const vtkShadeKitShaderFeatures& other) const { return this->Key() == other.Key(); }
 
@@ -221,6 +227,7 @@ inline constexpr vtkShadeKitShaderFeatures::Flag vtkShadeKitShaderFeatureFlags[]
   { "vtk-colours", &vtkShadeKitShaderFeatures::ExternalColours, "SK_HAS_VTK_COLOURS" },
   { "per-fragment", &vtkShadeKitShaderFeatures::LitPerFragment, "SK_HAS_PER_FRAGMENT" },
   { "provoking-vertex", &vtkShadeKitShaderFeatures::ProvokingVertex, "SK_HAS_PROVOKING_VERTEX" },
+  { "per-vertex", &vtkShadeKitShaderFeatures::LitPerVertex, "SK_HAS_PER_VERTEX" },
   { "noperspective", &vtkShadeKitShaderFeatures::ScreenSpaceInterpolation, "SK_HAS_NOPERSPECTIVE" },
   { "all-features", &vtkShadeKitShaderFeatures::AllFeatures, "SK_HAS_ALL_FEATURES" },
   { "shadows", &vtkShadeKitShaderFeatures::Shadows, "SK_HAS_SHADOWS" },

@@ -1,6 +1,6 @@
 shadekit_add_gtest(ShadeKitRenderingShadingTests
-  SOURCES TestShaderFeatures.cxx TestShaderBuilder.cxx TestShadingPredictor.cxx
-  LIBRARIES ShadeKit::RenderingShading)
+  SOURCES TestShaderFeatures.cxx TestShaderBuilder.cxx TestShadingPredictor.cxx TestProvokingMesh.cxx
+  LIBRARIES ShadeKit::RenderingShading VTK::FiltersSources)
 
 # Every variant compiled by the OpenGL driver (headless EGL) and evaluated against the double
 # reference of ShadeKit::Lighting.

@@ -361,6 +361,103 @@ TEST(ShadingAccuracy, FlatPerFragmentIsTheFacesColour)
   EXPECT_LE(largest, 2.0 / 255) << "per fragment against per face, largest difference " << largest * 255 << "/255";
 }
 
+// Flat shading lit per vertex: the mapper draws a copy of the mesh in which each triangle has a
+// provoking vertex of its own carrying the face's normal, and lights each vertex, without a
+// geometry shader. Under directional lights and an infinite viewer it is each face's one
+// colour, the same image as lighting each face once, also when the actor is rotated (the face
+// normals go through the normal matrix); with a point light it stays per face. Auto takes it
+// for a coarse mesh, and per fragment for a dense one.
+TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
+{
+  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
+  Scene scene(Sphere(20));
+  scene.LookFrom(vec3(0, 0, 5), true);
+  scene.SetLight("directional");
+  scene.Mapper->SetShadingModelToFlat();
+  scene.Mapper->SetFlatLighting(Where::PerVertex);
+  for (auto reflection : { Reflection::Lambert, Reflection::Phong, Reflection::Blinn, Reflection::CookTorrance })
+  {
+    scene.Mapper->SetReflection(reflection);
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999)
+      << Name(reflection) << ": worst " << worst * 255 << "/255";
+    EXPECT_GT(covered, 5000);
+    EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+    EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+    EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
+    EXPECT_NE(scene.Mapper->GetLastVertexShader().find("normalMatrix * skFaceNormalMC"), std::string::npos);
+    EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos);
+  }
+  scene.Mapper->SetReflection(Reflection::Blinn);
+
+  // Rotated, two-sided, against the geometry shader's faces.
+  vtkShadeKitLightingModel twoSided;
+  twoSided.GlobalAmbient = vec3(0.2);
+  twoSided.TwoSided = true;
+  scene.Mapper->SetLightingModel(twoSided);
+  scene.Actor->RotateX(35);
+  scene.Actor->RotateY(-60);
+  const auto perVertex = scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  scene.Mapper->SetFlatLighting(Where::PerFace);
+  const auto perFace = scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  EXPECT_FALSE(scene.Mapper->GetLastGeometryShader().empty());
+  ASSERT_EQ(perVertex->GetNumberOfValues(), perFace->GetNumberOfValues());
+  double largest = 0.0;
+  int lit = 0;
+  for (vtkIdType i = 0; i < perFace->GetNumberOfValues(); ++i)
+  {
+    largest = std::max(largest, std::fabs(double(perVertex->GetValue(i)) - perFace->GetValue(i)));
+    lit += perFace->GetValue(i) > 0.05f ? 1 : 0;
+  }
+  EXPECT_GT(lit, 5000);
+  EXPECT_LE(largest, 1.0 / 255) << "per vertex against per face, largest difference " << largest * 255 << "/255";
+  scene.Actor->SetOrientation(0, 0, 0);
+  vtkShadeKitLightingModel oneSided;
+  oneSided.GlobalAmbient = vec3(0.2);
+  scene.Mapper->SetLightingModel(oneSided);
+
+  // A point light: the colour depends on where the face is lit, so per face.
+  scene.Mapper->SetFlatLighting(Where::PerVertex);
+  scene.SetLight("point");
+  double worst = 0;
+  int covered = 0;
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerVertex) << "a point light: per face";
+
+  // Auto: 760 triangles, per vertex; 79600, per fragment.
+  scene.SetLight("directional");
+  scene.Mapper->SetFlatLighting(Where::Auto);
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  Scene dense(Sphere(200));
+  dense.LookFrom(vec3(0, 0, 5), true);
+  dense.SetLight("directional");
+  dense.Mapper->SetShadingModelToFlat();
+  dense.Render();
+  EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
+  EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerVertex);
+
+  // Point scalars are averaged over the face: per face.
+  vtkSmartPointer<vtkPolyData> coloured = Sphere(20);
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < coloured->GetNumberOfPoints(); ++i)
+  {
+    colours->InsertNextTuple3(static_cast<double>(i % 256), 128, 200);
+  }
+  coloured->GetPointData()->SetScalars(colours);
+  Scene scalars(coloured);
+  scalars.LookFrom(vec3(0, 0, 5), true);
+  scalars.SetLight("directional");
+  scalars.Mapper->SetShadingModelToFlat();
+  scalars.Render();
+  EXPECT_FALSE(scalars.Mapper->GetLastFeatures().LitPerVertex);
+  EXPECT_FALSE(scalars.Mapper->GetLastGeometryShader().empty());
+}
+
 TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
 {
   Scene scene(Sphere(12));
@@ -372,6 +469,17 @@ TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
   int covered = 0;
   EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().ProvokingVertex);
+  // As OpenGL does it: each vertex lit in the vertex shader, the last one's colour kept (a flat
+  // varying), with no geometry shader, where the mesh's normals are uploaded.
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
+  EXPECT_NE(scene.Mapper->GetLastVertexShader().find("sk_vertex_colours(vertexVCVSOutput.xyz, normalVCVSOutput"),
+            std::string::npos);
+  // Per face, the same image.
+  scene.Mapper->SetFlatLighting(vtkShadeKitPolyDataMapper::FlatLighting::PerFace);
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  scene.Mapper->SetFlatLighting(vtkShadeKitPolyDataMapper::FlatLighting::Auto);
   // And the two rules differ on this scene.
   scene.Mapper->SetFlatShadingRule(vtkShadeKitPolyDataMapper::FlatShadingRule::FaceCentroid);
   EXPECT_LT(scene.FractionWithin(2.0 / 255, &worst, &covered, true, true), 0.5);

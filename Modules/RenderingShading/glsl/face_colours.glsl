@@ -1,5 +1,5 @@
 // Flat shading, in the geometry shader: a triangle's front and back colours, computed once.
-#if SK_SHADING == SK_SHADING_FLAT && !SK_HAS_PER_FRAGMENT && !SK_HAS_LINES_OR_POINTS
+#if SK_SHADING == SK_SHADING_FLAT && !SK_HAS_PER_FRAGMENT && !SK_HAS_LINES_OR_POINTS && !SK_HAS_PER_VERTEX
 // p0, p1, p2 the corners in eye coordinates; `lastNormal` the provoking (last) vertex's normal, zero
 // when the mesh has none; c0, c1, c2 the corners' point scalars, where the mesh has them.
 void sk_face_colours(vec3 p0, vec3 p1, vec3 p2, vec3 lastNormal, vec3 c0, vec3 c1, vec3 c2, out vec3 front,
