@@ -388,13 +388,12 @@ bool vtkShadeKitPolyDataMapper::NormalAlone(const vtkShadeKitShaderFeatures& f)
     !f.ThinShell && !f.Edges;
 }
 
-bool vtkShadeKitPolyDataMapper::DenseOnScreen(vtkRenderer* ren, vtkActor* act) const
+bool vtkShadeKitPolyDataMapper::DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const
 {
   const double radius = this->CurrentInput ? vtkShadeKitShadingPredictor::ScreenRadius(act, ren) : 0.0;
   const double pixels = 3.14159265358979323846 * radius * radius;
   const vtkIdType triangles = this->CurrentInput ? this->CurrentInput->GetNumberOfPolys() : 0;
-  constexpr double PixelsPerTriangle = 2.0;
-  return triangles > 0 && static_cast<double>(triangles) * PixelsPerTriangle >= pixels;
+  return triangles > 0 && static_cast<double>(triangles) >= trianglesPerPixel * pixels;
 }
 
 bool vtkShadeKitPolyDataMapper::FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act)
@@ -404,7 +403,15 @@ bool vtkShadeKitPolyDataMapper::FlatPerFragment(const vtkShadeKitShaderFeatures&
   {
     return false;
   }
-  return this->FlatWhere == FlatLighting::PerFragment || this->DenseOnScreen(ren, act);
+  if (this->FlatWhere == FlatLighting::PerFragment)
+  {
+    return true;
+  }
+  // Auto. Lit per vertex (the provoking-vertex copy drawn: WantsProvokingCopy() has judged the
+  // density), or, without the copy, per fragment from a triangle for every 2 pixels, where the
+  // geometry shader's cost per triangle exceeds the lighting of the few fragments (llvmpipe).
+  const bool perVertex = this->ProvokingCopy && this->CurrentInput == this->ProvokingCopy.Get();
+  return !perVertex && this->DenseOnScreen(ren, act, 0.5);
 }
 
 bool vtkShadeKitPolyDataMapper::FlatPerVertex(const vtkShadeKitShaderFeatures& f, bool pointColours,
@@ -460,7 +467,12 @@ bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* a
       return false;
     }
   }
-  return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act);
+  // Auto: per vertex below 2 triangles a pixel, where it costs less than per fragment (on
+  // llvmpipe, 0.83 of stock VTK against 0.91 at 0.65 triangles a pixel, 0.91 against 0.93 at 1,
+  // 1.13 against 0.91 at 10). A copy already made is kept up to 4, so that a zoom about the
+  // threshold does not build it again and again.
+  const bool made = this->ProvokingCopy && this->ProvokingSource == this->CurrentInput;
+  return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act, made ? 4.0 : 2.0);
 }
 
 //------------------------------------------------------------------------------

@@ -104,8 +104,8 @@ public:
    * per face. Auto (the default): per fragment where that holds and the mesh has at least one
    * triangle for every 2 pixels it covers, where a geometry shader's cost per triangle (on
    * llvmpipe, 1.7 times stock VTK's frame at 2e6 triangles in 512x512) exceeds the lighting of
-   * the few fragments; per vertex otherwise, where the colour depends on the normal alone and
-   * the mesh is made of triangles, else per face. PerVertex: in the vertex shader, at each
+   * the few fragments; but per vertex, where the colour depends on the normal alone and the
+   * mesh is made of triangles, up to 2 triangles a pixel; else per face. PerVertex: in the vertex shader, at each
    * triangle's provoking vertex, the colour a flat varying, with no geometry shader: for the
    * centroid rule the mapper draws a copy of the mesh in which every triangle has a provoking
    * vertex of its own carrying the face's normal (vtkShadeKitProvokingMesh; about one more
@@ -223,8 +223,8 @@ private:
   bool FlatPerVertex(const vtkShadeKitShaderFeatures& f, bool pointColours, bool vertexNormals) const;
   // Whether a flat face's colour depends on its normal alone, the same at each of its points.
   static bool NormalAlone(const vtkShadeKitShaderFeatures& f);
-  // Auto's test for lighting flat triangles per fragment: at least one for every 2 pixels.
-  bool DenseOnScreen(vtkRenderer* ren, vtkActor* act) const;
+  // Whether the mesh has at least this many triangles for each pixel it covers.
+  bool DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const;
   // Whether this draw of the actor is one for the provoking-vertex copy (RenderPieceStart).
   bool WantsProvokingCopy(vtkRenderer* ren, vtkActor* act) const;
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);

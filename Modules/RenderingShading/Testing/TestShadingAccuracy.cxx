@@ -439,6 +439,25 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   dense.Render();
   EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
   EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerVertex);
+  // About a triangle a pixel (7080 over some 6600): per vertex. Zoomed out to 3 a pixel it
+  // keeps the copy it made (up to 4); at 5, per fragment; back at 3 it does not make it again
+  // (from 2); at 1, per vertex again.
+  Scene medium(Sphere(60));
+  medium.LookFrom(vec3(0, 0, 5), true);
+  medium.SetLight("directional");
+  medium.Mapper->SetShadingModelToFlat();
+  const auto where = [&](double scale)
+  {
+    medium.Renderer->GetActiveCamera()->SetParallelScale(scale);
+    medium.Render();
+    const auto& f = medium.Mapper->GetLastFeatures();
+    return f.LitPerVertex ? "vertex" : f.LitPerFragment ? "fragment" : "face";
+  };
+  EXPECT_STREQ(where(1.1), "vertex");
+  EXPECT_STREQ(where(1.84), "vertex");
+  EXPECT_STREQ(where(2.4), "fragment");
+  EXPECT_STREQ(where(1.84), "fragment");
+  EXPECT_STREQ(where(1.1), "vertex");
 
   // Point scalars are averaged over the face: per face.
   vtkSmartPointer<vtkPolyData> coloured = Sphere(20);
