@@ -1,10 +1,11 @@
 // Frame time of each ShadeKit shading model against VTK's stock vtkOpenGLPolyDataMapper, on the
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
-// and machine; and of ShadeKit's specialised shaders against its all-features variant (the
-// same image); and what keeping the light counts in the feature key costs and saves. A frame is
-// Render() and reading the pixels back (which waits for the driver). The contenders of a
-// benchmark draw in turn in one window, frame for frame, and each is reported as its ratio to
-// the first in the same rounds: see MeasureInTurn.
+// and machine; of flat shading lit per face, per vertex and per fragment; of ShadeKit's
+// specialised shaders against its all-features variant (the same image); and what keeping the
+// light counts in the feature key costs and saves. A frame is Render() and reading the pixels
+// back (which waits for the driver). The contenders of a benchmark draw in turn in one window,
+// frame for frame, and each is reported as its ratio to the first in the same rounds: see
+// MeasureInTurn.
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitPolyDataMapper.h"
 
@@ -193,6 +194,31 @@ void Matrix(benchmark::internal::Benchmark* b)
   b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 }
 
+// Flat shading's three places (SetFlatLighting) against stock VTK and Gouraud, in turn: per face
+// (a geometry shader), per vertex (the provoking-vertex copy of the mesh), per fragment (the
+// face's normal from screen derivatives); the same image. range(0): image size; range(1):
+// sphere resolution.
+void FlatLighting(benchmark::State& state)
+{
+  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
+  const auto flat = [](Where where)
+  {
+    auto mapper = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
+    mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Flat);
+    mapper->SetFlatLighting(where);
+    return vtkSmartPointer<vtkOpenGLPolyDataMapper>(mapper);
+  };
+  const std::vector<Contender> contenders = {
+    { "stock", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG },
+    { "gouraud", ShadeKitMapper(Models[2], true), VTK_GOURAUD },
+    { "per_face", flat(Where::PerFace), VTK_FLAT },
+    { "per_vertex", flat(Where::PerVertex), VTK_FLAT },
+    { "per_fragment", flat(Where::PerFragment), VTK_FLAT },
+  };
+  MeasureInTurn(state, contenders, { Light(false) }, static_cast<int>(state.range(0)),
+                static_cast<int>(state.range(1)));
+}
+
 // Each model's all-features variant, then its specialised shaders, in turn; range(0): 2 flat, 3
 // Gouraud, 4 Phong; range(1): image size; range(2): sphere resolution. A directional and a
 // point light with Blinn specular: the all-features variant adds attenuation, the spot cone,
@@ -258,6 +284,7 @@ void LightCountMatrix(benchmark::internal::Benchmark* b)
 } // namespace
 
 BENCHMARK(ShadingModels)->Apply(Matrix);
+BENCHMARK(FlatLighting)->Apply(Matrix);
 BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
 BENCHMARK(LightCount)->Apply(LightCountMatrix);
 int main(int argc, char** argv)

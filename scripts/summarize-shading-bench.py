@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Prints the shading benchmark: for each image size and triangle count, stock VTK's median ms per
 frame and each ShadeKit model's, with its ratio to stock VTK measured frame for frame in the same
-rounds; then each model's specialised shaders against its all-features variant, the same way.
+rounds; then flat shading lit per face, per vertex and per fragment, and each model's specialised
+shaders against its all-features variant, the same way.
 Where the file holds repetitions, their medians."""
 import json
 import re
@@ -9,7 +10,9 @@ import sys
 
 models = ["constant", "flat", "gouraud", "phong"]
 names = {2: "flat", 3: "gouraud", 4: "phong"}
+flat_places = ["gouraud", "per_face", "per_vertex", "per_fragment"]
 rows = {}
+flat_rows = {}
 variants = {}
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
     if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
@@ -17,6 +20,10 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     m = re.match(r"ShadingModels/(\d+)/(\d+)", b["run_name"])
     if m:
         rows[tuple(map(int, m.groups()))] = b
+        continue
+    m = re.match(r"FlatLighting/(\d+)/(\d+)", b["run_name"])
+    if m:
+        flat_rows[tuple(map(int, m.groups()))] = b
         continue
     m = re.match(r"Specialisation/(\d+)/(\d+)/(\d+)", b["run_name"])
     if m:
@@ -34,6 +41,16 @@ if rows:
           + "; ".join(f"{size}x{size} {b['triangles']:.2g}: stock {b['stock_first_ms']:.0f}, "
                       + ", ".join(f"{m} {b[m + '_first_ms']:.0f}" for m in models)
                       for (size, resolution), b in sorted(rows.items())))
+
+if flat_rows:
+    print()
+    print("Flat shading by where it is lit, ms per frame (ratio to stock VTK):")
+    print()
+    print("| image | triangles | stock VTK | " + " | ".join(p.replace("_", " ") for p in flat_places) + " |")
+    print("|---|---|---|" + "---|" * len(flat_places))
+    for (size, resolution), b in sorted(flat_rows.items()):
+        cells = [f"{b['stock_ms']:.1f} ms"] + [f"{b[p + '_ms']:.1f} ({b[p + '_ratio']:.2f})" for p in flat_places]
+        print(f"| {size}x{size} | {b['triangles']:.2g} | " + " | ".join(cells) + " |")
 
 if variants:
     present = sorted({m for _, _, m in variants})

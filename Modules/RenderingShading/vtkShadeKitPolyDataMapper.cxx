@@ -467,12 +467,12 @@ bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* a
       return false;
     }
   }
-  // Auto: per vertex below 2 triangles a pixel, where it costs less than per fragment (on
-  // llvmpipe, 0.83 of stock VTK against 0.91 at 0.65 triangles a pixel, 0.91 against 0.93 at 1,
-  // 1.13 against 0.91 at 10). A copy already made is kept up to 4, so that a zoom about the
+  // Auto: per vertex below 4 triangles a pixel, where it costs less than per fragment (on
+  // llvmpipe, 0.83 of stock VTK against 0.91 at 2 triangles a pixel, 0.91 against 0.93 at 3,
+  // 1.13 against 0.91 at 30). A copy already made is kept up to 8, so that a zoom about the
   // threshold does not build it again and again.
   const bool made = this->ProvokingCopy && this->ProvokingSource == this->CurrentInput;
-  return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act, made ? 4.0 : 2.0);
+  return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act, made ? 8.0 : 4.0);
 }
 
 //------------------------------------------------------------------------------

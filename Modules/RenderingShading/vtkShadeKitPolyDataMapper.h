@@ -105,7 +105,7 @@ public:
    * triangle for every 2 pixels it covers, where a geometry shader's cost per triangle (on
    * llvmpipe, 1.7 times stock VTK's frame at 2e6 triangles in 512x512) exceeds the lighting of
    * the few fragments; but per vertex, where the colour depends on the normal alone and the
-   * mesh is made of triangles, up to 2 triangles a pixel; else per face. PerVertex: in the vertex shader, at each
+   * mesh is made of triangles, up to 4 triangles a pixel; else per face. PerVertex: in the vertex shader, at each
    * triangle's provoking vertex, the colour a flat varying, with no geometry shader: for the
    * centroid rule the mapper draws a copy of the mesh in which every triangle has a provoking
    * vertex of its own carrying the face's normal (vtkShadeKitProvokingMesh; about one more

@@ -439,9 +439,9 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   dense.Render();
   EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
   EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerVertex);
-  // About a triangle a pixel (7080 over some 6600): per vertex. Zoomed out to 3 a pixel it
-  // keeps the copy it made (up to 4); at 5, per fragment; back at 3 it does not make it again
-  // (from 2); at 1, per vertex again.
+  // About a triangle a pixel (7080 over some 6600): per vertex. Zoomed out to 6 a pixel it
+  // keeps the copy it made (up to 8); at 10, per fragment; back at 6 it does not make it again
+  // (from 4); at 1, per vertex again.
   Scene medium(Sphere(60));
   medium.LookFrom(vec3(0, 0, 5), true);
   medium.SetLight("directional");
@@ -454,9 +454,9 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
     return f.LitPerVertex ? "vertex" : f.LitPerFragment ? "fragment" : "face";
   };
   EXPECT_STREQ(where(1.1), "vertex");
-  EXPECT_STREQ(where(1.84), "vertex");
-  EXPECT_STREQ(where(2.4), "fragment");
-  EXPECT_STREQ(where(1.84), "fragment");
+  EXPECT_STREQ(where(2.6), "vertex");
+  EXPECT_STREQ(where(3.4), "fragment");
+  EXPECT_STREQ(where(2.6), "fragment");
   EXPECT_STREQ(where(1.1), "vertex");
 
   // Point scalars are averaged over the face: per face.
