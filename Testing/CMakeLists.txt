@@ -324,11 +324,12 @@ endif ()
 shadekit_add_cli_test(Bench.BadBudget 2 COMMAND ${sk} bench --budget 2 --out "${never}"
   STDERR "--budget '2': expected a number in \\(0, 1\\]")
 
-# Flat shading lights each face once, in the geometry shader; constant shading has no lighting
+# Flat shading lights each face once: on this coarse sphere under a directional light, in the
+# vertex shader, with the provoking-vertex copy's face normals; constant shading has no lighting
 # and no normals at all.
 shadekit_add_cli_test(Render.DumpShadersFlatLightsFaces 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models5.png" --dump-shaders "${dump}5"
-  FILE_MATCHES "${dump}5/1_flat.geom|sk_face_colours\\(vertexVCVSOutput")
+  FILE_MATCHES "${dump}5/1_flat.vert|sk_vertex_colours\\(vertexVCVSOutput.xyz, normalMatrix \\* skFaceNormalMC")
 shadekit_add_cli_test(Render.DumpShadersFlatFragmentUnlit 0
   COMMAND ${sk} render "${scenes}/shading_models.json" -o "${cli_out}/models6.png" --dump-shaders "${dump}6"
   FILE_DOES_NOT_MATCH "${dump}6/1_flat.frag|sk_shade|sk_lambert")

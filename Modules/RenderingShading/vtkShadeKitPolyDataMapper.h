@@ -97,22 +97,24 @@ public:
   FlatShadingRule GetFlatShadingRule() const { return this->FlatRule; }
 
   /**
-   * Where flat shading evaluates a face's colour. PerFace: once per triangle, in a geometry
-   * shader. PerFragment: at each fragment, with the face's normal from the surface's screen
-   * derivatives, which is the same colour where it depends on the normal alone (directional
-   * lights, an infinite viewer, the centroid rule, no vertex colours, textures or edges); else
-   * per face. Auto (the default): per fragment where that holds and the mesh has at least one
-   * triangle for every 2 pixels it covers, where a geometry shader's cost per triangle (on
-   * llvmpipe, 1.7 times stock VTK's frame at 2e6 triangles in 512x512) exceeds the lighting of
-   * the few fragments; but per vertex, where the colour depends on the normal alone and the
-   * mesh is made of triangles, up to 4 triangles a pixel; else per face. PerVertex: in the vertex shader, at each
-   * triangle's provoking vertex, the colour a flat varying, with no geometry shader: for the
-   * centroid rule the mapper draws a copy of the mesh in which every triangle has a provoking
-   * vertex of its own carrying the face's normal (vtkShadeKitProvokingMesh; about one more
-   * vertex per vertex, the same triangles in the same order), where the colour depends on the
-   * normal alone and the mesh is triangles only; for the ProvokingVertex rule the mesh itself,
-   * where it has normals. Else per face. On llvmpipe, at 8 pixels a triangle per vertex is 0.70
-   * of stock VTK, per face 0.83 and per fragment 1.0.
+   * Where flat shading evaluates a face's colour. "The normal alone" below: the colour depends on
+   * the face's normal only (directional lights, an infinite viewer, the centroid rule, no vertex
+   * colours, textures, thin shells or edges).
+   * - PerFace: once per triangle, in a geometry shader; any light and rule.
+   * - PerVertex: in the vertex shader, at each triangle's provoking vertex, the colour a flat
+   *   varying, no geometry shader. Under the centroid rule the mapper draws a copy of the mesh
+   *   in which every triangle has a provoking vertex of its own carrying the face's normal
+   *   (vtkShadeKitProvokingMesh: about one more vertex per vertex, the same triangles in the same
+   *   order), where the normal alone counts and the mesh is triangles only; under the
+   *   ProvokingVertex rule the mesh itself, where its normals are uploaded. Else per face.
+   * - PerFragment: at each fragment, with the face's normal from the screen derivatives of its
+   *   position, where the normal alone counts; else per face.
+   * - Auto (the default): where the normal alone counts, per vertex up to 4 triangles for each
+   *   pixel the mesh covers (a copy once made is kept up to 8), per fragment above; for a mesh
+   *   the copy cannot be made of, per fragment from a triangle for every 2 pixels; under the
+   *   ProvokingVertex rule per vertex, where the normals are uploaded; else per face.
+   * On llvmpipe, at 5 pixels a triangle, per vertex is 0.68 of stock VTK's frame, per face 0.80
+   * and per fragment 0.96; at 32 triangles a pixel 1.13, 1.87 and 0.91.
    */
   enum class FlatLighting
   {

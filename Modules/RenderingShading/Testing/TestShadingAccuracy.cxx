@@ -302,19 +302,19 @@ TEST(ShadingAccuracy, FlatIsOneColourPerFaceWhateverThePropertySays)
   EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos) << "no lighting per fragment";
 }
 
-// Flat shading lit per fragment, with the face's normal from the screen derivatives, is the
-// face's one colour wherever that colour depends on the normal alone (directional lights, an
-// infinite viewer): the same image as lighting each face once, without the geometry shader.
-// Elsewhere (a point light) it stays per face. Auto takes it for a mesh of at least a triangle
-// every 2 pixels, the per-face geometry shader for a coarser one.
-TEST(ShadingAccuracy, FlatPerFragmentIsTheFacesColour)
+// A sphere seen from +z in parallel projection, lit flat by the directional light.
+void LightFlat(Scene& scene, vtkShadeKitPolyDataMapper::FlatLighting where)
 {
-  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
-  Scene scene(Sphere(20));
   scene.LookFrom(vec3(0, 0, 5), true);
   scene.SetLight("directional");
   scene.Mapper->SetShadingModelToFlat();
-  scene.Mapper->SetFlatLighting(Where::PerFragment);
+  scene.Mapper->SetFlatLighting(where);
+}
+
+// Every reflection model against the core, each checked further by `check`; Blinn after it.
+template <class Check>
+void ExpectEveryReflectionModel(Scene& scene, Check check)
+{
   for (auto reflection : { Reflection::Lambert, Reflection::Phong, Reflection::Blinn, Reflection::CookTorrance })
   {
     scene.Mapper->SetReflection(reflection);
@@ -322,41 +322,65 @@ TEST(ShadingAccuracy, FlatPerFragmentIsTheFacesColour)
     int covered = 0;
     EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999)
       << Name(reflection) << ": worst " << worst * 255 << "/255";
-    EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerFragment);
-    EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
-    EXPECT_NE(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos);
+    EXPECT_GT(covered, 5000);
+    check();
   }
   scene.Mapper->SetReflection(Reflection::Blinn);
+}
+
+// The largest difference between two renders, per channel, and how many values of `b` are lit.
+double LargestDifference(vtkFloatArray* a, vtkFloatArray* b, int* lit)
+{
+  EXPECT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+  double largest = 0.0;
+  *lit = 0;
+  for (vtkIdType i = 0; i < std::min(a->GetNumberOfValues(), b->GetNumberOfValues()); ++i)
+  {
+    largest = std::max(largest, std::fabs(double(a->GetValue(i)) - b->GetValue(i)));
+    *lit += b->GetValue(i) > 0.05f ? 1 : 0;
+  }
+  return largest;
+}
+
+// Flat shading lit per fragment, with the face's normal from the screen derivatives, is the
+// face's one colour wherever that colour depends on the normal alone (directional lights, an
+// infinite viewer): the same image as lighting each face once, without the geometry shader.
+// Elsewhere (a point light) it stays per face. Auto takes it for a mesh of several triangles a
+// pixel, per vertex for a coarser one (FlatPerVertexIsTheFacesColour).
+TEST(ShadingAccuracy, FlatPerFragmentIsTheFacesColour)
+{
+  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
+  Scene scene(Sphere(20));
+  LightFlat(scene, Where::PerFragment);
+  ExpectEveryReflectionModel(scene,
+                             [&]
+                             {
+                               EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerFragment);
+                               EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
+                               EXPECT_NE(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos);
+                             });
   scene.SetLight("point");
   double worst = 0;
   int covered = 0;
   EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment) << "a point light: per face";
 
-  // Auto: 760 triangles over some 6600 pixels, per face; 79600, per fragment, and there the same
-  // image as per face, pixel for pixel (its triangles are smaller than the pixels, so the
-  // reference's face at a pixel's centre is not always the one rasterised there).
+  // Auto: 760 triangles over some 6600 pixels, not per fragment; 79600, per fragment, and there
+  // the same image as per face, pixel for pixel (its triangles are smaller than the pixels, so
+  // the reference's face at a pixel's centre is not always the one rasterised there).
   scene.SetLight("directional");
   scene.Mapper->SetFlatLighting(Where::Auto);
   scene.FractionWithin(2.0 / 255, &worst, &covered);
   EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
   Scene dense(Sphere(200));
-  dense.LookFrom(vec3(0, 0, 5), true);
-  dense.SetLight("directional");
-  dense.Mapper->SetShadingModelToFlat();
+  LightFlat(dense, Where::Auto);
   const auto automatic = dense.Render();
   EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
   dense.Mapper->SetFlatLighting(Where::PerFace);
   const auto perFace = dense.Render();
   EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerFragment);
-  ASSERT_EQ(automatic->GetNumberOfValues(), perFace->GetNumberOfValues());
-  double largest = 0.0;
   int lit = 0;
-  for (vtkIdType i = 0; i < perFace->GetNumberOfValues(); ++i)
-  {
-    largest = std::max(largest, std::fabs(double(automatic->GetValue(i)) - perFace->GetValue(i)));
-    lit += perFace->GetValue(i) > 0.05f ? 1 : 0;
-  }
+  const double largest = LargestDifference(automatic, perFace, &lit);
   EXPECT_GT(lit, 6000);
   EXPECT_LE(largest, 2.0 / 255) << "per fragment against per face, largest difference " << largest * 255 << "/255";
 }
@@ -371,25 +395,17 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
 {
   using Where = vtkShadeKitPolyDataMapper::FlatLighting;
   Scene scene(Sphere(20));
-  scene.LookFrom(vec3(0, 0, 5), true);
-  scene.SetLight("directional");
-  scene.Mapper->SetShadingModelToFlat();
-  scene.Mapper->SetFlatLighting(Where::PerVertex);
-  for (auto reflection : { Reflection::Lambert, Reflection::Phong, Reflection::Blinn, Reflection::CookTorrance })
-  {
-    scene.Mapper->SetReflection(reflection);
-    double worst = 0;
-    int covered = 0;
-    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999)
-      << Name(reflection) << ": worst " << worst * 255 << "/255";
-    EXPECT_GT(covered, 5000);
-    EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
-    EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
-    EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
-    EXPECT_NE(scene.Mapper->GetLastVertexShader().find("normalMatrix * skFaceNormalMC"), std::string::npos);
-    EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos);
-  }
-  scene.Mapper->SetReflection(Reflection::Blinn);
+  LightFlat(scene, Where::PerVertex);
+  ExpectEveryReflectionModel(scene,
+                             [&]
+                             {
+                               EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+                               EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+                               EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty());
+                               EXPECT_NE(scene.Mapper->GetLastVertexShader().find("normalMatrix * skFaceNormalMC"),
+                                         std::string::npos);
+                               EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos);
+                             });
 
   // Rotated, two-sided, against the geometry shader's faces.
   vtkShadeKitLightingModel twoSided;
@@ -404,14 +420,8 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   const auto perFace = scene.Render();
   EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerVertex);
   EXPECT_FALSE(scene.Mapper->GetLastGeometryShader().empty());
-  ASSERT_EQ(perVertex->GetNumberOfValues(), perFace->GetNumberOfValues());
-  double largest = 0.0;
   int lit = 0;
-  for (vtkIdType i = 0; i < perFace->GetNumberOfValues(); ++i)
-  {
-    largest = std::max(largest, std::fabs(double(perVertex->GetValue(i)) - perFace->GetValue(i)));
-    lit += perFace->GetValue(i) > 0.05f ? 1 : 0;
-  }
+  const double largest = LargestDifference(perVertex, perFace, &lit);
   EXPECT_GT(lit, 5000);
   EXPECT_LE(largest, 1.0 / 255) << "per vertex against per face, largest difference " << largest * 255 << "/255";
   scene.Actor->SetOrientation(0, 0, 0);
@@ -433,9 +443,7 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
   Scene dense(Sphere(200));
-  dense.LookFrom(vec3(0, 0, 5), true);
-  dense.SetLight("directional");
-  dense.Mapper->SetShadingModelToFlat();
+  LightFlat(dense, Where::Auto);
   dense.Render();
   EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
   EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerVertex);
@@ -443,9 +451,7 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   // keeps the copy it made (up to 8); at 10, per fragment; back at 6 it does not make it again
   // (from 4); at 1, per vertex again.
   Scene medium(Sphere(60));
-  medium.LookFrom(vec3(0, 0, 5), true);
-  medium.SetLight("directional");
-  medium.Mapper->SetShadingModelToFlat();
+  LightFlat(medium, Where::Auto);
   const auto where = [&](double scale)
   {
     medium.Renderer->GetActiveCamera()->SetParallelScale(scale);
@@ -469,9 +475,7 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   }
   coloured->GetPointData()->SetScalars(colours);
   Scene scalars(coloured);
-  scalars.LookFrom(vec3(0, 0, 5), true);
-  scalars.SetLight("directional");
-  scalars.Mapper->SetShadingModelToFlat();
+  LightFlat(scalars, Where::Auto);
   scalars.Render();
   EXPECT_FALSE(scalars.Mapper->GetLastFeatures().LitPerVertex);
   EXPECT_FALSE(scalars.Mapper->GetLastGeometryShader().empty());
