@@ -493,9 +493,10 @@ void vtkShadeKitPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
       this->CurrentInput = this->ProvokingCopy;
     }
   }
-  else if (this->ProvokingCopy)
+  else if (this->ProvokingCopy && !ren->GetSelector())
   {
-    // Not kept for later: it is about as large as the input.
+    // Not kept for later: it is about as large as the input. (Kept through a hardware
+    // selection, which draws the input itself for its ids, and is over in a frame.)
     this->ProvokingCopy = nullptr;
     this->ProvokingSource = nullptr;
   }

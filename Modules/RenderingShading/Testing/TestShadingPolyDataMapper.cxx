@@ -9,6 +9,7 @@
 #include "vtkCameraPass.h"
 #include "vtkElevationFilter.h"
 #include "vtkFloatArray.h"
+#include "vtkHardwareSelector.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightingMapPass.h"
@@ -22,6 +23,8 @@
 #include "vtkPropPicker.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitLightingEquation.h"
 #include "vtkSmartPointer.h"
@@ -462,6 +465,46 @@ TEST(ShadingPolyDataMapper, WorksWithDepthPeelingOITAndPicking)
       EXPECT_EQ(picker->GetActor(), r.Actor.GetPointer());
       EXPECT_FALSE(picker->Pick(2, 2, 0, r.Renderer)) << "a corner shows only background";
     }
+}
+
+TEST(ShadingPolyDataMapper, CellSelectionOfFlatLitPerVertexIsTheInputsCells)
+{
+  // Flat lit per vertex draws a copy of the mesh (vtkShadeKitProvokingMesh); a hardware
+  // selection draws the input itself, so the cells it selects are those it selects under
+  // per-face lighting, and per-vertex lighting resumes after it.
+  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
+  std::set<vtkIdType> byPlace[2];
+  for (int perVertex : { 1, 0 })
+  {
+    Rendered r(vtkShadeKitPolyDataMapper::Shading::Flat, 16, true);
+    r.Renderer->RemoveAllLights(); // directional alone: the face's colour is its normal's
+    vtkNew<vtkLight> sun;
+    sun->SetLightTypeToSceneLight();
+    sun->PositionalOff();
+    sun->SetPosition(-1, 1, 1);
+    r.Renderer->AddLight(sun);
+    r.Mapper->SetFlatLighting(perVertex ? Where::PerVertex : Where::PerFace);
+    r.Window->Render();
+    EXPECT_EQ(r.Mapper->GetLastFeatures().LitPerVertex, perVertex == 1);
+    vtkNew<vtkHardwareSelector> selector;
+    selector->SetRenderer(r.Renderer);
+    selector->SetArea(0, 0, Size - 1, Size - 1);
+    selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    vtkSmartPointer<vtkSelection> selection = vtk::TakeSmartPointer(selector->Select());
+    ASSERT_NE(selection, nullptr);
+    ASSERT_EQ(selection->GetNumberOfNodes(), 1u);
+    vtkAbstractArray* ids = selection->GetNode(0)->GetSelectionList();
+    ASSERT_NE(ids, nullptr);
+    for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+    {
+      byPlace[perVertex].insert(ids->GetVariantValue(i).ToLongLong());
+    }
+    r.Window->Render();
+    EXPECT_EQ(r.Mapper->GetLastFeatures().LitPerVertex, perVertex == 1) << "after the selection";
+  }
+  EXPECT_GT(byPlace[1].size(), 100u) << "a sphere of 448 triangles, the half facing the camera";
+  EXPECT_LT(*byPlace[1].rbegin(), 448);
+  EXPECT_EQ(byPlace[1], byPlace[0]);
 }
 
 TEST(ShadingPolyDataMapper, DiscardsTransparentFragmentsOnlyWhereTheyCanOccur)
