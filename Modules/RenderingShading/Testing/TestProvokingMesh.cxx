@@ -147,6 +147,7 @@ TEST(ProvokingMesh, IsTheSameSurfaceWithOneProvokingVertexPerTriangle)
   ASSERT_NE(cells, nullptr);
   EXPECT_EQ(cells->GetTuple1(triangles - 1), static_cast<double>(triangles - 1));
   EXPECT_EQ(mesh->GetNumberOfPoints(), points) << "the input is left as it was";
+  EXPECT_FALSE(copy->GetPolys()->IsStorage64Bit()) << "32-bit ids where the points fit";
 }
 
 TEST(ProvokingMesh, RefusesWhatIsNotTrianglesAndKeepsDegenerateOnesFinite)
@@ -180,6 +181,15 @@ TEST(ProvokingMesh, RefusesWhatIsNotTrianglesAndKeepsDegenerateOnesFinite)
   withLine->SetPolys(tris);
   withLine->SetLines(lines);
   EXPECT_EQ(vtkShadeKitProvokingMesh::Build(withLine), nullptr) << "a line beside the triangles";
+
+  vtkNew<vtkPolyData> dangling;
+  dangling->SetPoints(points);
+  vtkNew<vtkCellArray> danglingCells;
+  const vtkIdType beyond[3] = { 0, 1, 99 };
+  danglingCells->InsertNextCell(3, t);
+  danglingCells->InsertNextCell(3, beyond);
+  dangling->SetPolys(danglingCells);
+  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(dangling), nullptr) << "a corner that is not one of the points";
 
   vtkNew<vtkPolyData> degenerate;
   degenerate->SetPoints(points);
