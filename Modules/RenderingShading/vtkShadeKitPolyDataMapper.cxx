@@ -442,8 +442,7 @@ bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* a
   // image by every path.)
   if (this->GetShadingModelFor(act) != Shading::Flat || this->FlatRule != FlatShadingRule::FaceCentroid ||
       this->FlatWhere == FlatLighting::PerFace || this->FlatWhere == FlatLighting::PerFragment ||
-      !vtkShadeKitProvokingMesh::Accepts(this->CurrentInput) || ren->GetSelector() || LightingMapped(act) ||
-      ShadowPassOf(act))
+      !this->CopyAccepts(this->CurrentInput) || ren->GetSelector() || LightingMapped(act) || ShadowPassOf(act))
   {
     return false;
   }
@@ -473,6 +472,20 @@ bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* a
   // threshold does not build it again and again.
   const bool made = this->ProvokingCopy && this->ProvokingSource == this->CurrentInput;
   return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act, made ? 8.0 : 4.0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitPolyDataMapper::CopyAccepts(vtkPolyData* input) const
+{
+  // Whether the cells are all triangles takes a pass over them: once per input and change, not
+  // per frame.
+  if (input != this->AcceptedInput || !input || input->GetMTime() != this->AcceptedTime)
+  {
+    this->AcceptedInput = input;
+    this->AcceptedTime = input ? input->GetMTime() : 0;
+    this->Accepted = vtkShadeKitProvokingMesh::Accepts(input);
+  }
+  return this->Accepted;
 }
 
 //------------------------------------------------------------------------------

@@ -229,6 +229,8 @@ private:
   bool DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const;
   // Whether this draw of the actor is one for the provoking-vertex copy (RenderPieceStart).
   bool WantsProvokingCopy(vtkRenderer* ren, vtkActor* act) const;
+  // vtkShadeKitProvokingMesh::Accepts(input), remembered for the input and its modification time.
+  bool CopyAccepts(vtkPolyData* input) const;
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFace(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
   void LightPerFragment(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features,
@@ -268,6 +270,9 @@ private:
   vtkPolyData* ProvokingSource = nullptr;
   vtkMTimeType ProvokingSourceTime = 0;
   vtkPolyData* BuffersSource = nullptr;
+  mutable vtkPolyData* AcceptedInput = nullptr;
+  mutable vtkMTimeType AcceptedTime = 0;
+  mutable bool Accepted = false;
   vtkMTimeType DeviationTime = 0;
   vtkShadeKitShaderFeatures LastFeatures;
   std::string LastVertexShader, LastGeometryShader, LastFragmentShader;
