@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <vector>
 
 namespace
 {
@@ -163,44 +164,33 @@ TEST(ProvokingMesh, RefusesWhatIsNotTrianglesAndKeepsDegenerateOnesFinite)
   points->InsertNextPoint(0, 1, 0);
   points->InsertNextPoint(2, 0, 0); // on the line through the first two: a zero-area triangle
   points->InsertNextPoint(std::numeric_limits<double>::quiet_NaN(), 0, 0);
-  vtkNew<vtkPolyData> quad;
-  quad->SetPoints(points);
-  vtkNew<vtkCellArray> quads;
-  const vtkIdType square[4] = { 0, 1, 2, 3 };
-  quads->InsertNextCell(4, square);
-  quad->SetPolys(quads);
-  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(quad), nullptr) << "a quad";
+  // A mesh of these points with the given polygons (and lines).
+  const auto meshOf = [&](std::vector<std::vector<vtkIdType>> polygons, std::vector<std::vector<vtkIdType>> lines = {})
+  {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->SetPoints(points);
+    vtkNew<vtkCellArray> polys, segments;
+    for (const auto& p : polygons)
+    {
+      polys->InsertNextCell(static_cast<vtkIdType>(p.size()), p.data());
+    }
+    for (const auto& l : lines)
+    {
+      segments->InsertNextCell(static_cast<vtkIdType>(l.size()), l.data());
+    }
+    mesh->SetPolys(polys);
+    mesh->SetLines(segments);
+    return mesh;
+  };
+  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(meshOf({ { 0, 1, 2, 3 } })), nullptr) << "a quad";
+  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(meshOf({ { 0, 1, 2 } }, { { 0, 3 } })), nullptr)
+    << "a line beside the triangles";
+  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(meshOf({ { 0, 1, 2 }, { 0, 1, 99 } })), nullptr)
+    << "a corner that is not one of the points";
+  ASSERT_NE(vtkShadeKitProvokingMesh::Build(meshOf({ { 0, 1, 2 } })), nullptr) << "a triangle";
 
-  vtkNew<vtkPolyData> withLine;
-  withLine->SetPoints(points);
-  vtkNew<vtkCellArray> tris, lines;
-  const vtkIdType t[3] = { 0, 1, 2 };
-  const vtkIdType l[2] = { 0, 3 };
-  tris->InsertNextCell(3, t);
-  lines->InsertNextCell(2, l);
-  withLine->SetPolys(tris);
-  withLine->SetLines(lines);
-  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(withLine), nullptr) << "a line beside the triangles";
-
-  vtkNew<vtkPolyData> dangling;
-  dangling->SetPoints(points);
-  vtkNew<vtkCellArray> danglingCells;
-  const vtkIdType beyond[3] = { 0, 1, 99 };
-  danglingCells->InsertNextCell(3, t);
-  danglingCells->InsertNextCell(3, beyond);
-  dangling->SetPolys(danglingCells);
-  EXPECT_EQ(vtkShadeKitProvokingMesh::Build(dangling), nullptr) << "a corner that is not one of the points";
-
-  vtkNew<vtkPolyData> degenerate;
-  degenerate->SetPoints(points);
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType flat[3] = { 0, 1, 4 };
-  const vtkIdType nan[3] = { 0, 5, 2 };
-  const vtkIdType good[3] = { 0, 1, 2 };
-  cells->InsertNextCell(3, flat);
-  cells->InsertNextCell(3, nan);
-  cells->InsertNextCell(3, good);
-  degenerate->SetPolys(cells);
+  // A zero-area triangle, one with a NaN corner, and a good one.
+  vtkSmartPointer<vtkPolyData> degenerate = meshOf({ { 0, 1, 4 }, { 0, 5, 2 }, { 0, 1, 2 } });
   vtkSmartPointer<vtkPolyData> copy = vtkShadeKitProvokingMesh::Build(degenerate);
   ASSERT_NE(copy, nullptr);
   vtkDataArray* normals = copy->GetPointData()->GetArray(vtkShadeKitProvokingMesh::FaceNormalArrayName());
