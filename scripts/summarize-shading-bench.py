@@ -30,12 +30,17 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
         model, size, resolution = map(int, m.groups())
         variants[(size, resolution, model)] = b
 
-if rows:
-    print("| image | triangles | stock VTK | " + " | ".join(models) + " |")
-    print("|---|---|---|" + "---|" * len(models))
-    for (size, resolution), b in sorted(rows.items()):
-        cells = [f"{b['stock_ms']:.1f} ms"] + [f"{b[m + '_ms']:.1f} ({b[m + '_ratio']:.2f})" for m in models]
+def against_stock(table, contenders):
+    """A table of median ms per frame with the ratio to stock VTK, one column per contender."""
+    print("| image | triangles | stock VTK | " + " | ".join(c.replace("_", " ") for c in contenders) + " |")
+    print("|---|---|---|" + "---|" * len(contenders))
+    for (size, resolution), b in sorted(table.items()):
+        cells = [f"{b['stock_ms']:.1f} ms"] + [f"{b[c + '_ms']:.1f} ({b[c + '_ratio']:.2f})" for c in contenders]
         print(f"| {size}x{size} | {b['triangles']:.2g} | " + " | ".join(cells) + " |")
+
+
+if rows:
+    against_stock(rows, models)
     print()
     print("First frames (shaders and buffers), ms: "
           + "; ".join(f"{size}x{size} {b['triangles']:.2g}: stock {b['stock_first_ms']:.0f}, "
@@ -46,11 +51,7 @@ if flat_rows:
     print()
     print("Flat shading by where it is lit, ms per frame (ratio to stock VTK):")
     print()
-    print("| image | triangles | stock VTK | " + " | ".join(p.replace("_", " ") for p in flat_places) + " |")
-    print("|---|---|---|" + "---|" * len(flat_places))
-    for (size, resolution), b in sorted(flat_rows.items()):
-        cells = [f"{b['stock_ms']:.1f} ms"] + [f"{b[p + '_ms']:.1f} ({b[p + '_ratio']:.2f})" for p in flat_places]
-        print(f"| {size}x{size} | {b['triangles']:.2g} | " + " | ".join(cells) + " |")
+    against_stock(flat_rows, flat_places)
 
 if variants:
     present = sorted({m for _, _, m in variants})
