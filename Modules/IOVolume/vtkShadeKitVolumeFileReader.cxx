@@ -398,20 +398,30 @@ bool DecodesInAChild(vtkStringArray* files, const std::string& file, std::string
     {
       std::signal(sig, SIG_DFL);
     }
-    // Silent: what it would say, the parent's own reading says again.
+    // Silent: what it would say, the parent's own reading says again. Nor does it write to any
+    // other file of the parent's (a socket, a log, a sanitizer's copy of stderr): those it closes.
     const int null = open("/dev/null", O_WRONLY);
     if (null >= 0)
     {
       dup2(null, 1);
       dup2(null, 2);
     }
+    close_range(3, ~0u, 0);
     vtkObject::GlobalWarningDisplayOff();
-    vtkNew<vtkDICOMReader> reader;
-    if (files)
-      reader->SetFileNames(files);
-    else
-      reader->SetFileName(file.c_str());
-    reader->Update();
+    try
+    {
+      vtkNew<vtkDICOMReader> reader;
+      if (files)
+        reader->SetFileNames(files);
+      else
+        reader->SetFileName(file.c_str());
+      reader->Update();
+    }
+    catch (...)
+    {
+      // Never unwind into the parent's frames: this copy would go on as the reader's caller.
+      // A decoder that throws is no abort: the parent's own reading reports what it threw.
+    }
     _exit(0); // no destructors, no leak check: only whether it got here counts
   }
   int status = 0;

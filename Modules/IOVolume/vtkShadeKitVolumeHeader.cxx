@@ -349,7 +349,7 @@ private:
         if (e.Element == 0xE00D && untilDelimiter)
         {
           next = e.ValueAt;
-          return true;
+          return this->DelimiterIsEmpty(e.Group, e.Element, at, e.Length);
         }
         if (e.Element == 0xE000 && e.Length == Undefined) // a stray item: vtk-dicom reads it as one
         {
@@ -406,7 +406,7 @@ private:
       if (group == 0xFFFE && element == 0xE0DD)
       {
         next = at + 8;
-        return true;
+        return this->DelimiterIsEmpty(group, element, at, length);
       }
       if (group != 0xFFFE || element != 0xE000)
       {
@@ -438,6 +438,19 @@ private:
     }
     next = end;
     return true;
+  }
+
+  // A delimitation item's length is 0 (PS3.5 7.5). GDCM allocates any other as a value: the
+  // fuzzer's 3315-byte JPEG 2000 file ended its fragments with a 1.8 GB one.
+  bool DelimiterIsEmpty(std::uint16_t group, std::uint16_t element, std::uint64_t at, std::uint32_t length)
+  {
+    if (length == 0)
+    {
+      return true;
+    }
+    this->Problem = "its DICOM delimitation item " + Tag(group, element) + " at byte " + std::to_string(at) +
+      " declares a length of " + std::to_string(length) + " bytes (it must be 0: the file is corrupt)";
+    return false;
   }
 
   bool Deeper(int depth, std::uint64_t at)

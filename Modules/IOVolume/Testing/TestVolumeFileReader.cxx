@@ -795,6 +795,21 @@ TEST(VolumeFileReader, DICOMLengthsAreCheckedAgainstTheFile)
   // A pixel-data fragment past the end.
   const std::string fragment = Long(0x7FE0, 0x0010, "OB", Undefined, Item(0, "") + Item(1u << 30, "\1\2"));
   EXPECT_NE(CheckLengths("lengths_fragment.dcm", explicitLE + fragment).find("(FFFE,E000)"), std::string::npos);
+  // Delimitation items with a length: GDCM allocates it (the fuzzer's JPEG 2000 file ended its
+  // fragments with a delimitation declaring 1.8 GB, which GDCM zero-filled twice, in 10 s).
+  const std::string longEnd = LE16(0xFFFE) + LE16(0xE0DD) + LE32(0x6D6F0000u);
+  const std::string pixelsStart = explicitLE + Long(0x7FE0, 0x0010, "OB", Undefined, "");
+  EXPECT_EQ(CheckLengths("lengths_long_sequence_end.dcm", pixelsStart + Item(0, "") + Item(4, "\1\2\3\4") + longEnd),
+            "its DICOM delimitation item (FFFE,E0DD) at byte " + std::to_string(pixelsStart.size() + 20) +
+              " declares a length of 1835991040 bytes (it must be 0: the file is corrupt)");
+  const std::string longItemEnd = LE16(0xFFFE) + LE16(0xE00D) + LE32(16);
+  EXPECT_NE(CheckLengths("lengths_long_item_end.dcm",
+                         explicitLE +
+                           Long(0x0008, 0x1140, "SQ", Undefined,
+                                Item(Undefined, nested + longItemEnd) + SequenceEnd + patient + patient))
+              .find("delimitation item (FFFE,E00D) at byte " +
+                    std::to_string(explicitLE.size() + 12 + 8 + nested.size()) + " declares a length of 16 bytes"),
+            std::string::npos);
   // An item longer than the sequence of defined length holding it.
   const std::string inner = Item(100, nested);
   const std::string definedSequence =
