@@ -41,7 +41,8 @@ run_one() {
   mkdir -p "$work" "$build/fuzz-artifacts/$t"
   local dirs=("$work" "$build/Testing/Fuzz/seeds/$t")
   [ -d "$corpus" ] && dirs+=("$corpus")
-  "$build/bin/shadekit-fuzz-$t" "${dirs[@]}" $limit -timeout=10 -rss_limit_mb=2048 \
+  # -close_fd_mask=2: the libraries' noise to /dev/null, reports to a copy of stderr (ShadeKitFuzzTarget.h)
+  "$build/bin/shadekit-fuzz-$t" "${dirs[@]}" $limit -timeout=10 -rss_limit_mb=2048 -close_fd_mask=2 \
     -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t/" > "$build/fuzz-logs/$t.log" 2>&1
   echo $? > "$build/fuzz-logs/$t.status"
 }

@@ -38,7 +38,8 @@ function (shadekit_add_fuzz_target name source)
     add_test(NAME "Fuzz.${name}.Corpus" COMMAND "${target}" -runs=0 ${corpus} "${seeds}")
     add_test(NAME "Fuzz.${name}.Run"
       COMMAND "${target}" "${CMAKE_CURRENT_BINARY_DIR}/work/${name}" ${corpus} "${seeds}"
-        -max_total_time=${SHADEKIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
+        -max_total_time=${SHADEKIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+        -close_fd_mask=2) # see ShadeKitFuzzTarget.h
     set_tests_properties("Fuzz.${name}.Run" PROPERTIES LABELS fuzz TIMEOUT 300
       DEPENDS "Fuzz.${name}.Corpus")
   else ()

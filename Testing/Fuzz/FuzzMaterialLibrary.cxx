@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   reader->SetFileName(folder + "/input.obj");
   if (!reader->ReadBuffer(obj.data(), obj.size()) && reader->GetErrorMessage().empty())
   {
-    std::abort();
+    shadekit_fuzz::Fail("the reader failed without an error message");
   }
   if (reader->GetOutput())
   {
@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
     {
       if (!(v == v)) // NaN must never get through
       {
-        std::abort();
+        shadekit_fuzz::Fail("a NaN in the material got through");
       }
     }
   }

@@ -8,8 +8,6 @@
 #include "vtkShadeKitMeshFileReader.h"
 
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
 {
@@ -22,16 +20,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
     vtkPolyData* mesh = reader->GetOutput();
     if (!mesh || !vtkShadeKitMeshFileReader::Validate(mesh, problem))
     {
-      std::fprintf(stderr, "accepted a mesh that does not validate: %s\n", problem.c_str());
-      std::abort();
+      shadekit_fuzz::Fail("accepted a mesh that does not validate: " + problem);
     }
     double bounds[6];
     mesh->GetBounds(bounds); // touches every point
   }
   else if (reader->GetErrorMessage().rfind(fileName, 0) != 0)
   {
-    std::fprintf(stderr, "error without the file name: %s\n", reader->GetErrorMessage().c_str());
-    std::abort();
+    shadekit_fuzz::Fail("error without the file name: " + reader->GetErrorMessage());
   }
   shadekit_fuzz::ForgetMessages();
   return 0;

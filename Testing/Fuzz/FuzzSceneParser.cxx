@@ -7,8 +7,6 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 
 namespace
 {
@@ -16,8 +14,7 @@ void Check(double v)
 {
   if (!std::isfinite(v) || std::fabs(v) > FLT_MAX)
   {
-    std::fprintf(stderr, "a number beyond a float got through: %g\n", v);
-    std::abort();
+    shadekit_fuzz::Fail("a number beyond a float got through: " + std::to_string(v));
   }
 }
 } // namespace
@@ -43,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
       // An area light has a size the ray tracers can sample: positive and finite.
       if (light.Type == vtkShadeKitSceneDescription::LightType::Area && !(light.Size[0] > 0 && light.Size[1] > 0))
       {
-        std::abort();
+        shadekit_fuzz::Fail("an area light without a positive size got through");
       }
       for (double v : light.Size)
         Check(v);
@@ -52,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
     const auto& global = scene.Global;
     if (global.SamplesPerPixel < 0 || global.SamplesPerPixel > 65536 || global.MaxDepth < 1 || global.MaxDepth > 64)
     {
-      std::abort();
+      shadekit_fuzz::Fail("samples per pixel or depth beyond the tracer's limits got through");
     }
     for (const auto& object : scene.Objects)
     {
@@ -66,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
         const double r = object.Surface.Reflectivity[c], t = object.Surface.Transmission[c];
         if (!(r >= 0 && t >= 0 && r + t <= 1))
         {
-          std::abort();
+          shadekit_fuzz::Fail("reflectivity and transmission that are not shares of light got through");
         }
         Check(object.Surface.Absorption[c]);
       }
@@ -79,13 +76,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
     if (scene.Output.Width < 1 || scene.Output.Height < 1 ||
         static_cast<long long>(scene.Output.Width) * scene.Output.Height > vtkShadeKitSceneParser::MaximumImagePixels)
     {
-      std::abort();
+      shadekit_fuzz::Fail("an image size beyond the limits got through");
     }
   }
   else if (error.rfind("fuzz.json", 0) != 0)
   {
-    std::fprintf(stderr, "error without the file name: %s\n", error.c_str());
-    std::abort();
+    shadekit_fuzz::Fail("error without the file name: " + error);
   }
   return 0;
 }

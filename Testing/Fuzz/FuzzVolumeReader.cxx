@@ -10,8 +10,6 @@
 #include "vtkShadeKitVolumeFileReader.h"
 
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
@@ -31,16 +29,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
     vtkImageData* image = reader->GetOutput();
     if (!image || !vtkShadeKitVolumeFileReader::Validate(image, problem))
     {
-      std::fprintf(stderr, "accepted a volume that does not validate: %s\n", problem.c_str());
-      std::abort();
+      shadekit_fuzz::Fail("accepted a volume that does not validate: " + problem);
     }
     double range[2];
     image->GetScalarRange(range); // touches every voxel
   }
   else if (reader->GetErrorMessage().rfind(fileName + ": ", 0) != 0)
   {
-    std::fprintf(stderr, "error without the file name: %s\n", reader->GetErrorMessage().c_str());
-    std::abort();
+    shadekit_fuzz::Fail("error without the file name: " + reader->GetErrorMessage());
   }
   shadekit_fuzz::ForgetMessages();
   return 0;
