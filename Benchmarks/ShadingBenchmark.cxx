@@ -2,7 +2,8 @@
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
 // and machine; of flat shading lit per face, per vertex and per fragment; of ShadeKit's
 // specialised shaders against its all-features variant (the same image); and what keeping the
-// light counts in the feature key costs and saves. A frame is Render() and reading the pixels
+// light counts in the feature key costs and saves; and the first frame of a new window, with a
+// context of its own and sharing another's programs. A frame is Render() and reading the pixels
 // back (which waits for the driver). The contenders of a benchmark draw in turn in one window,
 // frame for frame, and each is reported as its ratio to the first in the same rounds: see
 // MeasureInTurn.
@@ -281,12 +282,78 @@ void LightCountMatrix(benchmark::internal::Benchmark* b)
   }
   b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 }
+// The first frame of a new window (256x256) drawing a Phong sphere (2e3 triangles) that another
+// window of the process drew before: "own", a context of its own, compiles the programs again
+// (from ShadeKit's variant, already built; Mesa's shader cache on disk makes the compile cheaper);
+// "shared", SetSharedRenderWindow() to the first window, compiles nothing. Each round makes one
+// window of each, in turn; medians of the rounds, the frame including the context's creation.
+void NewWindow(benchmark::State& state)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  sphere->Update();
+  auto light = Light(false);
+  const int size = 256;
+  // A window drawing the sphere, its first frame drawn (and read back when `readBack`).
+  const auto drawn = [&](vtkRenderWindow* share, bool readBack)
+  {
+    auto window = vtkSmartPointer<vtkShadeKitEGLRenderWindow>::New();
+    window->SetMultiSamples(0);
+    window->SetSize(size, size);
+    window->SetSharedRenderWindow(share);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AutomaticLightCreationOff();
+    renderer->AddLight(light);
+    auto mapper = ShadeKitMapper(vtkShadeKitPolyDataMapper::Shading::Phong, true);
+    mapper->SetInputData(sphere->GetOutput());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetSpecular(0.5);
+    actor->GetProperty()->SetInterpolationToPhong();
+    renderer->AddActor(actor);
+    window->AddRenderer(renderer);
+    renderer->ResetCamera(sphere->GetOutput()->GetBounds());
+    window->Render();
+    if (readBack)
+    {
+      vtkNew<vtkUnsignedCharArray> pixels;
+      window->GetPixelData(0, 0, size - 1, size - 1, 1, pixels, 0);
+      benchmark::DoNotOptimize(pixels->GetPointer(0));
+    }
+    return window;
+  };
+  const auto firstFrame = [&](vtkRenderWindow* share)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const auto window = drawn(share, true);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }; // (the window goes after the clock stops)
+  // The window the others share with, kept for the whole run (its first frame builds the variant).
+  const auto first = drawn(nullptr, false);
+  std::vector<double> own, shared, ratios;
+  for (auto _ : state)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    for (int round = 0; round < 15; ++round)
+    {
+      own.push_back(firstFrame(nullptr));
+      shared.push_back(firstFrame(first));
+      ratios.push_back(shared.back() / own.back());
+    }
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["own_first_ms"] = Median(own);
+  state.counters["shared_first_ms"] = Median(shared);
+  state.counters["shared_ratio"] = Median(ratios);
+}
 } // namespace
 
 BENCHMARK(ShadingModels)->Apply(Matrix);
 BENCHMARK(FlatLighting)->Apply(Matrix);
 BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
 BENCHMARK(LightCount)->Apply(LightCountMatrix);
+BENCHMARK(NewWindow)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 int main(int argc, char** argv)
 {
   // Every large allocation from the heap, kept once freed. By default glibc maps each one afresh

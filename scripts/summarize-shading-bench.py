@@ -2,7 +2,8 @@
 """Prints the shading benchmark: for each image size and triangle count, stock VTK's median ms per
 frame and each ShadeKit model's, with its ratio to stock VTK measured frame for frame in the same
 rounds; then flat shading lit per face, per vertex and per fragment, and each model's specialised
-shaders against its all-features variant, the same way.
+shaders against its all-features variant, the same way; and the first frame of a new window with
+a context of its own and sharing another window's programs.
 Where the file holds repetitions, their medians."""
 import json
 import re
@@ -14,6 +15,7 @@ flat_places = ["gouraud", "per_face", "per_vertex", "per_fragment"]
 rows = {}
 flat_rows = {}
 variants = {}
+new_window = None
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
     if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
         continue
@@ -29,6 +31,9 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     if m:
         model, size, resolution = map(int, m.groups())
         variants[(size, resolution, model)] = b
+        continue
+    if b["run_name"].startswith("NewWindow"):
+        new_window = b
 
 def against_stock(table, contenders):
     """A table of median ms per frame with the ratio to stock VTK, one column per contender."""
@@ -67,3 +72,10 @@ if variants:
             cells.append(f"{b['specialised_ms']:.1f} / {b['general_ms']:.1f} ({b['specialised_ratio']:.2f})")
         triangles = variants[(size, resolution, present[0])]["triangles"]
         print(f"| {size}x{size} | {triangles:.2g} | " + " | ".join(cells) + " |")
+
+if new_window:
+    b = new_window
+    print()
+    print(f"First frame of a new 256x256 window drawing a Phong sphere drawn before: its own context "
+          f"{b['own_first_ms']:.1f} ms, sharing the first window's programs {b['shared_first_ms']:.1f} ms "
+          f"(ratio {b['shared_ratio']:.2f})")

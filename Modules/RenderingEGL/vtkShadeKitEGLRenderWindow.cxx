@@ -1,7 +1,9 @@
 #include "vtkShadeKitEGLRenderWindow.h"
 
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
@@ -41,6 +43,32 @@ bool HasExtension(const char* extensions, const char* name)
     }
   }
   return false;
+}
+
+// VTK 9.1 keeps a window's shader cache in its vtkOpenGLState, which has a setter for the VBO
+// cache but none for the shader cache. A pointer to the protected member, formed in a class
+// derived from the state (never instantiated), reaches it without copying VTK's classes.
+struct StateAccess : vtkOpenGLState
+{
+  static auto ShaderCacheMember() { return &StateAccess::ShaderCache; }
+};
+
+void SetShaderCache(vtkOpenGLState* state, vtkOpenGLShaderCache* cache)
+{
+  vtkOpenGLShaderCache*& member = state->*StateAccess::ShaderCacheMember();
+  if (member != cache)
+  {
+    cache->Register(nullptr); // the state's destructor Delete()s whichever cache it holds
+    member->Delete();
+    member = cache;
+  }
+}
+
+// Whether another window's state holds this window's shader cache too.
+bool ShaderCacheIsShared(vtkOpenGLRenderWindow* window)
+{
+  vtkOpenGLShaderCache* cache = window->GetShaderCache();
+  return cache && cache->GetReferenceCount() > 1;
 }
 
 const char* EGLErrorName(EGLint error)
@@ -95,7 +123,9 @@ struct vtkShadeKitEGLRenderWindow::Context
   bool Failed = false; // creation failed once: report once, never retry in a loop
 
   // Tries one display; on failure appends the reason to Attempts and leaves nothing behind.
-  bool TryDisplay(EGLDisplay display, const std::string& label)
+  // `share`: a context of the same display whose objects (programs, buffers, textures) the new
+  // one shares, or EGL_NO_CONTEXT.
+  bool TryDisplay(EGLDisplay display, const std::string& label, EGLContext share = EGL_NO_CONTEXT)
   {
     std::ostringstream why;
     if (display == EGL_NO_DISPLAY)
@@ -158,10 +188,11 @@ struct vtkShadeKitEGLRenderWindow::Context
       EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 2, EGL_CONTEXT_OPENGL_PROFILE_MASK,
       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE
     };
-    this->GLContext = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+    this->GLContext = eglCreateContext(display, config, share, contextAttributes);
     if (this->GLContext == EGL_NO_CONTEXT)
     {
-      return fail("eglCreateContext (OpenGL 3.2 core)");
+      return fail(share == EGL_NO_CONTEXT ? "eglCreateContext (OpenGL 3.2 core)"
+                                          : "eglCreateContext (OpenGL 3.2 core, sharing a context)");
     }
     if (!surfaceless)
     {
@@ -189,6 +220,13 @@ struct vtkShadeKitEGLRenderWindow::Context
     }
     this->Version = version.str();
     return true;
+  }
+
+  // A context sharing `share`'s objects, on its display; false (with the reason in Attempts)
+  // when the driver refuses, and the caller creates an unshared one.
+  bool CreateShared(const Context& share)
+  {
+    return this->TryDisplay(share.Display, share.Platform + " (shared)", share.GLContext);
   }
 
   bool Create()
@@ -322,11 +360,22 @@ void vtkShadeKitEGLRenderWindow::CreateAWindow()
   {
     return;
   }
-  if (!this->EGL->Create())
+  // SetSharedRenderWindow(): a context in the other window's share group, and its shader cache,
+  // so that a program either window compiled serves both. A driver that refuses gets an
+  // unshared context (as VTK's X window does).
+  auto* shared = vtkShadeKitEGLRenderWindow::SafeDownCast(this->SharedRenderWindow);
+  const bool sharing =
+    shared && shared != this && shared->EnsureContext() && shared->Initialized && this->EGL->CreateShared(*shared->EGL);
+  if (!sharing && !this->EGL->Create())
   {
     this->EGL->Failed = true;
     vtkErrorMacro("could not create an EGL OpenGL context; tried:\n" << this->EGL->Attempts);
     return;
+  }
+  if (sharing)
+  {
+    SetShaderCache(this->GetState(), shared->GetShaderCache());
+    this->GetShaderCache()->ClearLastShaderBound(); // bound in the other context
   }
   this->Mapped = 1;
   // Renderers attached before the context existed must rebuild their GL state against it.
@@ -348,6 +397,13 @@ void vtkShadeKitEGLRenderWindow::DestroyWindow()
     return;
   }
   this->MakeCurrent();
+  // Programs in a shader cache that other windows still use stay: they live on in the share
+  // group. This window lets go of the cache instead of deleting them.
+  if (ShaderCacheIsShared(this))
+  {
+    vtkNew<vtkOpenGLShaderCache> own;
+    SetShaderCache(this->GetState(), own);
+  }
   this->ReleaseGraphicsResources(this);
   this->EGL->Destroy();
   this->Mapped = 0;
@@ -439,7 +495,12 @@ void vtkShadeKitEGLRenderWindow::MakeCurrent()
   if (eglMakeCurrent(this->EGL->Display, this->EGL->Surface, this->EGL->Surface, this->EGL->GLContext) != EGL_TRUE)
   {
     vtkErrorMacro("eglMakeCurrent failed: " << EGLErrorName(eglGetError()));
+    return;
   }
+  // VTK's shader cache skips binding the program it bound last. A cache shared with other
+  // windows (SetSharedRenderWindow) may have bound it in another context, now or before it was
+  // let go of: forget it on every switch (one glUseProgram a switch).
+  this->GetShaderCache()->ClearLastShaderBound();
 }
 
 //------------------------------------------------------------------------------

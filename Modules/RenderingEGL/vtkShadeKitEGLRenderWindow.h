@@ -11,6 +11,13 @@
  * nothing (no crash). Set SHADEKIT_EGL_PLATFORM to `device`, `surfaceless` or `default` to try
  * only that one, and SHADEKIT_EGL_DEVICE to an index to pick a GPU.
  *
+ * Given another ShadeKit EGL window with SetSharedRenderWindow() before its first render, the
+ * window's context joins the other's share group and takes its shader cache: a program either
+ * window compiled serves both, and a new window compiles nothing the first one has (VTK's X
+ * window shares only its vertex buffer cache). Mappers and actors stay per window (vertex array
+ * objects belong to a context). When one of them goes, the other keeps the programs. A driver
+ * that refuses to share gets an unshared context.
+ *
  * The window is selected by vtkRenderWindow::New() through vtkShadeKitEGLObjectFactory.
  */
 #ifndef vtkShadeKitEGLRenderWindow_h

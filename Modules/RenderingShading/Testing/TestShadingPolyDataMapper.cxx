@@ -17,6 +17,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -27,6 +28,7 @@
 #include "vtkSelectionNode.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitLightingEquation.h"
+#include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
@@ -37,6 +39,7 @@
 #include <cmath>
 #include <iostream>
 #include <set>
+#include <vector>
 
 using vtkShadeKitGLSL::vec3;
 
@@ -359,6 +362,100 @@ TEST(ShadingPolyDataMapper, DrawingAgainBuildsNothing)
   EXPECT_EQ(otherMapper->Programs.size(), 1u);
   EXPECT_EQ(mapper->Programs.count(*otherMapper->Programs.begin()), 0u) << "a program shared between contexts";
   EXPECT_EQ(vtkShadeKitShaderBuilder::CachedVariants(), both) << "the new window built a variant again";
+}
+
+// Issue 16: windows given one another with SetSharedRenderWindow() share their programs. The
+// second window draws with the first's program, compiling nothing; each window's image is the
+// one an unshared window draws, drawn in turn; VTK's cache, which skips binding the program it
+// bound last, has forgotten it once another window's context is made current (the other context
+// bound it); and when the first window goes, the second keeps the programs.
+TEST(ShadingPolyDataMapper, WindowsSharingAContextShareTheirPrograms)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(24);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOff();
+  light->SetPosition(-1, 1, 1);
+  struct View
+  {
+    vtkNew<vtkShadeKitEGLRenderWindow> Window;
+    vtkNew<vtkRenderer> Renderer;
+    std::vector<vtkSmartPointer<ProgramRecordingMapper>> Mappers;
+
+    void Add(vtkAlgorithmOutput* input, vtkShadeKitPolyDataMapper::Shading shading, double x)
+    {
+      auto mapper = vtkSmartPointer<ProgramRecordingMapper>::New();
+      mapper->SetInputConnection(input);
+      mapper->SetShadingModel(shading);
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->SetPosition(x, 0, 0);
+      actor->GetProperty()->SetSpecular(0.5);
+      this->Renderer->AddActor(actor);
+      this->Mappers.push_back(mapper);
+    }
+    void SetUp(vtkLight* light)
+    {
+      this->Renderer->AutomaticLightCreationOff();
+      this->Renderer->AddLight(light);
+      this->Window->SetSize(48, 24);
+      this->Window->AddRenderer(this->Renderer);
+      this->Renderer->ResetCamera();
+    }
+    std::vector<unsigned char> Pixels()
+    {
+      this->Window->Render();
+      vtkNew<vtkUnsignedCharArray> rgb;
+      this->Window->GetPixelData(0, 0, 47, 23, 1, rgb.Get(), 0);
+      return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
+    }
+  };
+  using Shading = vtkShadeKitPolyDataMapper::Shading;
+  auto twoSpheres = [&](View& v)
+  {
+    v.Add(sphere->GetOutputPort(), Shading::Phong, -1.2);
+    v.Add(sphere->GetOutputPort(), Shading::Gouraud, 1.2);
+    v.SetUp(light);
+  };
+  auto oneSphere = [&](View& v)
+  {
+    v.Add(sphere->GetOutputPort(), Shading::Phong, 0);
+    v.SetUp(light);
+  };
+  View first, second, aloneTwo, aloneOne;
+  twoSpheres(first);
+  const std::vector<unsigned char> firstImage = first.Pixels();
+  vtkShaderProgram* phong = *first.Mappers[0]->Programs.begin();
+  second.Window->SetSharedRenderWindow(first.Window);
+  oneSphere(second);
+  const std::vector<unsigned char> secondImage = second.Pixels();
+  EXPECT_EQ(second.Mappers[0]->Programs, std::set<vtkShaderProgram*>{ phong })
+    << "the second window compiled a program of its own";
+  EXPECT_EQ(second.Window->GetShaderCache(), first.Window->GetShaderCache());
+
+  twoSpheres(aloneTwo);
+  oneSphere(aloneOne);
+  EXPECT_EQ(aloneTwo.Pixels(), firstImage);
+  EXPECT_EQ(aloneOne.Pixels(), secondImage);
+  EXPECT_NE(aloneOne.Window->GetShaderCache(), first.Window->GetShaderCache());
+  EXPECT_EQ(aloneOne.Mappers[0]->Programs.count(phong), 0u) << "an unshared window used another's program";
+  for (int round = 0; round < 2; ++round)
+  {
+    EXPECT_EQ(first.Pixels(), firstImage) << "round " << round;
+    EXPECT_EQ(second.Pixels(), secondImage) << "round " << round;
+  }
+  ASSERT_NE(second.Window->GetShaderCache()->GetLastShaderBound(), nullptr);
+  first.Window->MakeCurrent();
+  EXPECT_EQ(first.Window->GetShaderCache()->GetLastShaderBound(), nullptr)
+    << "the program the second context bound would not be bound in the first";
+
+  first.Window->Finalize();
+  EXPECT_TRUE(phong->GetCompiled()) << "the first window deleted the program the second uses";
+  EXPECT_NE(second.Window->GetShaderCache(), first.Window->GetShaderCache());
+  EXPECT_EQ(second.Pixels(), secondImage) << "the first window took the programs with it";
+  EXPECT_EQ(second.Mappers[0]->Programs, std::set<vtkShaderProgram*>{ phong });
 }
 
 TEST(ShadingPolyDataMapper, EveryShadingWithOneDirectionalLight)
