@@ -263,9 +263,12 @@ private:
     e.Explicit = !syntax.Implicit && e.Group != 0xFFFE && !(!ValidVR(raw + 4) && (!text(raw[4]) || !text(raw[5])));
     if (!e.Explicit)
     {
-      // Implicit (or a VR that is not text, which vtk-dicom reads as implicit); vtk-dicom takes
-      // every group length as 4 bytes, whatever the file says.
-      e.Length = e.Element == 0x0000 ? 4 : U32(raw + 4, syntax.Big);
+      // Implicit (or a VR that is not text, which vtk-dicom reads as implicit). In an implicit
+      // syntax, and for items, vtk-dicom takes every group length as 4 bytes whatever the file
+      // says; an explicit syntax's element with a VR that is not text keeps its declared length
+      // (a fuzzed 306-byte file declared an undefined one there, and vtk-dicom asked for 4 GB).
+      const bool groupLength = e.Element == 0x0000 && (syntax.Implicit || e.Group == 0xFFFE);
+      e.Length = groupLength ? 4 : U32(raw + 4, syntax.Big);
       return Read::Element;
     }
     if (!ValidVR(raw + 4))

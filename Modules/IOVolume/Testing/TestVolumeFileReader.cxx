@@ -853,6 +853,11 @@ TEST(VolumeFileReader, DICOMLengthsAreCheckedAgainstTheFile)
                          implicitLE + LE16(0x0010) + LE16(0x0000) + LE32(0xFFFFFF00u) + LE32(12) + LE16(0x0010) +
                            LE16(0x0010) + LE32(4) + "DOE^"),
             "");
+  // In an explicit syntax a group length whose VR is not text keeps its declared length.
+  EXPECT_NE(CheckLengths("lengths_explicit_group_length.dcm",
+                         explicitLE + LE16(0x0009) + LE16(0x0000) + LE32(0x101) + std::string(8, 'x'))
+              .find("(0009,0000) at byte 160 declares 257 bytes"),
+            std::string::npos);
   EXPECT_EQ(CheckLengths("lengths_dicm_first.dcm",
                          "DICM" + Short(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1", 20)) + patient),
             "");
