@@ -13,6 +13,7 @@
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLTexture.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -165,8 +166,10 @@ std::string ScreenSpaceVaryings(const std::string& source, vtkShader::Type stage
 
 vtkShadeKitPolyDataMapper::vtkShadeKitPolyDataMapper()
 {
-  // Uploaded where the input has it: only the provoking-vertex copy does.
+  // Uploaded where the input has them: only the provoking-vertex copy does.
   this->MapDataArrayToVertexAttribute("skFaceNormalMC", vtkShadeKitProvokingMesh::FaceNormalArrayName(),
+                                      vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  this->MapDataArrayToVertexAttribute("skFaceCentroidMC", vtkShadeKitProvokingMesh::FaceCentroidArrayName(),
                                       vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
 }
 
@@ -382,10 +385,24 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
 }
 
 //------------------------------------------------------------------------------
+bool vtkShadeKitPolyDataMapper::OneColourPerFace(const vtkShadeKitShaderFeatures& f)
+{
+  return !f.ProvokingVertex && !f.Texture && !f.ThinShell && !f.Edges;
+}
+
+bool vtkShadeKitPolyDataMapper::LitWhereTheFaceIs(const vtkShadeKitShaderFeatures& f)
+{
+  return f.PointLights > 0 || f.SpotLights > 0 || f.LocalViewer;
+}
+
 bool vtkShadeKitPolyDataMapper::NormalAlone(const vtkShadeKitShaderFeatures& f)
 {
-  return f.PointLights == 0 && f.SpotLights == 0 && !f.LocalViewer && !f.ProvokingVertex && !f.Texture &&
-    !f.ThinShell && !f.Edges;
+  return OneColourPerFace(f) && !LitWhereTheFaceIs(f);
+}
+
+bool vtkShadeKitPolyDataMapper::UsesFaceCentroids(const vtkShadeKitShaderFeatures& f)
+{
+  return f.ShadingModel == Shading::Flat && f.LitPerVertex && !f.ProvokingVertex && LitWhereTheFaceIs(f);
 }
 
 bool vtkShadeKitPolyDataMapper::DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const
@@ -426,12 +443,13 @@ bool vtkShadeKitPolyDataMapper::FlatPerVertex(const vtkShadeKitShaderFeatures& f
     // OpenGL's GL_FLAT is this: each vertex lit with its own normal, the last one's colour kept.
     return vertexNormals;
   }
-  // The centroid rule, on the copy whose provoking vertices carry the faces' normals: the same
-  // colour where it depends on the normal alone (the copy's vertex is not the centroid) and no
+  // The centroid rule, on the copy whose provoking vertices carry the faces' normals, and their
+  // centroids where the colour depends on where the face is lit: the same colour, where no
   // vertex colours are averaged.
-  return NormalAlone(f) && !pointColours && this->CurrentInput != nullptr &&
+  return OneColourPerFace(f) && !pointColours && this->CurrentInput != nullptr &&
     this->CurrentInput == this->ProvokingCopy.Get() && this->BuffersSource == this->CurrentInput &&
-    this->VBOs->GetNumberOfComponents("skFaceNormalMC") == 3;
+    this->VBOs->GetNumberOfComponents("skFaceNormalMC") == 3 &&
+    (!LitWhereTheFaceIs(f) || this->VBOs->GetNumberOfComponents("skFaceCentroidMC") == 3);
 }
 
 //------------------------------------------------------------------------------
@@ -455,16 +473,12 @@ bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* a
   {
     return false;
   }
-  if (this->LightingModelOf(ren).LocalViewer)
+  if (this->CopyNeedsCentroids(ren))
   {
-    return false;
-  }
-  for (const vtkShadeKitLight& light : this->LightsOf(ren))
-  {
-    if (light.IsPositional())
-    {
-      return false;
-    }
+    // Where the face's colour depends on where it is lit, the alternative is the geometry
+    // shader, which costs more at every density (on llvmpipe 1.87 of stock VTK's frame against
+    // 1.13 per vertex at 32 triangles a pixel).
+    return true;
   }
   // Auto: per vertex below 4 triangles a pixel, where it costs less than per fragment (on
   // llvmpipe, 0.83 of stock VTK against 0.91 at 2 triangles a pixel, 0.91 against 0.93 at 3,
@@ -472,6 +486,17 @@ bool vtkShadeKitPolyDataMapper::WantsProvokingCopy(vtkRenderer* ren, vtkActor* a
   // threshold does not build it again and again.
   const bool made = this->ProvokingCopy && this->ProvokingSource == this->CurrentInput;
   return this->FlatWhere == FlatLighting::PerVertex || !this->DenseOnScreen(ren, act, made ? 8.0 : 4.0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkShadeKitPolyDataMapper::CopyNeedsCentroids(vtkRenderer* ren) const
+{
+  if (this->LightingModelOf(ren).LocalViewer)
+  {
+    return true;
+  }
+  const std::vector<vtkShadeKitLight> lights = this->LightsOf(ren);
+  return std::any_of(lights.begin(), lights.end(), [](const vtkShadeKitLight& light) { return light.IsPositional(); });
 }
 
 //------------------------------------------------------------------------------
@@ -494,10 +519,14 @@ void vtkShadeKitPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   this->UserInput = this->CurrentInput;
   if (this->WantsProvokingCopy(ren, act))
   {
+    // The centroids only where the lights or the viewer need them; once added, kept.
+    const bool centroids = this->CopyNeedsCentroids(ren);
     if (!this->ProvokingCopy || this->ProvokingSource != this->CurrentInput ||
-        this->ProvokingSourceTime != this->CurrentInput->GetMTime())
+        this->ProvokingSourceTime != this->CurrentInput->GetMTime() ||
+        (centroids &&
+         !this->ProvokingCopy->GetPointData()->GetArray(vtkShadeKitProvokingMesh::FaceCentroidArrayName())))
     {
-      this->ProvokingCopy = vtkShadeKitProvokingMesh::Build(this->CurrentInput);
+      this->ProvokingCopy = vtkShadeKitProvokingMesh::Build(this->CurrentInput, centroids);
       this->ProvokingSource = this->CurrentInput;
       this->ProvokingSourceTime = this->CurrentInput->GetMTime();
     }
@@ -706,12 +735,21 @@ void vtkShadeKitPolyDataMapper::LightPerVertex(std::map<vtkShader::Type, vtkShad
       outputs += "uniform mat3 normalMatrix;\n";
     }
   }
+  // Lit at the face's centroid where that matters: the copy's offset to it, scaled as VTK
+  // scaled the positions it uploaded (skVertexScale), added to the provoking vertex's.
+  const bool centroids = UsesFaceCentroids(features);
+  if (centroids)
+  {
+    outputs += "in vec3 skFaceCentroidMC;\nuniform vec3 skVertexScale;\n";
+  }
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
                                vtkShadeKitShaderBuilder::LightingSource(features) + "\n" + outputs);
   vtkShaderProgram::Substitute(
     vs, "//VTK::Light::Impl",
-    std::string(features.TwoSided ? "" : "  vec3 skBackColour;\n") + "  sk_vertex_colours(vertexVCVSOutput.xyz, " +
-      (faceNormals ? "normalMatrix * skFaceNormalMC" : "normalVCVSOutput") + ", " +
+    std::string(features.TwoSided ? "" : "  vec3 skBackColour;\n") + "  sk_vertex_colours(" +
+      (centroids ? "(MCVCMatrix * vec4(vertexMC.xyz + skVertexScale * skFaceCentroidMC, 1.0)).xyz"
+                 : "vertexVCVSOutput.xyz") +
+      ", " + (faceNormals ? "normalMatrix * skFaceNormalMC" : "normalVCVSOutput") + ", " +
       (features.ExternalColours ? "scalarColor.rgb" : "vec3(0.0)") + ", skFrontColourVSOutput, " +
       (features.TwoSided ? "skBackColourVSOutput" : "skBackColour") + ");\n" + copies);
   shaders[vtkShader::Vertex]->SetSource(vs);
@@ -992,6 +1030,21 @@ void vtkShadeKitPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cel
     {
       program->SetUniform1fv(u.Name.c_str(), count, u.Values.data());
     }
+  }
+  if (UsesFaceCentroids(draw.Features))
+  {
+    // The scale VTK applied to the positions it uploaded (vtkOpenGLVertexBufferObject's
+    // coordinate shift and scale, for precision far from the origin), per axis.
+    vtkOpenGLVertexBufferObject* positions = this->VBOs->GetVBO("vertexMC");
+    float scale[3] = { 1.0f, 1.0f, 1.0f };
+    if (positions && positions->GetCoordShiftAndScaleEnabled() && positions->GetScale().size() == 3)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        scale[c] = static_cast<float>(positions->GetScale()[static_cast<size_t>(c)]);
+      }
+    }
+    program->SetUniform3f("skVertexScale", scale);
   }
 }
 

@@ -103,15 +103,18 @@ public:
    * - PerFace: once per triangle, in a geometry shader; any light and rule.
    * - PerVertex: in the vertex shader, at each triangle's provoking vertex, the colour a flat
    *   varying, no geometry shader. Under the centroid rule the mapper draws a copy of the mesh
-   *   in which every triangle has a provoking vertex of its own carrying the face's normal
-   *   (vtkShadeKitProvokingMesh: about one more vertex per vertex, the same triangles in the same
-   *   order), where the normal alone counts and the mesh is triangles only; under the
-   *   ProvokingVertex rule the mesh itself, where its normals are uploaded. Else per face.
+   *   in which every triangle has a provoking vertex of its own carrying the face's normal, and
+   *   under point or spot lights or a local viewer the offset to the face's centroid, where it
+   *   is lit (vtkShadeKitProvokingMesh: about one more vertex per vertex, the same triangles in
+   *   the same order), where the face has one colour (no vertex colours, textures, thin shells
+   *   or edges) and the mesh is triangles only; under the ProvokingVertex rule the mesh itself,
+   *   where its normals are uploaded. Else per face.
    * - PerFragment: at each fragment, with the face's normal from the screen derivatives of its
    *   position, where the normal alone counts; else per face.
    * - Auto (the default): where the normal alone counts, per vertex up to 4 triangles for each
    *   pixel the mesh covers (a copy once made is kept up to 8), per fragment above; for a mesh
-   *   the copy cannot be made of, per fragment from a triangle for every 2 pixels; under the
+   *   the copy cannot be made of, per fragment from a triangle for every 2 pixels; where the
+   *   colour depends on where the face is lit, per vertex at any density; under the
    *   ProvokingVertex rule per vertex, where the normals are uploaded; else per face.
    * On llvmpipe, at 5 pixels a triangle, per vertex is 0.68 of stock VTK's frame, per face 0.80
    * and per fragment 0.96; at 32 triangles a pixel 1.13, 1.87 and 0.91.
@@ -223,8 +226,16 @@ private:
   // Flat shading's choice (SetFlatLighting) for triangles without colours of their own.
   bool FlatPerFragment(const vtkShadeKitShaderFeatures& f, vtkRenderer* ren, vtkActor* act);
   bool FlatPerVertex(const vtkShadeKitShaderFeatures& f, bool pointColours, bool vertexNormals) const;
-  // Whether a flat face's colour depends on its normal alone, the same at each of its points.
+  // Whether a flat face has one colour, the same at each of its points (the centroid rule, no
+  // texture, thin shell or edges); whether that colour depends on where the face is (point and
+  // spot lights, a local viewer); and whether it depends on its normal alone.
+  static bool OneColourPerFace(const vtkShadeKitShaderFeatures& f);
+  static bool LitWhereTheFaceIs(const vtkShadeKitShaderFeatures& f);
   static bool NormalAlone(const vtkShadeKitShaderFeatures& f);
+  // Whether this draw lights the provoking-vertex copy at the faces' centroids.
+  static bool UsesFaceCentroids(const vtkShadeKitShaderFeatures& f);
+  // Whether the copy needs the faces' centroids: a positional light or a local viewer.
+  bool CopyNeedsCentroids(vtkRenderer* ren) const;
   // Whether the mesh has at least this many triangles for each pixel it covers.
   bool DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const;
   // Whether this draw of the actor is one for the provoking-vertex copy (RenderPieceStart).

@@ -67,7 +67,7 @@ bool RotateCorners(vtkCellArray* polys, vtkIdType points, Id* out, vtkIdList* co
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPolyData> vtkShadeKitProvokingMesh::Build(vtkPolyData* mesh)
+vtkSmartPointer<vtkPolyData> vtkShadeKitProvokingMesh::Build(vtkPolyData* mesh, bool centroids)
 {
   if (!Accepts(mesh))
   {
@@ -116,12 +116,19 @@ vtkSmartPointer<vtkPolyData> vtkShadeKitProvokingMesh::Build(vtkPolyData* mesh)
   copyPolys->SetData(3, connectivity);
   copy->SetPolys(copyPolys);
 
-  // Each triangle's unit normal at its last vertex, from its corners in double precision.
-  vtkNew<vtkFloatArray> faceNormals;
-  faceNormals->SetName(FaceNormalArrayName());
-  faceNormals->SetNumberOfComponents(3);
-  faceNormals->SetNumberOfTuples(total);
-  faceNormals->Fill(0.0);
+  // Each triangle's unit normal at its last vertex, from its corners in double precision, and
+  // where asked the offset from that vertex to its centroid.
+  const auto perPoint = [total](const char* name)
+  {
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName(name);
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(total);
+    array->Fill(0.0);
+    return array;
+  };
+  const auto faceNormals = perPoint(FaceNormalArrayName());
+  const auto centroidOffsets = centroids ? perPoint(FaceCentroidArrayName()) : nullptr;
   for (vtkIdType t = 0; t < triangles; ++t)
   {
     vtkIdType count = 0;
@@ -140,7 +147,25 @@ vtkSmartPointer<vtkPolyData> vtkShadeKitProvokingMesh::Build(vtkPolyData* mesh)
     {
       faceNormals->SetTuple3(c[2], n[0] / length, n[1] / length, n[2] / length);
     }
+    if (centroidOffsets)
+    {
+      // (p0 + p1 + p2) / 3 - p2, from differences: no loss for a small triangle far from the
+      // origin. (Zero, as the normal, where a corner is not finite: such a face draws nothing.)
+      double offset[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        offset[k] = ((p[0][k] - p[2][k]) + (p[1][k] - p[2][k])) / 3.0;
+      }
+      if (std::isfinite(offset[0]) && std::isfinite(offset[1]) && std::isfinite(offset[2]))
+      {
+        centroidOffsets->SetTuple(c[2], offset);
+      }
+    }
   }
   pointData->AddArray(faceNormals);
+  if (centroidOffsets)
+  {
+    pointData->AddArray(centroidOffsets);
+  }
   return copy;
 }

@@ -16,6 +16,13 @@
  * array copied to the added points, and the array FaceNormalArrayName(): at a triangle's
  * provoking vertex, its unit normal (from its corners, in double precision), zero at a vertex
  * that provokes no triangle (and for a triangle of zero area, which draws nothing).
+ *
+ * Where the colour also depends on where the face is lit (point and spot lights, a local
+ * viewer), Build(mesh, true) adds FaceCentroidArrayName(): at a triangle's provoking vertex, the
+ * vector from that vertex to the triangle's centroid (in double precision, stored as floats),
+ * zero elsewhere. An offset rather than the centroid itself, so that the vertex shader can add
+ * it to the position VTK uploaded (shifted and scaled for precision far from the origin) after
+ * scaling it alike, with no loss of precision far from the origin.
  */
 #ifndef vtkShadeKitProvokingMesh_h
 #define vtkShadeKitProvokingMesh_h
@@ -30,12 +37,14 @@ class SHADEKITRENDERINGSHADING_EXPORT vtkShadeKitProvokingMesh
 public:
   /**
    * The copy of `mesh`, or nullptr where the mesh is not made of triangles alone (vertices,
-   * lines, strips or polygons of other sizes) or has none.
+   * lines, strips or polygons of other sizes) or has none. `centroids`: add the array
+   * FaceCentroidArrayName().
    */
-  static vtkSmartPointer<vtkPolyData> Build(vtkPolyData* mesh);
+  static vtkSmartPointer<vtkPolyData> Build(vtkPolyData* mesh, bool centroids = false);
   /** Whether Build() accepts `mesh`: triangles and nothing else. */
   static bool Accepts(vtkPolyData* mesh);
   static const char* FaceNormalArrayName() { return "vtkShadeKitFaceNormal"; }
+  static const char* FaceCentroidArrayName() { return "vtkShadeKitFaceCentroidOffset"; }
 };
 
 #endif

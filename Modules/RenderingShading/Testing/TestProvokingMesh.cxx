@@ -203,4 +203,61 @@ TEST(ProvokingMesh, RefusesWhatIsNotTrianglesAndKeepsDegenerateOnesFinite)
   double n[3];
   normals->GetTuple(Triangle(copy, 2)[2], n);
   EXPECT_NEAR(n[2], 1.0, 1e-12);
+  EXPECT_EQ(copy->GetPointData()->GetArray(vtkShadeKitProvokingMesh::FaceCentroidArrayName()), nullptr)
+    << "the centroids only where asked";
+  copy = vtkShadeKitProvokingMesh::Build(degenerate, true);
+  ASSERT_NE(copy, nullptr);
+  vtkDataArray* offsets = copy->GetPointData()->GetArray(vtkShadeKitProvokingMesh::FaceCentroidArrayName());
+  ASSERT_NE(offsets, nullptr);
+  double offset[3];
+  offsets->GetTuple(Triangle(copy, 1)[2], offset);
+  EXPECT_EQ(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2], 0.0) << "no NaN";
+}
+
+TEST(ProvokingMesh, CarriesTheOffsetToEachFacesCentroidWhereAsked)
+{
+  // A sphere of radius 1e-3 whose centre is 1e7 from the origin: the offsets from differences of
+  // the corners, as exact as floats hold them, though the centroid itself in floats is not.
+  vtkSmartPointer<vtkPolyData> mesh = Sphere(16);
+  vtkNew<vtkPoints> far;
+  far->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    far->InsertNextPoint(1e7 + 1e-3 * p[0], -1e7 + 1e-3 * p[1], 1e-3 * p[2]);
+  }
+  mesh->SetPoints(far);
+  vtkSmartPointer<vtkPolyData> copy = vtkShadeKitProvokingMesh::Build(mesh, true);
+  ASSERT_NE(copy, nullptr);
+  vtkDataArray* offsets = copy->GetPointData()->GetArray(vtkShadeKitProvokingMesh::FaceCentroidArrayName());
+  ASSERT_NE(offsets, nullptr);
+  ASSERT_EQ(offsets->GetNumberOfComponents(), 3);
+  ASSERT_EQ(offsets->GetNumberOfTuples(), copy->GetNumberOfPoints());
+  std::vector<char> provoking(static_cast<size_t>(copy->GetNumberOfPoints()), 0);
+  for (vtkIdType t = 0; t < copy->GetNumberOfPolys(); ++t)
+  {
+    const auto corners = Triangle(copy, t);
+    provoking[static_cast<size_t>(corners[2])] = 1;
+    double p[3][3], offset[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      copy->GetPoint(corners[k], p[k]);
+    }
+    offsets->GetTuple(corners[2], offset);
+    for (int c = 0; c < 3; ++c)
+    {
+      const double expected = ((p[0][c] - p[2][c]) + (p[1][c] - p[2][c])) / 3.0;
+      EXPECT_NEAR(offset[c], expected, 1e-7 * 1e-3) << "triangle " << t;
+    }
+  }
+  for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+  {
+    if (!provoking[static_cast<size_t>(i)])
+    {
+      double offset[3];
+      offsets->GetTuple(i, offset);
+      EXPECT_EQ(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2], 0.0) << "point " << i;
+    }
+  }
 }

@@ -288,18 +288,23 @@ TEST(ShadingAccuracy, EveryShadingReflectionAndLightMatchesTheCore)
 TEST(ShadingAccuracy, FlatIsOneColourPerFaceWhateverThePropertySays)
 {
   // SetShadingModelToFlat() on a mesh with vertex normals and a Gouraud property: still the face
-  // lit once at its centroid, by a point light (whose direction differs across the face).
+  // lit once at its centroid, by a point light (whose direction differs across the face), at
+  // each triangle's provoking vertex of the copy (the default) and in the geometry shader.
   Scene scene(Sphere(12));
   scene.LookFrom(vec3(0, 0, 5), true);
   scene.SetLight("point");
   scene.Actor->GetProperty()->SetInterpolationToGouraud();
   scene.Mapper->SetShadingModelToFlat();
-  double worst = 0;
-  int covered = 0;
-  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
-  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+  for (auto where : { vtkShadeKitPolyDataMapper::FlatLighting::Auto, vtkShadeKitPolyDataMapper::FlatLighting::PerFace })
+  {
+    scene.Mapper->SetFlatLighting(where);
+    double worst = 0;
+    int covered = 0;
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
+    EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerFragment);
+    EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos) << "no lighting per fragment";
+  }
   EXPECT_NE(scene.Mapper->GetLastGeometryShader().find("sk_face_colours(vertexVCVSOutput"), std::string::npos);
-  EXPECT_EQ(scene.Mapper->GetLastFragmentShader().find("sk_shade("), std::string::npos) << "no lighting per fragment";
 }
 
 // A sphere seen from +z in parallel projection, lit flat by the directional light.
@@ -424,18 +429,52 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   const double largest = LargestDifference(perVertex, perFace, &lit);
   EXPECT_GT(lit, 5000);
   EXPECT_LE(largest, 1.0 / 255) << "per vertex against per face, largest difference " << largest * 255 << "/255";
+  // The same with a point light, lit at the faces' centroids.
+  scene.SetLight("point");
+  scene.Mapper->SetFlatLighting(Where::PerVertex);
+  const auto pointPerVertex = scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  scene.Mapper->SetFlatLighting(Where::PerFace);
+  const auto pointPerFace = scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  const double largestPoint = LargestDifference(pointPerVertex, pointPerFace, &lit);
+  EXPECT_GT(lit, 5000);
+  EXPECT_LE(largestPoint, 1.0 / 255) << "a point light, per vertex against per face, largest difference "
+                                     << largestPoint * 255 << "/255";
   scene.Actor->SetOrientation(0, 0, 0);
   vtkShadeKitLightingModel oneSided;
   oneSided.GlobalAmbient = vec3(0.2);
   scene.Mapper->SetLightingModel(oneSided);
 
-  // A point light: the colour depends on where the face is lit, so per face.
+  // Point and spot lights: the colour depends on where the face is lit, so the copy carries the
+  // offset from each provoking vertex to its face's centroid, and each face is lit there.
   scene.Mapper->SetFlatLighting(Where::PerVertex);
-  scene.SetLight("point");
   double worst = 0;
   int covered = 0;
-  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
-  EXPECT_FALSE(scene.Mapper->GetLastFeatures().LitPerVertex) << "a point light: per face";
+  for (const char* light : { "point", "spot" })
+  {
+    scene.SetLight(light);
+    EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << light << ": worst " << worst * 255 << "/255";
+    EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex) << light;
+    EXPECT_TRUE(scene.Mapper->GetLastGeometryShader().empty()) << light;
+    EXPECT_NE(scene.Mapper->GetLastVertexShader().find("vertexMC.xyz + skVertexScale * skFaceCentroidMC"),
+              std::string::npos)
+      << light;
+  }
+  // A local viewer, in perspective: the view direction from the centroid too.
+  vtkShadeKitLightingModel local = oneSided;
+  local.LocalViewer = true;
+  scene.Mapper->SetLightingModel(local);
+  scene.LookFrom(vec3(0, 0, 5), false);
+  scene.SetLight("directional");
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "local viewer: worst " << worst * 255;
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LocalViewer);
+  scene.Mapper->SetLightingModel(oneSided);
+  scene.LookFrom(vec3(0, 0, 5), true);
+  // With directional lights and an infinite viewer the centroids are not read.
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetLastVertexShader().find("skFaceCentroidMC"), std::string::npos);
 
   // Auto: 760 triangles, per vertex; 79600, per fragment.
   scene.SetLight("directional");
@@ -447,6 +486,10 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   dense.Render();
   EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerFragment);
   EXPECT_FALSE(dense.Mapper->GetLastFeatures().LitPerVertex);
+  // With a point light, per vertex at any density: the alternative is the geometry shader.
+  dense.SetLight("point");
+  dense.Render();
+  EXPECT_TRUE(dense.Mapper->GetLastFeatures().LitPerVertex);
   // About a triangle a pixel (7080 over some 6600): per vertex. Zoomed out to 6 a pixel it
   // keeps the copy it made (up to 8); at 10, per fragment; back at 6 it does not make it again
   // (from 4); at 1, per vertex again.
@@ -479,6 +522,44 @@ TEST(ShadingAccuracy, FlatPerVertexIsTheFacesColour)
   scalars.Render();
   EXPECT_FALSE(scalars.Mapper->GetLastFeatures().LitPerVertex);
   EXPECT_FALSE(scalars.Mapper->GetLastGeometryShader().empty());
+}
+
+// Far from the origin and large, VTK uploads positions shifted and scaled (by 1 / the mesh's size
+// per axis): the centroid offsets must be scaled alike. A sphere of radius 100 whose centre is
+// 4e6 from the origin, lit flat by a point light near it, per vertex, against the core.
+TEST(ShadingAccuracy, FlatPerVertexFarFromTheOriginIsLitAtTheCentroids)
+{
+  const double centre[3] = { 4.0e6, -3.0e6, 2.0e6 };
+  vtkSmartPointer<vtkPolyData> mesh = Sphere(12);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    mesh->GetPoints()->SetPoint(i, centre[0] + 100 * p[0], centre[1] + 100 * p[1], centre[2] + 100 * p[2]);
+  }
+  Scene scene(mesh);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(centre[0], centre[1], centre[2] + 500);
+  camera->SetFocalPoint(centre);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelProjection(true);
+  camera->SetParallelScale(110);
+  scene.Renderer->ResetCameraClippingRange();
+  scene.Renderer->RemoveAllLights();
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOn();
+  light->SetConeAngle(180);
+  light->SetPosition(centre[0] + 90, centre[1] + 60, centre[2] + 130);
+  light->SetFocalPoint(centre);
+  scene.Renderer->AddLight(light);
+  scene.Mapper->SetShadingModelToFlat();
+  scene.Mapper->SetFlatLighting(vtkShadeKitPolyDataMapper::FlatLighting::PerVertex);
+  double worst = 0;
+  int covered = 0;
+  EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << "worst " << worst * 255 << "/255";
+  EXPECT_GT(covered, 5000); // a polygon of 12 sides in a disc of 6620 pixels
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
 }
 
 TEST(ShadingAccuracy, FlatWithTheProvokingVertexRuleIsGLFlat)
@@ -628,9 +709,10 @@ TEST(ShadingAccuracy, TheAllFeaturesVariantDrawsTheSameImage)
     int covered = 0;
     EXPECT_GE(scene.FractionWithin(2.0 / 255, &worst, &covered), 0.999) << Name(shading) << " worst " << worst * 255;
     EXPECT_TRUE(scene.Mapper->GetLastFeatures().AllFeatures);
-    const std::string lit = ChunkCode(shading == Shading::Phong       ? scene.Mapper->GetLastFragmentShader()
-                                        : shading == Shading::Gouraud ? scene.Mapper->GetLastVertexShader()
-                                                                      : scene.Mapper->GetLastGeometryShader());
+    // (Flat lights this coarse mesh per vertex.)
+    EXPECT_EQ(scene.Mapper->GetLastFeatures().LitPerVertex, shading == Shading::Flat);
+    const std::string lit = ChunkCode(shading == Shading::Phong ? scene.Mapper->GetLastFragmentShader()
+                                                                : scene.Mapper->GetLastVertexShader());
     for (const char* code : { "sk_spot(", "sk_attenuation(", "skEmission", "skGlobalAmbient", "skSpotAmbient" })
     {
       EXPECT_NE(lit.find(code), std::string::npos) << Name(shading) << ": " << code;
