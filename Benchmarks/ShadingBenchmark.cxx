@@ -1,12 +1,11 @@
 // Frame time of each ShadeKit shading model against VTK's stock vtkOpenGLPolyDataMapper, on the
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
-// and machine; of flat shading lit per face, per vertex and per fragment; of ShadeKit's
-// specialised shaders against its all-features variant (the same image); and what keeping the
-// light counts in the feature key costs and saves; and the first frame of a new window, with a
-// context of its own and sharing another's programs. A frame is Render() and reading the pixels
-// back (which waits for the driver). The contenders of a benchmark draw in turn in one window,
-// frame for frame, and each is reported as its ratio to the first in the same rounds: see
-// MeasureInTurn.
+// and machine; of flat shading lit per face, per vertex and per fragment, and per face and per
+// vertex under a point light; of ShadeKit's specialised shaders against its all-features variant
+// (the same image); and what keeping the light counts in the feature key costs and saves; and
+// the first frame of a new window, with a context of its own and sharing another's programs. A frame is Render() and
+// reading the pixels back (which waits for the driver). The contenders of a benchmark draw in turn in one window, frame
+// for frame, and each is reported as its ratio to the first in the same rounds: see MeasureInTurn.
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitPolyDataMapper.h"
 
@@ -220,6 +219,29 @@ void FlatLighting(benchmark::State& state)
                 static_cast<int>(state.range(1)));
 }
 
+// Flat shading under a point light, where a face's colour depends on where it is lit: per face (a
+// geometry shader) against per vertex (the provoking-vertex copy, lit at each face's centroid),
+// with stock VTK and Gouraud under the same light. (Per fragment is not the face's one colour
+// there.) range(0): image size; range(1): sphere resolution.
+void FlatPointLight(benchmark::State& state)
+{
+  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
+  const auto flat = [](Where where)
+  {
+    auto mapper = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
+    mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Flat);
+    mapper->SetFlatLighting(where);
+    return vtkSmartPointer<vtkOpenGLPolyDataMapper>(mapper);
+  };
+  const std::vector<Contender> contenders = {
+    { "stock", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG },
+    { "gouraud", ShadeKitMapper(Models[2], true), VTK_GOURAUD },
+    { "per_face", flat(Where::PerFace), VTK_FLAT },
+    { "per_vertex", flat(Where::PerVertex), VTK_FLAT },
+  };
+  MeasureInTurn(state, contenders, { Light(true) }, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+}
+
 // Each model's all-features variant, then its specialised shaders, in turn; range(0): 2 flat, 3
 // Gouraud, 4 Phong; range(1): image size; range(2): sphere resolution. A directional and a
 // point light with Blinn specular: the all-features variant adds attenuation, the spot cone,
@@ -351,6 +373,7 @@ void NewWindow(benchmark::State& state)
 
 BENCHMARK(ShadingModels)->Apply(Matrix);
 BENCHMARK(FlatLighting)->Apply(Matrix);
+BENCHMARK(FlatPointLight)->Apply(Matrix);
 BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
 BENCHMARK(LightCount)->Apply(LightCountMatrix);
 BENCHMARK(NewWindow)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);

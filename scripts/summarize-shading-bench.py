@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Prints the shading benchmark: for each image size and triangle count, stock VTK's median ms per
 frame and each ShadeKit model's, with its ratio to stock VTK measured frame for frame in the same
-rounds; then flat shading lit per face, per vertex and per fragment, and each model's specialised
+rounds; then flat shading lit per face, per vertex and per fragment (and per face and per vertex
+under a point light), and each model's specialised
 shaders against its all-features variant, the same way; and the first frame of a new window with
 a context of its own and sharing another window's programs.
 Where the file holds repetitions, their medians."""
@@ -14,6 +15,7 @@ names = {2: "flat", 3: "gouraud", 4: "phong"}
 flat_places = ["gouraud", "per_face", "per_vertex", "per_fragment"]
 rows = {}
 flat_rows = {}
+point_rows = {}
 variants = {}
 new_window = None
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
@@ -26,6 +28,10 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     m = re.match(r"FlatLighting/(\d+)/(\d+)", b["run_name"])
     if m:
         flat_rows[tuple(map(int, m.groups()))] = b
+        continue
+    m = re.match(r"FlatPointLight/(\d+)/(\d+)", b["run_name"])
+    if m:
+        point_rows[tuple(map(int, m.groups()))] = b
         continue
     m = re.match(r"Specialisation/(\d+)/(\d+)/(\d+)", b["run_name"])
     if m:
@@ -57,6 +63,12 @@ if flat_rows:
     print("Flat shading by where it is lit, ms per frame (ratio to stock VTK):")
     print()
     against_stock(flat_rows, flat_places)
+
+if point_rows:
+    print()
+    print("Flat shading under a point light, ms per frame (ratio to stock VTK under the same light):")
+    print()
+    against_stock(point_rows, ["gouraud", "per_face", "per_vertex"])
 
 if variants:
     present = sorted({m for _, _, m in variants})
