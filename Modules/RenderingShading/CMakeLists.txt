@@ -22,6 +22,7 @@ vtk_module_add_module(ShadeKit::RenderingShading
     vtkShadeKitShadowingPass
     vtkShadeKitMipmapTexture
     vtkShadeKitProvokingMesh
+    vtkShadeKitClosedSurface
   HEADERS
     vtkShadeKitShaderChunks.h
   SOURCES

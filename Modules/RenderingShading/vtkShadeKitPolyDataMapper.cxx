@@ -12,9 +12,12 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderPass.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkOpenGLTexture.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -545,6 +548,102 @@ void vtkShadeKitPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   this->Superclass::RenderPieceStart(ren, act);
 }
 
+//------------------------------------------------------------------------------
+void vtkShadeKitPolyDataMapper::SetClosedSurfaceCulling(bool on)
+{
+  this->CullClosed = on;
+  this->Modified();
+}
+
+vtkShadeKitClosedSurface::Facing vtkShadeKitPolyDataMapper::FacingOf(vtkPolyData* input) const
+{
+  // A pass over the polygons and points: once per input and change, not per frame.
+  if (input != this->FacingInput || !input || input->GetMTime() != this->FacingTime)
+  {
+    this->FacingInput = input;
+    this->FacingTime = input ? input->GetMTime() : 0;
+    this->Facing = vtkShadeKitClosedSurface::Classify(input);
+  }
+  return this->Facing;
+}
+
+vtkShadeKitPolyDataMapper::Culling vtkShadeKitPolyDataMapper::HiddenFaces(vtkRenderer* ren, vtkActor* act)
+{
+  // (The input as given: the provoking-vertex copy is the same surface, its points duplicated.)
+  vtkPolyData* input = this->UserInput ? this->UserInput : this->CurrentInput;
+  vtkProperty* property = act->GetProperty();
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  // Where a face turned away could show: through a translucent front, in a wireframe, past a
+  // clipping plane, without the depth test; what a selection or the property decides is theirs.
+  if (!this->CullClosed || !input || !window || ren->GetSelector() || act->GetForceOpaque() ||
+      !act->HasOpaqueGeometry() || this->GetNumberOfTextures(act) != (act->GetTexture() ? 1u : 0u) ||
+      this->Extras.EdgeOpacity >= 0.0 || property->GetRepresentation() != VTK_SURFACE ||
+      property->GetEdgeVisibility() || property->GetVertexVisibility() || property->GetBackfaceCulling() ||
+      property->GetFrontfaceCulling() || (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0) ||
+      !window->GetState()->GetEnumState(GL_DEPTH_TEST) || input->GetNumberOfVerts() > 0 ||
+      input->GetNumberOfLines() > 0 || input->GetNumberOfStrips() > 0)
+  {
+    return Culling::None;
+  }
+  const vtkShadeKitClosedSurface::Facing facing = this->FacingOf(input);
+  if (facing == vtkShadeKitClosedSurface::Facing::None)
+  {
+    return Culling::None;
+  }
+  // The viewer outside every volume, and the near plane cutting none: the bounding box, in eye
+  // coordinates, wholly beyond the near plane (for a parallel projection the rays start there).
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> modelView;
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), modelView);
+  const double nearDistance = camera->GetClippingRange()[0];
+  double bounds[6];
+  input->GetBounds(bounds);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + ((corner >> 2) & 1)], 1.0 };
+    double eye[4];
+    modelView->MultiplyPoint(p, eye);
+    if (!(eye[2] < -nearDistance * (1.0 + 1e-6)) || !std::isfinite(eye[2]))
+    {
+      return Culling::None;
+    }
+  }
+  // Which side GL calls front: an outward face seen from outside is counter-clockwise on screen,
+  // GL's front, where model to clip coordinates reverse handedness (VTK's camera does: the
+  // Jacobian of a projective map has the sign of its matrix's determinant); a mirroring actor or
+  // projection turns it the other way.
+  vtkNew<vtkMatrix4x4> modelClip;
+  vtkMatrix4x4::Multiply4x4(camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
+                            act->GetMatrix(), modelClip);
+  const double determinant = modelClip->Determinant();
+  if (!(determinant != 0.0) || !std::isfinite(determinant))
+  {
+    return Culling::None;
+  }
+  const bool outwardIsFront = determinant < 0.0;
+  const bool outward = facing == vtkShadeKitClosedSurface::Facing::Outward;
+  return outward == outwardIsFront ? Culling::BackFaces : Culling::FrontFaces;
+}
+
+void vtkShadeKitPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
+{
+  this->LastCulling = this->HiddenFaces(ren, act);
+  if (this->LastCulling == Culling::None)
+  {
+    this->Superclass::RenderPieceDraw(ren, act);
+    return;
+  }
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  vtkOpenGLState::ScopedglEnableDisable culling(state, GL_CULL_FACE);
+  int mode = GL_BACK;
+  state->vtkglGetIntegerv(GL_CULL_FACE_MODE, &mode);
+  state->vtkglCullFace(this->LastCulling == Culling::BackFaces ? GL_BACK : GL_FRONT);
+  state->vtkglEnable(GL_CULL_FACE);
+  this->Superclass::RenderPieceDraw(ren, act);
+  state->vtkglCullFace(static_cast<unsigned int>(mode));
+}
+
+//------------------------------------------------------------------------------
 bool vtkShadeKitPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   // Going from the input to its copy or back rebuilds them whatever the times say.

@@ -40,6 +40,7 @@
 
 #include "ShadeKitRenderingShadingModule.h" // for the export macro
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkShadeKitClosedSurface.h"  // for FacingOf
 #include "vtkShadeKitShaderFeatures.h" // for the feature key
 #include "vtkSmartPointer.h"           // for the provoking-vertex copy
 
@@ -173,6 +174,31 @@ public:
   TextureMode GetTextureMode() const { return this->EnvironmentMode; }
   ///@}
 
+  ///@{
+  /**
+   * Closed-surface culling (on by default): an opaque mesh of polygons alone that closes up
+   * into surfaces all facing one way (vtkShadeKitClosedSurface, judged once per input and
+   * change), seen from outside with nothing cutting into it, is drawn without the faces turned
+   * away from the viewer, which lie behind the others: the same image for less work (on
+   * llvmpipe about half the frame where the triangles are small). Taken where the draw is
+   * opaque (not forced), a surface (no wireframe, points, edges or vertices drawn over it),
+   * depth-tested, without clipping planes, outside a hardware selection, with the property's
+   * own culling off, and where the mesh's bounding box lies wholly beyond the near clipping
+   * plane (so the viewer is outside every volume and the plane cuts none); the face culled
+   * follows the mesh's facing and the handedness of the actor's and camera's transforms.
+   */
+  void SetClosedSurfaceCulling(bool on);
+  bool GetClosedSurfaceCulling() const { return this->CullClosed; }
+  enum class Culling
+  {
+    None,
+    BackFaces, // GL_BACK
+    FrontFaces // GL_FRONT
+  };
+  /** What the last draw culled. */
+  Culling GetLastCulling() const { return this->LastCulling; }
+  ///@}
+
   /** The features of the last shader built. */
   const vtkShadeKitShaderFeatures& GetLastFeatures() const { return this->LastFeatures; }
   /** The complete vertex and fragment shaders last built for triangles (for --dump-shaders). */
@@ -194,6 +220,8 @@ protected:
   // Draws the provoking-vertex copy of the input in its place where flat shading lights per
   // vertex (SetFlatLighting).
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  // Culls the hidden side of a closed surface (SetClosedSurfaceCulling) around VTK's draw.
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
@@ -240,6 +268,10 @@ private:
   bool DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const;
   // Whether this draw of the actor is one for the provoking-vertex copy (RenderPieceStart).
   bool WantsProvokingCopy(vtkRenderer* ren, vtkActor* act) const;
+  // The faces this draw can leave out (SetClosedSurfaceCulling).
+  Culling HiddenFaces(vtkRenderer* ren, vtkActor* act);
+  // vtkShadeKitClosedSurface::Classify(input), remembered for the input and its modification time.
+  vtkShadeKitClosedSurface::Facing FacingOf(vtkPolyData* input) const;
   // vtkShadeKitProvokingMesh::Accepts(input), remembered for the input and its modification time.
   bool CopyAccepts(vtkPolyData* input) const;
   void LightPerVertex(std::map<vtkShader::Type, vtkShader*> shaders, const vtkShadeKitShaderFeatures& features);
@@ -277,6 +309,11 @@ private:
   // The input as given, and its provoking-vertex copy (drawn instead, as CurrentInput) with the
   // input and modification time it was made from; the buffers' last source.
   vtkPolyData* UserInput = nullptr;
+  bool CullClosed = true;
+  Culling LastCulling = Culling::None;
+  mutable vtkPolyData* FacingInput = nullptr;
+  mutable vtkMTimeType FacingTime = 0;
+  mutable vtkShadeKitClosedSurface::Facing Facing = vtkShadeKitClosedSurface::Facing::None;
   vtkSmartPointer<vtkPolyData> ProvokingCopy;
   vtkPolyData* ProvokingSource = nullptr;
   vtkMTimeType ProvokingSourceTime = 0;

@@ -1,6 +1,7 @@
 shadekit_add_gtest(ShadeKitRenderingShadingTests
   SOURCES TestShaderFeatures.cxx TestShaderBuilder.cxx TestShadingPredictor.cxx TestProvokingMesh.cxx
-  LIBRARIES ShadeKit::RenderingShading VTK::FiltersSources)
+    TestClosedSurface.cxx
+  LIBRARIES ShadeKit::RenderingShading VTK::FiltersSources VTK::FiltersCore)
 
 # Every variant compiled by the OpenGL driver (headless EGL) and evaluated against the double
 # reference of ShadeKit::Lighting.
@@ -13,6 +14,7 @@ shadekit_add_gtest(ShadeKitRenderingShadingGPUTests
 # The mapper in a VTK pipeline: its pixels against the lighting core at the exact surface point.
 shadekit_add_gtest(ShadeKitShadingMapperTests
   SOURCES TestShadingPolyDataMapper.cxx TestVTKAdapter.cxx TestRepresentations.cxx TestTextures.cxx
+    TestClosedSurfaceCulling.cxx
   LIBRARIES ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingOpenGL2
     VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
