@@ -1,11 +1,13 @@
 // Frame time of each ShadeKit shading model against VTK's stock vtkOpenGLPolyDataMapper, on the
 // same scene (a sphere, one directional light, Blinn specular), window (headless EGL, no MSAA)
 // and machine; of flat shading lit per face, per vertex and per fragment, and per face and per
-// vertex under a point light; of ShadeKit's specialised shaders against its all-features variant
+// vertex under a point light; of closed-surface culling against drawing every face (and against
+// VTK's own back-face culling); of ShadeKit's specialised shaders against its all-features variant
 // (the same image); and what keeping the light counts in the feature key costs and saves; and
 // the first frame of a new window, with a context of its own and sharing another's programs. A frame is Render() and
 // reading the pixels back (which waits for the driver). The contenders of a benchmark draw in turn in one window, frame
 // for frame, and each is reported as its ratio to the first in the same rounds: see MeasureInTurn.
+#include "vtkShadeKitClosedSurface.h"
 #include "vtkShadeKitEGLRenderWindow.h"
 #include "vtkShadeKitPolyDataMapper.h"
 
@@ -54,6 +56,7 @@ struct Contender
   std::string Name;
   vtkSmartPointer<vtkOpenGLPolyDataMapper> Mapper;
   int Interpolation;
+  bool PropertyCulling = false; // vtkProperty's back-face culling on
 };
 
 double Median(std::vector<double> values)
@@ -95,6 +98,9 @@ void MeasureInTurn(benchmark::State& state, const std::vector<Contender>& conten
     actor->GetProperty()->SetSpecular(0.5);
     actor->GetProperty()->SetSpecularPower(30);
     actor->GetProperty()->SetInterpolation(c.Interpolation);
+    actor->GetProperty()->SetBackfaceCulling(c.PropertyCulling);
+    if (getenv("SK_CULL") && c.Name != "stock")
+      actor->GetProperty()->BackfaceCullingOn();
     actor->SetVisibility(false);
     renderer->AddActor(actor);
     actors.push_back(actor);
@@ -242,6 +248,38 @@ void FlatPointLight(benchmark::State& state)
   MeasureInTurn(state, contenders, { Light(true) }, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
 }
 
+// Closed-surface culling: stock VTK drawing every face and with vtkProperty's back-face culling
+// (what a user who knows the mesh is closed can ask of VTK), and ShadeKit's Phong drawing every
+// face (SetClosedSurfaceCulling(false)) and leaving out the hidden ones (the default): the same
+// images. classify_ms: judging the sphere closed (vtkShadeKitClosedSurface), once per mesh.
+// range(0): image size; range(1): sphere resolution.
+void ClosedSurfaceCulling(benchmark::State& state)
+{
+  auto allFaces = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
+  allFaces->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Phong);
+  allFaces->SetClosedSurfaceCulling(false);
+  const std::vector<Contender> contenders = {
+    { "stock", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG },
+    { "stock_culled", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG, true },
+    { "phong_all_faces", allFaces, VTK_PHONG },
+    { "phong", ShadeKitMapper(Models[3], true), VTK_PHONG },
+  };
+  const int resolution = static_cast<int>(state.range(1));
+  MeasureInTurn(state, contenders, { Light(false) }, static_cast<int>(state.range(0)), resolution);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->Update();
+  std::vector<double> classify;
+  for (int i = 0; i < 3; ++i)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(vtkShadeKitClosedSurface::Classify(sphere->GetOutput()));
+    classify.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["classify_ms"] = Median(classify);
+}
+
 // Each model's all-features variant, then its specialised shaders, in turn; range(0): 2 flat, 3
 // Gouraud, 4 Phong; range(1): image size; range(2): sphere resolution. A directional and a
 // point light with Blinn specular: the all-features variant adds attenuation, the spot cone,
@@ -374,6 +412,7 @@ void NewWindow(benchmark::State& state)
 BENCHMARK(ShadingModels)->Apply(Matrix);
 BENCHMARK(FlatLighting)->Apply(Matrix);
 BENCHMARK(FlatPointLight)->Apply(Matrix);
+BENCHMARK(ClosedSurfaceCulling)->Apply(Matrix);
 BENCHMARK(Specialisation)->Apply(SpecialisationMatrix);
 BENCHMARK(LightCount)->Apply(LightCountMatrix);
 BENCHMARK(NewWindow)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);

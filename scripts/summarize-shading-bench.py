@@ -2,7 +2,7 @@
 """Prints the shading benchmark: for each image size and triangle count, stock VTK's median ms per
 frame and each ShadeKit model's, with its ratio to stock VTK measured frame for frame in the same
 rounds; then flat shading lit per face, per vertex and per fragment (and per face and per vertex
-under a point light), and each model's specialised
+under a point light), closed-surface culling against drawing every face, and each model's specialised
 shaders against its all-features variant, the same way; and the first frame of a new window with
 a context of its own and sharing another window's programs.
 Where the file holds repetitions, their medians."""
@@ -16,6 +16,7 @@ flat_places = ["gouraud", "per_face", "per_vertex", "per_fragment"]
 rows = {}
 flat_rows = {}
 point_rows = {}
+culling_rows = {}
 variants = {}
 new_window = None
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
@@ -28,6 +29,10 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     m = re.match(r"FlatLighting/(\d+)/(\d+)", b["run_name"])
     if m:
         flat_rows[tuple(map(int, m.groups()))] = b
+        continue
+    m = re.match(r"ClosedSurfaceCulling/(\d+)/(\d+)", b["run_name"])
+    if m:
+        culling_rows[tuple(map(int, m.groups()))] = b
         continue
     m = re.match(r"FlatPointLight/(\d+)/(\d+)", b["run_name"])
     if m:
@@ -69,6 +74,16 @@ if point_rows:
     print("Flat shading under a point light, ms per frame (ratio to stock VTK under the same light):")
     print()
     against_stock(point_rows, ["gouraud", "per_face", "per_vertex"])
+
+if culling_rows:
+    print()
+    print("Closed-surface culling, ms per frame (ratio to stock VTK drawing every face):")
+    print()
+    against_stock(culling_rows, ["stock_culled", "phong_all_faces", "phong"])
+    print()
+    print("Judging the sphere closed, once per mesh, ms: "
+          + "; ".join(f"{b['triangles']:.2g} triangles {b['classify_ms']:.1f}"
+                      for (size, resolution), b in sorted(culling_rows.items()) if size == 512))
 
 if variants:
     present = sorted({m for _, _, m in variants})

@@ -333,6 +333,10 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   vtkShadeKitShaderFeatures& f = d.Features;
   f = vtkShadeKitShaderFeatures::FromScene(d.Model, d.Lights, d.Material, this->GetShadingModelFor(act));
   this->TextureFeatures(act, f);
+  // With the back faces culled (RenderPieceDraw has just decided, SetClosedSurfaceCulling), no
+  // back-facing fragment is drawn, and two-sided lighting's front colours are the one-sided
+  // ones: the back colours are neither computed nor interpolated.
+  f.TwoSided = f.TwoSided && this->LastCulling != Culling::BackFaces;
   // (Constant shading interpolates texture coordinates too.)
   f.ScreenSpaceInterpolation = !this->PerspectiveCorrect;
   // VTK's test of the opacity, the actor's texture and the colours. (A forced-opaque actor may

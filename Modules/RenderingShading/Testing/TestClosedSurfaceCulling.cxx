@@ -146,6 +146,11 @@ TEST(ClosedSurfaceCulling, LeavesOutTheFacesTurnedAwayWithTheSameImage)
   scene.Mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Flat);
   EXPECT_EQ(scene.ExpectSameImage("flat per vertex"), Culling::BackFaces);
   EXPECT_TRUE(scene.Mapper->GetLastFeatures().LitPerVertex);
+  scene.Render(true);
+  // Two-sided lighting's back colours are not computed where no back face is drawn.
+  EXPECT_FALSE(scene.Mapper->GetLastFeatures().TwoSided);
+  scene.Render(false);
+  EXPECT_TRUE(scene.Mapper->GetLastFeatures().TwoSided);
 }
 
 TEST(ClosedSurfaceCulling, CullsNothingWhereAFaceTurnedAwayCouldShow)
