@@ -200,11 +200,12 @@ void Matrix(benchmark::internal::Benchmark* b)
   b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 }
 
-// Flat shading's three places (SetFlatLighting) against stock VTK and Gouraud, in turn: per face
-// (a geometry shader), per vertex (the provoking-vertex copy of the mesh), per fragment (the
-// face's normal from screen derivatives); the same image. range(0): image size; range(1):
-// sphere resolution.
-void FlatLighting(benchmark::State& state)
+// Flat shading's places (SetFlatLighting) against stock VTK and Gouraud, in turn: per face (a
+// geometry shader), per vertex (the provoking-vertex copy of the mesh), and under a directional
+// light per fragment (the face's normal from screen derivatives); the same image. Under a point
+// light the face's colour depends on where it is lit, the copy lights it at its centroid, and per
+// fragment is not its one colour. range(0): image size; range(1): sphere resolution.
+void FlatPlaces(benchmark::State& state, bool pointLight)
 {
   using Where = vtkShadeKitPolyDataMapper::FlatLighting;
   const auto flat = [](Where where)
@@ -214,38 +215,28 @@ void FlatLighting(benchmark::State& state)
     mapper->SetFlatLighting(where);
     return vtkSmartPointer<vtkOpenGLPolyDataMapper>(mapper);
   };
-  const std::vector<Contender> contenders = {
+  std::vector<Contender> contenders = {
     { "stock", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG },
     { "gouraud", ShadeKitMapper(Models[2], true), VTK_GOURAUD },
     { "per_face", flat(Where::PerFace), VTK_FLAT },
     { "per_vertex", flat(Where::PerVertex), VTK_FLAT },
-    { "per_fragment", flat(Where::PerFragment), VTK_FLAT },
   };
-  MeasureInTurn(state, contenders, { Light(false) }, static_cast<int>(state.range(0)),
+  if (!pointLight)
+  {
+    contenders.push_back({ "per_fragment", flat(Where::PerFragment), VTK_FLAT });
+  }
+  MeasureInTurn(state, contenders, { Light(pointLight) }, static_cast<int>(state.range(0)),
                 static_cast<int>(state.range(1)));
 }
 
-// Flat shading under a point light, where a face's colour depends on where it is lit: per face (a
-// geometry shader) against per vertex (the provoking-vertex copy, lit at each face's centroid),
-// with stock VTK and Gouraud under the same light. (Per fragment is not the face's one colour
-// there.) range(0): image size; range(1): sphere resolution.
+void FlatLighting(benchmark::State& state)
+{
+  FlatPlaces(state, false);
+}
+
 void FlatPointLight(benchmark::State& state)
 {
-  using Where = vtkShadeKitPolyDataMapper::FlatLighting;
-  const auto flat = [](Where where)
-  {
-    auto mapper = vtkSmartPointer<vtkShadeKitPolyDataMapper>::New();
-    mapper->SetShadingModel(vtkShadeKitPolyDataMapper::Shading::Flat);
-    mapper->SetFlatLighting(where);
-    return vtkSmartPointer<vtkOpenGLPolyDataMapper>(mapper);
-  };
-  const std::vector<Contender> contenders = {
-    { "stock", vtkSmartPointer<vtkOpenGLPolyDataMapper>::New(), VTK_PHONG },
-    { "gouraud", ShadeKitMapper(Models[2], true), VTK_GOURAUD },
-    { "per_face", flat(Where::PerFace), VTK_FLAT },
-    { "per_vertex", flat(Where::PerVertex), VTK_FLAT },
-  };
-  MeasureInTurn(state, contenders, { Light(true) }, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  FlatPlaces(state, true);
 }
 
 // Closed-surface culling: stock VTK drawing every face and with vtkProperty's back-face culling
