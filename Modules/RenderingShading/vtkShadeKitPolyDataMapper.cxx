@@ -594,20 +594,22 @@ vtkShadeKitPolyDataMapper::Culling vtkShadeKitPolyDataMapper::HiddenFaces(vtkRen
   {
     return Culling::None;
   }
-  // The viewer outside every volume, and the near plane cutting none: the bounding box, in eye
-  // coordinates, wholly beyond the near plane (for a parallel projection the rays start there).
+  // The viewer outside every volume, and the near plane cutting none: the bounding box wholly
+  // beyond the near plane, in clip coordinates (w > 0 and z > -w at every corner), which holds
+  // for any projection, an explicit one included (a shadow pass's light views). For a parallel
+  // projection the rays start at the plane.
   vtkCamera* camera = ren->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> modelView;
-  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), modelView);
-  const double nearDistance = camera->GetClippingRange()[0];
+  vtkNew<vtkMatrix4x4> modelClip;
+  vtkMatrix4x4::Multiply4x4(camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
+                            act->GetMatrix(), modelClip);
   double bounds[6];
   input->GetBounds(bounds);
   for (int corner = 0; corner < 8; ++corner)
   {
     const double p[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + ((corner >> 2) & 1)], 1.0 };
-    double eye[4];
-    modelView->MultiplyPoint(p, eye);
-    if (!(eye[2] < -nearDistance * (1.0 + 1e-6)) || !std::isfinite(eye[2]))
+    double clip[4];
+    modelClip->MultiplyPoint(p, clip);
+    if (!(clip[3] > 0.0) || !(clip[2] + clip[3] > 1e-6 * clip[3]) || !std::isfinite(clip[2]))
     {
       return Culling::None;
     }
@@ -616,9 +618,6 @@ vtkShadeKitPolyDataMapper::Culling vtkShadeKitPolyDataMapper::HiddenFaces(vtkRen
   // GL's front, where model to clip coordinates reverse handedness (VTK's camera does: the
   // Jacobian of a projective map has the sign of its matrix's determinant); a mirroring actor or
   // projection turns it the other way.
-  vtkNew<vtkMatrix4x4> modelClip;
-  vtkMatrix4x4::Multiply4x4(camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
-                            act->GetMatrix(), modelClip);
   const double determinant = modelClip->Determinant();
   if (!(determinant != 0.0) || !std::isfinite(determinant))
   {

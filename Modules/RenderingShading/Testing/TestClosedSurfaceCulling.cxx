@@ -6,6 +6,7 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPlane.h"
 #include "vtkPolyData.h"
@@ -163,6 +164,23 @@ TEST(ClosedSurfaceCulling, CullsNothingWhereAFaceTurnedAwayCouldShow)
   scene.LookFrom(0, 0.4, 4);
   scene.Renderer->GetActiveCamera()->SetClippingRange(3.5, 10); // the sphere spans 3 to 5
   EXPECT_EQ(scene.ExpectSameImage("cut by the near plane"), Culling::None);
+  // The same with an explicit projection (as a shadow pass's light views have), whose near plane
+  // the camera's clipping range does not say.
+  scene.LookFrom(0, 0.4, 4);
+  const double half = std::tan(20.0 * 3.14159265358979 / 180.0), nearest = 3.5, farthest = 10.0;
+  vtkNew<vtkMatrix4x4> projection;
+  projection->Zero();
+  projection->SetElement(0, 0, 1.0 / half);
+  projection->SetElement(1, 1, 1.0 / half);
+  projection->SetElement(2, 2, -(farthest + nearest) / (farthest - nearest));
+  projection->SetElement(2, 3, -2.0 * farthest * nearest / (farthest - nearest));
+  projection->SetElement(3, 2, -1.0);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetExplicitProjectionTransformMatrix(projection);
+  camera->SetUseExplicitProjectionTransformMatrix(true);
+  camera->SetClippingRange(0.1, 10);
+  EXPECT_EQ(scene.ExpectSameImage("cut by an explicit projection's near plane"), Culling::None);
+  camera->SetUseExplicitProjectionTransformMatrix(false);
   scene.LookFrom(0, 0.4, 4);
   // A clipping plane cuts it open.
   vtkNew<vtkPlane> plane;
