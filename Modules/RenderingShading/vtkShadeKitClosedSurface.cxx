@@ -9,8 +9,10 @@
 #include "vtkTypeInt64Array.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -36,12 +38,30 @@ std::uint64_t EdgeHash(std::uint64_t a, std::uint64_t b)
   return x ^ (x >> 31);
 }
 
+// A point's position as 64 bits (its coordinates' bits, -0 as 0): equal positions, equal keys.
+template <typename Point, typename Id>
+std::uint64_t PositionKey(Point& point, Id v)
+{
+  double p[3];
+  point(v, p);
+  std::uint64_t key = 0;
+  for (double c : p)
+  {
+    const double zeroed = c == 0.0 ? 0.0 : c;
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &zeroed, sizeof bits);
+    key = EdgeHash(key, bits);
+  }
+  return key;
+}
+
 // Whether the polygons are valid (3 corners or more, each a point, none repeated in a row) and
 // could pair their edges: where every edge (a, b) has its (b, a), the sums of the edges' hashes
 // each way are equal. Unequal sums prove a boundary without the memory of the exact test (an
-// open mesh, the common case, is told at once).
-template <typename Id>
-bool MayPairEdges(const Polygons<Id>& m)
+// open mesh, the common case, is told at once). `key`: a corner's id, or its position where
+// faces meet at duplicated points.
+template <typename Id, typename Key>
+bool MayPairEdges(const Polygons<Id>& m, Key key)
 {
   std::uint64_t forward = 0, backward = 0;
   for (Id c = 0; c < m.Cells; ++c)
@@ -51,6 +71,8 @@ bool MayPairEdges(const Polygons<Id>& m)
     {
       return false; // a polygon of fewer than 3 points bounds nothing
     }
+    const std::uint64_t firstKey = key(m.Connectivity[first]);
+    std::uint64_t previous = firstKey;
     for (Id k = 0; k < count; ++k)
     {
       const Id a = m.Connectivity[first + k], b = m.Connectivity[first + (k + 1) % count];
@@ -58,8 +80,10 @@ bool MayPairEdges(const Polygons<Id>& m)
       {
         return false; // not a point, or a repeated corner
       }
-      forward += EdgeHash(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b));
-      backward += EdgeHash(static_cast<std::uint64_t>(b), static_cast<std::uint64_t>(a));
+      const std::uint64_t next = k + 1 < count ? key(b) : firstKey;
+      forward += EdgeHash(previous, next);
+      backward += EdgeHash(next, previous);
+      previous = next;
     }
   }
   return forward == backward;
@@ -70,10 +94,6 @@ bool MayPairEdges(const Polygons<Id>& m)
 template <typename Id>
 bool PairedEdges(const Polygons<Id>& m, std::vector<Id>& start, std::vector<Id>& targets)
 {
-  if (!MayPairEdges(m))
-  {
-    return false;
-  }
   start.assign(static_cast<size_t>(m.Points) + 1, 0);
   for (Id c = 0; c < m.Cells; ++c)
   {
@@ -95,6 +115,10 @@ bool PairedEdges(const Polygons<Id>& m, std::vector<Id>& start, std::vector<Id>&
     for (Id k = 0; k < count; ++k)
     {
       const Id a = m.Connectivity[first + k];
+      if (a == m.Connectivity[first + (k + 1) % count])
+      {
+        return false; // corners merged by position: a repeated corner
+      }
       targets[static_cast<size_t>(cursor[static_cast<size_t>(a)]++)] = m.Connectivity[first + (k + 1) % count];
     }
   }
@@ -133,29 +157,99 @@ Id Root(std::vector<Id>& parent, Id v)
   return v;
 }
 
-template <typename Id, typename Point>
-Facing ClassifyPolygons(const Polygons<Id>& m, Point point, const double bounds[6])
+// The exact pairing (PairedEdges), and then each point's connected component (`parent`, a
+// union-find forest over the points).
+template <typename Id>
+bool Components(const Polygons<Id>& m, std::vector<Id>& parent)
 {
-  std::vector<Id> parent;
+  std::vector<Id> start, targets;
+  if (!PairedEdges(m, start, targets))
   {
-    std::vector<Id> start, targets;
-    if (!PairedEdges(m, start, targets))
+    return false;
+  }
+  parent.resize(static_cast<size_t>(m.Points));
+  for (Id v = 0; v < m.Points; ++v)
+  {
+    parent[static_cast<size_t>(v)] = v;
+  }
+  for (Id a = 0; a < m.Points; ++a)
+  {
+    for (Id i = start[a]; i < start[a + 1]; ++i)
+    {
+      const Id ra = Root(parent, a), rb = Root(parent, targets[static_cast<size_t>(i)]);
+      parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+  }
+  return true;
+}
+
+// Each point's representative among the points at its position (the lowest id); false where a
+// point is not finite.
+template <typename Id, typename Point>
+bool SamePositionIds(Id points, Point& point, std::vector<Id>& representative)
+{
+  std::vector<std::array<double, 3>> xyz(static_cast<size_t>(points));
+  for (Id v = 0; v < points; ++v)
+  {
+    point(v, xyz[static_cast<size_t>(v)].data());
+    for (double& c : xyz[static_cast<size_t>(v)])
+    {
+      if (!std::isfinite(c))
+      {
+        return false;
+      }
+      c = c == 0.0 ? 0.0 : c; // -0 is 0
+    }
+  }
+  std::vector<Id> order(static_cast<size_t>(points));
+  for (Id v = 0; v < points; ++v)
+  {
+    order[static_cast<size_t>(v)] = v;
+  }
+  std::sort(order.begin(), order.end(),
+            [&](Id a, Id b)
+            {
+              const auto& pa = xyz[static_cast<size_t>(a)];
+              const auto& pb = xyz[static_cast<size_t>(b)];
+              return pa != pb ? pa < pb : a < b;
+            });
+  representative.resize(static_cast<size_t>(points));
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    const bool same = i > 0 && xyz[static_cast<size_t>(order[i])] == xyz[static_cast<size_t>(order[i - 1])];
+    representative[static_cast<size_t>(order[i])] = same ? representative[static_cast<size_t>(order[i - 1])] : order[i];
+  }
+  return true;
+}
+
+template <typename Id, typename Point>
+Facing ClassifyPolygons(const Polygons<Id>& given, Point point, const double bounds[6])
+{
+  // By id, and where that fails, by position: faces that meet at duplicated points (a seam of
+  // texture coordinates, a normal per face) close up as well.
+  const bool byId = MayPairEdges(given, [](Id v) { return static_cast<std::uint64_t>(v); });
+  if (!byId && !MayPairEdges(given, [&point](Id v) { return PositionKey(point, v); }))
+  {
+    return Facing::None;
+  }
+  Polygons<Id> m = given;
+  std::vector<Id> parent, merged;
+  if (!byId || !Components(m, parent))
+  {
+    std::vector<Id> representative;
+    if (!SamePositionIds(m.Points, point, representative))
     {
       return Facing::None;
     }
-    // Connected components over the edges.
-    parent.resize(static_cast<size_t>(m.Points));
-    for (Id v = 0; v < m.Points; ++v)
+    merged.resize(static_cast<size_t>(m.Offsets[m.Cells]));
+    for (size_t k = 0; k < merged.size(); ++k)
     {
-      parent[static_cast<size_t>(v)] = v;
+      merged[k] = representative[static_cast<size_t>(m.Connectivity[k])];
     }
-    for (Id a = 0; a < m.Points; ++a)
+    m.Connectivity = merged.data();
+    if (!Components(m, parent))
     {
-      for (Id i = start[a]; i < start[a + 1]; ++i)
-      {
-        const Id ra = Root(parent, a), rb = Root(parent, targets[static_cast<size_t>(i)]);
-        parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
-      }
+      return Facing::None;
     }
   }
   // Each component's signed volume, six times over, about the bounding box's centre (the

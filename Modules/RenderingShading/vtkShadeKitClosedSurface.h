@@ -16,11 +16,13 @@
  *   (Inward), the same for all, and not negligible against the bounding box (a sheet drawn with
  *   both windings bounds nothing).
  *
- * Points are matched by id, not position: a mesh whose faces meet at duplicated points (a seam
- * for texture coordinates, a cube with a normal per face) is not recognised as closed, which only
- * costs speed. A surface that passes through itself can hold a region wound the other way; such
- * meshes are not told apart from the others (the mapper's SetClosedSurfaceCulling(false) draws
- * every face).
+ * Points are matched by id and, where that leaves edges unpaired, by position (exactly; -0 as 0),
+ * so that faces meeting at duplicated points (a seam of texture coordinates, a cube with a
+ * normal per face) close up too. A hash of the directed edges by position, summed each way,
+ * rejects an open mesh in one pass with no memory; only a mesh that passes it is paired exactly,
+ * and only one that fails by id is sorted by position. A surface that passes through itself can
+ * hold a region wound the other way; such meshes are not told apart from the others (the
+ * mapper's SetClosedSurfaceCulling(false) draws every face).
  *
  * Only the polygons are looked at; vertices, lines and strips are the caller's to judge.
  * Non-finite points or ids outside the points give None.

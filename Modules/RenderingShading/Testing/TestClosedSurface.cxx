@@ -6,6 +6,7 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -155,14 +156,64 @@ TEST(ClosedSurface, EveryWayOfNotBeingClosedIsNone)
   EXPECT_EQ(vtkShadeKitClosedSurface::Classify(Appended(Sphere(2, 0), Reversed(Sphere(1, 0)))), Facing::None)
     << "a hollow shell: its inside is seen where the outside is cut";
 
-  // Not finite, no polygons, points matched by id only (the cube source has 4 a face).
+  // Not finite, no polygons.
   vtkSmartPointer<vtkPolyData> nan = Sphere();
   nan->GetPoints()->SetPoint(5, std::numeric_limits<double>::quiet_NaN(), 0, 0);
   EXPECT_EQ(vtkShadeKitClosedSurface::Classify(nan), Facing::None) << "a NaN point";
   EXPECT_EQ(vtkShadeKitClosedSurface::Classify(nullptr), Facing::None);
   vtkNew<vtkPolyData> empty;
   EXPECT_EQ(vtkShadeKitClosedSurface::Classify(empty), Facing::None);
+}
+
+TEST(ClosedSurface, FacesMeetingAtDuplicatedPointsCloseUpByPosition)
+{
+  // VTK's cube and capped cylinder give each face its own points (for its normals).
   vtkNew<vtkCubeSource> cubeSource;
   cubeSource->Update();
-  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(cubeSource->GetOutput()), Facing::None) << "corners not shared";
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(cubeSource->GetOutput()), Facing::Outward);
+  vtkNew<vtkCylinderSource> cylinder;
+  cylinder->SetResolution(24);
+  cylinder->CappingOn();
+  cylinder->Update();
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(cylinder->GetOutput()), Facing::Outward);
+  cylinder->CappingOff();
+  cylinder->Update();
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(cylinder->GetOutput()), Facing::None) << "uncapped";
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(Reversed(cubeSource->GetOutput())), Facing::Inward);
+
+  // A corner given again as -0: the same position.
+  vtkSmartPointer<vtkPolyData> cube = Cube();
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(cube->GetPoints());
+  const vtkIdType negativeZero = points->InsertNextPoint(-0.0, -0.0, -0.0);
+  auto polygons = PolygonsOf(cube);
+  polygons[0][0] = negativeZero; // (it was point 0, at 0 0 0)
+  auto seamed = WithPolygons(cube, polygons);
+  seamed->SetPoints(points);
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(seamed), Facing::Outward);
+
+  // Two cubes touching along a face: by id, two closed surfaces (as they are); the cube source's,
+  // open by id, merged by position have edges of four faces, which the test does not pair.
+  vtkSmartPointer<vtkPolyData> second = Cube();
+  vtkNew<vtkPoints> shifted;
+  for (vtkIdType i = 0; i < second->GetNumberOfPoints(); ++i)
+  {
+    const double* p = second->GetPoint(i);
+    shifted->InsertNextPoint(p[0] + 1.0, p[1], p[2]);
+  }
+  second->SetPoints(shifted);
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(Appended(Cube(), second)), Facing::Outward);
+  vtkNew<vtkCubeSource> neighbour;
+  neighbour->SetCenter(1, 0, 0);
+  neighbour->Update();
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(Appended(cubeSource->GetOutput(), neighbour->GetOutput())),
+            Facing::None);
+  // A face missing from the cube source, and a duplicated point that is not finite.
+  auto open = PolygonsOf(cubeSource->GetOutput());
+  open.pop_back();
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(WithPolygons(cubeSource->GetOutput(), open)), Facing::None);
+  vtkNew<vtkPolyData> nan;
+  nan->DeepCopy(cubeSource->GetOutput());
+  nan->GetPoints()->SetPoint(0, std::numeric_limits<double>::quiet_NaN(), 0.5, 0.5);
+  EXPECT_EQ(vtkShadeKitClosedSurface::Classify(nan), Facing::None);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCubeSource.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
 #include "vtkMatrix4x4.h"
@@ -139,6 +140,14 @@ TEST(ClosedSurfaceCulling, LeavesOutTheFacesTurnedAwayWithTheSameImage)
   reverse->Update();
   CullScene inward(reverse->GetOutput());
   EXPECT_EQ(inward.ExpectSameImage("inward sphere"), Culling::FrontFaces);
+  // VTK's cube, whose faces have points of their own: closed by position.
+  vtkNew<vtkCubeSource> cubeSource;
+  cubeSource->Update();
+  CullScene cube(cubeSource->GetOutput());
+  cube.Actor->RotateX(30);
+  cube.Actor->RotateY(40);
+  cube.LookFrom(0, 0.4, 3);
+  EXPECT_EQ(cube.ExpectSameImage("cube"), Culling::BackFaces);
   // A mirroring actor turns what GL calls front round.
   scene.Actor->SetScale(-1, 1, 1);
   EXPECT_EQ(scene.ExpectSameImage("mirrored"), Culling::FrontFaces);
