@@ -355,6 +355,7 @@ vtkSmartPointer<vtkActor> MakeActor(const vtkShadeKitSceneDescription::Object& o
   }
   mapper->SetPerspectiveCorrectInterpolation(object.Interpolation ==
                                              vtkShadeKitSceneDescription::Interpolation::Perspective);
+  mapper->SetClosedSurfaceCulling(object.HiddenFaces == vtkShadeKitSceneDescription::Culling::Auto);
   using Drawn = vtkShadeKitSceneDescription::Representation;
   property->SetRepresentation(object.Drawn == Drawn::Wireframe  ? VTK_WIREFRAME
                                 : object.Drawn == Drawn::Points ? VTK_POINTS

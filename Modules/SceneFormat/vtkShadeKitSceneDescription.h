@@ -75,6 +75,11 @@ struct vtkShadeKitSceneDescription
     Perspective,
     ScreenSpace // the lecture's anomaly
   };
+  enum class Culling
+  {
+    Auto, // a closed surface seen from outside drawn without its hidden faces (the same image)
+    None  // every face drawn
+  };
   enum class NormalMethod
   {
     File, // the mesh's own normals
@@ -358,6 +363,7 @@ struct vtkShadeKitSceneDescription
     vtkShadeKitMaterial::Reflection Reflection = vtkShadeKitMaterial::Reflection::Blinn;
     vtkShadeKitSceneDescription::FlatRule FlatRule = vtkShadeKitSceneDescription::FlatRule::Centroid;
     vtkShadeKitSceneDescription::Interpolation Interpolation = vtkShadeKitSceneDescription::Interpolation::Perspective;
+    vtkShadeKitSceneDescription::Culling HiddenFaces = vtkShadeKitSceneDescription::Culling::Auto;
     Normals Normal;
     vtkShadeKitSceneDescription::Representation Drawn = vtkShadeKitSceneDescription::Representation::Surface;
     double LineWidth = 1.0;                           // pixels: wireframe lines and drawn edges
@@ -457,6 +463,8 @@ VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Representation,
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::FlatRule,
                          { vtkShadeKitSceneDescription::FlatRule::Centroid, "centroid" },
                          { vtkShadeKitSceneDescription::FlatRule::ProvokingVertex, "provoking-vertex" });
+VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Culling, { vtkShadeKitSceneDescription::Culling::Auto, "auto" },
+                         { vtkShadeKitSceneDescription::Culling::None, "none" });
 VTK_SHADEKIT_SCENE_NAMES(vtkShadeKitSceneDescription::Interpolation,
                          { vtkShadeKitSceneDescription::Interpolation::Perspective, "perspective" },
                          { vtkShadeKitSceneDescription::Interpolation::ScreenSpace, "screen-space" });

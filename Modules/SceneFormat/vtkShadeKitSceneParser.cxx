@@ -969,7 +969,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
   {
     // A ray-cast volume has no polygons: the surface keys would be silently ignored.
     for (const char* key : { "shading", "error_budget", "flat_rule", "normals", "interpolation", "representation",
-                             "line_width", "point_size", "edge_colour" })
+                             "line_width", "point_size", "edge_colour", "culling" })
     {
       Require(!value.contains(key), r.Child(key), "does not apply to a volume (it has no surface)");
     }
@@ -1005,6 +1005,7 @@ vtkShadeKitSceneDescription::Object ParseObject(const json& value, const std::st
     n.Finish();
   }
   object.Interpolation = r.Choice("interpolation", object.Interpolation);
+  object.HiddenFaces = r.Choice("culling", object.HiddenFaces);
   object.Drawn = r.Choice("representation", object.Drawn);
   object.LineWidth = r.Number("line_width", object.LineWidth);
   Require(object.LineWidth > 0 && object.LineWidth <= 100, r.Child("line_width"), "must be in (0, 100] pixels");

@@ -1,7 +1,7 @@
 shadekit_add_gtest(ShadeKitSceneTests
   SOURCES TestShadeKitScene.cxx TestShadingExtremes.cxx
-  LIBRARIES ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::RenderingEGL VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::CommonDataModel
+  LIBRARIES ShadeKit::Scene ShadeKit::SceneFormat ShadeKit::RenderingShading ShadeKit::RenderingEGL VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::CommonDataModel
   AUTOINIT ShadeKit::RenderingEGL VTK::RenderingOpenGL2)
 
 # Texture filtering against the analytic, area-averaged checkerboard; the screen-space anomaly.

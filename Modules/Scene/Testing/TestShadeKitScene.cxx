@@ -1,4 +1,5 @@
 // vtkShadeKitScene and vtkShadeKitSceneRenderer: the VTK objects a scene builds, and its pixels.
+#include "vtkShadeKitPolyDataMapper.h"
 #include "vtkShadeKitScene.h"
 #include "vtkShadeKitSceneParser.h"
 #include "vtkShadeKitSceneRenderer.h"
@@ -74,6 +75,25 @@ TEST(ShadeKitScene, BuildsActorsLightsAndCamera)
   vtkActor* box = vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(1));
   EXPECT_EQ(box->GetProperty()->GetInterpolation(), VTK_FLAT);
   EXPECT_DOUBLE_EQ(box->GetProperty()->GetSpecularPower(), 60);
+}
+
+TEST(ShadeKitScene, CullingReachesTheMapper)
+{
+  vtkNew<vtkShadeKitScene> scene;
+  ASSERT_TRUE(Load(scene, R"({"objects": [{"source": {"type": "sphere"}},
+                                         {"source": {"type": "sphere"}, "culling": "none"}]})"));
+  vtkNew<vtkRenderer> renderer;
+  ASSERT_TRUE(scene->Populate(renderer)) << scene->GetErrorMessage();
+  ASSERT_EQ(renderer->GetActors()->GetNumberOfItems(), 2);
+  const auto culls = [&](int i)
+  {
+    auto* actor = vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(i));
+    auto* mapper = vtkShadeKitPolyDataMapper::SafeDownCast(actor->GetMapper());
+    EXPECT_NE(mapper, nullptr);
+    return mapper && mapper->GetClosedSurfaceCulling();
+  };
+  EXPECT_TRUE(culls(0)) << "auto, the default";
+  EXPECT_FALSE(culls(1));
 }
 
 TEST(ShadeKitScene, DirectionalLightShinesAlongItsDirection)

@@ -361,6 +361,11 @@ TEST(SceneParser, ReadsRepresentations)
   EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {}, "opacity": [[0, 1]]}, "representation": "points"}]})")
               .find("objects[0].representation: does not apply to a volume"),
             std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"source": {"type": "sphere"}, "culling": "back"}]})").find("objects[0].culling"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": [{"volume": {"phantom": {}, "opacity": [[0, 1]]}, "culling": "none"}]})")
+              .find("objects[0].culling: does not apply to a volume"),
+            std::string::npos);
 }
 
 TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
@@ -405,6 +410,8 @@ TEST(SceneParser, EveryChoiceNameReadsBackAsItsValue)
   }
   EXPECT_TRUE(roundTrip(D::Interpolation::ScreenSpace));
   EXPECT_TRUE(roundTrip(D::FlatRule::ProvokingVertex));
+  EXPECT_TRUE(roundTrip(D::Culling::Auto));
+  EXPECT_TRUE(roundTrip(D::Culling::None));
   for (auto v : { D::Representation::Surface, D::Representation::Wireframe, D::Representation::Points,
                   D::Representation::SurfaceWithEdges })
   {
