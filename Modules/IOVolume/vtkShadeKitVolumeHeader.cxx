@@ -387,6 +387,14 @@ private:
       }
       at = e.ValueAt + e.Length;
     }
+    if (at < end)
+    {
+      // Fewer bytes than an element's header: GDCM, the decoder of compressed pixel data, reads
+      // on into them and asserts (a fuzzed file ended its data set with 7 bytes of a name).
+      this->Problem = "its DICOM data set ends inside an element's header at byte " + std::to_string(at) + " (" +
+        std::to_string(end - at) + " bytes left: the file is cut short or corrupt)";
+      return false;
+    }
     next = end;
     return true;
   }

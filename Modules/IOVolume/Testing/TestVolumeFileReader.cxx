@@ -872,6 +872,22 @@ TEST(VolumeFileReader, DICOMLengthsAreCheckedAgainstTheFile)
   EXPECT_NE(CheckLengths("lengths_unknown_vr.dcm", explicitLE + Short(0x0009, 0x1000, "XY", "ab"))
               .find("(0009,1000) at byte 160 has an unknown value representation 'XY'"),
             std::string::npos);
+  // A data set ending inside an element's header: GDCM reads into it and asserts (the fuzzer's
+  // JPEG 2000 file ended with 7 bytes after its pixel data); a long-form header cut before its
+  // length alike; in an item of defined length too.
+  const std::string tail = "put.dcm";
+  EXPECT_EQ(CheckLengths("lengths_tail.dcm", explicitLE + patient + tail),
+            "its DICOM data set ends inside an element's header at byte " +
+              std::to_string(explicitLE.size() + patient.size()) + " (7 bytes left: the file is cut short or corrupt)");
+  EXPECT_NE(CheckLengths("lengths_long_header_cut.dcm",
+                         explicitLE + patient + LE16(0x0009) + LE16(0x0010) + "OB" + std::string(2, '\0') + "ab")
+              .find("ends inside an element's header at byte " + std::to_string(explicitLE.size() + patient.size())),
+            std::string::npos);
+  const std::string cutItem = Item(static_cast<std::uint32_t>(nested.size() + 3), nested + "abc");
+  EXPECT_NE(CheckLengths("lengths_item_tail.dcm",
+                         explicitLE + Long(0x0008, 0x1140, "SQ", static_cast<std::uint32_t>(cutItem.size()), cutItem))
+              .find("ends inside an element's header"),
+            std::string::npos);
 }
 
 TEST(VolumeFileReader, DICOMValueLargerThanTheFileIsRefusedBeforeVtkDicomReadsIt)
