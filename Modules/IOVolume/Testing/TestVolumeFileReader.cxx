@@ -1040,7 +1040,7 @@ TEST(VolumeFileReader, TruncatedFiles)
   const std::string slice = Slurp(folder + "/IM-0001.dcm");
   Write(folder + "/IM-0001.dcm", slice.substr(0, slice.size() / 2));
   ErrorOf(folder + "/IM-0001.dcm");
-  EXPECT_ERROR(folder, "1 of the folder's DICOM files cannot be read as part of its series (IM-0001.dcm");
+  EXPECT_ERROR(folder, "IM-0001.dcm (one of the folder's files): its DICOM data set ends inside an element's header");
 }
 
 TEST(VolumeFileReader, NIfTIVoxelTypesAreChecked)
