@@ -507,6 +507,8 @@ def make_scenes():
     write("scene_shadow_point_faces_too_large.json", scene(lights=[
         {"type": "point", "position": [0, 0, 3], "shadows": {"map_size": 12000}}]))
     write("scene_shadow_headlight.json", scene(lights=[{"type": "headlight", "shadows": True}]))
+    # Closed-surface culling's key: a value it does not have.
+    write("scene_culling_unknown.json", scene(objects=[{"source": {"type": "sphere"}, "culling": "back"}]))
     write("scene_shadow_filter_negative.json", scene(lights=[dict(sun, shadows={"filter": -1})]))
     write("scene_shadow_sun_90_degrees.json", scene(lights=[dict(sun, shadows={"light_size": 90})]))
     write("scene_shadow_unknown_key.json", scene(lights=[dict(sun, shadows={"bias": 0.1})]))
