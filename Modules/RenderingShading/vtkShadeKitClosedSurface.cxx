@@ -71,8 +71,6 @@ bool MayPairEdges(const Polygons<Id>& m, Key key)
     {
       return false; // a polygon of fewer than 3 points bounds nothing
     }
-    const std::uint64_t firstKey = key(m.Connectivity[first]);
-    std::uint64_t previous = firstKey;
     for (Id k = 0; k < count; ++k)
     {
       const Id a = m.Connectivity[first + k], b = m.Connectivity[first + (k + 1) % count];
@@ -80,7 +78,13 @@ bool MayPairEdges(const Polygons<Id>& m, Key key)
       {
         return false; // not a point, or a repeated corner
       }
-      const std::uint64_t next = k + 1 < count ? key(b) : firstKey;
+    }
+    // (Keys only of corners known to be points.)
+    const std::uint64_t firstKey = key(m.Connectivity[first]);
+    std::uint64_t previous = firstKey;
+    for (Id k = 0; k < count; ++k)
+    {
+      const std::uint64_t next = k + 1 < count ? key(m.Connectivity[first + k + 1]) : firstKey;
       forward += EdgeHash(previous, next);
       backward += EdgeHash(next, previous);
       previous = next;
