@@ -339,10 +339,8 @@ vtkShadeKitPolyDataMapper::Draw vtkShadeKitPolyDataMapper::DrawFor(vtkOpenGLHelp
   f.TwoSided = f.TwoSided && this->LastCulling != Culling::BackFaces;
   // (Constant shading interpolates texture coordinates too.)
   f.ScreenSpaceInterpolation = !this->PerspectiveCorrect;
-  // VTK's test of the opacity, the actor's texture and the colours. (A forced-opaque actor may
-  // still have an opacity of 0, a property's texture alpha, a thin shell computes its own.)
-  f.Opaque = !act->GetForceOpaque() && act->HasOpaqueGeometry() &&
-    this->GetNumberOfTextures(act) == (act->GetTexture() ? 1u : 0u) && !f.ThinShell;
+  // (A thin shell computes its own opacity.)
+  f.Opaque = this->OpaqueDraw(act) && !f.ThinShell;
   // Where the colours come from decides where the lighting can be evaluated: colours that
   // exist only per fragment (cell scalars, textures, a backface property) make flat and
   // Gouraud light per fragment, with the face's or the interpolated normal.
@@ -553,6 +551,14 @@ void vtkShadeKitPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
 }
 
 //------------------------------------------------------------------------------
+bool vtkShadeKitPolyDataMapper::OpaqueDraw(vtkActor* act)
+{
+  // VTK's test of the opacity, the actor's texture and the colours. (A forced-opaque actor may
+  // still have an opacity of 0, a property's texture alpha.)
+  return !act->GetForceOpaque() && act->HasOpaqueGeometry() &&
+    this->GetNumberOfTextures(act) == (act->GetTexture() ? 1u : 0u);
+}
+
 void vtkShadeKitPolyDataMapper::SetClosedSurfaceCulling(bool on)
 {
   this->CullClosed = on;
@@ -579,8 +585,7 @@ vtkShadeKitPolyDataMapper::Culling vtkShadeKitPolyDataMapper::HiddenFaces(vtkRen
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   // Where a face turned away could show: through a translucent front, in a wireframe, past a
   // clipping plane, without the depth test; what a selection or the property decides is theirs.
-  if (!this->CullClosed || !input || !window || ren->GetSelector() || act->GetForceOpaque() ||
-      !act->HasOpaqueGeometry() || this->GetNumberOfTextures(act) != (act->GetTexture() ? 1u : 0u) ||
+  if (!this->CullClosed || !input || !window || ren->GetSelector() || !this->OpaqueDraw(act) ||
       this->Extras.EdgeOpacity >= 0.0 || property->GetRepresentation() != VTK_SURFACE ||
       property->GetEdgeVisibility() || property->GetVertexVisibility() || property->GetBackfaceCulling() ||
       property->GetFrontfaceCulling() || (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0) ||

@@ -268,6 +268,8 @@ private:
   bool DenseOnScreen(vtkRenderer* ren, vtkActor* act, double trianglesPerPixel) const;
   // Whether this draw of the actor is one for the provoking-vertex copy (RenderPieceStart).
   bool WantsProvokingCopy(vtkRenderer* ren, vtkActor* act) const;
+  // VTK's opacity test of the draw, not forced (feature `opaque` and culling, with a thin shell's).
+  bool OpaqueDraw(vtkActor* act);
   // The faces this draw can leave out (SetClosedSurfaceCulling).
   Culling HiddenFaces(vtkRenderer* ren, vtkActor* act);
   // vtkShadeKitClosedSurface::Classify(input), remembered for the input and its modification time.
